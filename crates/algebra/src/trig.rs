@@ -1,0 +1,409 @@
+//! The trigonometric form of a theta-function, the form a researcher reads.
+//!
+//! Every non-zero `f ∈ Q[t, 1/t, 1/(1+t^2)]` is written uniquely as
+//!
+//! `f = tan^e(θ/2) · [P(cos θ) + sin θ · Q(cos θ)] / sin^m θ`
+//!
+//! where `P, Q ∈ Q[c]`, `m >= 0` is the least power for which such a form exists
+//! (`m = max(0, ⌈(d - v)/2⌉)`, `v` and `d` the orders of `f` at `t = 0` and `t = ∞`), and `e`
+//! is the exponent in the admissible range `[d - m, v + m]` that gives the fewest terms
+//! (ties: the larger `e`). The conversion uses `1/(1+t^2) = (1 + cos θ)/2`,
+//! `t^2/(1+t^2) = (1 - cos θ)/2` and `t/(1+t^2) = sin θ / 2`. So Rayleigh's functions print as
+//! `sin θ tan²(θ/2)` and `-(2 + cos θ) tan²(θ/2)`.
+
+use crate::poly::Poly;
+use crate::rational::{Q, q, qi};
+use crate::render::{Style, superscript};
+use crate::theta::ThetaFn;
+use num_traits::{One, Signed, Zero};
+
+/// `tan^e(θ/2) [P(cos θ) + sin θ Q(cos θ)] / sin^m θ`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct TrigForm {
+    /// Exponent of `tan(θ/2)` (negative: `cot`).
+    pub e: i64,
+    /// Power of `sin θ` in the denominator.
+    pub m: u32,
+    /// `P(c)`, `c = cos θ`.
+    pub p: Poly,
+    /// `Q(c)`, the factor of `sin θ`.
+    pub q: Poly,
+}
+
+fn bounded_to_pq(x: &ThetaFn) -> Option<(Poly, Poly)> {
+    // x = M(t)/(1+t^2)^B with deg M <= 2B and no t in the denominator.
+    if x.t_denominator() != 0 {
+        return None;
+    }
+    let b = x.one_plus_t2_denominator() as usize;
+    let m = x.numerator();
+    if m.degree().unwrap_or(0) > 2 * b {
+        return None;
+    }
+    let one_plus_c = Poly::new(vec![q(1, 2), q(1, 2)]); // (1+c)/2
+    let one_minus_c = Poly::new(vec![q(1, 2), q(-1, 2)]); // (1-c)/2
+    let mut p = Poly::zero();
+    let mut qq = Poly::zero();
+    for (i, coef) in m.coeffs().iter().enumerate() {
+        if coef.is_zero() {
+            continue;
+        }
+        let j = i / 2;
+        if i % 2 == 0 {
+            let term = &one_minus_c.pow(j as u32) * &one_plus_c.pow((b - j) as u32);
+            p = &p + &term.scale(coef);
+        } else {
+            let term = &one_minus_c.pow(j as u32) * &one_plus_c.pow((b - j - 1) as u32);
+            qq = &qq + &term.scale(&(coef * q(1, 2)));
+        }
+    }
+    Some((p, qq))
+}
+
+fn term_count(p: &Poly, qq: &Poly) -> usize {
+    p.coeffs()
+        .iter()
+        .chain(qq.coeffs())
+        .filter(|c| !c.is_zero())
+        .count()
+}
+
+impl TrigForm {
+    /// The canonical trigonometric form of a non-zero theta-function (`None` for zero).
+    pub fn of(f: &ThetaFn) -> Option<TrigForm> {
+        if f.is_zero() {
+            return None;
+        }
+        let v = f.valuation_at_zero();
+        let d = f.order_at_infinity();
+        let m = ((d - v).max(0) + 1) / 2;
+        let sin_m = ThetaFn::sin().pow(m as u32);
+        let mut best: Option<TrigForm> = None;
+        for e in (d - m)..=(v + m) {
+            let x = &(f * &ThetaFn::tan_half_pow(-e)) * &sin_m;
+            if let Some((p, qq)) = bounded_to_pq(&x) {
+                let cand = TrigForm {
+                    e,
+                    m: m as u32,
+                    p,
+                    q: qq,
+                };
+                let better = match &best {
+                    None => true,
+                    Some(b) => term_count(&cand.p, &cand.q) <= term_count(&b.p, &b.q),
+                };
+                if better {
+                    best = Some(cand);
+                }
+            }
+        }
+        best
+    }
+
+    /// Back to the ring (used to test that the form is exact).
+    pub fn to_theta(&self) -> ThetaFn {
+        let c = ThetaFn::cos();
+        let eval = |p: &Poly| {
+            p.coeffs()
+                .iter()
+                .enumerate()
+                .fold(ThetaFn::zero(), |acc, (k, a)| {
+                    &acc + &c.pow(k as u32).scale(a)
+                })
+        };
+        let body = &eval(&self.p) + &(&ThetaFn::sin() * &eval(&self.q));
+        &(&body * &ThetaFn::tan_half_pow(self.e)) * &ThetaFn::csc().pow(self.m)
+    }
+}
+
+/// A rendered factor: its sign, its magnitude, and whether it is a single product (so that it
+/// may be juxtaposed with other factors without parentheses).
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Rendered {
+    /// `true` when the factor carries a leading minus sign (not part of `body`).
+    pub negative: bool,
+    /// The magnitude.
+    pub body: String,
+    /// `true` when `body` is a single product (no top-level `+`/`-`).
+    pub atomic: bool,
+    /// `true` when the magnitude is exactly 1 (and `body` is `1`).
+    pub unit: bool,
+}
+
+/// Renders `f` in the canonical trigonometric form; `var` names the angle (`θ` or `θ₀`).
+pub fn render(f: &ThetaFn, style: Style, var: &Angle) -> Rendered {
+    if let Some(c) = f.as_constant() {
+        return Rendered {
+            negative: c.is_negative(),
+            body: style.rational(&c.abs()),
+            atomic: true,
+            unit: c.abs().is_one(),
+        };
+    }
+    let tf = TrigForm::of(f).expect("non-zero");
+    // The content P(c) + sin Q(c), its monomials in reading order.
+    let mut monos: Vec<(Q, u32, bool)> = Vec::new(); // (coef, power of cos, has sin)
+    for (k, a) in tf.p.coeffs().iter().enumerate() {
+        if !a.is_zero() {
+            monos.push((a.clone(), k as u32, false));
+        }
+    }
+    for (k, a) in tf.q.coeffs().iter().enumerate() {
+        if !a.is_zero() {
+            monos.push((a.clone(), k as u32, true));
+        }
+    }
+    let negative = monos[0].0.is_negative();
+    let sign = if negative { -Q::one() } else { Q::one() };
+    let content_atomic = monos.len() == 1;
+    let mut lead = Q::one();
+    let mut content = String::new();
+    for (i, (a, k, s)) in monos.iter().enumerate() {
+        let a = a * &sign;
+        let (coef, body) = if content_atomic {
+            lead = a.clone();
+            (Q::one(), trig_mono(*k, *s, style, var))
+        } else {
+            (a.abs(), trig_mono(*k, *s, style, var))
+        };
+        if i > 0 {
+            content.push_str(if a.is_negative() { " - " } else { " + " });
+        }
+        let piece = join_coef(&coef, &body, style);
+        content.push_str(&piece);
+    }
+    let mut factors: Vec<String> = Vec::new();
+    let lead_abs = lead.abs();
+    let lead_neg = lead.is_negative();
+    if !lead_abs.is_one() {
+        factors.push(style.rational(&lead_abs));
+    }
+    if content_atomic {
+        if !content.is_empty() && content != "1" {
+            factors.push(content);
+        }
+    } else {
+        factors.push(format!("({content})"));
+    }
+    if tf.e != 0 {
+        factors.push(tan_half(tf.e, style, var));
+    }
+    let mut body = factors.join(style.product_sep());
+    if body.is_empty() {
+        body = "1".into();
+    }
+    if tf.m > 0 {
+        let den = sin_pow(tf.m, style, var);
+        body = match style {
+            Style::Text => format!("{body} / {den}"),
+            Style::Latex => format!("\\frac{{{body}}}{{{den}}}"),
+        };
+    }
+    Rendered {
+        negative: negative ^ lead_neg,
+        body,
+        atomic: true,
+        unit: false,
+    }
+}
+
+/// The angle's spelling: `θ` or `θ₀`.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Angle {
+    text: &'static str,
+    latex: &'static str,
+}
+
+impl Angle {
+    /// The meridian angle `θ`.
+    pub const THETA: Angle = Angle {
+        text: "θ",
+        latex: "\\theta",
+    };
+    /// The pole angle `θ₀` (results of definite integrals).
+    pub const THETA0: Angle = Angle {
+        text: "θ₀",
+        latex: "\\theta_0",
+    };
+
+    fn get(&self, style: Style) -> &'static str {
+        match style {
+            Style::Text => self.text,
+            Style::Latex => self.latex,
+        }
+    }
+}
+
+fn join_coef(coef: &Q, body: &str, style: Style) -> String {
+    if body == "1" {
+        style.rational(coef)
+    } else if coef.is_one() {
+        body.to_string()
+    } else {
+        format!("{}{}{}", style.rational(coef), style.product_sep(), body)
+    }
+}
+
+fn trig_mono(k: u32, s: bool, style: Style, var: &Angle) -> String {
+    let v = var.get(style);
+    let mut parts = Vec::new();
+    if s {
+        parts.push(match style {
+            Style::Text => format!("sin {v}"),
+            Style::Latex => format!("\\sin {v}"),
+        });
+    }
+    if k > 0 {
+        parts.push(match (style, k) {
+            (Style::Text, 1) => format!("cos {v}"),
+            (Style::Text, _) => format!("cos{}{v}", superscript(k as i64)),
+            (Style::Latex, 1) => format!("\\cos {v}"),
+            (Style::Latex, _) => format!("\\cos^{{{k}}} {v}"),
+        });
+    }
+    if parts.is_empty() {
+        "1".into()
+    } else {
+        parts.join(style.product_sep())
+    }
+}
+
+fn tan_half(e: i64, style: Style, var: &Angle) -> String {
+    let v = var.get(style);
+    let (name, k) = if e > 0 { ("tan", e) } else { ("cot", -e) };
+    match style {
+        Style::Text if k == 1 => format!("{name}({v}/2)"),
+        Style::Text => format!("{name}{}({v}/2)", superscript(k)),
+        Style::Latex if k == 1 => format!("\\{name}\\frac{{{v}}}{{2}}"),
+        Style::Latex => format!("\\{name}^{{{k}}}\\frac{{{v}}}{{2}}"),
+    }
+}
+
+fn sin_pow(m: u32, style: Style, var: &Angle) -> String {
+    let v = var.get(style);
+    match (style, m) {
+        (Style::Text, 1) => format!("sin {v}"),
+        (Style::Text, _) => format!("sin{}{v}", superscript(m as i64)),
+        (Style::Latex, 1) => format!("\\sin {v}"),
+        (Style::Latex, _) => format!("\\sin^{{{m}}} {v}"),
+    }
+}
+
+/// Renders `f` in the half-angle variable: `N(t) / (t^a (1+t^2)^b)`.
+pub fn render_t(f: &ThetaFn, style: Style) -> String {
+    let num = f.numerator();
+    let mut terms = Vec::new();
+    for (k, a) in num.coeffs().iter().enumerate().rev() {
+        if a.is_zero() {
+            continue;
+        }
+        let tpow = match (k, style) {
+            (0, _) => String::new(),
+            (1, _) => "t".into(),
+            (_, Style::Text) => format!("t{}", superscript(k as i64)),
+            (_, Style::Latex) => format!("t^{{{k}}}"),
+        };
+        let mag = a.abs();
+        let body = if tpow.is_empty() {
+            style.rational(&mag)
+        } else if mag.is_one() {
+            tpow
+        } else {
+            format!("{}{}{}", style.rational(&mag), style.product_sep(), tpow)
+        };
+        let sign = if a.is_negative() { "-" } else { "+" };
+        if terms.is_empty() {
+            terms.push(if a.is_negative() {
+                format!("-{body}")
+            } else {
+                body
+            });
+        } else {
+            terms.push(format!("{sign} {body}"));
+        }
+    }
+    let top = if terms.is_empty() {
+        "0".to_string()
+    } else {
+        terms.join(" ")
+    };
+    let mut den = Vec::new();
+    let a = f.t_denominator();
+    let b = f.one_plus_t2_denominator();
+    if a > 0 {
+        den.push(match (a, style) {
+            (1, _) => "t".to_string(),
+            (_, Style::Text) => format!("t{}", superscript(a as i64)),
+            (_, Style::Latex) => format!("t^{{{a}}}"),
+        });
+    }
+    if b > 0 {
+        den.push(match (b, style) {
+            (1, Style::Text) => "(1 + t²)".to_string(),
+            (1, Style::Latex) => "(1 + t^2)".to_string(),
+            (_, Style::Text) => format!("(1 + t²){}", superscript(b as i64)),
+            (_, Style::Latex) => format!("(1 + t^2)^{{{b}}}"),
+        });
+    }
+    if den.is_empty() {
+        return top;
+    }
+    match style {
+        Style::Text => {
+            let top = if terms.len() > 1 {
+                format!("({top})")
+            } else {
+                top
+            };
+            if den.len() == 1 {
+                format!("{top} / {}", den[0])
+            } else {
+                format!("{top} / ({})", den.join(" "))
+            }
+        }
+        Style::Latex => format!("\\frac{{{top}}}{{{}}}", den.join(" ")),
+    }
+}
+
+/// `true` when the trigonometric form reproduces the function (always, by construction).
+pub fn round_trips(f: &ThetaFn) -> bool {
+    match TrigForm::of(f) {
+        None => f.is_zero(),
+        Some(tf) => tf.to_theta() == *f,
+    }
+}
+
+/// `n` as a rational (shorthand for tests).
+pub fn qn(n: i64) -> Q {
+    qi(n)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn text(f: &ThetaFn) -> String {
+        let r = render(f, Style::Text, &Angle::THETA);
+        if r.negative {
+            format!("-{}", r.body)
+        } else {
+            r.body
+        }
+    }
+
+    #[test]
+    fn rayleigh_functions_read_as_in_the_paper() {
+        let t2 = ThetaFn::tan_half_pow(2);
+        let u = &ThetaFn::sin() * &t2;
+        let w = -(&(&ThetaFn::constant(qn(2)) + &ThetaFn::cos()) * &t2);
+        assert_eq!(text(&u), "sin θ tan²(θ/2)");
+        assert_eq!(text(&w), "-(2 + cos θ) tan²(θ/2)");
+        let f = &ThetaFn::tan_half_pow(4) * &ThetaFn::csc().pow(3);
+        assert_eq!(text(&f), "tan⁴(θ/2) / sin³θ");
+        assert_eq!(text(&ThetaFn::cot()), "cos θ / sin θ");
+        assert_eq!(render_t(&ThetaFn::sin(), Style::Text), "2 t / (1 + t²)");
+        for g in [u, w, f] {
+            assert!(round_trips(&g));
+        }
+    }
+}
