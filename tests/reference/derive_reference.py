@@ -132,9 +132,21 @@ def exact_integral(f, x_upper):
         return _exact_cache[key]
     g = theta_integrand_in_x(f)
     F = sp.integrate(sp.apart(g, xs), xs)
-    val = sp.simplify(sp.expand_log(F.subs(xs, x_upper) - F.subs(xs, 0), force=True))
+    val = tidy(F.subs(xs, x_upper) - F.subs(xs, 0))
     _exact_cache[key] = val
     return val
+
+
+def tidy(expr):
+    """Canonical-ish closed form: logs expanded (log(1048576) -> 20*log(2)), then the
+    expression is put over a common denominator treating logs and trig values of
+    numbers as independent symbols."""
+    e = sp.expand_log(sp.expand(expr), force=True)
+    atoms = sorted(e.atoms(sp.log, sp.cos, sp.sin), key=sp.default_sort_key)
+    syms = [sp.Dummy('a%d' % i) for i in range(len(atoms))]
+    fwd = dict(zip(atoms, syms))
+    e2 = sp.factor(sp.cancel(e.xreplace(fwd)))
+    return e2.xreplace(dict(zip(syms, atoms)))
 
 
 def numeric_integral(f, th0):
@@ -296,8 +308,8 @@ def main():
             ex = sp.diff(S_[key], p), sp.diff(S_[key], q)
             ok = all(exact_is_zero(e.subs(ph, phv)) for e in ex
                      for phv in (0, sp.pi / (2 * n), sp.Rational(1, 3)))
-            numw = max(numeric_is_zero((S_[key] * R).subs({p: 1, q: 0.7, ph: 0.4, R: 1})),
-                       numeric_is_zero((S_[key] * R).subs({p: -0.3, q: 1.1, ph: 1.3, R: 1})))
+            numw = max(numeric_is_zero((S_[key] * R).subs({p: 1, q: sp.Rational(7, 10), ph: sp.Rational(2, 5), R: 1})),
+                       numeric_is_zero((S_[key] * R).subs({p: sp.Rational(-3, 10), q: sp.Rational(11, 10), ph: sp.Rational(13, 10), R: 1})))
             membrane[key] = {"exact_zero": bool(ok), "max_abs_numeric": nstr(numw)}
         # --- bending
         Pi_dens, k1, k2, ch = bending(n, S_)
@@ -406,8 +418,7 @@ def main():
             # Lagrange coefficients integrated numerically
             def integ_coeff(c):
                 c = sp.expand(c)
-                # split constant factors (E, h, nu, R, rho0) from the theta part
-                tot = mp.mpf(0)
+                # fix E = h = R = rho0 = 1, nu = 17/100 and integrate over theta
                 params = {E: 1, h: 1, nu: sp.Rational(17, 100), R: 1, rho0: 1}
                 val, _ = numeric_integral(c.subs(params), th0_mp)
                 return val
@@ -512,10 +523,10 @@ def main():
                 ex = {k: exact_integral(f, x_up) for k, f in named.items()}
                 exI = ex["I_m"]
                 exact_q = {
-                    "K": sp.simplify(-2 * ex["gyro_integral"] / (n * exI)),
-                    "Lambda": sp.simplify(ex["stiffness_integral"] / (12 * exI)),
-                    "c_centrifugal": sp.simplify(ex["centrifugal_integral"] / exI),
-                    "c_split": sp.simplify(ex["J"] / (2 * exI)),
+                    "K": tidy(-2 * ex["gyro_integral"] / (n * exI)),
+                    "Lambda": tidy(ex["stiffness_integral"] / (12 * exI)),
+                    "c_centrifugal": tidy(ex["centrifugal_integral"] / exI),
+                    "c_split": tidy(ex["J"] / (2 * exI)),
                 }
                 numref = dict(num)
                 numref.update({"K": K, "Lambda": Lam, "c_centrifugal": c_cf, "c_split": c_split})

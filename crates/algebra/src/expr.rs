@@ -494,3 +494,28 @@ mod tests {
         assert!((&c2 * &s2).integrate_phi().is_zero());
     }
 }
+
+impl Expr {
+    /// Keeps the terms for which `keep(monomial, harmonic)` is true (e.g. to neglect `Ω²`).
+    pub fn filter(&self, keep: impl Fn(&Monomial, Harmonic) -> bool) -> Expr {
+        Expr {
+            terms: self
+                .terms
+                .iter()
+                .filter(|((m, h), _)| keep(m, *h))
+                .map(|(k, c)| (k.clone(), c.clone()))
+                .collect(),
+        }
+    }
+
+    /// Multiplies by a monomial (negative exponents allowed).
+    pub fn times_monomial(&self, m: &Monomial) -> Expr {
+        Expr {
+            terms: self
+                .terms
+                .iter()
+                .map(|((mm, h), c)| ((mm.mul(m), *h), c.clone()))
+                .collect(),
+        }
+    }
+}

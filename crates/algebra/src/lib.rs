@@ -22,6 +22,7 @@
 pub mod error;
 pub mod expr;
 pub mod fourier;
+pub mod fraction;
 pub mod integrate;
 pub mod poly;
 pub mod rational;
@@ -33,6 +34,7 @@ pub mod trig;
 pub use error::AlgebraError;
 pub use expr::{Expr, Monomial};
 pub use fourier::Harmonic;
+pub use fraction::Fraction;
 pub use integrate::{PoleAngle, antiderivative, integrate_theta};
 pub use rational::{Q, q, qi};
 pub use render::Style;

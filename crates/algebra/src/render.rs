@@ -76,20 +76,44 @@ pub fn superscript(n: i64) -> String {
     s
 }
 
-/// Renders a monomial (`ρ h R² ṗ`); empty for 1.
+/// Renders a monomial (`ρ h R² ṗ`); empty for 1. Negative exponents print as such (`R⁻²`).
 pub fn monomial(m: &Monomial, style: Style) -> String {
-    m.factors()
-        .map(|(s, e)| {
-            let b = style.symbol(s);
-            let b = if style == Style::Text && b.contains(' ') {
+    let parts: Vec<(String, i32)> = m.factors().map(|(s, e)| (style.symbol(s), e)).collect();
+    factors(&parts, style)
+}
+
+fn factors(parts: &[(String, i32)], style: Style) -> String {
+    let n = parts.len();
+    parts
+        .iter()
+        .enumerate()
+        .map(|(i, (b, e))| {
+            let spaced = style == Style::Text && b.contains(' ');
+            let b = if spaced && (*e != 1 || i + 1 < n) {
                 format!("({b})")
             } else {
-                b
+                b.clone()
             };
-            style.power(&b, e)
+            style.power(&b, *e)
         })
         .collect::<Vec<_>>()
         .join(style.product_sep())
+}
+
+/// Renders a monomial as `(numerator, denominator)`: the factors with positive exponents and
+/// those with negative ones (as positive powers).
+pub fn monomial_fraction(m: &Monomial, style: Style) -> (String, String) {
+    let pos: Vec<(String, i32)> = m
+        .factors()
+        .filter(|(_, e)| *e > 0)
+        .map(|(s, e)| (style.symbol(s), e))
+        .collect();
+    let neg: Vec<(String, i32)> = m
+        .factors()
+        .filter(|(_, e)| *e < 0)
+        .map(|(s, e)| (style.symbol(s), -e))
+        .collect();
+    (factors(&pos, style), factors(&neg, style))
 }
 
 /// Options of [`terms_with`].
@@ -107,33 +131,99 @@ impl Default for Options {
     }
 }
 
-/// The signed terms of `e`, each as `(negative, magnitude)`.
+impl Options {
+    /// Options for results of definite θ-integrals (functions of `θ₀`).
+    pub fn integrated() -> Self {
+        Options {
+            angle: Angle::THETA0,
+        }
+    }
+}
+
+/// Renders one term `c(θ) · H(φ) · monomial` as `(negative, magnitude)`: numerator factors
+/// (coefficient, symbols with positive exponents, harmonic) over the denominator (symbols with
+/// negative exponents, `sin^m θ`).
+pub fn term(
+    m: &Monomial,
+    h: crate::fourier::Harmonic,
+    c: &crate::theta::ThetaFn,
+    style: Style,
+    opts: &Options,
+) -> (bool, String) {
+    let r = trig::render(c, style, &opts.angle);
+    let (statics, dynamics) = m.split(|s| matches!(s, Symbol::Const(_) | Symbol::Param(_)));
+    let (mono_num, mono_den) = monomial_fraction(&statics, style);
+    let (dyn_num, dyn_den) = monomial_fraction(&dynamics, style);
+    let mono_den = [mono_den, dyn_den]
+        .into_iter()
+        .filter(|s| !s.is_empty())
+        .collect::<Vec<_>>()
+        .join(style.product_sep());
+    let harm = match style {
+        Style::Text => h.text(),
+        Style::Latex => h.latex(),
+    };
+    // Reading order: rational, symbols, trigonometric factors of θ, harmonic of φ.
+    let mut num: Vec<String> = Vec::new();
+    if !r.rational.is_empty() {
+        num.push(r.rational.clone());
+    }
+    if !mono_num.is_empty() {
+        num.push(mono_num);
+    }
+    if !r.trig.is_empty() {
+        num.push(r.trig.clone());
+    }
+    if !dyn_num.is_empty() {
+        num.push(dyn_num);
+    }
+    if !harm.is_empty() {
+        num.push(harm);
+    }
+    if num.is_empty() {
+        num.push("1".into());
+    }
+    let mut den: Vec<String> = Vec::new();
+    if !mono_den.is_empty() {
+        den.push(mono_den);
+    }
+    if let Some(d) = &r.den {
+        den.push(d.clone());
+    }
+    let sep = style.product_sep();
+    let num_s = num.join(sep);
+    let body = if den.is_empty() {
+        num_s
+    } else {
+        let den_s = den.join(sep);
+        match style {
+            Style::Text => {
+                let multi = den.len() > 1 || m.factors().filter(|(_, e)| *e < 0).count() > 1;
+                if multi {
+                    format!("{num_s} / ({den_s})")
+                } else {
+                    format!("{num_s} / {den_s}")
+                }
+            }
+            Style::Latex => format!("\\frac{{{num_s}}}{{{den_s}}}"),
+        }
+    };
+    (r.negative, body)
+}
+
+/// The signed terms of `e`, each as `(negative, magnitude)`; a constant term comes last.
 pub fn terms_with(e: &Expr, style: Style, opts: &Options) -> Vec<(bool, String)> {
     let mut out = Vec::new();
+    let mut constant = None;
     for (m, h, c) in e.terms() {
-        let r = trig::render(c, style, &opts.angle);
-        let mut factors: Vec<String> = Vec::new();
-        let mono = monomial(m, style);
-        let harm = match style {
-            Style::Text => h.text(),
-            Style::Latex => h.latex(),
-        };
-        let others = !mono.is_empty() || !harm.is_empty();
-        if !(r.unit && others) {
-            if r.atomic {
-                factors.push(r.body.clone());
-            } else {
-                factors.push(format!("({})", r.body));
-            }
+        let t = term(m, h, c, style, opts);
+        if m.is_one() && h.is_one() && c.as_constant().is_some() && e.len() > 1 {
+            constant = Some(t);
+        } else {
+            out.push(t);
         }
-        if !mono.is_empty() {
-            factors.push(mono);
-        }
-        if !harm.is_empty() {
-            factors.push(harm);
-        }
-        out.push((r.negative, factors.join(style.product_sep())));
     }
+    out.extend(constant);
     out
 }
 
@@ -168,7 +258,18 @@ pub fn expr_with(e: &Expr, style: Style, opts: &Options) -> String {
 /// Renders `e` grouped by its factors in the symbols selected by `pred`:
 /// `(rest₁) key₁ + (rest₂) key₂ + ...`, e.g. the Lagrangian grouped by `ṗ², q̇², ṗ q, ...`.
 pub fn collected(e: &Expr, pred: impl Fn(&Symbol) -> bool, style: Style, opts: &Options) -> String {
-    let groups = e.collect(pred);
+    let mut groups: Vec<(Monomial, Expr)> = e.collect(pred).into_iter().collect();
+    // Highest time derivatives first (p̈ before ṗ before p), then canonical order.
+    let order = |m: &Monomial| -> i32 {
+        m.factors()
+            .map(|(s, _)| match s {
+                Symbol::Coord { dt, .. } => *dt as i32,
+                _ => 0,
+            })
+            .max()
+            .unwrap_or(-1)
+    };
+    groups.sort_by(|a, b| order(&b.0).cmp(&order(&a.0)).then_with(|| a.0.cmp(&b.0)));
     let mut terms = Vec::new();
     for (key, rest) in &groups {
         let key_s = monomial(key, style);
@@ -177,13 +278,10 @@ pub fn collected(e: &Expr, pred: impl Fn(&Symbol) -> bool, style: Style, opts: &
             terms.extend(rest_terms);
             continue;
         }
-        if rest_terms.len() == 1 {
-            let (neg, body) = &rest_terms[0];
-            if body == "1" {
-                terms.push((*neg, key_s));
-            } else {
-                terms.push((*neg, format!("{body}{}{key_s}", style.product_sep())));
-            }
+        if rest.len() == 1 {
+            // A single term: render it with its key as one term.
+            let (m, h, c) = rest.terms().next().expect("one term");
+            terms.push(term(&m.mul(key), h, c, style, opts));
         } else {
             let inner = join_terms(&rest_terms);
             let paren = match style {

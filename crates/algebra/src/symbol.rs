@@ -120,6 +120,13 @@ pub enum Symbol {
         /// Order of `∂/∂t`.
         dt: u8,
     },
+    /// An unknown meridian profile of `θ` alone (Rayleigh's `U, V, W`) and its derivatives.
+    Profile {
+        /// `U`, `V` or `W`.
+        name: String,
+        /// Order of `d/dθ`.
+        d_theta: u8,
+    },
 }
 
 impl Symbol {
@@ -211,7 +218,19 @@ impl Symbol {
                     dt: c,
                 })
             }
+            (Symbol::Profile { name, d_theta }, Var::Theta) => Some(Symbol::Profile {
+                name: name.clone(),
+                d_theta: d_theta + 1,
+            }),
             _ => None,
+        }
+    }
+
+    /// An unknown meridian profile `U(θ)`.
+    pub fn profile(name: &str) -> Self {
+        Symbol::Profile {
+            name: name.into(),
+            d_theta: 0,
         }
     }
 
@@ -238,6 +257,7 @@ impl Symbol {
                     )
                 }
             }
+            Symbol::Profile { name, d_theta } => format!("{name}{}", "′".repeat(*d_theta as usize)),
         }
     }
 
@@ -264,6 +284,7 @@ impl Symbol {
                     )
                 }
             }
+            Symbol::Profile { name, d_theta } => format!("{name}{}", "'".repeat(*d_theta as usize)),
         }
     }
 }

@@ -28,6 +28,8 @@ pub struct TrigForm {
     pub p: Poly,
     /// `Q(c)`, the factor of `sin θ`.
     pub q: Poly,
+    /// Power of `sin θ` factored out of the numerator (`sin^s θ [P + sin θ Q]`).
+    pub s: u32,
 }
 
 fn bounded_to_pq(x: &ThetaFn) -> Option<(Poly, Poly)> {
@@ -60,6 +62,33 @@ fn bounded_to_pq(x: &ThetaFn) -> Option<(Poly, Poly)> {
     Some((p, qq))
 }
 
+/// Pulls powers of `sin θ` out of `P + sin θ Q` (`sin² θ = 1 - cos² θ`) and cancels them
+/// against the denominator.
+fn factor_sin(mut t: TrigForm) -> TrigForm {
+    let one_minus_c2 = Poly::new(vec![qi(1), qi(0), qi(-1)]);
+    loop {
+        if t.p.is_zero() && !t.q.is_zero() {
+            t.p = std::mem::take(&mut t.q);
+            t.s += 1;
+            continue;
+        }
+        if t.q.is_zero() && !t.p.is_zero() {
+            if let Some((quo, rem)) = t.p.div_rem(&one_minus_c2) {
+                if rem.is_zero() {
+                    t.p = quo;
+                    t.s += 2;
+                    continue;
+                }
+            }
+        }
+        break;
+    }
+    let k = t.s.min(t.m);
+    t.s -= k;
+    t.m -= k;
+    t
+}
+
 fn term_count(p: &Poly, qq: &Poly) -> usize {
     p.coeffs()
         .iter()
@@ -82,15 +111,18 @@ impl TrigForm {
         for e in (d - m)..=(v + m) {
             let x = &(f * &ThetaFn::tan_half_pow(-e)) * &sin_m;
             if let Some((p, qq)) = bounded_to_pq(&x) {
-                let cand = TrigForm {
+                let cand = factor_sin(TrigForm {
                     e,
                     m: m as u32,
                     p,
                     q: qq,
-                };
+                    s: 0,
+                });
+                // Fewest terms, then the smallest |e|, then the larger e.
+                let rank = |t: &TrigForm| (term_count(&t.p, &t.q), t.e.abs(), -t.e);
                 let better = match &best {
                     None => true,
-                    Some(b) => term_count(&cand.p, &cand.q) <= term_count(&b.p, &b.q),
+                    Some(b) => rank(&cand) < rank(b),
                 };
                 if better {
                     best = Some(cand);
@@ -112,6 +144,7 @@ impl TrigForm {
                 })
         };
         let body = &eval(&self.p) + &(&ThetaFn::sin() * &eval(&self.q));
+        let body = &body * &ThetaFn::sin().pow(self.s);
         &(&body * &ThetaFn::tan_half_pow(self.e)) * &ThetaFn::csc().pow(self.m)
     }
 }
@@ -128,6 +161,29 @@ pub struct Rendered {
     pub atomic: bool,
     /// `true` when the magnitude is exactly 1 (and `body` is `1`).
     pub unit: bool,
+    /// The denominator (`sin^m θ`), when there is one.
+    pub den: Option<String>,
+    /// The rational factor's magnitude (empty when 1).
+    pub rational: String,
+    /// The trigonometric factors (empty for a constant).
+    pub trig: String,
+}
+
+impl Rendered {
+    /// The magnitude on its own: `body / den` (text) or `\frac{body}{den}` (LaTeX).
+    pub fn magnitude(&self, style: Style) -> String {
+        match (&self.den, style) {
+            (None, _) => self.body.clone(),
+            (Some(d), Style::Text) => format!("{} / {d}", self.body),
+            (Some(d), Style::Latex) => format!("\\frac{{{}}}{{{d}}}", self.body),
+        }
+    }
+
+    /// The signed factor on its own.
+    pub fn signed(&self, style: Style) -> String {
+        let m = self.magnitude(style);
+        if self.negative { format!("-{m}") } else { m }
+    }
 }
 
 /// Renders `f` in the canonical trigonometric form; `var` names the angle (`θ` or `θ₀`).
@@ -138,6 +194,13 @@ pub fn render(f: &ThetaFn, style: Style, var: &Angle) -> Rendered {
             body: style.rational(&c.abs()),
             atomic: true,
             unit: c.abs().is_one(),
+            den: None,
+            rational: if c.abs().is_one() {
+                String::new()
+            } else {
+                style.rational(&c.abs())
+            },
+            trig: String::new(),
         };
     }
     let tf = TrigForm::of(f).expect("non-zero");
@@ -160,26 +223,24 @@ pub fn render(f: &ThetaFn, style: Style, var: &Angle) -> Rendered {
     let mut content = String::new();
     for (i, (a, k, s)) in monos.iter().enumerate() {
         let a = a * &sign;
-        let (coef, body) = if content_atomic {
+        let body = trig_mono(*k, *s, style, var);
+        let coef = if content_atomic {
             lead = a.clone();
-            (Q::one(), trig_mono(*k, *s, style, var))
+            Q::one()
         } else {
-            (a.abs(), trig_mono(*k, *s, style, var))
+            a.abs()
         };
         if i > 0 {
             content.push_str(if a.is_negative() { " - " } else { " + " });
         }
-        let piece = join_coef(&coef, &body, style);
-        content.push_str(&piece);
+        content.push_str(&join_coef(&coef, &body, style));
     }
     let mut factors: Vec<String> = Vec::new();
-    let lead_abs = lead.abs();
-    let lead_neg = lead.is_negative();
-    if !lead_abs.is_one() {
-        factors.push(style.rational(&lead_abs));
+    if tf.s > 0 {
+        factors.push(sin_pow(tf.s, style, var));
     }
     if content_atomic {
-        if !content.is_empty() && content != "1" {
+        if content != "1" {
             factors.push(content);
         }
     } else {
@@ -188,22 +249,28 @@ pub fn render(f: &ThetaFn, style: Style, var: &Angle) -> Rendered {
     if tf.e != 0 {
         factors.push(tan_half(tf.e, style, var));
     }
-    let mut body = factors.join(style.product_sep());
-    if body.is_empty() {
-        body = "1".into();
-    }
-    if tf.m > 0 {
-        let den = sin_pow(tf.m, style, var);
-        body = match style {
-            Style::Text => format!("{body} / {den}"),
-            Style::Latex => format!("\\frac{{{body}}}{{{den}}}"),
-        };
-    }
+    let trig = factors.join(style.product_sep());
+    let rational = if lead.abs().is_one() {
+        String::new()
+    } else {
+        style.rational(&lead.abs())
+    };
+    let body = match (rational.is_empty(), trig.is_empty()) {
+        (true, true) => "1".to_string(),
+        (true, false) => trig.clone(),
+        (false, true) => rational.clone(),
+        (false, false) => format!("{rational}{}{trig}", style.product_sep()),
+    };
+    let den = (tf.m > 0).then(|| sin_pow(tf.m, style, var));
+    let unit = body == "1";
     Rendered {
-        negative: negative ^ lead_neg,
+        negative: negative ^ lead.is_negative(),
         body,
         atomic: true,
-        unit: false,
+        unit,
+        den,
+        rational,
+        trig,
     }
 }
 
@@ -383,12 +450,7 @@ mod tests {
     use super::*;
 
     fn text(f: &ThetaFn) -> String {
-        let r = render(f, Style::Text, &Angle::THETA);
-        if r.negative {
-            format!("-{}", r.body)
-        } else {
-            r.body
-        }
+        render(f, Style::Text, &Angle::THETA).signed(Style::Text)
     }
 
     #[test]

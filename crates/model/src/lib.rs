@@ -1,1 +1,133 @@
-//! placeholder
+//! # hrg-model: the physics of the hemispherical resonator
+//!
+//! Definition. The motion equations of a thin hemispherical shell vibrating in its `n`-th
+//! inextensional mode in a case turning at `Ω(t)`, derived step by step (Huo, Ren, Yi & Wang,
+//! *Chinese Journal of Aeronautics* 2020, §3), each step a value built with `hrg-algebra`:
+//!
+//! 1. [`geometry`]: mid-surface, Lamé parameters, local frame;
+//! 2. [`strains`]: Kirchhoff-Love relations over general `u, v, w`;
+//! 3. [`deformation_energy`]: through-thickness integration, membrane and bending parts;
+//! 4. [`rayleigh`]: the inextensional mode and its exact check;
+//! 5. [`deformation_energy::mode_energy`]: `Π = ½ k (p² + q²)`;
+//! 6. [`kinetic_energy`]: Coriolis theorem, `T`;
+//! 7. [`lagrange`]: Lagrange's equations;
+//! 8. [`frequency`]: natural frequency and precession factor;
+//! 9. [`coefficients`]: numbers for a resonator;
+//!
+//! with the thin-ring comparison in [`ring`].
+//!
+//! Requirements. Changing `n`, `θ0` or the material flows through every step; the derived
+//! structure is checked (an unexpected form is a [`ModelError::Structure`], never a panic).
+//!
+//! Reference. Conventions: `shared/physics.md`; Novozhilov, *Thin shell theory*; Soedel,
+//! *Vibrations of shells and plates*; Rayleigh, *Theory of Sound*.
+
+pub mod coefficients;
+pub mod deformation_energy;
+pub mod error;
+pub mod frequency;
+pub mod geometry;
+pub mod integrals;
+pub mod kinetic_energy;
+pub mod lagrange;
+pub mod rayleigh;
+pub mod resonator;
+pub mod ring;
+pub mod strains;
+
+pub use coefficients::{Coefficients, Results};
+pub use error::ModelError;
+pub use resonator::Resonator;
+
+use hrg_algebra::PoleAngle;
+
+/// The whole derivation of the ideal resonator for a mode number and a pole angle.
+#[derive(Clone, Debug)]
+pub struct IdealDerivation {
+    /// Mode number.
+    pub n: u32,
+    /// Pole (stem) angle.
+    pub pole: PoleAngle,
+    /// Step 1.
+    pub geometry: geometry::Geometry,
+    /// Step 2 (general `u, v, w`).
+    pub strains: strains::Strains,
+    /// Step 3.
+    pub deformation: deformation_energy::DeformationEnergy,
+    /// Step 4.
+    pub mode: rayleigh::Mode,
+    /// Step 5.
+    pub mode_energy: deformation_energy::ModeEnergy,
+    /// Step 6.
+    pub kinetic: kinetic_energy::KineticEnergy,
+    /// Step 7.
+    pub motion: lagrange::MotionEquations,
+    /// Step 8.
+    pub frequency: frequency::FrequencyAnalysis,
+    /// Thin-ring comparison.
+    pub ring: ring::RingModel,
+}
+
+/// Derives every step for mode `n` and pole angle `θ0` (degrees).
+pub fn derive(n: u32, pole_angle_deg: f64) -> Result<IdealDerivation, ModelError> {
+    let check = Resonator {
+        mode: n,
+        pole_angle_deg,
+        ..Resonator::default()
+    };
+    check.validate()?;
+    let pole = PoleAngle::new(pole_angle_deg.to_radians())?;
+    let geometry = geometry::sphere();
+    if !geometry.identities_hold() {
+        return Err(ModelError::Structure(
+            "the local frame is not orthonormal".into(),
+        ));
+    }
+    let strains = strains::kirchhoff_love(&geometry);
+    let deformation = deformation_energy::deformation_energy();
+    let mode = rayleigh::mode(&geometry, n)?;
+    if !mode.is_verified() {
+        return Err(ModelError::Structure(
+            "the Rayleigh functions do not make the membrane strains vanish".into(),
+        ));
+    }
+    let mode_energy = deformation_energy::mode_energy(&geometry, &deformation, &mode, pole)?;
+    let disp = mode.regular.displacement(n);
+    let kinetic = kinetic_energy::kinetic_energy(&geometry, &disp, pole)?;
+    let motion = lagrange::motion_equations(&kinetic.symbolic, n)?;
+    let frequency = frequency::frequency_analysis(
+        &motion,
+        n,
+        &kinetic.mass_integral,
+        &kinetic.gyroscopic_integral,
+        &kinetic.centrifugal_integral,
+        &mode_energy.stiffness_integral,
+    )?;
+    let ring = ring::ring(&geometry, n)?;
+    Ok(IdealDerivation {
+        n,
+        pole,
+        geometry,
+        strains,
+        deformation,
+        mode,
+        mode_energy,
+        kinetic,
+        motion,
+        frequency,
+        ring,
+    })
+}
+
+impl IdealDerivation {
+    /// The numerical coefficients (θ-integrals by quadrature) for fast re-evaluation.
+    pub fn coefficients(&self) -> Coefficients {
+        Coefficients {
+            n: self.n,
+            i_m: self.kinetic.mass_integral.value(),
+            i_g: self.kinetic.gyroscopic_integral.value(),
+            i_c: self.kinetic.centrifugal_integral.value(),
+            i_k: self.mode_energy.stiffness_integral.value(),
+        }
+    }
+}

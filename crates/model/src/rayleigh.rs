@@ -1,0 +1,214 @@
+//! Step 4. The inextensional (Rayleigh) mode function of order `n` (paper §3.4, Eqs. (17)-(19)).
+//!
+//! Separated form, with generalised coordinates `p(t), q(t)`:
+//! `u = U(θ)(p cos nφ + q sin nφ)`, `v = V(θ)(p sin nφ - q cos nφ)`,
+//! `w = W(θ)(p cos nφ + q sin nφ)`.
+//! Setting the membrane strains to zero gives three ODEs,
+//! `U' + W = 0`, `n V + U cos θ + W sin θ = 0`, `V' - V cot θ - n U / sin θ = 0`, whose general
+//! solution is `U = sin θ [C1 tan^n(θ/2) + C2 cot^n(θ/2)]`,
+//! `V = sin θ [C1 tan^n(θ/2) - C2 cot^n(θ/2)]`, `W = -U'`. Regularity at a closed pole
+//! (`θ = 0`) requires `C2 = 0`; with `C1 = 1` (Rayleigh's functions):
+//! `U = V = sin θ tan^n(θ/2)`, `W = -(n + cos θ) tan^n(θ/2)`, with rim values `U = V = 1`,
+//! `W = -n`. Reference: Rayleigh, *Theory of Sound* §234-235; physics brief §3.
+
+use crate::geometry::Geometry;
+use crate::strains::{Displacement, Strains, kirchhoff_love};
+use hrg_algebra::{AlgebraError, Expr, Harmonic, Monomial, Symbol, ThetaFn, Var, qi};
+
+/// The coordinates `p` and `q`.
+pub fn coords() -> (Expr, Expr) {
+    (Expr::sym(Symbol::coord("p")), Expr::sym(Symbol::coord("q")))
+}
+
+/// `(p cos nφ + q sin nφ, p sin nφ - q cos nφ)`, the two circumferential patterns.
+pub fn patterns(n: u32) -> (Expr, Expr) {
+    let (p, q) = coords();
+    let c = Expr::harmonic(Harmonic::Cos(n));
+    let s = Expr::harmonic(Harmonic::Sin(n));
+    (&(&p * &c) + &(&q * &s), &(&p * &s) - &(&q * &c))
+}
+
+/// The separated form with the given meridian profiles.
+pub fn separated(n: u32, u: &Expr, v: &Expr, w: &Expr) -> Displacement {
+    let (a, b) = patterns(n);
+    Displacement {
+        u: u * &a,
+        v: v * &b,
+        w: w * &a,
+    }
+}
+
+/// The separated form with unknown profiles `U(θ), V(θ), W(θ)`.
+pub fn separated_unknown(n: u32) -> Displacement {
+    separated(
+        n,
+        &Expr::sym(Symbol::profile("U")),
+        &Expr::sym(Symbol::profile("V")),
+        &Expr::sym(Symbol::profile("W")),
+    )
+}
+
+/// The three ODEs on `U, V, W` that the inextensional hypothesis imposes: the coefficients of
+/// `p cos nφ` in `R ε_α` and `R ε_β` and of `p sin nφ` in `R γ_αβ`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct InextensionalOdes {
+    /// The membrane strains of the separated form with unknown profiles.
+    pub strains: [Expr; 3],
+    /// The ODEs (each `= 0`).
+    pub odes: [Expr; 3],
+}
+
+fn coefficient_of(e: &Expr, coord: &str, h: Harmonic) -> Expr {
+    let key = Monomial::power(Symbol::coord(coord), 1);
+    let part = e.coefficient(&key, |s| matches!(s, Symbol::Coord { .. }));
+    part.terms()
+        .filter(|(_, hh, _)| *hh == h)
+        .map(|(m, _, c)| Expr::term(c.clone(), Harmonic::ONE, m.clone()))
+        .sum()
+}
+
+/// Derives the ODEs by substituting the separated form into the membrane strains.
+pub fn inextensional_odes(g: &Geometry, n: u32) -> Result<InextensionalOdes, AlgebraError> {
+    let strains = kirchhoff_love(g).substitute(&separated_unknown(n))?;
+    let r = crate::geometry::radius();
+    let odes = [
+        &coefficient_of(&strains.eps_alpha, "p", Harmonic::Cos(n)) * &r,
+        &coefficient_of(&strains.eps_beta, "p", Harmonic::Cos(n)) * &r,
+        &coefficient_of(&strains.gamma, "p", Harmonic::Sin(n)) * &r,
+    ];
+    Ok(InextensionalOdes {
+        strains: [strains.eps_alpha, strains.eps_beta, strains.gamma],
+        odes,
+    })
+}
+
+/// Meridian profiles `U, V, W` as theta-functions.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Profiles {
+    /// `U(θ)`.
+    pub u: ThetaFn,
+    /// `V(θ)`.
+    pub v: ThetaFn,
+    /// `W(θ)`.
+    pub w: ThetaFn,
+}
+
+impl Profiles {
+    /// Rayleigh's regular branch (`C1 = 1`, `C2 = 0`).
+    pub fn rayleigh(n: u32) -> Self {
+        let tn = ThetaFn::tan_half_pow(n as i64);
+        let u = &ThetaFn::sin() * &tn;
+        let w = -(&(&ThetaFn::constant(qi(n as i64)) + &ThetaFn::cos()) * &tn);
+        Profiles {
+            u: u.clone(),
+            v: u,
+            w,
+        }
+    }
+
+    /// The second branch (`C1 = 0`, `C2 = 1`), singular at a closed pole:
+    /// `U = sin θ cot^n(θ/2)`, `V = -U`, `W = -U'`.
+    pub fn second_branch(n: u32) -> Self {
+        let u = &ThetaFn::sin() * &ThetaFn::tan_half_pow(-(n as i64));
+        let w = -u.d_theta();
+        Profiles { v: -&u, u, w }
+    }
+
+    /// Substitutes the profiles (and their derivatives) for `U, V, W` in `e`.
+    pub fn substitute_into(&self, e: &Expr) -> Result<Expr, AlgebraError> {
+        e.substitute(&|s| match s {
+            Symbol::Profile { name, d_theta } => {
+                let mut f = match name.as_str() {
+                    "U" => self.u.clone(),
+                    "V" => self.v.clone(),
+                    "W" => self.w.clone(),
+                    _ => return None,
+                };
+                for _ in 0..*d_theta {
+                    f = f.d_theta();
+                }
+                Some(Expr::theta(f))
+            }
+            _ => None,
+        })
+    }
+
+    /// The displacement field of the mode.
+    pub fn displacement(&self, n: u32) -> Displacement {
+        separated(
+            n,
+            &Expr::theta(self.u.clone()),
+            &Expr::theta(self.v.clone()),
+            &Expr::theta(self.w.clone()),
+        )
+    }
+}
+
+/// Everything step 4 establishes.
+#[derive(Clone, Debug)]
+pub struct Mode {
+    /// Mode number `n >= 2`.
+    pub n: u32,
+    /// The ODEs of the inextensional hypothesis.
+    pub odes: InextensionalOdes,
+    /// The regular branch (Rayleigh's functions, `C1 = 1`).
+    pub regular: Profiles,
+    /// The singular branch (`C2 = 1`).
+    pub singular: Profiles,
+    /// The ODEs with the regular branch substituted (all exactly zero).
+    pub regular_residuals: [Expr; 3],
+    /// The ODEs with the singular branch substituted (all exactly zero).
+    pub singular_residuals: [Expr; 3],
+    /// The strains of the mode, from the general relations (membrane ones exactly zero).
+    pub strains: Strains,
+}
+
+/// Derives the mode of order `n`.
+pub fn mode(g: &Geometry, n: u32) -> Result<Mode, AlgebraError> {
+    let odes = inextensional_odes(g, n)?;
+    let regular = Profiles::rayleigh(n);
+    let singular = Profiles::second_branch(n);
+    let res = |p: &Profiles| -> Result<[Expr; 3], AlgebraError> {
+        Ok([
+            p.substitute_into(&odes.odes[0])?,
+            p.substitute_into(&odes.odes[1])?,
+            p.substitute_into(&odes.odes[2])?,
+        ])
+    };
+    let regular_residuals = res(&regular)?;
+    let singular_residuals = res(&singular)?;
+    let strains = kirchhoff_love(g).substitute(&regular.displacement(n))?;
+    Ok(Mode {
+        n,
+        odes,
+        regular,
+        singular,
+        regular_residuals,
+        singular_residuals,
+        strains,
+    })
+}
+
+impl Mode {
+    /// `true` when both branches satisfy the ODEs and the mode's membrane strains vanish.
+    pub fn is_verified(&self) -> bool {
+        self.regular_residuals.iter().all(Expr::is_zero)
+            && self.singular_residuals.iter().all(Expr::is_zero)
+            && self.strains.is_inextensional()
+    }
+
+    /// Rim values `(U, V, W)` at `θ = π/2` (exact: `t = 1`).
+    pub fn rim_values(&self) -> [hrg_algebra::Q; 3] {
+        let one = hrg_algebra::qi(1);
+        [
+            self.regular.u.eval_t_exact(&one).unwrap_or_default(),
+            self.regular.v.eval_t_exact(&one).unwrap_or_default(),
+            self.regular.w.eval_t_exact(&one).unwrap_or_default(),
+        ]
+    }
+}
+
+/// `d/dθ` of an expression (re-exported for the narrative).
+pub fn d_theta(e: &Expr) -> Expr {
+    e.derivative(Var::Theta)
+}

@@ -1,0 +1,474 @@
+//! The one renderer of derivation steps: plain text (terminal and snapshots), Markdown with
+//! GitHub math (docs) and LaTeX.
+//!
+//! Floats print with [`SIGNIFICANT`] significant digits (`-0` prints as `0`); exact quantities
+//! print exactly. Long text equations wrap between top-level terms, so that a snapshot diff
+//! shows which term of which equation changed.
+
+use crate::step::{Derivation, Equation, Grouping, Rhs, Step};
+use hrg_algebra::render::{self as arender, Options};
+use hrg_algebra::{Expr, Style};
+
+/// Significant digits of every printed float.
+pub const SIGNIFICANT: usize = 10;
+
+/// Width at which text equations wrap.
+pub const WIDTH: usize = 100;
+
+/// Output format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    /// Plain Unicode text.
+    Text,
+    /// Markdown with `$...$` / `$$...$$` math.
+    Markdown,
+    /// LaTeX.
+    Latex,
+}
+
+/// `x` with `digits` significant digits, `-0` normalised, scientific outside `[1e-4, 1e9)`.
+pub fn float(x: f64, digits: usize) -> String {
+    if x == 0.0 {
+        return "0".into();
+    }
+    if !x.is_finite() {
+        return format!("{x}");
+    }
+    let e = x.abs().log10().floor() as i32;
+    if (-4..9).contains(&e) {
+        let decimals = (digits as i32 - 1 - e).max(0) as usize;
+        let s = format!("{x:.decimals$}");
+        if s.starts_with("-") && s.trim_start_matches(['-', '0', '.']).is_empty() {
+            return s[1..].to_string();
+        }
+        s
+    } else {
+        let s = format!("{:.*e}", digits - 1, x);
+        s.replace("e", "e")
+    }
+}
+
+/// A float with the project's fixed precision.
+pub fn num(x: f64) -> String {
+    float(x, SIGNIFICANT)
+}
+
+fn opts(integrated: bool) -> Options {
+    if integrated {
+        Options::integrated()
+    } else {
+        Options::default()
+    }
+}
+
+fn expr_terms(
+    e: &Expr,
+    grouping: &Grouping,
+    style: Style,
+    integrated: bool,
+) -> Vec<(bool, String)> {
+    let o = opts(integrated);
+    match grouping {
+        Grouping::Plain => arender::terms_with(e, style, &o),
+        g => {
+            // One "term" per group, already signed inside.
+            let s = arender::collected(e, |x| g.selects(x), style, &o);
+            split_top_level(&s)
+        }
+    }
+}
+
+/// Splits a rendered sum at its top-level ` + ` / ` - ` (outside parentheses and braces).
+fn split_top_level(s: &str) -> Vec<(bool, String)> {
+    let mut out = Vec::new();
+    let mut depth = 0i32;
+    let mut cur = String::new();
+    let mut neg = false;
+    let chars: Vec<char> = s.chars().collect();
+    let mut i = 0;
+    if chars.first() == Some(&'-') {
+        neg = true;
+        i = 1;
+    }
+    while i < chars.len() {
+        let c = chars[i];
+        match c {
+            '(' | '{' | '[' => depth += 1,
+            ')' | '}' | ']' => depth -= 1,
+            _ => {}
+        }
+        if depth == 0
+            && c == ' '
+            && i + 2 < chars.len()
+            && (chars[i + 1] == '+' || chars[i + 1] == '-')
+            && chars[i + 2] == ' '
+        {
+            out.push((neg, std::mem::take(&mut cur)));
+            neg = chars[i + 1] == '-';
+            i += 3;
+            continue;
+        }
+        cur.push(c);
+        i += 1;
+    }
+    out.push((neg, cur));
+    out
+}
+
+fn wrap(lead: &str, terms: &[(bool, String)]) -> String {
+    let indent = " ".repeat(lead.chars().count());
+    let mut lines: Vec<String> = Vec::new();
+    let mut line = lead.to_string();
+    let mut first = true;
+    for (neg, body) in terms {
+        let piece = match (first, neg) {
+            (true, true) => format!("-{body}"),
+            (true, false) => body.clone(),
+            (false, true) => format!(" - {body}"),
+            (false, false) => format!(" + {body}"),
+        };
+        if !first && line.chars().count() + piece.chars().count() > WIDTH {
+            lines.push(line);
+            line = format!("{indent}{}", piece.trim_start());
+        } else {
+            line.push_str(&piece);
+        }
+        first = false;
+    }
+    if terms.is_empty() {
+        line.push('0');
+    }
+    lines.push(line);
+    lines.join("\n")
+}
+
+fn rhs_text(rhs: &Rhs, lead: &str) -> String {
+    match rhs {
+        Rhs::Expr {
+            expr,
+            grouping,
+            integrated,
+        } => wrap(lead, &expr_terms(expr, grouping, Style::Text, *integrated)),
+        Rhs::Fraction(f) => format!("{lead}{}", f.render(Style::Text, &Options::integrated())),
+        Rhs::Vector { components, basis } => {
+            let parts: Vec<String> = components
+                .iter()
+                .zip(basis)
+                .filter(|(c, _)| !c.is_zero())
+                .map(|(c, b)| {
+                    let s = arender::expr(c, Style::Text);
+                    if c.len() > 1 {
+                        format!("({s}) {}", b.text)
+                    } else {
+                        format!("{s} {}", b.text)
+                    }
+                })
+                .collect();
+            let terms: Vec<(bool, String)> = if parts.is_empty() {
+                vec![(false, "0".into())]
+            } else {
+                parts
+                    .into_iter()
+                    .map(|p| match p.strip_prefix('-') {
+                        Some(rest) => (true, rest.to_string()),
+                        None => (false, p),
+                    })
+                    .collect()
+            };
+            wrap(lead, &terms)
+        }
+        Rhs::Matrix(m) => {
+            let cells: Vec<Vec<String>> = m
+                .iter()
+                .map(|row| row.iter().map(|e| arender::expr(e, Style::Text)).collect())
+                .collect();
+            let cols = cells.first().map_or(0, |r| r.len());
+            let widths: Vec<usize> = (0..cols)
+                .map(|j| {
+                    cells
+                        .iter()
+                        .map(|r| r[j].chars().count())
+                        .max()
+                        .unwrap_or(0)
+                })
+                .collect();
+            let indent = " ".repeat(lead.chars().count());
+            cells
+                .iter()
+                .enumerate()
+                .map(|(i, r)| {
+                    let row: Vec<String> = r
+                        .iter()
+                        .enumerate()
+                        .map(|(j, c)| format!("{c:<w$}", w = widths[j]))
+                        .collect();
+                    let pre = if i == 0 { lead } else { &indent };
+                    format!("{pre}[ {} ]", row.join("   "))
+                        .trim_end()
+                        .to_string()
+                })
+                .collect::<Vec<_>>()
+                .join("\n")
+        }
+        Rhs::Text(l) => format!("{lead}{}", l.text),
+    }
+}
+
+/// The LaTeX of a right-hand side.
+pub fn rhs_latex(rhs: &Rhs) -> String {
+    match rhs {
+        Rhs::Expr {
+            expr,
+            grouping,
+            integrated,
+        } => {
+            let o = opts(*integrated);
+            match grouping {
+                Grouping::Plain => arender::expr_with(expr, Style::Latex, &o),
+                g => arender::collected(expr, |x| g.selects(x), Style::Latex, &o),
+            }
+        }
+        Rhs::Fraction(f) => f.render(Style::Latex, &Options::integrated()),
+        Rhs::Vector { components, basis } => {
+            let parts: Vec<String> = components
+                .iter()
+                .zip(basis)
+                .filter(|(c, _)| !c.is_zero())
+                .map(|(c, b)| {
+                    let s = arender::expr(c, Style::Latex);
+                    if c.len() > 1 {
+                        format!("\\left({s}\\right) {}", b.latex)
+                    } else {
+                        format!("{s}\\,{}", b.latex)
+                    }
+                })
+                .collect();
+            if parts.is_empty() {
+                "0".into()
+            } else {
+                parts.join(" + ").replace("+ -", "- ")
+            }
+        }
+        Rhs::Matrix(m) => {
+            let rows: Vec<String> = m
+                .iter()
+                .map(|r| {
+                    r.iter()
+                        .map(|e| arender::expr(e, Style::Latex))
+                        .collect::<Vec<_>>()
+                        .join(" & ")
+                })
+                .collect();
+            format!(
+                "\\begin{{pmatrix}} {} \\end{{pmatrix}}",
+                rows.join(" \\\\ ")
+            )
+        }
+        Rhs::Text(l) => l.latex.clone(),
+    }
+}
+
+fn equation_text(e: &Equation) -> String {
+    let lead = format!("    {} {} ", e.lhs.text, e.relation);
+    rhs_text(&e.rhs, &lead)
+}
+
+fn latex_relation(r: &str) -> &str {
+    match r {
+        "≈" => "\\approx",
+        ":=" => "\\coloneqq",
+        "⇒" => "\\Rightarrow",
+        other => other,
+    }
+}
+
+fn equation_latex(e: &Equation) -> String {
+    format!(
+        "{} {} {}",
+        e.lhs.latex,
+        latex_relation(e.relation),
+        rhs_latex(&e.rhs)
+    )
+}
+
+fn paragraph(s: &str, indent: &str) -> String {
+    let mut lines = Vec::new();
+    let mut line = String::new();
+    for word in s.split_whitespace() {
+        if !line.is_empty()
+            && line.chars().count() + 1 + word.chars().count() > WIDTH - indent.len()
+        {
+            lines.push(format!("{indent}{line}"));
+            line.clear();
+        }
+        if !line.is_empty() {
+            line.push(' ');
+        }
+        line.push_str(word);
+    }
+    if !line.is_empty() {
+        lines.push(format!("{indent}{line}"));
+    }
+    lines.join("\n")
+}
+
+fn number_line(n: &crate::step::Number) -> String {
+    let unit = if n.unit.is_empty() {
+        String::new()
+    } else {
+        format!(" {}", n.unit)
+    };
+    let note = if n.note.is_empty() {
+        String::new()
+    } else {
+        format!("    ({})", n.note)
+    };
+    format!("    {} = {}{unit}{note}", n.label.text, num(n.value))
+}
+
+/// One step as plain text.
+pub fn step_text(s: &Step, index: usize) -> String {
+    let mut out = String::new();
+    out.push_str(&format!("Step {index}. {}  [{}]\n", s.title, s.id));
+    out.push_str(&format!("  Source: {}\n", s.source));
+    out.push_str(&paragraph(&s.explanation, "  "));
+    out.push('\n');
+    if !s.equations.is_empty() {
+        out.push('\n');
+        for e in &s.equations {
+            out.push_str(&equation_text(e));
+            out.push('\n');
+        }
+    }
+    if !s.numbers.is_empty() {
+        out.push_str("\n  Numbers:\n");
+        for n in &s.numbers {
+            out.push_str(&number_line(n));
+            out.push('\n');
+        }
+    }
+    out
+}
+
+/// One step as Markdown (GitHub math).
+pub fn step_markdown(s: &Step, index: usize) -> String {
+    let mut out = String::new();
+    out.push_str(&format!("## Step {index}. {}\n\n", s.title));
+    out.push_str(&format!(
+        "<a id=\"{}\"></a>*Source: {}*\n\n",
+        s.id, s.source
+    ));
+    out.push_str(&s.explanation);
+    out.push_str("\n\n");
+    for e in &s.equations {
+        out.push_str(&format!("$$\n{}\n$$\n\n", equation_latex(e)));
+    }
+    if !s.numbers.is_empty() {
+        out.push_str("| quantity | value | unit | note |\n|---|---|---|---|\n");
+        for n in &s.numbers {
+            out.push_str(&format!(
+                "| ${}$ | {} | {} | {} |\n",
+                n.label.latex,
+                num(n.value),
+                n.unit,
+                n.note
+            ));
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// One step as LaTeX.
+pub fn step_latex(s: &Step, index: usize) -> String {
+    let mut out = String::new();
+    out.push_str(&format!(
+        "\\subsection*{{Step {index}. {}}}\\label{{{}}}\n",
+        s.title, s.id
+    ));
+    out.push_str(&format!(
+        "\\emph{{Source: {}}}\n\n{}\n\n",
+        s.source, s.explanation
+    ));
+    for e in &s.equations {
+        out.push_str(&format!(
+            "\\begin{{equation*}}\n{}\n\\end{{equation*}}\n",
+            equation_latex(e)
+        ));
+    }
+    if !s.numbers.is_empty() {
+        out.push_str("\\begin{itemize}\n");
+        for n in &s.numbers {
+            out.push_str(&format!(
+                "\\item ${}$ = {} {} {}\n",
+                n.label.latex,
+                num(n.value),
+                n.unit,
+                n.note
+            ));
+        }
+        out.push_str("\\end{itemize}\n");
+    }
+    out
+}
+
+/// A whole derivation in the given format.
+pub fn derivation(d: &Derivation, format: Format) -> String {
+    let mut out = String::new();
+    match format {
+        Format::Text => {
+            let bar = "=".repeat(WIDTH);
+            out.push_str(&format!(
+                "{bar}\n{}\n{bar}\n{}\n\n",
+                d.title,
+                paragraph(&d.summary, "")
+            ));
+            for (i, s) in d.steps.iter().enumerate() {
+                out.push_str(&step_text(s, i + 1));
+                out.push('\n');
+            }
+        }
+        Format::Markdown => {
+            out.push_str(&format!("# {}\n\n{}\n\n", d.title, d.summary));
+            for (i, s) in d.steps.iter().enumerate() {
+                out.push_str(&step_markdown(s, i + 1));
+            }
+        }
+        Format::Latex => {
+            out.push_str(&format!("\\section*{{{}}}\n{}\n\n", d.title, d.summary));
+            for (i, s) in d.steps.iter().enumerate() {
+                out.push_str(&step_latex(s, i + 1));
+                out.push('\n');
+            }
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn floats_have_fixed_significant_digits() {
+        assert_eq!(float(5840.831126592777, 10), "5840.831127");
+        assert_eq!(float(-0.0, 10), "0");
+        assert_eq!(float(-1e-20, 3), "-1.00e-20");
+        assert_eq!(float(0.2769909619616804, 10), "0.2769909620");
+        assert_eq!(float(3203648.804771813, 10), "3203648.805");
+        assert_eq!(float(7.67e10, 10), "7.670000000e10");
+    }
+
+    #[test]
+    fn splits_top_level_sums_only() {
+        let v = split_top_level("-a + (b - c) d - e");
+        assert_eq!(
+            v,
+            vec![
+                (true, "a".to_string()),
+                (false, "(b - c) d".to_string()),
+                (true, "e".to_string())
+            ]
+        );
+    }
+}

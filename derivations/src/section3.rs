@@ -1,0 +1,821 @@
+//! Paper §3: motion equations of the ideal hemispherical resonator, as steps.
+//!
+//! Every equation below is a value computed by `hrg-model` for the mode number and pole
+//! angle of the resonator in hand; the prose only names and explains them.
+
+use crate::render::num;
+use crate::step::{Derivation, Grouping, Step};
+use hrg_algebra::render::{self as arender, Options};
+use hrg_algebra::{Expr, Style, Symbol};
+use hrg_model::integrals::NamedIntegral;
+use hrg_model::{IdealDerivation, ModelError, Resonator, Results};
+
+const LOCAL: [(&str, &str); 3] = [
+    ("e₁", "\\mathbf{e}_1"),
+    ("e₂", "\\mathbf{e}_2"),
+    ("m", "\\mathbf{m}"),
+];
+const CART: [(&str, &str); 3] = [
+    ("x", "\\mathbf{i}"),
+    ("y", "\\mathbf{j}"),
+    ("z", "\\mathbf{k}"),
+];
+
+fn cart(v: &[Expr; 3]) -> Vec<Expr> {
+    v.to_vec()
+}
+
+fn local(v: &hrg_model::geometry::Local) -> Vec<Expr> {
+    vec![v.e1.clone(), v.e2.clone(), v.m.clone()]
+}
+
+/// The pole-angle phrase used in explanations.
+fn pole_phrase(r: &Resonator) -> String {
+    if r.pole_angle_deg == 0.0 {
+        "a closed pole (θ₀ = 0), so every θ-integral is exact in Q + Q ln 2 + Q π".into()
+    } else {
+        format!(
+            "a stem cut-out at θ₀ = {}°, so the θ-integrals run over [θ₀, π/2] and their exact values are expressions in θ₀",
+            num(r.pole_angle_deg)
+        )
+    }
+}
+
+fn integral_numbers(step: &mut Step, i: &NamedIntegral) {
+    step.number(
+        &i.name.text,
+        &i.name.latex,
+        i.quadrature.value,
+        "",
+        &format!(
+            "Gauss-Legendre, {} nodes, error estimate {}",
+            i.quadrature.nodes,
+            crate::render::float(i.quadrature.error_estimate, 2)
+        ),
+    );
+    step.number(
+        &format!("{} (exact)", i.name.text),
+        &format!("{}\\ (\\text{{exact}})", i.name.latex),
+        i.exact_value,
+        "",
+        &format!(
+            "closed form evaluated; |quadrature - exact| / |exact| = {}",
+            crate::render::float(i.relative_discrepancy(), 2)
+        ),
+    );
+}
+
+fn integral_equations(step: &mut Step, i: &NamedIntegral) {
+    let lhs_t = format!("{} = ∫ f dθ, f", i.name.text);
+    let lhs_l = format!(
+        "{} = \\int_{{\\theta_0}}^{{\\pi/2}} f\\,d\\theta,\\quad f",
+        i.name.latex
+    );
+    step.equation(&lhs_t, &lhs_l, Expr::theta(i.integrand.clone()));
+    step.eq_integrated(&i.name.text, &i.name.latex, i.exact.clone());
+}
+
+/// Builds the steps of §3 for a validated resonator.
+pub fn ideal(r: &Resonator) -> Result<Derivation, ModelError> {
+    r.validate()?;
+    let d = hrg_model::derive(r.mode, r.pole_angle_deg)?;
+    let res = d.coefficients().evaluate(r);
+    Ok(steps(&d, r, &res))
+}
+
+fn sym(s: &Symbol) -> Expr {
+    Expr::sym(s.clone())
+}
+
+/// The steps of §3 from a derivation and the numbers of a resonator.
+pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
+    let n = d.n;
+    let mut steps = Vec::new();
+
+    // Step 1. Geometry.
+    let g = &d.geometry;
+    let mut s = Step::new(
+        "3.1-geometry",
+        "Geometry and coordinate systems",
+        "paper §3.1-3.2; Novozhilov, Thin shell theory, §1-2",
+        "The mid-surface is the sphere of radius R; θ is the meridian angle from the pole and φ the circumferential angle, both fixed to the body (the case). The local frame e₁, e₂, m is obtained by normalising ∂r/∂θ and ∂r/∂φ; the Lamé parameters are their lengths, and Rodrigues' formula ∂m/∂θ = (A/R₁) e₁ gives the principal radii. Every identity below is computed from the position vector; the code checks that the frame is orthonormal and right-handed (e₁ × e₂ = m) and that m points outward, so w > 0 is an outward displacement.",
+    );
+    s.eq_vector("r", "\\mathbf{r}", cart(&g.position), &CART)
+        .eq_vector(
+            "∂r/∂θ",
+            "\\partial\\mathbf{r}/\\partial\\theta",
+            cart(&g.r_theta),
+            &CART,
+        )
+        .eq_vector(
+            "∂r/∂φ",
+            "\\partial\\mathbf{r}/\\partial\\varphi",
+            cart(&g.r_phi),
+            &CART,
+        )
+        .equation(
+            "A² = |∂r/∂θ|²",
+            "A^2 = |\\partial_\\theta\\mathbf{r}|^2",
+            g.a_squared.clone(),
+        )
+        .equation(
+            "B² = |∂r/∂φ|²",
+            "B^2 = |\\partial_\\varphi\\mathbf{r}|^2",
+            g.b_squared.clone(),
+        )
+        .equation("A", "A", g.lame_a.clone())
+        .equation("B", "B", g.lame_b.clone())
+        .eq_vector("e₁", "\\mathbf{e}_1", cart(&g.e1), &CART)
+        .eq_vector("e₂", "\\mathbf{e}_2", cart(&g.e2), &CART)
+        .eq_vector("m", "\\mathbf{m}", cart(&g.m), &CART)
+        .eq_vector(
+            "e₁ × e₂",
+            "\\mathbf{e}_1\\times\\mathbf{e}_2",
+            cart(&g.e1_cross_e2),
+            &CART,
+        )
+        .eq_vector(
+            "∂m/∂θ",
+            "\\partial\\mathbf{m}/\\partial\\theta",
+            cart(&g.m_theta),
+            &CART,
+        )
+        .equation("1/R₁ = 1/R₂", "1/R_1 = 1/R_2", g.inv_r1.clone())
+        .eq_vector(
+            "z (symmetry axis)",
+            "\\mathbf{z}",
+            local(&g.axis_local),
+            &LOCAL,
+        )
+        .eq_vector(
+            "r (on the local frame)",
+            "\\mathbf{r}",
+            local(&g.position_local()),
+            &LOCAL,
+        );
+    steps.push(s);
+
+    // Step 2. Strains.
+    let st = &d.strains;
+    let mut s = Step::new(
+        "3.3-kirchhoff-love-strains",
+        "Kirchhoff-Love geometric deformation equations",
+        "paper §3.3, Eqs. (9)-(10); Love's first approximation (Novozhilov §5, Soedel ch. 2)",
+        "The general relations for a shell of revolution in lines-of-curvature coordinates α = θ, β = φ, written once over the jets of unknown displacement fields u (meridional), v (circumferential) and w (outward normal), with A = R, B = R sin θ, R₁ = R₂ = R substituted. β_α and β_β are the rotations of the normal; κ₁, κ₂ the changes of curvature; τ the engineering twist and χ = τ/2 the tensor twist that the bending energy uses.",
+    );
+    s.eq_grouped(
+        "ε_α",
+        "\\varepsilon_\\alpha",
+        st.eps_alpha.clone(),
+        Grouping::Fields,
+    )
+    .eq_grouped(
+        "ε_β",
+        "\\varepsilon_\\beta",
+        st.eps_beta.clone(),
+        Grouping::Fields,
+    )
+    .eq_grouped(
+        "γ_αβ",
+        "\\gamma_{\\alpha\\beta}",
+        st.gamma.clone(),
+        Grouping::Fields,
+    )
+    .eq_grouped(
+        "β_α",
+        "\\beta_\\alpha",
+        st.beta_alpha.clone(),
+        Grouping::Fields,
+    )
+    .eq_grouped(
+        "β_β",
+        "\\beta_\\beta",
+        st.beta_beta.clone(),
+        Grouping::Fields,
+    )
+    .eq_grouped("κ₁", "\\kappa_1", st.kappa1.clone(), Grouping::Fields)
+    .eq_grouped("κ₂", "\\kappa_2", st.kappa2.clone(), Grouping::Fields)
+    .eq_grouped("τ", "\\tau", st.tau.clone(), Grouping::Fields)
+    .eq_grouped(
+        "χ = τ/2",
+        "\\chi = \\tau/2",
+        st.chi.clone(),
+        Grouping::Fields,
+    );
+    steps.push(s);
+
+    // Step 3. Deformation energy.
+    let de = &d.deformation;
+    let mut s = Step::new(
+        "3.3-deformation-energy",
+        "Strains through the thickness and the deformation energy",
+        "paper §3.3, Eqs. (11)-(16); Novozhilov §6; Soedel §2.8",
+        "Kirchhoff-Love: normals stay normal and unstretched, so the strains at distance z from the mid-surface are linear in z (z/R neglected). The plane-stress law with Ē = E/(1-ν²) and shear modulus Ē(1-ν)/2 gives the stresses; the energy density is integrated over z ∈ [-h/2, h/2] exactly (odd powers of z vanish). The result splits into a membrane part, with C = Ē h, and a bending-torsion part, with D = Ē h³/12; cross terms cancel. Π = ∫∫ (membrane + bending) A B dθ dφ. The vibration amplitude is small and the mid-surface is taken as inextensional (ε_α = ε_β = γ_αβ = 0), so the membrane integral drops and Π ≈ ∫∫ (bending part) A B dθ dφ.",
+    );
+    s.equation(
+        "ε_α(z)",
+        "\\varepsilon_\\alpha(z)",
+        de.strains_at_z[0].clone(),
+    )
+    .equation(
+        "ε_β(z)",
+        "\\varepsilon_\\beta(z)",
+        de.strains_at_z[1].clone(),
+    )
+    .equation("γ(z)", "\\gamma(z)", de.strains_at_z[2].clone())
+    .equation("σ_α", "\\sigma_\\alpha", de.stresses[0].clone())
+    .equation("σ_β", "\\sigma_\\beta", de.stresses[1].clone())
+    .equation("τ_αβ", "\\tau_{\\alpha\\beta}", de.stresses[2].clone())
+    .equation(
+        "W(z) = (σ_α ε_α(z) + σ_β ε_β(z) + τ_αβ γ(z))/2",
+        "W(z)",
+        de.density_at_z.clone(),
+    )
+    .equation(
+        "∫ W(z) dz (membrane part)",
+        "\\int W\\,dz\\ \\text{(membrane)}",
+        de.membrane.clone(),
+    )
+    .equation(
+        "∫ W(z) dz (bending part)",
+        "\\int W\\,dz\\ \\text{(bending)}",
+        de.bending.clone(),
+    )
+    .equation(
+        "membrane density, C = Ē h",
+        "\\text{membrane}, C = \\bar{E} h",
+        de.membrane_in_c.clone(),
+    )
+    .equation(
+        "bending density, D = Ē h³/12",
+        "\\text{bending}, D = \\bar{E} h^3/12",
+        de.bending_in_d.clone(),
+    );
+    steps.push(s);
+
+    // Step 4. Mode function.
+    let md = &d.mode;
+    let mut s = Step::new(
+        "3.4-mode-function",
+        &format!("The mode function of order n = {n} (Rayleigh's inextensional mode)"),
+        "paper §3.4, Eqs. (17)-(19); Rayleigh, Theory of Sound §234-235",
+        &format!(
+            "The displacement is separated into meridian profiles U(θ), V(θ), W(θ) and the generalised coordinates p(t), q(t); the minus sign on q cos {n}φ in v makes the q-mode inextensional too. Substituting the separated form into the general membrane strains of step 2 and equating the coefficients to zero gives three ODEs. Their general solution has two branches; the second (C₂) is singular at the pole (cot^n(θ/2) → ∞), so the regular branch with C₁ = 1 (Rayleigh's functions) is kept{}. Both branches are substituted back into the ODEs and into the general strains: the residuals below are computed, not asserted. Rim values normalise the coordinates: U(π/2) = 1, so p and q are the rim meridional amplitude in metres.",
+            if r.pole_angle_deg > 0.0 {
+                ", as the paper does, although with a stem the second branch would be admissible"
+            } else {
+                ""
+            }
+        ),
+    );
+    let sep = hrg_model::rayleigh::separated_unknown(n);
+    s.eq_grouped("u", "u", sep.u.clone(), Grouping::Fields)
+        .eq_grouped("v", "v", sep.v.clone(), Grouping::Fields)
+        .eq_grouped("w", "w", sep.w.clone(), Grouping::Fields)
+        .eq_grouped(
+            "ε_α (separated form)",
+            "\\varepsilon_\\alpha",
+            md.odes.strains[0].clone(),
+            Grouping::Fields,
+        )
+        .eq_grouped(
+            "ε_β (separated form)",
+            "\\varepsilon_\\beta",
+            md.odes.strains[1].clone(),
+            Grouping::Fields,
+        )
+        .eq_grouped(
+            "γ_αβ (separated form)",
+            "\\gamma_{\\alpha\\beta}",
+            md.odes.strains[2].clone(),
+            Grouping::Fields,
+        )
+        .eq_grouped(
+            "ODE 1: R ε_α / (p cos nφ)",
+            "\\text{ODE}_1",
+            md.odes.odes[0].clone(),
+            Grouping::Fields,
+        )
+        .eq_grouped(
+            "ODE 2: R ε_β / (p cos nφ)",
+            "\\text{ODE}_2",
+            md.odes.odes[1].clone(),
+            Grouping::Fields,
+        )
+        .eq_grouped(
+            "ODE 3: R γ_αβ / (p sin nφ)",
+            "\\text{ODE}_3",
+            md.odes.odes[2].clone(),
+            Grouping::Fields,
+        );
+    s.relation(
+        ("U, V, W", "U, V, W"),
+        "=",
+        (
+            format!(
+                "C₁ ({}, {}, {}) + C₂ ({}, {}, {})",
+                th(&md.regular.u),
+                th(&md.regular.v),
+                th(&md.regular.w),
+                th(&md.singular.u),
+                th(&md.singular.v),
+                th(&md.singular.w)
+            ),
+            format!(
+                "C_1 \\left({}, {}, {}\\right) + C_2 \\left({}, {}, {}\\right)",
+                thl(&md.regular.u),
+                thl(&md.regular.v),
+                thl(&md.regular.w),
+                thl(&md.singular.u),
+                thl(&md.singular.v),
+                thl(&md.singular.w)
+            ),
+        ),
+    );
+    for (k, (a, b)) in md
+        .regular_residuals
+        .iter()
+        .zip(&md.singular_residuals)
+        .enumerate()
+    {
+        s.equation(
+            &format!("ODE {} at the C₁ branch", k + 1),
+            &format!("\\text{{ODE}}_{}[C_1]", k + 1),
+            a.clone(),
+        );
+        s.equation(
+            &format!("ODE {} at the C₂ branch", k + 1),
+            &format!("\\text{{ODE}}_{}[C_2]", k + 1),
+            b.clone(),
+        );
+    }
+    s.equation("U (C₁ = 1, C₂ = 0)", "U", Expr::theta(md.regular.u.clone()))
+        .equation("V", "V", Expr::theta(md.regular.v.clone()))
+        .equation("W", "W", Expr::theta(md.regular.w.clone()));
+    let rim = md.rim_values();
+    s.equation(
+        "U(π/2), V(π/2), W(π/2)",
+        "U, V, W\\ (\\theta = \\pi/2)",
+        Expr::rational(rim[0].clone()),
+    );
+    s.relation(
+        ("", ""),
+        "",
+        (
+            format!(
+                "(U, V, W) at the rim = ({}, {}, {})",
+                hrg_algebra::rational::text(&rim[0]),
+                hrg_algebra::rational::text(&rim[1]),
+                hrg_algebra::rational::text(&rim[2])
+            ),
+            format!(
+                "(U, V, W)|_{{\\pi/2}} = ({}, {}, {})",
+                hrg_algebra::rational::latex(&rim[0]),
+                hrg_algebra::rational::latex(&rim[1]),
+                hrg_algebra::rational::latex(&rim[2])
+            ),
+        ),
+    );
+    s.equation(
+        "ε_α (mode)",
+        "\\varepsilon_\\alpha",
+        md.strains.eps_alpha.clone(),
+    )
+    .equation(
+        "ε_β (mode)",
+        "\\varepsilon_\\beta",
+        md.strains.eps_beta.clone(),
+    )
+    .equation(
+        "γ_αβ (mode)",
+        "\\gamma_{\\alpha\\beta}",
+        md.strains.gamma.clone(),
+    );
+    steps.push(s);
+
+    // Step 5. Mode energy.
+    let me = &d.mode_energy;
+    let mut s = Step::new(
+        "3.4-mode-deformation-energy",
+        "Curvatures and deformation energy of the mode",
+        "paper §3.3-3.4, Eq. (16) with (17)",
+        &format!(
+            "The mode's curvatures and twist follow from the general relations of step 2. The bending density of step 3, times A B = R² sin θ, is integrated over φ ∈ [0, 2π) exactly by orthogonality. The ν-free and ν parts of the coefficient are exact opposites, so the energy carries the factor (1 - ν){}; what remains is one θ-integral I_k, evaluated by Gauss-Legendre quadrature and, independently, exactly. Π = k (p² + q²)/2 with k = π D (1 - ν) I_k / R². The pole: {}.",
+            if me.one_minus_nu_factor {
+                " (checked exactly)"
+            } else {
+                ""
+            },
+            pole_phrase(r)
+        ),
+    );
+    s.eq_grouped(
+        "κ₁",
+        "\\kappa_1",
+        md.strains.kappa1.clone(),
+        Grouping::Coordinates,
+    )
+    .eq_grouped(
+        "κ₂",
+        "\\kappa_2",
+        md.strains.kappa2.clone(),
+        Grouping::Coordinates,
+    )
+    .eq_grouped("χ", "\\chi", md.strains.chi.clone(), Grouping::Coordinates)
+    .eq_grouped(
+        "∫ (bending density) A B dφ",
+        "\\int_0^{2\\pi} (\\ldots) A B\\,d\\varphi",
+        me.phi_integrated.clone(),
+        Grouping::Coordinates,
+    );
+    integral_equations(&mut s, &me.stiffness_integral);
+    s.eq_grouped("Π", "\\Pi", me.potential.clone(), Grouping::Coordinates);
+    integral_numbers(&mut s, &me.stiffness_integral);
+    s.number(
+        "k",
+        "k",
+        res.modal_stiffness_n_per_m,
+        "N/m",
+        "modal stiffness",
+    );
+    steps.push(s);
+
+    // Step 6. Kinetic energy.
+    let ke = &d.kinetic;
+    let mut s = Step::new(
+        "3.5-kinetic-energy",
+        "Kinetic energy in the case frame (Coriolis theorem)",
+        "paper §3.5; Goldstein, Classical Mechanics §4.10",
+        "The case turns at Ω(t) about z. The absolute velocity of a mid-surface point is its velocity relative to the case plus the transport velocity, V = ds/dt + Ω z × (r + s), all on the body-fixed local frame. |V|² splits by the power of Ω into the relative part, the Coriolis and transport part and the centrifugal part. With the mode substituted and φ integrated exactly, the terms linear in p, q vanish and T takes the form below; the coordinate-free rest is the rigid rotation energy, which does not enter the equations. The θ-integrals define the modal mass m, the gyroscopic coefficient G and the centrifugal coefficient m_c.",
+    );
+    s.eq_vector(
+        "ds/dt",
+        "\\dot{\\mathbf{s}}",
+        local(&ke.general.relative),
+        &LOCAL,
+    )
+    .eq_vector(
+        "Ω z × (r + s)",
+        "\\Omega\\,\\mathbf{z}\\times(\\mathbf{r}+\\mathbf{s})",
+        local(&ke.general.transport),
+        &LOCAL,
+    )
+    .eq_grouped(
+        "ρ h |V|²/2 (relative, Ω⁰)",
+        "\\tfrac12\\rho h|\\mathbf{V}|^2\\ (\\Omega^0)",
+        ke.general.density_parts[0].clone(),
+        Grouping::Fields,
+    )
+    .eq_grouped(
+        "ρ h |V|²/2 (Coriolis and transport, Ω¹)",
+        "\\tfrac12\\rho h|\\mathbf{V}|^2\\ (\\Omega^1)",
+        ke.general.density_parts[1].clone(),
+        Grouping::Fields,
+    )
+    .eq_grouped(
+        "ρ h |V|²/2 (centrifugal, Ω²)",
+        "\\tfrac12\\rho h|\\mathbf{V}|^2\\ (\\Omega^2)",
+        ke.general.density_parts[2].clone(),
+        Grouping::Fields,
+    )
+    .eq_grouped(
+        "∫ ρ h |V|²/2 A B dφ",
+        "\\int_0^{2\\pi}\\tfrac12\\rho h|\\mathbf{V}|^2 A B\\,d\\varphi",
+        ke.phi_integrated.clone(),
+        Grouping::Coordinates,
+    );
+    for i in [
+        &ke.mass_integral,
+        &ke.gyroscopic_integral,
+        &ke.centrifugal_integral,
+    ] {
+        integral_equations(&mut s, i);
+    }
+    s.eq_grouped("T", "T", ke.symbolic.clone(), Grouping::Coordinates);
+    for i in [
+        &ke.mass_integral,
+        &ke.gyroscopic_integral,
+        &ke.centrifugal_integral,
+    ] {
+        integral_numbers(&mut s, i);
+    }
+    s.number(
+        "m",
+        "m",
+        res.modal_mass_kg,
+        "kg",
+        "modal mass, π ρ h R² I_m",
+    )
+    .number(
+        "G",
+        "G",
+        res.gyroscopic_coefficient_kg,
+        "kg",
+        "gyroscopic coefficient, π ρ h R² I_g",
+    )
+    .number(
+        "m_c",
+        "m_c",
+        res.centrifugal_mass_kg,
+        "kg",
+        "centrifugal coefficient, π ρ h R² I_c",
+    );
+    steps.push(s);
+
+    // Step 7. Lagrange.
+    let mo = &d.motion;
+    let mut s = Step::new(
+        "3.6-lagrange-equations",
+        "Lagrange's equations and the motion equations",
+        "paper §3.6; Goldstein §1.4-1.5",
+        &format!(
+            "With L = T - Π and the Rayleigh dissipation function F = (ω₀/Q) m (ṗ² + q̇²)/2, each coordinate x gives d/dt(∂L/∂ẋ) - ∂L/∂x + ∂F/∂ẋ = 0; every intermediate term is shown. Divided by the modal mass and written with G = -{n} K m (this defines the precession factor K), k = ω₀² m and m_c = c m, the equations take the form of the paper's Eq. (35). The matrix form M ẍ + C ẋ + S x = 0 is read off the equations."
+        ),
+    );
+    s.eq_grouped(
+        "L = T - Π",
+        "L = T - \\Pi",
+        mo.lagrangian.clone(),
+        Grouping::Coordinates,
+    )
+    .eq_grouped("F", "F", mo.dissipation.clone(), Grouping::Coordinates);
+    for t in &mo.terms {
+        let x = t.coord.text();
+        let xl = t.coord.latex();
+        let xd = format!("{x}\u{307}");
+        let xdl = format!("\\dot{{{xl}}}");
+        s.eq_grouped(
+            &format!("∂L/∂{xd}"),
+            &format!("\\partial L/\\partial {xdl}"),
+            t.dl_dxdot.clone(),
+            Grouping::Coordinates,
+        )
+        .eq_grouped(
+            &format!("d/dt ∂L/∂{xd}"),
+            &format!("\\frac{{d}}{{dt}}\\frac{{\\partial L}}{{\\partial {xdl}}}"),
+            t.ddt_dl_dxdot.clone(),
+            Grouping::Coordinates,
+        )
+        .eq_grouped(
+            &format!("∂L/∂{x}"),
+            &format!("\\partial L/\\partial {xl}"),
+            t.dl_dx.clone(),
+            Grouping::Coordinates,
+        )
+        .eq_grouped(
+            &format!("∂F/∂{xd}"),
+            &format!("\\partial F/\\partial {xdl}"),
+            t.df_dxdot.clone(),
+            Grouping::Coordinates,
+        )
+        .eq_grouped(
+            &format!("equation for {x}: 0"),
+            &format!("0_{{({xl})}}"),
+            t.equation.clone(),
+            Grouping::Coordinates,
+        );
+    }
+    for (t, e) in mo.terms.iter().zip(&mo.per_unit_mass) {
+        s.eq_grouped(
+            &format!("0 (per unit mass, {})", t.coord.text()),
+            &format!("0_{{({})}}", t.coord.latex()),
+            e.clone(),
+            Grouping::Coordinates,
+        );
+    }
+    s.eq_matrix("M", "M", mo.matrices[0].clone())
+        .eq_matrix("C", "C", mo.matrices[1].clone())
+        .eq_matrix("S", "S", mo.matrices[2].clone());
+    steps.push(s);
+
+    // Step 8. Natural frequency and precession factor.
+    let fr = &d.frequency;
+    let ups = arender::expr(&fr.upsilon, Style::Text);
+    let ups_l = arender::expr(&fr.upsilon, Style::Latex);
+    let mut s = Step::new(
+        "3.7-frequency-and-precession",
+        "Natural frequency and precession factor",
+        "paper §3.7, Eqs. (35)-(46)",
+        &format!(
+            "Neglecting Ω², Ω̇ and ω₀/Q leaves the reduced equations below. The coefficient of Ω q̇ in the p equation is read off and is the negative of that of Ω ṗ in the q equation, so with Z = p + j q the pair becomes one complex equation. For constant Ω its solution is Z = e^(-j υ Ω t) [D₁ e^(j ω t) + D₂ e^(-j ω t)] with ω = √(ω₀² + υ² Ω²): the vector Z turns at -υ Ω in the complex plane, so the standing wave, whose pattern has {n}-fold symmetry, turns at -υ Ω / {n} = -K Ω on the body (it lags the case; (1 - K) Ω in inertial space). K, ω₀² and c follow in closed form from the θ-integrals; the exact forms are shown and evaluated. The identity c = (n² + 1) K / 2 is checked exactly{}.",
+            if fr.centrifugal_identity {
+                " and holds"
+            } else {
+                " and does not hold"
+            }
+        ),
+    );
+    s.eq_grouped("0 (p, reduced)", "0_{(p)}", fr.reduced[0].clone(), Grouping::Coordinates)
+        .eq_grouped("0 (q, reduced)", "0_{(q)}", fr.reduced[1].clone(), Grouping::Coordinates)
+        .equation("υ = -(coefficient of Ω q̇)/2", "\\upsilon", fr.upsilon.clone())
+        .relation(("0", "0"), "=", (format!("Z̈ + 2 j ({ups}) Ω Ż + ω₀² Z"), format!("\\ddot Z + 2 j ({ups_l})\\,\\Omega \\dot Z + \\omega_0^2 Z")))
+        .relation(("Z", "Z"), "=", (format!("exp(-j ({ups}) Ω t) [D₁ exp(j ω t) + D₂ exp(-j ω t)],  ω = √(ω₀² + ({ups})² Ω²)"), format!("e^{{-j ({ups_l})\\Omega t}}\\left[D_1 e^{{j\\omega t}} + D_2 e^{{-j\\omega t}}\\right],\\ \\omega = \\sqrt{{\\omega_0^2 + ({ups_l})^2\\Omega^2}}")))
+        .relation(("dϑ/dt", "\\dot\\vartheta"), "=", (format!("-({ups}) Ω / {n} = -K Ω,   ϑ = ϑ₀ - K ∫ Ω dt"), format!("-({ups_l})\\,\\Omega/{n} = -K\\Omega,\\quad \\vartheta = \\vartheta_0 - K\\int\\Omega\\,dt")))
+        .eq_fraction(&format!("K = -I_g / ({n} I_m)"), &format!("K = -I_g/({n} I_m)"), fr.precession_factor.clone())
+        .eq_fraction("Λ = I_k / (12 I_m)", "\\Lambda = I_k/(12 I_m)", fr.frequency_constant.clone())
+        .relation(("ω₀²", "\\omega_0^2"), "=", ("k/m = D (1 - ν) I_k / (ρ h R⁴ I_m) = Λ E h² / ((1 + ν) ρ R⁴)".into(), "k/m = \\frac{D(1-\\nu) I_k}{\\rho h R^4 I_m} = \\Lambda\\frac{E h^2}{(1+\\nu)\\rho R^4}".into()))
+        .eq_fraction("c = I_c / I_m", "c = I_c/I_m", fr.centrifugal.clone());
+    s.number(
+        "K",
+        "K",
+        fr.precession_factor_value,
+        "",
+        "precession (Bryan) factor",
+    )
+    .number(
+        "Λ",
+        "\\Lambda",
+        fr.frequency_constant_value,
+        "",
+        "frequency constant",
+    )
+    .number(
+        "c",
+        "c",
+        fr.centrifugal_value,
+        "",
+        "centrifugal coefficient per unit modal mass",
+    )
+    .number(
+        "(n² + 1) K / 2",
+        "(n^2+1)K/2",
+        (n as f64 * n as f64 + 1.0) * fr.precession_factor_value / 2.0,
+        "",
+        "equals c",
+    );
+    steps.push(s);
+
+    // Step 9. Numbers.
+    let mut s = Step::new(
+        "3.8-numbers",
+        "Numbers for the resonator in hand",
+        "paper §3.8 (Tables 1-4 are not available; physics brief §7 for the default)",
+        &format!(
+            "Every coefficient evaluated for R = {} m, h = {} m, E = {} Pa, ν = {}, ρ = {} kg/m³, θ₀ = {}°, n = {}{}. The θ-integrals come from the quadrature route; the modal coordinates are normalised by U(π/2) = 1.",
+            num(r.radius),
+            num(r.thickness),
+            num(r.youngs_modulus),
+            num(r.poisson_ratio),
+            num(r.density),
+            num(r.pole_angle_deg),
+            n,
+            match r.quality_factor {
+                Some(q) => format!(", Q = {}", num(q)),
+                None => ", no damping".into(),
+            }
+        ),
+    );
+    s.number(
+        "D",
+        "D",
+        res.bending_stiffness_n_m,
+        "N·m",
+        "E h³ / (12 (1 - ν²))",
+    )
+    .number("m", "m", res.modal_mass_kg, "kg", "modal mass")
+    .number(
+        "k",
+        "k",
+        res.modal_stiffness_n_per_m,
+        "N/m",
+        "modal stiffness",
+    )
+    .number(
+        "G",
+        "G",
+        res.gyroscopic_coefficient_kg,
+        "kg",
+        "gyroscopic coefficient",
+    )
+    .number(
+        "m_c",
+        "m_c",
+        res.centrifugal_mass_kg,
+        "kg",
+        "centrifugal coefficient",
+    )
+    .number("c", "c", res.centrifugal_coefficient, "", "m_c / m")
+    .number(
+        "ω₀",
+        "\\omega_0",
+        res.angular_frequency_rad_s,
+        "rad/s",
+        "√(k/m)",
+    )
+    .number(
+        "f₀",
+        "f_0",
+        res.natural_frequency_hz,
+        "Hz",
+        "natural frequency ω₀/(2π)",
+    )
+    .number("K", "K", res.precession_factor, "", "precession factor");
+    if let Some(q) = r.quality_factor {
+        s.number(
+            "τ_d",
+            "\\tau_d",
+            2.0 * q / res.angular_frequency_rad_s,
+            "s",
+            "amplitude decay time 2Q/ω₀",
+        );
+    }
+    steps.push(s);
+
+    // Step 10. Ring comparison.
+    let rg = &d.ring;
+    let nn = n as f64;
+    let ring_w2 = rg_value(&rg.frequency_constant) * r.youngs_modulus * r.thickness.powi(2)
+        / (r.density * r.radius.powi(4));
+    let mut s = Step::new(
+        "3.9-ring-comparison",
+        "Comparison model: the thin ring",
+        "Bryan (1890); Fox (1990); physics brief §6",
+        "A thin ring of radius R and radial thickness h at the rim (θ = π/2), in its inextensional in-plane mode U = 0, V = 1, W = -n, computed by the same machinery: the same velocity V = ds/dt + Ω z × (r + s) and the shell's κ₂ at the rim, with kinetic energy ∫ ρ A |V|²/2 R dφ and bending energy ∫ E I κ₂²/2 R dφ, I/A = h²/12. Its precession factor 2/(n² + 1) and frequency n²(n² - 1)²/(12 (n² + 1)) E h²/(ρ R⁴) are the classical results; the shell is shown beside it.",
+    );
+    s.equation(
+        "m_ring / (π ρ A R)",
+        "m_\\text{ring}/(\\pi\\rho A R)",
+        rg.mass.clone(),
+    )
+    .equation(
+        "G_ring / (π ρ A R)",
+        "G_\\text{ring}/(\\pi\\rho A R)",
+        rg.gyroscopic.clone(),
+    )
+    .equation(
+        "k_ring / (π E I / R³)",
+        "k_\\text{ring}/(\\pi E I/R^3)",
+        rg.stiffness.clone(),
+    )
+    .eq_fraction(
+        &format!("K_ring = -G/({n} m)"),
+        "K_\\text{ring}",
+        rg.precession_factor.clone(),
+    )
+    .eq_fraction(
+        "ω_ring² ρ R⁴ / (E h²)",
+        "\\omega_\\text{ring}^2\\rho R^4/(E h^2)",
+        rg.frequency_constant.clone(),
+    );
+    s.number(
+        "K_ring",
+        "K_\\text{ring}",
+        rg_value(&rg.precession_factor),
+        "",
+        &format!("2/(n² + 1) = {}", num(2.0 / (nn * nn + 1.0))),
+    )
+    .number(
+        "K_shell",
+        "K_\\text{shell}",
+        res.precession_factor,
+        "",
+        "step 8",
+    )
+    .number(
+        "f_ring",
+        "f_\\text{ring}",
+        ring_w2.sqrt() / (2.0 * std::f64::consts::PI),
+        "Hz",
+        "ring of the same R, h, material",
+    )
+    .number(
+        "f_shell",
+        "f_\\text{shell}",
+        res.natural_frequency_hz,
+        "Hz",
+        "step 9",
+    );
+    steps.push(s);
+
+    Derivation {
+        title: format!(
+            "Motion equations of the ideal hemispherical resonator (paper §3), mode n = {n}"
+        ),
+        summary: format!(
+            "Derived step by step from the Kirchhoff-Love strains of a thin spherical shell: inextensional (Rayleigh) mode, deformation energy, kinetic energy in the rotating case frame, Lagrange's equations, natural frequency and precession factor. Conventions: θ from the pole, w positive outward, z from the centre to the pole, the case turns at Ω about z; {}.",
+            pole_phrase(r)
+        ),
+        steps,
+    }
+}
+
+fn th(f: &hrg_algebra::ThetaFn) -> String {
+    arender::expr(&Expr::theta(f.clone()), Style::Text)
+}
+
+fn thl(f: &hrg_algebra::ThetaFn) -> String {
+    arender::expr(&Expr::theta(f.clone()), Style::Latex)
+}
+
+/// The numerical value of an exact fraction of constants (`π`, `ln 2`).
+pub fn rg_value(f: &hrg_algebra::Fraction) -> f64 {
+    let pole = hrg_algebra::PoleAngle::CLOSED;
+    let v = |e: &Expr| hrg_algebra::integrate::value(e, pole).unwrap_or(f64::NAN);
+    v(&f.num) / v(&f.den)
+}
+
+/// Unused-import guard for `sym` and `Options` (kept for future steps).
+#[allow(dead_code)]
+fn _unused(s: &Symbol) -> (Expr, Options) {
+    (sym(s), Options::default())
+}

@@ -1,0 +1,259 @@
+//! The step value: what one step of a derivation establishes.
+//!
+//! A step has a stable id (used by snapshots and docs anchors), a title, the source it
+//! follows, a one-paragraph explanation, its equations (computed expressions, never typed-in
+//! strings, except where a relation has no expression form, e.g. the complex `Z` equation,
+//! whose coefficients are still computed) and the numbers for the resonator in hand.
+
+use hrg_algebra::{Expr, Fraction, Symbol};
+
+/// A name in text and LaTeX.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Label {
+    /// Unicode text.
+    pub text: String,
+    /// LaTeX.
+    pub latex: String,
+}
+
+impl Label {
+    /// A label with both spellings.
+    pub fn new(text: &str, latex: &str) -> Self {
+        Label {
+            text: text.into(),
+            latex: latex.into(),
+        }
+    }
+}
+
+/// How the terms of an expression are grouped for reading.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Grouping {
+    /// Canonical term order.
+    Plain,
+    /// Grouped by the generalised coordinates and the rate (`ṗ², Ω ṗ q, ...`).
+    Coordinates,
+    /// Grouped by the displacement fields and their jets.
+    Fields,
+    /// Grouped by the given symbols.
+    Symbols(Vec<Symbol>),
+}
+
+impl Grouping {
+    /// `true` for the symbols this grouping collects on.
+    pub fn selects(&self, s: &Symbol) -> bool {
+        match self {
+            Grouping::Plain => false,
+            Grouping::Coordinates => matches!(s, Symbol::Coord { .. } | Symbol::Rate { .. }),
+            Grouping::Fields => matches!(s, Symbol::Field { .. } | Symbol::Profile { .. }),
+            Grouping::Symbols(v) => v.contains(s),
+        }
+    }
+}
+
+/// The right-hand side of an equation.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Rhs {
+    /// An expression of `θ` (or of `θ₀` when `integrated`), grouped for reading.
+    Expr {
+        /// The expression.
+        expr: Expr,
+        /// Grouping.
+        grouping: Grouping,
+        /// `true` when the expression is the value of a definite θ-integral (angle `θ₀`).
+        integrated: bool,
+    },
+    /// A quotient of exact expressions.
+    Fraction(Fraction),
+    /// A column vector of components on a named basis.
+    Vector {
+        /// Components.
+        components: Vec<Expr>,
+        /// Basis names (`e₁, e₂, m` or `x, y, z`).
+        basis: Vec<Label>,
+    },
+    /// A 2×2 (or larger) matrix.
+    Matrix(Vec<Vec<Expr>>),
+    /// A relation with no expression form (its parts are computed by the caller).
+    Text(Label),
+}
+
+/// One equation `lhs = rhs`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Equation {
+    /// Left-hand side.
+    pub lhs: Label,
+    /// Relation sign: `=`, `≈`, `:=`.
+    pub relation: &'static str,
+    /// Right-hand side.
+    pub rhs: Rhs,
+}
+
+/// A number with its unit.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Number {
+    /// Name.
+    pub label: Label,
+    /// Value.
+    pub value: f64,
+    /// Unit (empty: dimensionless).
+    pub unit: String,
+    /// What it is or how it was obtained.
+    pub note: String,
+}
+
+/// One step of a derivation.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Step {
+    /// Stable id, e.g. `3.4-mode-function`.
+    pub id: String,
+    /// Title.
+    pub title: String,
+    /// Paper section or textbook followed.
+    pub source: String,
+    /// One paragraph.
+    pub explanation: String,
+    /// The equations established.
+    pub equations: Vec<Equation>,
+    /// The numbers for the resonator in hand.
+    pub numbers: Vec<Number>,
+}
+
+impl Step {
+    /// A step with no equations yet.
+    pub fn new(id: &str, title: &str, source: &str, explanation: &str) -> Self {
+        Step {
+            id: id.into(),
+            title: title.into(),
+            source: source.into(),
+            explanation: explanation.into(),
+            equations: Vec::new(),
+            numbers: Vec::new(),
+        }
+    }
+
+    /// Adds `lhs = expr`.
+    pub fn equation(&mut self, text: &str, latex: &str, expr: Expr) -> &mut Self {
+        self.eq_grouped(text, latex, expr, Grouping::Plain)
+    }
+
+    /// Adds `lhs = expr` with a grouping.
+    pub fn eq_grouped(
+        &mut self,
+        text: &str,
+        latex: &str,
+        expr: Expr,
+        grouping: Grouping,
+    ) -> &mut Self {
+        self.equations.push(Equation {
+            lhs: Label::new(text, latex),
+            relation: "=",
+            rhs: Rhs::Expr {
+                expr,
+                grouping,
+                integrated: false,
+            },
+        });
+        self
+    }
+
+    /// Adds `lhs = value of a definite integral` (rendered in `θ₀`).
+    pub fn eq_integrated(&mut self, text: &str, latex: &str, expr: Expr) -> &mut Self {
+        self.equations.push(Equation {
+            lhs: Label::new(text, latex),
+            relation: "=",
+            rhs: Rhs::Expr {
+                expr,
+                grouping: Grouping::Plain,
+                integrated: true,
+            },
+        });
+        self
+    }
+
+    /// Adds `lhs = num/den`.
+    pub fn eq_fraction(&mut self, text: &str, latex: &str, f: Fraction) -> &mut Self {
+        self.equations.push(Equation {
+            lhs: Label::new(text, latex),
+            relation: "=",
+            rhs: Rhs::Fraction(f),
+        });
+        self
+    }
+
+    /// Adds `lhs = (components) on basis`.
+    pub fn eq_vector(
+        &mut self,
+        text: &str,
+        latex: &str,
+        components: Vec<Expr>,
+        basis: &[(&str, &str)],
+    ) -> &mut Self {
+        self.equations.push(Equation {
+            lhs: Label::new(text, latex),
+            relation: "=",
+            rhs: Rhs::Vector {
+                components,
+                basis: basis.iter().map(|(t, l)| Label::new(t, l)).collect(),
+            },
+        });
+        self
+    }
+
+    /// Adds `lhs = matrix`.
+    pub fn eq_matrix(&mut self, text: &str, latex: &str, m: Vec<Vec<Expr>>) -> &mut Self {
+        self.equations.push(Equation {
+            lhs: Label::new(text, latex),
+            relation: "=",
+            rhs: Rhs::Matrix(m),
+        });
+        self
+    }
+
+    /// Adds a relation with no expression form.
+    pub fn relation(
+        &mut self,
+        lhs: (&str, &str),
+        relation: &'static str,
+        rhs: (String, String),
+    ) -> &mut Self {
+        self.equations.push(Equation {
+            lhs: Label::new(lhs.0, lhs.1),
+            relation,
+            rhs: Rhs::Text(Label {
+                text: rhs.0,
+                latex: rhs.1,
+            }),
+        });
+        self
+    }
+
+    /// Adds a number.
+    pub fn number(
+        &mut self,
+        text: &str,
+        latex: &str,
+        value: f64,
+        unit: &str,
+        note: &str,
+    ) -> &mut Self {
+        self.numbers.push(Number {
+            label: Label::new(text, latex),
+            value,
+            unit: unit.into(),
+            note: note.into(),
+        });
+        self
+    }
+}
+
+/// A whole derivation: its title and its steps in order.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Derivation {
+    /// Title (e.g. the paper section).
+    pub title: String,
+    /// What it derives, for whom, with which inputs.
+    pub summary: String,
+    /// The steps.
+    pub steps: Vec<Step>,
+}
