@@ -248,10 +248,11 @@ fn frequency(args: &ResonatorArgs, json: bool) -> Result<String, CliError> {
     s.push_str(&format!(
         "Ideal resonator, mode n = {}, pole angle {}°\n",
         r.mode,
-        render::num(r.pole_angle_deg)
+        render::input(r.pole_angle_deg)
     ));
     let line = |s: &mut String, name: &str, v: f64, unit: &str| {
-        s.push_str(&format!("  {name:<28} {} {unit}\n", render::num(v)));
+        s.push_str(format!("  {name:<28} {} {unit}", render::num(v)).trim_end());
+        s.push('\n');
     };
     line(
         &mut s,

@@ -43,8 +43,19 @@ pub fn float(x: f64, digits: usize) -> String {
         }
         s
     } else {
-        let s = format!("{:.*e}", digits - 1, x);
-        s.replace("e", "e")
+        format!("{:.*e}", digits - 1, x)
+    }
+}
+
+/// An input parameter echoed as given (shortest round-trip form; scientific when large or
+/// small), e.g. `0.015`, `7.67e10`, `20`.
+pub fn input(x: f64) -> String {
+    if x == 0.0 {
+        "0".into()
+    } else if (1e-4..1e6).contains(&x.abs()) {
+        format!("{x}")
+    } else {
+        format!("{x:e}")
     }
 }
 

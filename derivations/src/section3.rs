@@ -3,7 +3,7 @@
 //! Every equation below is a value computed by `hrg-model` for the mode number and pole
 //! angle of the resonator in hand; the prose only names and explains them.
 
-use crate::render::num;
+use crate::render::{input, num};
 use crate::step::{Derivation, Grouping, Step};
 use hrg_algebra::render::{self as arender, Options};
 use hrg_algebra::{Expr, Style, Symbol};
@@ -36,7 +36,7 @@ fn pole_phrase(r: &Resonator) -> String {
     } else {
         format!(
             "a stem cut-out at θ₀ = {}°, so the θ-integrals run over [θ₀, π/2] and their exact values are expressions in θ₀",
-            num(r.pole_angle_deg)
+            crate::render::input(r.pole_angle_deg)
         )
     }
 }
@@ -309,29 +309,30 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
             Grouping::Fields,
         );
     s.relation(
-        ("U, V, W", "U, V, W"),
+        ("(U, V, W)", "(U, V, W)"),
         "=",
         (
-            format!(
-                "C₁ ({}, {}, {}) + C₂ ({}, {}, {})",
-                th(&md.regular.u),
-                th(&md.regular.v),
-                th(&md.regular.w),
-                th(&md.singular.u),
-                th(&md.singular.v),
-                th(&md.singular.w)
-            ),
-            format!(
-                "C_1 \\left({}, {}, {}\\right) + C_2 \\left({}, {}, {}\\right)",
-                thl(&md.regular.u),
-                thl(&md.regular.v),
-                thl(&md.regular.w),
-                thl(&md.singular.u),
-                thl(&md.singular.v),
-                thl(&md.singular.w)
-            ),
+            "C₁ (U₁, V₁, W₁) + C₂ (U₂, V₂, W₂)".into(),
+            "C_1 (U_1, V_1, W_1) + C_2 (U_2, V_2, W_2)".into(),
         ),
     );
+    for (k, b) in [(1, &md.regular), (2, &md.singular)] {
+        s.equation(
+            &format!("U{}", sub(k)),
+            &format!("U_{k}"),
+            Expr::theta(b.u.clone()),
+        )
+        .equation(
+            &format!("V{}", sub(k)),
+            &format!("V_{k}"),
+            Expr::theta(b.v.clone()),
+        )
+        .equation(
+            &format!("W{}", sub(k)),
+            &format!("W_{k}"),
+            Expr::theta(b.w.clone()),
+        );
+    }
     for (k, (a, b)) in md
         .regular_residuals
         .iter()
@@ -339,12 +340,12 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         .enumerate()
     {
         s.equation(
-            &format!("ODE {} at the C₁ branch", k + 1),
+            &format!("ODE {} at (U₁, V₁, W₁)", k + 1),
             &format!("\\text{{ODE}}_{}[C_1]", k + 1),
             a.clone(),
         );
         s.equation(
-            &format!("ODE {} at the C₂ branch", k + 1),
+            &format!("ODE {} at (U₂, V₂, W₂)", k + 1),
             &format!("\\text{{ODE}}_{}[C_2]", k + 1),
             b.clone(),
         );
@@ -353,23 +354,18 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         .equation("V", "V", Expr::theta(md.regular.v.clone()))
         .equation("W", "W", Expr::theta(md.regular.w.clone()));
     let rim = md.rim_values();
-    s.equation(
-        "U(π/2), V(π/2), W(π/2)",
-        "U, V, W\\ (\\theta = \\pi/2)",
-        Expr::rational(rim[0].clone()),
-    );
     s.relation(
-        ("", ""),
-        "",
+        ("(U, V, W) at θ = π/2", "(U, V, W)|_{\\theta=\\pi/2}"),
+        "=",
         (
             format!(
-                "(U, V, W) at the rim = ({}, {}, {})",
+                "({}, {}, {})",
                 hrg_algebra::rational::text(&rim[0]),
                 hrg_algebra::rational::text(&rim[1]),
                 hrg_algebra::rational::text(&rim[2])
             ),
             format!(
-                "(U, V, W)|_{{\\pi/2}} = ({}, {}, {})",
+                "({}, {}, {})",
                 hrg_algebra::rational::latex(&rim[0]),
                 hrg_algebra::rational::latex(&rim[1]),
                 hrg_algebra::rational::latex(&rim[2])
@@ -652,15 +648,15 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         "paper §3.8 (Tables 1-4 are not available; physics brief §7 for the default)",
         &format!(
             "Every coefficient evaluated for R = {} m, h = {} m, E = {} Pa, ν = {}, ρ = {} kg/m³, θ₀ = {}°, n = {}{}. The θ-integrals come from the quadrature route; the modal coordinates are normalised by U(π/2) = 1.",
-            num(r.radius),
-            num(r.thickness),
-            num(r.youngs_modulus),
-            num(r.poisson_ratio),
-            num(r.density),
-            num(r.pole_angle_deg),
+            input(r.radius),
+            input(r.thickness),
+            input(r.youngs_modulus),
+            input(r.poisson_ratio),
+            input(r.density),
+            input(r.pole_angle_deg),
             n,
             match r.quality_factor {
-                Some(q) => format!(", Q = {}", num(q)),
+                Some(q) => format!(", Q = {}", input(q)),
                 None => ", no damping".into(),
             }
         ),
@@ -799,12 +795,8 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
     }
 }
 
-fn th(f: &hrg_algebra::ThetaFn) -> String {
-    arender::expr(&Expr::theta(f.clone()), Style::Text)
-}
-
-fn thl(f: &hrg_algebra::ThetaFn) -> String {
-    arender::expr(&Expr::theta(f.clone()), Style::Latex)
+fn sub(k: usize) -> &'static str {
+    ["₀", "₁", "₂", "₃"][k.min(3)]
 }
 
 /// The numerical value of an exact fraction of constants (`π`, `ln 2`).

@@ -173,6 +173,11 @@ impl Expr {
         self.terms.is_empty()
     }
 
+    /// `true` for the empty sum (zero).
+    pub fn is_empty(&self) -> bool {
+        self.terms.is_empty()
+    }
+
     /// `Some(c)` when the expression is the rational constant `c`.
     pub fn as_rational(&self) -> Option<Q> {
         match self.terms.len() {
@@ -414,7 +419,7 @@ impl Mul for &Expr {
             for ((m2, h2), c2) in &rhs.terms {
                 let c = c1 * c2;
                 let m = m1.mul(m2);
-                for (w, h) in h1.mul(*h2) {
+                for (w, h) in h1.times(*h2) {
                     out.add_term(c.scale(&w), h, m.clone());
                 }
             }
@@ -467,6 +472,31 @@ pub fn one() -> Expr {
     Expr::rational(Q::one())
 }
 
+impl Expr {
+    /// Keeps the terms for which `keep(monomial, harmonic)` is true (e.g. to neglect `Ω²`).
+    pub fn filter(&self, keep: impl Fn(&Monomial, Harmonic) -> bool) -> Expr {
+        Expr {
+            terms: self
+                .terms
+                .iter()
+                .filter(|((m, h), _)| keep(m, *h))
+                .map(|(k, c)| (k.clone(), c.clone()))
+                .collect(),
+        }
+    }
+
+    /// Multiplies by a monomial (negative exponents allowed).
+    pub fn times_monomial(&self, m: &Monomial) -> Expr {
+        Expr {
+            terms: self
+                .terms
+                .iter()
+                .map(|((mm, h), c)| ((mm.mul(m), *h), c.clone()))
+                .collect(),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -492,30 +522,5 @@ mod tests {
         assert_eq!((&c2 * &c2).integrate_phi(), pi.clone());
         assert_eq!((&s2 * &s2).integrate_phi(), pi);
         assert!((&c2 * &s2).integrate_phi().is_zero());
-    }
-}
-
-impl Expr {
-    /// Keeps the terms for which `keep(monomial, harmonic)` is true (e.g. to neglect `Ω²`).
-    pub fn filter(&self, keep: impl Fn(&Monomial, Harmonic) -> bool) -> Expr {
-        Expr {
-            terms: self
-                .terms
-                .iter()
-                .filter(|((m, h), _)| keep(m, *h))
-                .map(|(k, c)| (k.clone(), c.clone()))
-                .collect(),
-        }
-    }
-
-    /// Multiplies by a monomial (negative exponents allowed).
-    pub fn times_monomial(&self, m: &Monomial) -> Expr {
-        Expr {
-            terms: self
-                .terms
-                .iter()
-                .map(|((mm, h), c)| ((mm.mul(m), *h), c.clone()))
-                .collect(),
-        }
     }
 }

@@ -35,7 +35,7 @@ impl Harmonic {
     }
 
     /// Product as a sum of harmonics with rational weights (one or two terms; `sin 0` dropped).
-    pub fn mul(self, other: Harmonic) -> Vec<(Q, Harmonic)> {
+    pub fn times(self, other: Harmonic) -> Vec<(Q, Harmonic)> {
         use Harmonic::*;
         if self.is_one() {
             return vec![(qi(1), other)];
@@ -122,7 +122,7 @@ mod tests {
                 for phi in [0.3_f64, 1.7, 4.1] {
                     let lhs = a.eval(phi) * b.eval(phi);
                     let rhs: f64 = a
-                        .mul(b)
+                        .times(b)
                         .iter()
                         .map(|(c, h)| crate::rational::to_f64(c) * h.eval(phi))
                         .sum();

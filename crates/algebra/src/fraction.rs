@@ -73,7 +73,13 @@ impl Fraction {
         }
         match style {
             Style::Text => {
-                let wrap = |s: String, e: &Expr| if e.len() > 1 { format!("({s})") } else { s };
+                let wrap = |s: String, e: &Expr| {
+                    if e.len() > 1 || s.contains('/') {
+                        format!("({s})")
+                    } else {
+                        s
+                    }
+                };
                 format!("{} / {}", wrap(n, &self.num), wrap(d, &self.den))
             }
             Style::Latex => format!("\\frac{{{n}}}{{{d}}}"),

@@ -41,7 +41,7 @@ impl Antiderivative {
     pub fn derivative(&self) -> ThetaFn {
         let mut d = self.rational.d_theta();
         d = &d + &ThetaFn::csc().scale(&self.ln_t);
-        d = &d + &ThetaFn::t().scale(&(&self.ln_one_plus_t2 * qi(2)));
+        d = &d + &ThetaFn::t().scale(&self.ln_one_plus_t2);
         &d + &ThetaFn::constant(&self.arctan_t * q(1, 2))
     }
 

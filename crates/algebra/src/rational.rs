@@ -23,10 +23,10 @@ pub fn qi(n: i64) -> Q {
 
 /// The nearest `f64` of an exact rational (correct for the sizes met in the derivation).
 pub fn to_f64(x: &Q) -> f64 {
-    if let Some(v) = x.to_f64() {
-        if v.is_finite() {
-            return v;
-        }
+    if let Some(v) = x.to_f64()
+        && v.is_finite()
+    {
+        return v;
     }
     // Very large numerator and denominator: scale both down before dividing.
     let n = x.numer().to_f64().unwrap_or(f64::NAN);

@@ -72,14 +72,14 @@ fn factor_sin(mut t: TrigForm) -> TrigForm {
             t.s += 1;
             continue;
         }
-        if t.q.is_zero() && !t.p.is_zero() {
-            if let Some((quo, rem)) = t.p.div_rem(&one_minus_c2) {
-                if rem.is_zero() {
-                    t.p = quo;
-                    t.s += 2;
-                    continue;
-                }
-            }
+        if t.q.is_zero()
+            && !t.p.is_zero()
+            && let Some((quo, rem)) = t.p.div_rem(&one_minus_c2)
+            && rem.is_zero()
+        {
+            t.p = quo;
+            t.s += 2;
+            continue;
         }
         break;
     }

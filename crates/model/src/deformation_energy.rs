@@ -8,8 +8,10 @@
 //! `z ∈ [-h/2, h/2]` splits into a membrane part with `C = Ē h` and a bending-torsion part with
 //! `D = Ē h³/12`:
 //! `Π = ½∫∫ C[ε_α² + ε_β² + 2ν ε_α ε_β + (1-ν)/2 γ²] A B dα dβ
-//!    + ½∫∫ D[κ1² + κ2² + 2ν κ1 κ2 + 2(1-ν) χ²] A B dα dβ`.
+//! + ½∫∫ D[κ1² + κ2² + 2ν κ1 κ2 + 2(1-ν) χ²] A B dα dβ`.
+//!
 //! Under the inextensional hypothesis (ε_α = ε_β = γ = 0) only the second integral remains.
+//!
 //! Reference: Novozhilov §6; Soedel §2.8 (with the tensor twist, physics brief §2).
 
 use crate::error::ModelError;

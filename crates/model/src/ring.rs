@@ -32,11 +32,11 @@ pub struct RingModel {
 
 fn at_rim(e: &Expr) -> Result<Expr, ModelError> {
     let one = qi(1);
-    Ok(e.try_map_theta(|c: &ThetaFn| -> Result<Expr, ModelError> {
+    e.try_map_theta(|c: &ThetaFn| -> Result<Expr, ModelError> {
         Ok(Expr::rational(c.eval_t_exact(&one).ok_or_else(|| {
             ModelError::Structure("pole at the rim".into())
         })?))
-    })?)
+    })
 }
 
 /// Derives the ring model for mode `n`.

@@ -74,10 +74,10 @@ impl Displacement {
     /// is an error.
     pub fn substitute_into(&self, e: &Expr) -> Result<Expr, AlgebraError> {
         for s in e.symbols() {
-            if let Symbol::Field { name, .. } = &s {
-                if self.field(name).is_none() {
-                    return Err(AlgebraError::MissingField { field: s.text() });
-                }
+            if let Symbol::Field { name, .. } = &s
+                && self.field(name).is_none()
+            {
+                return Err(AlgebraError::MissingField { field: s.text() });
             }
         }
         e.substitute(&|s| match s {

@@ -1,0 +1,127 @@
+//! The command line: JSON keys and values, bad input (exit status 2, one line naming the
+//! option and its range, nothing on standard output).
+
+use std::process::Command;
+
+fn hrg(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_hrg"))
+        .args(args)
+        .output()
+        .expect("run hrg");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+#[test]
+fn frequency_json_has_the_documented_keys() {
+    let (code, out, _) = hrg(&["frequency", "--json"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    for key in [
+        "natural_frequency_hz",
+        "precession_factor",
+        "modal_mass_kg",
+        "modal_stiffness_n_per_m",
+        "gyroscopic_coefficient_kg",
+        "centrifugal_coefficient",
+        "mode",
+        "pole_angle_deg",
+        "integrals",
+    ] {
+        assert!(v.get(key).is_some(), "missing {key}");
+    }
+    assert!((v["precession_factor"].as_f64().unwrap() - 0.2769909619616804).abs() < 1e-15);
+    assert_eq!(v["mode"].as_u64(), Some(2));
+    for name in ["I_m", "I_g", "I_c", "I_k"] {
+        assert!(v["integrals"][name]["value"].is_f64(), "{name}");
+    }
+    assert_eq!(
+        v["integrals"]["I_m"]["exact"].as_str(),
+        Some("20 ln 2 - 37/3")
+    );
+}
+
+#[test]
+fn options_override_the_default_and_the_file() {
+    let dir = std::env::temp_dir().join(format!("hrg-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("r.toml");
+    std::fs::write(&file, "mode = 3\nradius = 0.03\n").unwrap();
+    let (code, out, _) = hrg(&[
+        "frequency",
+        "--json",
+        "--resonator",
+        file.to_str().unwrap(),
+        "--radius",
+        "0.015",
+    ]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["mode"].as_u64(), Some(3));
+    assert_eq!(v["resonator"]["radius"].as_f64(), Some(0.015));
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn bad_values_exit_2_with_one_line_naming_the_option() {
+    for (args, needle) in [
+        (
+            vec!["frequency", "--poisson-ratio", "0.7"],
+            "--poisson-ratio",
+        ),
+        (
+            vec!["frequency", "--poisson-ratio", "-1"],
+            "--poisson-ratio",
+        ),
+        (vec!["frequency", "--thickness", "-0.001"], "--thickness"),
+        (
+            vec!["frequency", "--pole-angle-deg", "90"],
+            "--pole-angle-deg",
+        ),
+        (vec!["frequency", "--mode", "1"], "--mode"),
+        (vec!["frequency", "--mode", "-3"], "--mode"),
+        (vec!["frequency", "--radius", "NaN"], "--radius"),
+        (vec!["derive", "--density", "0"], "--density"),
+        (vec!["--youngs-modulus", "inf"], "--youngs-modulus"),
+    ] {
+        let (code, out, err) = hrg(&args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(out.is_empty(), "{args:?} printed {out}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+        assert!(
+            err.contains(needle) && err.contains("allowed range"),
+            "{args:?}: {err}"
+        );
+    }
+}
+
+#[test]
+fn unknown_key_in_a_resonator_file_is_an_error() {
+    let dir = std::env::temp_dir().join(format!("hrg-cli-key-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("bad.toml");
+    std::fs::write(&file, "radius = 0.015\nthicknes = 0.001\n").unwrap();
+    let (code, out, err) = hrg(&["frequency", "--resonator", file.to_str().unwrap()]);
+    assert_eq!(code, 2);
+    assert!(out.is_empty());
+    assert!(err.contains("thicknes"), "{err}");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn the_main_job_ends_with_f0_and_k() {
+    let (code, out, _) = hrg(&[]);
+    assert_eq!(code, 0);
+    assert!(out.contains("Step 10."));
+    assert!(out.contains("f₀ = 5840.831127 Hz"), "f0 line missing");
+    assert!(out.contains("(48 ln 2 - 32) / (60 ln 2 - 37)"));
+    let (code, md, _) = hrg(&["derive", "--format", "markdown"]);
+    assert_eq!(code, 0);
+    assert!(md.contains("$$") && md.contains("\\frac"));
+    let (code, tex, _) = hrg(&["derive", "--format", "latex", "--mode", "3"]);
+    assert_eq!(code, 0);
+    assert!(tex.contains("\\section*") && tex.contains("n = 3"));
+}

@@ -1,0 +1,10 @@
+//! The integration-test crate of `hrg`: cross-crate checks against the anchors of the physics
+//! brief, the independent reference data in `tests/reference/`, limits, scaling laws, a
+//! time-domain integration, the command line, and the snapshots of every derivation step.
+
+mod anchors;
+mod cli;
+mod reference;
+mod scaling;
+mod snapshots;
+mod time_domain;
