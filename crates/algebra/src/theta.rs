@@ -284,6 +284,13 @@ impl Neg for ThetaFn {
     }
 }
 
+/// A theta-function is an integrand of the quadrature crate: `f(θ)` through `t = tan(θ/2)`.
+impl hrg_quadrature::Integrand for ThetaFn {
+    fn value(&self, theta: f64) -> f64 {
+        self.eval(theta)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

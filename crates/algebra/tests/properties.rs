@@ -117,7 +117,7 @@ fn exact_integral_agrees_with_quadrature() {
             Ok(e) => value(&e, pole).unwrap(),
             Err(e) => panic!("{e}"),
         };
-        let quad = quad_theta(&|th: f64| f.eval(th), pole.radians(), &opts).unwrap();
+        let quad = quad_theta(&f, pole.radians(), &opts).unwrap();
         let scale = exact.abs().max(1e-3);
         assert!(
             (exact - quad.value).abs() <= 1e-13 * scale.max(quad.value.abs()),

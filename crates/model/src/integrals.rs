@@ -32,8 +32,8 @@ impl NamedIntegral {
     ) -> Result<Self, ModelError> {
         let exact = integrate_theta(&integrand, pole)?;
         let exact_value = value(&exact, pole)?;
-        let f = |th: f64| integrand.eval(th);
-        let quadrature = hrg_quadrature::integrate_theta(&f, pole.radians(), &Options::default())?;
+        let quadrature =
+            hrg_quadrature::integrate_theta(&integrand, pole.radians(), &Options::default())?;
         Ok(NamedIntegral {
             name,
             meaning: meaning.into(),

@@ -1,0 +1,60 @@
+//! Benchmarks of the ideal-resonator derivation (release build, `cargo bench --bench derivation`).
+//!
+//! - the whole derivation from the general Kirchhoff-Love strains to `f0` and `K`
+//!   (target: under 50 ms on the 2-core reference machine);
+//! - the re-evaluation of `f0` (and every coefficient) for a new material at fixed `n`, `θ0`
+//!   (target: under 1 µs).
+//!
+//! Reports the median and the minimum over repeated runs.
+
+use hrg_model::{Resonator, derive};
+use std::hint::black_box;
+use std::time::{Duration, Instant};
+
+fn measure<F: FnMut()>(name: &str, batch: usize, rounds: usize, mut f: F) -> Duration {
+    let mut samples = Vec::with_capacity(rounds);
+    for _ in 0..rounds {
+        let t = Instant::now();
+        for _ in 0..batch {
+            f();
+        }
+        samples.push(t.elapsed() / batch as u32);
+    }
+    samples.sort();
+    let median = samples[rounds / 2];
+    println!(
+        "{name:<52} median {:>12?}   min {:>12?}   ({rounds} rounds x {batch})",
+        median, samples[0]
+    );
+    median
+}
+
+fn main() {
+    println!("hrg benchmarks (release)");
+    for (n, pole) in [(2, 0.0), (3, 20.0), (6, 0.0)] {
+        measure(
+            &format!("full derivation, n = {n}, θ0 = {pole}°"),
+            1,
+            30,
+            || {
+                let d = derive(black_box(n), black_box(pole)).unwrap();
+                black_box(d.coefficients().evaluate(&Resonator::default()));
+            },
+        );
+    }
+    let d = derive(2, 0.0).unwrap();
+    let c = d.coefficients();
+    let mut r = Resonator::default();
+    let mut k = 0u64;
+    measure(
+        "re-evaluate f0, K, m, k, G, c for a new material",
+        100_000,
+        50,
+        || {
+            k = k.wrapping_add(1);
+            r.youngs_modulus = 70e9 + (k % 1000) as f64 * 1e7;
+            r.density = 2200.0 + (k % 7) as f64;
+            black_box(c.evaluate(black_box(&r)).natural_frequency_hz);
+        },
+    );
+}
