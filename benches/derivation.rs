@@ -57,4 +57,73 @@ fn main() {
             black_box(c.evaluate(black_box(&r)).natural_frequency_hz);
         },
     );
+
+    // Paper §4: the split for a new set of harmonics at fixed n, θ0 (target: under 1 µs).
+    measure(
+        "imperfect derivation (§4), n = 2, θ0 = 0°",
+        1,
+        10,
+        || {
+            black_box(hrg_model::derive_imperfect(2, 0.0).unwrap());
+        },
+    );
+    let model = hrg_model::derive_imperfect(2, 0.0).unwrap().split_model(&d);
+    let r = Resonator::default();
+    let mut k = 0u64;
+    let mut hs = [
+        hrg_model::density::DensityHarmonic {
+            order: 0,
+            amplitude: 0.0,
+            phase_deg: 0.0,
+        },
+        hrg_model::density::DensityHarmonic {
+            order: 2,
+            amplitude: 0.0,
+            phase_deg: 0.0,
+        },
+        hrg_model::density::DensityHarmonic {
+            order: 4,
+            amplitude: 0.0,
+            phase_deg: 0.0,
+        },
+    ];
+    measure(
+        "split for a new set of harmonics (k = 0, 2, 4)",
+        100_000,
+        50,
+        || {
+            k = k.wrapping_add(1);
+            let x = (k % 997) as f64 * 1e-6;
+            hs[0].amplitude = x;
+            hs[1].amplitude = 2.0 * x;
+            hs[2].amplitude = x;
+            hs[2].phase_deg = (k % 90) as f64;
+            black_box(
+                model
+                    .split(black_box(&r), black_box(&hs), &[])
+                    .unwrap()
+                    .frequency_split_hz,
+            );
+        },
+    );
+    let cfg = hrg_model::montecarlo::Config {
+        samples: 1_000_000,
+        max_amplitude: 1e-3,
+        kmax: 6,
+        seed: 1,
+        bins: 30,
+        threads: 0,
+    };
+    measure(
+        "Monte Carlo, 1 000 000 resonators, k = 0..6, all cores",
+        1,
+        5,
+        || {
+            black_box(hrg_model::montecarlo::run(&model, &r, &cfg));
+        },
+    );
+    let one = hrg_model::montecarlo::Config { threads: 1, ..cfg };
+    measure("Monte Carlo, 1 000 000 resonators, 1 thread", 1, 3, || {
+        black_box(hrg_model::montecarlo::run(&model, &r, &one));
+    });
 }

@@ -1,7 +1,10 @@
 //! Argument parsing and the commands.
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
+use hrg_derivations::section4::Imperfections;
 use hrg_derivations::{Format, render};
+use hrg_model::density::DensityHarmonic;
+use hrg_model::frequency_split::PointMass;
 use hrg_model::{ModelError, Resonator};
 use std::fmt;
 use std::path::PathBuf;
@@ -31,9 +34,54 @@ pub enum Command {
         /// Resonator.
         #[command(flatten)]
         resonator: ResonatorArgs,
+        /// Imperfections (when given, the steps of paper §4 follow those of §3).
+        #[command(flatten)]
+        imperfections: ImperfectionArgs,
         /// Output format.
         #[arg(long, value_enum, default_value_t = FormatArg::Text)]
         format: FormatArg,
+    },
+    /// The frequency split of a resonator with mass non-uniformity and point masses.
+    Split {
+        /// Resonator.
+        #[command(flatten)]
+        resonator: ResonatorArgs,
+        /// Imperfections.
+        #[command(flatten)]
+        imperfections: ImperfectionArgs,
+        /// Print one JSON object.
+        #[arg(long)]
+        json: bool,
+    },
+    /// Monte Carlo study of the split over random density harmonics.
+    Montecarlo {
+        /// Resonator.
+        #[command(flatten)]
+        resonator: ResonatorArgs,
+        /// Number of resonators.
+        #[arg(long, default_value_t = 1_000_000)]
+        samples: usize,
+        /// Harmonic amplitudes are uniform in [0, MAX_AMPLITUDE].
+        #[arg(long, default_value_t = 1e-3)]
+        max_amplitude: f64,
+        /// Highest harmonic order drawn (default 2n + 2).
+        #[arg(long)]
+        harmonics: Option<u32>,
+        /// Seed of the random generator.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Histogram bins.
+        #[arg(long, default_value_t = 30)]
+        bins: usize,
+        /// Threads (0: all cores).
+        #[arg(long, default_value_t = 0)]
+        threads: usize,
+        /// Also write the histogram as CSV to this file.
+        #[arg(long, value_name = "FILE")]
+        csv: Option<PathBuf>,
+        /// Print one JSON object instead of the histogram.
+        #[arg(long)]
+        json: bool,
     },
     /// The ideal resonator's results: f₀, K and the coefficients.
     Frequency {
@@ -94,6 +142,91 @@ pub struct ResonatorArgs {
     pub quality_factor: Option<f64>,
 }
 
+/// Imperfections of the resonator (repeatable options).
+#[derive(Args, Debug, Clone, Default)]
+pub struct ImperfectionArgs {
+    /// A density harmonic ε_k cos k(φ - φ_k): order k >= 0, relative amplitude |ε_k| < 1,
+    /// phase φ_k in degrees (default 0). Repeatable.
+    #[arg(
+        long = "mass-harmonic",
+        value_name = "K,AMP[,PHASE_DEG]",
+        allow_hyphen_values = true
+    )]
+    pub mass_harmonic: Vec<String>,
+    /// A point mass added (KG > 0) or removed (KG < 0) at (θ, φ) in degrees. Repeatable.
+    #[arg(
+        long = "point-mass",
+        value_name = "KG,THETA_DEG,PHI_DEG",
+        allow_hyphen_values = true
+    )]
+    pub point_mass: Vec<String>,
+    /// Case rate Ω, rad/s (for the eigenvalues with rotation).
+    #[arg(long, value_name = "RAD_PER_S", allow_negative_numbers = true)]
+    pub rate: Option<f64>,
+}
+
+fn numbers(
+    option: &str,
+    text: &str,
+    min: usize,
+    max: usize,
+    form: &str,
+) -> Result<Vec<f64>, CliError> {
+    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    if parts.len() < min || parts.len() > max {
+        return Err(input_error(format!(
+            "invalid {option} {text}: expected {form}"
+        )));
+    }
+    parts
+        .iter()
+        .map(|p| {
+            p.parse::<f64>().map_err(|_| {
+                input_error(format!(
+                    "invalid {option} {text}: '{p}' is not a number (expected {form})"
+                ))
+            })
+        })
+        .collect()
+}
+
+impl ImperfectionArgs {
+    /// Parses and validates the imperfections for a resonator.
+    pub fn resolve(&self, r: &Resonator) -> Result<Imperfections, CliError> {
+        let mut harmonics = Vec::new();
+        for h in &self.mass_harmonic {
+            let v = numbers("--mass-harmonic", h, 2, 3, "K,AMP[,PHASE_DEG]")?;
+            let k = v[0];
+            if !(k.is_finite() && k >= 0.0 && k.fract() == 0.0 && k <= 1000.0) {
+                return Err(input_error(format!(
+                    "invalid --mass-harmonic {h}: allowed range is an integer harmonic index 0 <= k <= 1000"
+                )));
+            }
+            harmonics.push(DensityHarmonic {
+                order: k as u32,
+                amplitude: v[1],
+                phase_deg: v.get(2).copied().unwrap_or(0.0),
+            });
+        }
+        let mut point_masses = Vec::new();
+        for p in &self.point_mass {
+            let v = numbers("--point-mass", p, 3, 3, "KG,THETA_DEG,PHI_DEG")?;
+            point_masses.push(PointMass {
+                mass_kg: v[0],
+                theta_deg: v[1],
+                phi_deg: v[2],
+            });
+        }
+        let imp = Imperfections {
+            harmonics,
+            point_masses,
+            rate: self.rate.unwrap_or(0.0),
+        };
+        imp.validate(r).map_err(CliError::from)?;
+        Ok(imp)
+    }
+}
+
 /// A command-line error: the message is one line; the exit status is 2 for bad input.
 #[derive(Debug)]
 pub struct CliError {
@@ -136,7 +269,8 @@ impl From<ModelError> for CliError {
     }
 }
 
-fn input_error(message: String) -> CliError {
+/// A bad-input error (exit status 2).
+pub fn input_error(message: String) -> CliError {
     CliError { message, status: 2 }
 }
 
@@ -198,10 +332,49 @@ fn format_of(f: FormatArg) -> Format {
 /// before the whole result exists, so an error leaves no partial output).
 pub fn run(cli: &Cli) -> Result<String, CliError> {
     match &cli.command {
-        None => derive(&cli.resonator, FormatArg::Text),
-        Some(Command::Derive { resonator, format }) => {
+        None => derive(
+            &cli.resonator,
+            &ImperfectionArgs::default(),
+            FormatArg::Text,
+        ),
+        Some(Command::Derive {
+            resonator,
+            imperfections,
+            format,
+        }) => {
             let merged = merge(&cli.resonator, resonator);
-            derive(&merged, *format)
+            derive(&merged, imperfections, *format)
+        }
+        Some(Command::Split {
+            resonator,
+            imperfections,
+            json,
+        }) => {
+            let merged = merge(&cli.resonator, resonator);
+            crate::split::split(&merged.resolve()?, imperfections, *json)
+        }
+        Some(Command::Montecarlo {
+            resonator,
+            samples,
+            max_amplitude,
+            harmonics,
+            seed,
+            bins,
+            threads,
+            csv,
+            json,
+        }) => {
+            let merged = merge(&cli.resonator, resonator);
+            let r = merged.resolve()?;
+            let cfg = hrg_model::montecarlo::Config {
+                samples: *samples,
+                max_amplitude: *max_amplitude,
+                kmax: harmonics.unwrap_or(2 * r.mode + 2),
+                seed: *seed,
+                bins: *bins,
+                threads: *threads,
+            };
+            crate::split::montecarlo(&r, &cfg, csv.as_deref(), *json)
         }
         Some(Command::Frequency { resonator, json }) => {
             let merged = merge(&cli.resonator, resonator);
@@ -224,10 +397,21 @@ fn merge(a: &ResonatorArgs, b: &ResonatorArgs) -> ResonatorArgs {
     }
 }
 
-fn derive(args: &ResonatorArgs, format: FormatArg) -> Result<String, CliError> {
+fn derive(
+    args: &ResonatorArgs,
+    imp: &ImperfectionArgs,
+    format: FormatArg,
+) -> Result<String, CliError> {
     let r = args.resolve()?;
+    let imp = imp.resolve(&r)?;
     let d = hrg_derivations::section3::ideal(&r)?;
-    Ok(render::derivation(&d, format_of(format)))
+    let mut out = render::derivation(&d, format_of(format));
+    if !imp.is_empty() {
+        let d4 = hrg_derivations::section4::imperfect(&r, &imp)?;
+        out.push('\n');
+        out.push_str(&render::derivation(&d4, format_of(format)));
+    }
+    Ok(out)
 }
 
 fn frequency(args: &ResonatorArgs, json: bool) -> Result<String, CliError> {

@@ -125,3 +125,114 @@ fn the_main_job_ends_with_f0_and_k() {
     assert_eq!(code, 0);
     assert!(tex.contains("\\section*") && tex.contains("n = 3"));
 }
+
+#[test]
+fn split_json_has_the_documented_keys() {
+    let (code, out, err) = hrg(&["split", "--mass-harmonic", "4,1e-3,10", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    for key in [
+        "frequencies_hz",
+        "frequency_split_hz",
+        "first_order_split_hz",
+        "low_frequency_axis_deg",
+        "mass_matrix",
+        "eigenvalues",
+    ] {
+        assert!(v.get(key).is_some(), "missing {key}");
+    }
+    let f = v["frequencies_hz"].as_array().unwrap();
+    assert!(f[0].as_f64().unwrap() < f[1].as_f64().unwrap());
+    assert!((v["low_frequency_axis_deg"].as_f64().unwrap() - 10.0).abs() < 1e-9);
+    assert_eq!(v["eigenvalues"].as_array().unwrap().len(), 4);
+    let split = v["frequency_split_hz"].as_f64().unwrap();
+    let first = v["first_order_split_hz"].as_f64().unwrap();
+    assert!(((split - first) / first).abs() < 1e-6);
+}
+
+#[test]
+fn split_bad_values_exit_2() {
+    for (args, needle) in [
+        (vec!["split", "--mass-harmonic", "4,1.0"], "mass-harmonic"),
+        (vec!["split", "--mass-harmonic", "-1,0.1"], "harmonic index"),
+        (vec!["split", "--mass-harmonic", "4"], "K,AMP"),
+        (vec!["split", "--mass-harmonic", "4,x"], "not a number"),
+        (vec!["split", "--point-mass", "1e-6,100,0"], "point-mass"),
+        (
+            vec![
+                "split",
+                "--point-mass",
+                "1e-6,10,0",
+                "--pole-angle-deg",
+                "20",
+            ],
+            "point-mass",
+        ),
+        (
+            vec!["split", "--point-mass", "-1,90,0"],
+            "positive definite",
+        ),
+        (vec!["split", "--density", "-5"], "--density"),
+        (
+            vec!["montecarlo", "--max-amplitude", "0.5"],
+            "--max-amplitude",
+        ),
+        (vec!["montecarlo", "--samples", "0"], "--samples"),
+    ] {
+        let (code, out, err) = hrg(&args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(out.is_empty());
+        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn derive_gains_the_split_steps_with_imperfections() {
+    let (code, out, _) = hrg(&["derive", "--mass-harmonic", "4,1e-3"]);
+    assert_eq!(code, 0);
+    assert!(
+        out.contains("[3.9-ring-comparison]") && out.contains("[4.5-fig8-split-against-amplitude]")
+    );
+    let (_, plain, _) = hrg(&["derive"]);
+    assert!(!plain.contains("[4.1-density-harmonics]"));
+}
+
+#[test]
+fn montecarlo_writes_a_histogram_and_csv() {
+    let dir = std::env::temp_dir().join(format!("hrg-mc-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let csv = dir.join("hist.csv");
+    let (code, out, err) = hrg(&[
+        "montecarlo",
+        "--samples",
+        "20000",
+        "--bins",
+        "8",
+        "--csv",
+        csv.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("█") && out.contains("median"));
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines[0], "bin_low_hz,bin_high_hz,count");
+    assert_eq!(lines.len(), 9);
+    let total: usize = lines[1..]
+        .iter()
+        .map(|l| l.rsplit(',').next().unwrap().parse::<usize>().unwrap())
+        .sum();
+    assert_eq!(total, 20000);
+    // a bad value leaves no file behind
+    let bad = dir.join("bad.csv");
+    let (code, _, _) = hrg(&[
+        "montecarlo",
+        "--samples",
+        "0",
+        "--csv",
+        bad.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 2);
+    assert!(!bad.exists());
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -7,4 +7,5 @@ mod cli;
 mod reference;
 mod scaling;
 mod snapshots;
+mod split;
 mod time_domain;

@@ -25,3 +25,52 @@ fn ideal_resonator_files() {
         snapshot_steps(&r);
     });
 }
+
+fn snapshot_imperfect(tag: &str, r: &Resonator, imp: &hrg_derivations::section4::Imperfections) {
+    let d = hrg_derivations::section4::imperfect(r, imp).unwrap();
+    for (i, s) in d.steps.iter().enumerate() {
+        insta::assert_snapshot!(
+            format!("split_{tag}_{:02}_{}", i + 1, s.id),
+            step_text(s, i + 1)
+        );
+    }
+}
+
+#[test]
+fn split_default_with_a_4th_harmonic() {
+    use hrg_model::density::DensityHarmonic;
+    let imp = hrg_derivations::section4::Imperfections {
+        harmonics: vec![DensityHarmonic {
+            order: 4,
+            amplitude: 1e-3,
+            phase_deg: 10.0,
+        }],
+        point_masses: vec![],
+        rate: 10.0,
+    };
+    snapshot_imperfect("default_eps4", &Resonator::default(), &imp);
+}
+
+#[test]
+fn split_n3_with_a_6th_harmonic_and_a_point_mass() {
+    use hrg_model::density::DensityHarmonic;
+    use hrg_model::frequency_split::PointMass;
+    let imp = hrg_derivations::section4::Imperfections {
+        harmonics: vec![DensityHarmonic {
+            order: 6,
+            amplitude: 1e-3,
+            phase_deg: 0.0,
+        }],
+        point_masses: vec![PointMass {
+            mass_kg: 1e-7,
+            theta_deg: 90.0,
+            phi_deg: 20.0,
+        }],
+        rate: 0.0,
+    };
+    let r = Resonator {
+        mode: 3,
+        ..Resonator::default()
+    };
+    snapshot_imperfect("n3_eps6", &r, &imp);
+}

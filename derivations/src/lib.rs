@@ -13,6 +13,7 @@
 
 pub mod render;
 pub mod section3;
+pub mod section4;
 pub mod step;
 
 pub use render::Format;

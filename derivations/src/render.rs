@@ -34,7 +34,12 @@ pub fn float(x: f64, digits: usize) -> String {
     if !x.is_finite() {
         return format!("{x}");
     }
-    let e = x.abs().log10().floor() as i32;
+    let mut e = x.abs().log10().floor() as i32;
+    // Rounding may carry into a new leading digit (9.9999999999 -> 10.00000000).
+    let rounded: f64 = format!("{:.*e}", digits - 1, x).parse().unwrap_or(x);
+    if rounded.abs() >= 10f64.powi(e + 1) {
+        e += 1;
+    }
     if (-4..9).contains(&e) {
         let decimals = (digits as i32 - 1 - e).max(0) as usize;
         let s = format!("{x:.decimals$}");
@@ -337,6 +342,55 @@ fn number_line(n: &crate::step::Number) -> String {
     format!("    {} = {}{unit}{note}", n.label.text, num(n.value))
 }
 
+fn table_text(t: &crate::step::Table) -> String {
+    let cells: Vec<Vec<String>> = t
+        .rows
+        .iter()
+        .map(|r| r.iter().map(|x| num(*x)).collect())
+        .collect();
+    let widths: Vec<usize> = (0..t.headers.len())
+        .map(|j| {
+            cells
+                .iter()
+                .map(|r| r.get(j).map_or(0, |c| c.chars().count()))
+                .chain(std::iter::once(t.headers[j].chars().count()))
+                .max()
+                .unwrap_or(0)
+        })
+        .collect();
+    let mut out = format!("  {}:\n", t.title);
+    let line = |v: &[String]| {
+        let parts: Vec<String> = v
+            .iter()
+            .enumerate()
+            .map(|(j, c)| format!("{c:>w$}", w = widths[j]))
+            .collect();
+        format!("    {}\n", parts.join("  "))
+    };
+    out.push_str(&line(&t.headers));
+    for r in &cells {
+        out.push_str(&line(r));
+    }
+    out
+}
+
+fn table_markdown(t: &crate::step::Table) -> String {
+    let mut out = format!(
+        "**{}**\n\n| {} |\n|{}\n",
+        t.title,
+        t.headers.join(" | "),
+        "---|".repeat(t.headers.len())
+    );
+    for r in &t.rows {
+        out.push_str(&format!(
+            "| {} |\n",
+            r.iter().map(|x| num(*x)).collect::<Vec<_>>().join(" | ")
+        ));
+    }
+    out.push('\n');
+    out
+}
+
 /// One step as plain text.
 pub fn step_text(s: &Step, index: usize) -> String {
     let mut out = String::new();
@@ -357,6 +411,10 @@ pub fn step_text(s: &Step, index: usize) -> String {
             out.push_str(&number_line(n));
             out.push('\n');
         }
+    }
+    for t in &s.tables {
+        out.push('\n');
+        out.push_str(&table_text(t));
     }
     out
 }
@@ -386,6 +444,9 @@ pub fn step_markdown(s: &Step, index: usize) -> String {
             ));
         }
         out.push('\n');
+    }
+    for t in &s.tables {
+        out.push_str(&table_markdown(t));
     }
     out
 }
@@ -468,6 +529,8 @@ mod tests {
         assert_eq!(float(0.2769909619616804, 10), "0.2769909620");
         assert_eq!(float(3203648.804771813, 10), "3203648.805");
         assert_eq!(float(7.67e10, 10), "7.670000000e10");
+        assert_eq!(float(9.99999999999, 10), "10.00000000");
+        assert_eq!(float(-9.99999999999, 10), "-10.00000000");
     }
 
     #[test]

@@ -102,6 +102,17 @@ pub struct Number {
     pub note: String,
 }
 
+/// A table of numbers (e.g. the data of a figure).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Table {
+    /// Title.
+    pub title: String,
+    /// Column headers (with units).
+    pub headers: Vec<String>,
+    /// Rows.
+    pub rows: Vec<Vec<f64>>,
+}
+
 /// One step of a derivation.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Step {
@@ -117,6 +128,8 @@ pub struct Step {
     pub equations: Vec<Equation>,
     /// The numbers for the resonator in hand.
     pub numbers: Vec<Number>,
+    /// Tables of numbers.
+    pub tables: Vec<Table>,
 }
 
 impl Step {
@@ -129,6 +142,7 @@ impl Step {
             explanation: explanation.into(),
             equations: Vec::new(),
             numbers: Vec::new(),
+            tables: Vec::new(),
         }
     }
 
@@ -224,6 +238,16 @@ impl Step {
                 text: rhs.0,
                 latex: rhs.1,
             }),
+        });
+        self
+    }
+
+    /// Adds a table.
+    pub fn table(&mut self, title: &str, headers: &[&str], rows: Vec<Vec<f64>>) -> &mut Self {
+        self.tables.push(Table {
+            title: title.into(),
+            headers: headers.iter().map(|h| h.to_string()).collect(),
+            rows,
         });
         self
     }

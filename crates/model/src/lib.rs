@@ -24,12 +24,16 @@
 
 pub mod coefficients;
 pub mod deformation_energy;
+pub mod density;
 pub mod error;
 pub mod frequency;
+pub mod frequency_split;
 pub mod geometry;
 pub mod integrals;
 pub mod kinetic_energy;
 pub mod lagrange;
+pub mod mass_nonuniformity;
+pub mod montecarlo;
 pub mod rayleigh;
 pub mod resonator;
 pub mod ring;
@@ -117,6 +121,56 @@ pub fn derive(n: u32, pole_angle_deg: f64) -> Result<IdealDerivation, ModelError
         frequency,
         ring,
     })
+}
+
+/// The derivation of the resonator with mass non-uniformity (paper §4) for a mode and a pole
+/// angle: harmonics `0 ..= 2n + 2` are carried symbolically.
+#[derive(Clone, Debug)]
+pub struct ImperfectDerivation {
+    /// Mode number.
+    pub n: u32,
+    /// The kinetic energy with the symbolic density.
+    pub kinetic: mass_nonuniformity::NonUniformKinetic,
+    /// The θ-integrals and the exact first-order law.
+    pub integrals: frequency_split::SplitIntegrals,
+    /// The kinetic energy of a unit point mass, as functions of `(θ, φ)`.
+    pub point_mass: frequency_split::PointMassForms,
+    /// `det(k I - ω² M)`.
+    pub characteristic: hrg_algebra::Expr,
+}
+
+/// Derives the imperfect resonator's steps for mode `n` and pole angle `θ0` (degrees).
+pub fn derive_imperfect(n: u32, pole_angle_deg: f64) -> Result<ImperfectDerivation, ModelError> {
+    let check = Resonator {
+        mode: n,
+        pole_angle_deg,
+        ..Resonator::default()
+    };
+    check.validate()?;
+    let pole = PoleAngle::new(pole_angle_deg.to_radians())?;
+    let g = geometry::sphere();
+    let disp = rayleigh::Profiles::rayleigh(n).displacement(n);
+    let kinetic = mass_nonuniformity::kinetic(&g, &disp, n, 2 * n + 2, pole)?;
+    let integrals = frequency_split::split_integrals(&kinetic, pole)?;
+    let point_mass = frequency_split::point_mass_forms(&g, &disp)?;
+    Ok(ImperfectDerivation {
+        n,
+        kinetic,
+        integrals,
+        point_mass,
+        characteristic: frequency_split::characteristic_polynomial(),
+    })
+}
+
+impl ImperfectDerivation {
+    /// The fast evaluator of the split, with the stiffness integral of the ideal derivation.
+    pub fn split_model(&self, ideal: &IdealDerivation) -> frequency_split::SplitModel {
+        frequency_split::SplitModel::new(
+            &self.integrals,
+            ideal.mode_energy.stiffness_integral.value(),
+            Some(self.point_mass.clone()),
+        )
+    }
 }
 
 impl IdealDerivation {

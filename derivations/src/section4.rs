@@ -1,0 +1,590 @@
+//! Paper §4: frequency split caused by mass non-uniformity, as steps.
+//!
+//! The kinetic energy is derived again with a symbolic density carrying the harmonics
+//! `0 ..= 2n + 2`; the steps show which survive, the motion and state equations, the
+//! characteristic equation, the split, the principal axes, rotation and damping, point masses
+//! and the data of the paper's Fig. 8.
+
+use crate::render::{input, num};
+use crate::step::{Derivation, Grouping, Step};
+use hrg_algebra::{Expr, Monomial, Name, Symbol, Var, q};
+use hrg_model::density::{self, DensityHarmonic};
+use hrg_model::frequency_split::{PointMass, mass_symbols, omega};
+use hrg_model::lagrange::{lagrange, matrix, omega0, quality};
+use hrg_model::{IdealDerivation, ImperfectDerivation, ModelError, Resonator};
+use std::collections::BTreeSet;
+
+/// The imperfections of a resonator.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Imperfections {
+    /// Density harmonics.
+    pub harmonics: Vec<DensityHarmonic>,
+    /// Point masses.
+    pub point_masses: Vec<PointMass>,
+    /// Case rate `Ω`, rad/s (for the step with rotation).
+    pub rate: f64,
+}
+
+impl Imperfections {
+    /// `true` when nothing is given.
+    pub fn is_empty(&self) -> bool {
+        self.harmonics.is_empty() && self.point_masses.is_empty() && self.rate == 0.0
+    }
+
+    /// Validates against a resonator.
+    pub fn validate(&self, r: &Resonator) -> Result<(), ModelError> {
+        density::check_positive(&self.harmonics)?;
+        for p in &self.point_masses {
+            p.validate(r.pole_angle_deg)?;
+        }
+        if !self.rate.is_finite() {
+            return Err(ModelError::Parameter {
+                field: "rate".into(),
+                value: self.rate.to_string(),
+                allowed: "a finite rate in rad/s".into(),
+            });
+        }
+        Ok(())
+    }
+}
+
+/// The real part of an eigenvalue in words: zero when below round-off.
+fn real_part(re: f64, im: f64) -> String {
+    if re.abs() < 1e-9 * im.abs() {
+        "real part 0 to round-off".into()
+    } else {
+        format!("real part {} 1/s", num(re))
+    }
+}
+
+fn set(s: &BTreeSet<u32>) -> String {
+    if s.is_empty() {
+        "none".into()
+    } else {
+        format!(
+            "k ∈ {{{}}}",
+            s.iter()
+                .map(|k| k.to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
+        )
+    }
+}
+
+fn sym(name: &str, latex: &str) -> Symbol {
+    Symbol::Param(Name::new(name, latex))
+}
+
+fn ex(s: &Symbol) -> Expr {
+    Expr::sym(s.clone())
+}
+
+/// Builds the steps of §4 for a validated resonator and imperfections.
+pub fn imperfect(r: &Resonator, imp: &Imperfections) -> Result<Derivation, ModelError> {
+    r.validate()?;
+    imp.validate(r)?;
+    let ideal = hrg_model::derive(r.mode, r.pole_angle_deg)?;
+    let d = hrg_model::derive_imperfect(r.mode, r.pole_angle_deg)?;
+    steps(&ideal, &d, r, imp)
+}
+
+/// The steps of §4.
+pub fn steps(
+    ideal: &IdealDerivation,
+    d: &ImperfectDerivation,
+    r: &Resonator,
+    imp: &Imperfections,
+) -> Result<Derivation, ModelError> {
+    let n = d.n;
+    let k2n = 2 * n;
+    let model = d.split_model(ideal);
+    let res = model.split(r, &imp.harmonics, &imp.point_masses)?;
+    let sys = model.system(r, &imp.harmonics, &imp.point_masses);
+    let mut steps = Vec::new();
+
+    // Step 1. Density model and kinetic energy.
+    let ke = &d.kinetic;
+    let mut s = Step::new(
+        "4.1-density-harmonics",
+        "Density harmonics and the kinetic energy",
+        "paper §4.1",
+        &format!(
+            "The density varies around the circumference, ρ(φ) = ρ₀ [1 + Σ ε_k cos k(φ - φ_k)], written with a_k = ε_k cos kφ_k and b_k = ε_k sin kφ_k for k = 0 .. {}. The kinetic energy is derived as in §3.5 with this density and integrated over φ exactly; its quadratic forms in x = (p, q) are read off, T = ½ ẋᵀ M ẋ + Ω ẋᵀ G x + ½ Ω² xᵀ C x + Ω fᵀ ẋ + Ω² gᵀ x + T_rigid, and integrated over θ exactly. Orthogonality leaves only k = 0 and k = 2n = {k2n} in the mass matrix; k = n = {n} enters only the terms linear in p, q, which Lagrange's equations turn into forcing by Ω̇ and Ω²; the Coriolis matrix is that of the uniform resonator times (1 + ε₀){}.",
+            ke.kmax,
+            if ke.coriolis_unchanged {
+                " (checked exactly)"
+            } else {
+                " (it is NOT: see G)"
+            }
+        ),
+    );
+    s.equation("ρ(φ)", "\\rho(\\varphi)", ke.density.clone());
+    let labels = [("p", "p"), ("q", "q")];
+    for (i, (a, al)) in labels.iter().enumerate() {
+        for (j, (b, bl)) in labels.iter().enumerate() {
+            if j < i {
+                continue;
+            }
+            s.eq_integrated(
+                &format!("M_{a}{b}"),
+                &format!("M_{{{al}{bl}}}"),
+                ke.integrated.mass[i][j].clone(),
+            );
+        }
+    }
+    s.eq_integrated("G_pq", "G_{pq}", ke.integrated.gyroscopic[0][1].clone())
+        .eq_integrated("G_qp", "G_{qp}", ke.integrated.gyroscopic[1][0].clone())
+        .eq_integrated(
+            "G_pp + G_qq",
+            "G_{pp} + G_{qq}",
+            &ke.integrated.gyroscopic[0][0] + &ke.integrated.gyroscopic[1][1],
+        );
+    for (i, (a, al)) in labels.iter().enumerate() {
+        for (j, (b, bl)) in labels.iter().enumerate() {
+            if j < i {
+                continue;
+            }
+            s.eq_integrated(
+                &format!("C_{a}{b}"),
+                &format!("C_{{{al}{bl}}}"),
+                ke.integrated.centrifugal[i][j].clone(),
+            );
+        }
+    }
+    s.eq_integrated("f_p", "f_p", ke.integrated.velocity_forcing[0].clone())
+        .eq_integrated("f_q", "f_q", ke.integrated.velocity_forcing[1].clone())
+        .eq_integrated("g_p", "g_p", ke.integrated.position_forcing[0].clone())
+        .eq_integrated("g_q", "g_q", ke.integrated.position_forcing[1].clone());
+    s.relation(
+        ("harmonics in M", "\\text{harmonics in } M"),
+        ":",
+        (set(&ke.survival.mass), set(&ke.survival.mass)),
+    )
+    .relation(
+        ("harmonics in G", "\\text{harmonics in } G"),
+        ":",
+        (set(&ke.survival.gyroscopic), set(&ke.survival.gyroscopic)),
+    )
+    .relation(
+        ("harmonics in C", "\\text{harmonics in } C"),
+        ":",
+        (set(&ke.survival.centrifugal), set(&ke.survival.centrifugal)),
+    )
+    .relation(
+        ("harmonics in f, g", "\\text{harmonics in } f, g"),
+        ":",
+        (set(&ke.survival.forcing), set(&ke.survival.forcing)),
+    );
+    let si = &d.integrals;
+    for i in [&si.i_m, &si.j, &si.i_c, &si.j_c] {
+        s.equation(
+            &format!("{} = ∫ f dθ, f", i.name.text),
+            &format!("{} = \\int f\\,d\\theta,\\ f", i.name.latex),
+            Expr::theta(i.integrand.clone()),
+        );
+        s.eq_integrated(&i.name.text, &i.name.latex, i.exact.clone());
+    }
+    s.relation(
+        ("M", "M"),
+        "=",
+        (
+            format!("π ρ₀ h R² [(1 + ε₀) I_m 1 + (J/2) [[a_{k2n}, b_{k2n}], [b_{k2n}, -a_{k2n}]]]  (checked exactly)"),
+            format!("\\pi\\rho_0 h R^2\\left[(1+\\varepsilon_0) I_m \\mathbf{{1}} + \\tfrac{{J}}{{2}}\\begin{{pmatrix}} a_{{{k2n}}} & b_{{{k2n}}} \\\\ b_{{{k2n}}} & -a_{{{k2n}}}\\end{{pmatrix}}\\right]"),
+        ),
+    );
+    for i in [&si.i_m, &si.j, &si.i_c, &si.j_c] {
+        s.number(
+            &i.name.text,
+            &i.name.latex,
+            i.value(),
+            "",
+            &format!(
+                "quadrature, {} nodes; exact {}",
+                i.quadrature.nodes,
+                num(i.exact_value)
+            ),
+        );
+    }
+    steps.push(s);
+
+    // Step 2. Motion equations.
+    let [mpp, mpq, mqq] = mass_symbols();
+    let gs = sym("g", "g");
+    let (cpp, cpq, cqq) = (
+        sym("c_pp", "c_{pp}"),
+        sym("c_pq", "c_{pq}"),
+        sym("c_qq", "c_{qq}"),
+    );
+    let (fp, fq, gp, gq) = (
+        sym("f_p", "f_p"),
+        sym("f_q", "f_q"),
+        sym("g_p", "g_p"),
+        sym("g_q", "g_q"),
+    );
+    let (p, qq) = hrg_model::rayleigh::coords();
+    let (pd, qd) = (p.derivative(Var::Time), qq.derivative(Var::Time));
+    let om = Expr::sym(Symbol::rate());
+    let half = q(1, 2);
+    let t = &(&(&(&(&ex(&mpp) * &(&pd * &pd))
+        + &(&ex(&mpq) * &(&pd * &qd)).scale(&hrg_algebra::qi(2)))
+        + &(&ex(&mqq) * &(&qd * &qd)))
+        .scale(&half)
+        + &(&(&ex(&gs) * &om) * &(&(&pd * &qq) - &(&qd * &p))))
+        + &(&(&(&(&ex(&cpp) * &(&p * &p))
+            + &(&ex(&cpq) * &(&p * &qq)).scale(&hrg_algebra::qi(2)))
+            + &(&ex(&cqq) * &(&qq * &qq)))
+            * &(&om * &om))
+            .scale(&half);
+    let t = &(&t + &(&om * &(&(&ex(&fp) * &pd) + &(&ex(&fq) * &qd))))
+        + &(&(&om * &om) * &(&(&ex(&gp) * &p) + &(&ex(&gq) * &qq)));
+    let kk = Expr::sym(Symbol::param("k"));
+    let l = &t - &(&kk * &(&(&p * &p) + &(&qq * &qq))).scale(&half);
+    let m = Expr::sym(Symbol::param("m"));
+    let damp = Expr::monomial(Monomial::from_pairs([(omega0(), 1), (quality(), -1)]));
+    let f = (&(&damp * &m) * &(&(&pd * &pd) + &(&qd * &qd))).scale(&half);
+    let coords = [Symbol::coord("p"), Symbol::coord("q")];
+    let terms = lagrange(&l, &f, &coords);
+    let mut s = Step::new(
+        "4.1-motion-equations",
+        "Motion equations with mass non-uniformity",
+        "paper §4.1; Goldstein §1.4-1.5",
+        "Lagrange's equations of the general quadratic forms of the previous step, with the entries as symbols (m_pq = M_pq, g = G_pq = -G_qp, c_ij = C_ij, f and g the forcing vectors; G_pp = G_qq = 0 was shown above), the stiffness k (the density does not change the strain energy) and the dissipation F = (ω₀/Q) m (ṗ² + q̇²)/2. The general form keeps every term; the paper's form ignores the input rate and the damping.",
+    );
+    s.eq_grouped("L", "L", l.clone(), Grouping::Coordinates);
+    for tm in &terms {
+        s.eq_grouped(
+            &format!("0 ({})", tm.coord.text()),
+            &format!("0_{{({})}}", tm.coord.latex()),
+            tm.equation.clone(),
+            Grouping::Coordinates,
+        );
+    }
+    let reduced: Vec<Expr> = terms
+        .iter()
+        .map(|tm| {
+            tm.equation.filter(|mm, _| {
+                mm.degree_in(|x| matches!(x, Symbol::Rate { .. })) == 0
+                    && mm.exponent(&quality()) == 0
+            })
+        })
+        .collect();
+    for (tm, e) in terms.iter().zip(&reduced) {
+        s.eq_grouped(
+            &format!("0 ({}, Ω = 0, no damping)", tm.coord.text()),
+            &format!("0_{{({}),\\,\\Omega=0}}", tm.coord.latex()),
+            e.clone(),
+            Grouping::Coordinates,
+        );
+    }
+    let mm = matrix(&reduced, &coords, 2);
+    let km = matrix(&reduced, &coords, 0);
+    s.eq_matrix("M", "M", mm.clone())
+        .eq_matrix("S", "S", km.clone());
+    steps.push(s);
+
+    // Step 3. State equations.
+    let delta = sym("Δ", "\\Delta");
+    let inv_delta = Monomial::power(delta.clone(), -1);
+    let kd = |e: Expr| (&kk * &e).times_monomial(&inv_delta);
+    let zero = Expr::zero();
+    let one = Expr::int(1);
+    let a = vec![
+        vec![zero.clone(), zero.clone(), one.clone(), zero.clone()],
+        vec![zero.clone(), zero.clone(), zero.clone(), one.clone()],
+        vec![-kd(ex(&mqq)), kd(ex(&mpq)), zero.clone(), zero.clone()],
+        vec![kd(ex(&mpq)), -kd(ex(&mpp)), zero.clone(), zero.clone()],
+    ];
+    // Check: A's lower-left block times M is -k I.
+    let block = [
+        [a[2][0].clone(), a[2][1].clone()],
+        [a[3][0].clone(), a[3][1].clone()],
+    ];
+    let mut prod_ok = true;
+    let det = &(&ex(&mpp) * &ex(&mqq)) - &(&ex(&mpq) * &ex(&mpq));
+    for (i, row) in block.iter().enumerate() {
+        for j in 0..2 {
+            let e: Expr = row.iter().zip(&mm).map(|(b, mrow)| b * &mrow[j]).sum();
+            let e = e.times_monomial(&Monomial::power(delta.clone(), 1));
+            let expect = if i == j {
+                (&kk * &det).scale(&hrg_algebra::qi(-1))
+            } else {
+                Expr::zero()
+            };
+            if e != expect {
+                prod_ok = false;
+            }
+        }
+    }
+    let mut s = Step::new(
+        "4.2-state-equations",
+        "State equations of displacement and velocity",
+        "paper §4.2",
+        &format!(
+            "With Ω = 0 and no damping, M ẍ + k x = 0. In the state x_s = (p, q, ṗ, q̇) this is ẋ_s = A x_s with A = [[0, I], [-k M⁻¹, 0]], M⁻¹ = adj M / Δ, Δ = det M. The code checks that the lower-left block times M is -k I{}. The numbers give M for the imperfections in hand and the eigenvalues of A from nalgebra's Schur decomposition (bounded iterations) of the equivalent mass-normalised, dimensionless matrix.",
+            if prod_ok { " (it is)" } else { " (it is NOT)" }
+        ),
+    );
+    s.equation("Δ = det M", "\\Delta = \\det M", det.clone())
+        .eq_matrix("A", "A", a);
+    s.number("M_pp", "M_{pp}", res.mass_matrix[0][0], "kg", "")
+        .number("M_pq", "M_{pq}", res.mass_matrix[0][1], "kg", "")
+        .number("M_qq", "M_{qq}", res.mass_matrix[1][1], "kg", "")
+        .number("k", "k", sys.stiffness, "N/m", "unchanged by the density");
+    let ev = sys.eigenvalues(0.0, None).unwrap_or_default();
+    for (i, (re, im)) in ev.iter().enumerate() {
+        s.number(
+            &format!("Im λ{} / 2π", i + 1),
+            &format!("\\mathrm{{Im}}\\,\\lambda_{}/2\\pi", i + 1),
+            im / (2.0 * std::f64::consts::PI),
+            "Hz",
+            &real_part(*re, *im),
+        );
+    }
+    steps.push(s);
+
+    // Step 4. Characteristic equation and split.
+    let cp = &d.characteristic;
+    let w = omega();
+    let mut s = Step::new(
+        "4.2-characteristic-equation",
+        "Characteristic equation and the frequency split",
+        "paper §4.2, Eqs. (60)-(63)",
+        &format!(
+            "det(k I - ω² M) = 0 is a biquadratic in ω (a quadratic in ω²). Its roots are ω² = k/μ± with μ± the eigenvalues of M. The split is computed from the discriminant, ω_h - ω_l = k (μ₊ - μ₋) / (μ₊ μ₋ (ω_h + ω_l)), never by subtracting the two nearly equal roots. To first order in ε_{k2n}, μ₊ - μ₋ = π ρ₀ h R² J ε_{k2n}, so Δf/f₀ = c_{n} ε_{k2n} with c_{n} = J/(2 I_m): only the {k2n}th harmonic (and the shift ε₀) enter, which is the paper's finding.",
+        ),
+    );
+    s.eq_grouped("det(k I - ω² M)", "\\det(kI - \\omega^2 M)", cp.clone(), Grouping::Symbols(vec![w.clone()]))
+        .relation(("ω²", "\\omega^2"), "=", (
+            "k [(m_pp + m_qq) ∓ √((m_pp - m_qq)² + 4 m_pq²)] / (2 Δ) = k / μ±".into(),
+            "\\frac{k\\left[(m_{pp}+m_{qq}) \\mp \\sqrt{(m_{pp}-m_{qq})^2 + 4 m_{pq}^2}\\right]}{2\\Delta} = \\frac{k}{\\mu_\\pm}".into(),
+        ))
+        .eq_fraction(&format!("c_{n} = J / (2 I_m)"), &format!("c_{{{n}}} = J/(2 I_m)"), si.first_order.clone());
+    s.number(
+        &format!("c_{n}"),
+        &format!("c_{{{n}}}"),
+        si.first_order_value,
+        "",
+        "first-order split per unit ε_2n",
+    )
+    .number("f_low", "f_\\text{low}", res.frequencies_hz[0], "Hz", "")
+    .number("f_high", "f_\\text{high}", res.frequencies_hz[1], "Hz", "")
+    .number(
+        "Δf",
+        "\\Delta f",
+        res.frequency_split_hz,
+        "Hz",
+        "from the discriminant",
+    )
+    .number(
+        "Δf (first order)",
+        "\\Delta f^{(1)}",
+        res.first_order_split_hz,
+        "Hz",
+        "c_n ε_2n f₀ with the mean mass",
+    );
+    let fe = hrg_model::frequency_split::frequencies_from_eigenvalues(&ev);
+    if fe.len() == 2 {
+        s.number(
+            "Δf (Schur eigenvalues)",
+            "\\Delta f_\\text{Schur}",
+            fe[1] - fe[0],
+            "Hz",
+            "nalgebra cross-check",
+        );
+    }
+    steps.push(s);
+
+    // Step 5. Principal axes.
+    let mut s = Step::new(
+        "4.2-principal-axes",
+        "The two principal (inherent rigid) axes",
+        "paper §4.2, Figs. 9-10",
+        &format!(
+            "M ẍ + k x = 0 is a two-dimensional mass-spring system whose principal axes are the eigenvectors of M: tan 2ψ = 2 M_pq / (M_pp - M_qq) in the (p, q) plane. Since (p, q) = A (cos nϑ, sin nϑ) for a standing wave with antinode at ϑ, the body azimuth is ϑ = ψ/n; the two axes are π/(2n) = {}° apart. The heavier axis (larger μ) has the lower frequency; for a pure {k2n}th harmonic 2ψ = 2n φ_{k2n}, so the lower mode's antinodes sit on the density maxima φ = φ_{k2n} + j π/n.",
+            input(90.0 / n as f64)
+        ),
+    );
+    s.number(
+        "ϑ_low",
+        "\\vartheta_\\text{low}",
+        res.low_frequency_axis_deg,
+        "deg",
+        "antinode of the lower mode, in [0, 180/n)",
+    )
+    .number(
+        "ϑ_high",
+        "\\vartheta_\\text{high}",
+        res.high_frequency_axis_deg,
+        "deg",
+        "antinode of the higher mode",
+    );
+    for h in imp.harmonics.iter().filter(|h| h.order == k2n) {
+        s.number(
+            &format!("φ_{k2n}"),
+            &format!("\\varphi_{{{k2n}}}"),
+            h.phase_deg.rem_euclid(180.0 / n as f64),
+            "deg",
+            "density maxima of the 2n-th harmonic (mod 180/n)",
+        );
+    }
+    steps.push(s);
+
+    // Step 6. Rotation and damping.
+    let rate = imp.rate;
+    let mut s = Step::new(
+        "4.3-rotation-and-damping",
+        "With rotation and damping: eigenvalues of the full state matrix",
+        "paper §3.6 with §4.1",
+        &format!(
+            "The full equations M ẍ + (Ω (G - Gᵀ) + D) ẋ + (k I - Ω² C) x = Ω² g - Ω̇ f, with D = (ω₀/Q) m I. For constant Ω the forcing only shifts the equilibrium; the eigenvalues of the state matrix show how the mass split and the rotation-induced split (≈ 2 n K Ω / 2π in frequency) combine: they add in quadrature, √(Δf_mass² + Δf_rot²), to first order. Rate Ω = {} rad/s{}.",
+            input(rate),
+            match r.quality_factor {
+                Some(qf) => format!(", Q = {}", input(qf)),
+                None => ", no damping".into(),
+            }
+        ),
+    );
+    let uniform = model.system(r, &[], &[]);
+    for (label, syst, rt) in [
+        ("mass only", &sys, 0.0),
+        ("rotation only", &uniform, rate),
+        ("mass and rotation", &sys, rate),
+    ] {
+        if let Some(ev) = syst.eigenvalues(rt, r.quality_factor) {
+            let f = hrg_model::frequency_split::frequencies_from_eigenvalues(&ev);
+            if f.len() == 2 {
+                s.number(
+                    &format!("Δf ({label})"),
+                    &format!("\\Delta f\\ (\\text{{{label}}})"),
+                    f[1] - f[0],
+                    "Hz",
+                    &format!("f = {}, {} Hz", num(f[0]), num(f[1])),
+                );
+            }
+            if let Some((re, im)) = ev.first() {
+                let re = if re.abs() < 1e-9 * im.abs() { 0.0 } else { *re };
+                s.number(
+                    &format!("Re λ ({label})"),
+                    &format!("\\mathrm{{Re}}\\,\\lambda\\ (\\text{{{label}}})"),
+                    re,
+                    "1/s",
+                    "decay rate; 0 means below round-off, |Re λ| < 1e-9 |Im λ|",
+                );
+            }
+        }
+    }
+    steps.push(s);
+
+    // Step 7. Point masses.
+    let pf = &d.point_mass.forms;
+    let mut s = Step::new(
+        "4.4-point-masses",
+        "Point masses (trimming and equivalent-mass models)",
+        "Fox (1990); Choi & Kim; Bisegna & Caruso (equivalent imperfection mass)",
+        "A point mass m_i at (θ_i, φ_i) on the mid-surface adds its kinetic energy ½ m_i |V(θ_i, φ_i)|², with the same velocity as the shell; its contribution to M per unit mass is read off below (functions of θ, φ; a negative mass is removed material). The exact 2×2 eigenproblem of the total M gives the split and the axes, not only the first order.",
+    );
+    s.equation("ΔM_pp / m_i", "\\Delta M_{pp}/m_i", pf.mass[0][0].clone())
+        .equation("ΔM_pq / m_i", "\\Delta M_{pq}/m_i", pf.mass[0][1].clone())
+        .equation("ΔM_qq / m_i", "\\Delta M_{qq}/m_i", pf.mass[1][1].clone());
+    for (i, pm) in imp.point_masses.iter().enumerate() {
+        s.number(
+            &format!("m_{}", i + 1),
+            &format!("m_{}", i + 1),
+            pm.mass_kg,
+            "kg",
+            &format!(
+                "at θ = {}°, φ = {}°",
+                input(pm.theta_deg),
+                input(pm.phi_deg)
+            ),
+        );
+    }
+    if !imp.point_masses.is_empty() {
+        s.number(
+            "Δf",
+            "\\Delta f",
+            res.frequency_split_hz,
+            "Hz",
+            "all imperfections, exact",
+        )
+        .number(
+            "ϑ_low",
+            "\\vartheta_\\text{low}",
+            res.low_frequency_axis_deg,
+            "deg",
+            "",
+        );
+    }
+    steps.push(s);
+
+    // Step 8. Fig. 8 data.
+    let eps_max = imp
+        .harmonics
+        .iter()
+        .filter(|h| h.order == k2n)
+        .map(|h| h.amplitude.abs())
+        .fold(0.0_f64, f64::max)
+        .max(1e-3)
+        * 2.0;
+    let rows: Vec<Vec<f64>> = (0..=10)
+        .map(|i| {
+            let e = eps_max * i as f64 / 10.0;
+            let hs = [DensityHarmonic {
+                order: k2n,
+                amplitude: e,
+                phase_deg: 0.0,
+            }];
+            let sr = model
+                .split(r, &hs, &[])
+                .expect("a small harmonic keeps M positive definite");
+            vec![e, sr.frequency_split_hz, sr.first_order_split_hz]
+        })
+        .collect();
+    let mut s = Step::new(
+        "4.5-fig8-split-against-amplitude",
+        &format!(
+            "Frequency split against the relative amplitude of the {k2n}th harmonic (paper Fig. 8)"
+        ),
+        "paper §4.2, Fig. 8",
+        &format!(
+            "The split Δf for ρ = ρ₀ [1 + ε_{k2n} cos {k2n}φ] at eleven amplitudes, exact (discriminant) and first order (c_{n} ε f₀), for the resonator in hand. The two agree to second order in ε."
+        ),
+    );
+    s.table(
+        "split against amplitude",
+        &[&format!("ε_{k2n}"), "Δf exact (Hz)", "Δf first order (Hz)"],
+        rows,
+    );
+    steps.push(s);
+
+    Ok(Derivation {
+        title: format!("Frequency split caused by mass non-uniformity (paper §4), mode n = {n}"),
+        summary: format!(
+            "The imperfections: {}{}; rate Ω = {} rad/s.",
+            if imp.harmonics.is_empty() {
+                "no density harmonics".to_string()
+            } else {
+                imp.harmonics
+                    .iter()
+                    .map(|h| {
+                        format!(
+                            "ε_{} = {} at φ_{} = {}°",
+                            h.order,
+                            input(h.amplitude),
+                            h.order,
+                            input(h.phase_deg)
+                        )
+                    })
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            },
+            if imp.point_masses.is_empty() {
+                String::new()
+            } else {
+                format!("; {} point mass(es)", imp.point_masses.len())
+            },
+            input(imp.rate)
+        ),
+        steps,
+    })
+}

@@ -1,0 +1,256 @@
+//! `hrg split` and `hrg montecarlo`.
+
+use crate::cli::{CliError, ImperfectionArgs, input_error};
+use hrg_derivations::render::{self, num};
+use hrg_model::Resonator;
+use hrg_model::montecarlo::{Config, Summary};
+use serde::Serialize;
+use std::path::Path;
+
+fn internal(e: impl std::fmt::Display) -> CliError {
+    CliError {
+        message: e.to_string(),
+        status: 1,
+    }
+}
+
+/// `hrg split --json`.
+#[derive(Serialize)]
+pub struct SplitJson {
+    /// Mode number.
+    pub mode: u32,
+    /// `(f_low, f_high)`, Hz.
+    pub frequencies_hz: [f64; 2],
+    /// Hz, from the discriminant.
+    pub frequency_split_hz: f64,
+    /// Hz, `c_n ε_2n f0`.
+    pub first_order_split_hz: f64,
+    /// `c_n = J/(2 I_m)`.
+    pub first_order_coefficient: f64,
+    /// `c_n` in closed form.
+    pub first_order_coefficient_exact: String,
+    /// Degrees in `[0, 180/n)`.
+    pub low_frequency_axis_deg: f64,
+    /// Degrees in `[0, 180/n)`.
+    pub high_frequency_axis_deg: f64,
+    /// kg.
+    pub mass_matrix: [[f64; 2]; 2],
+    /// Eigenvalues `(re, im)` of the state matrix, 1/s, no rotation.
+    pub eigenvalues: Vec<[f64; 2]>,
+    /// Eigenvalues with the given rate and damping.
+    pub eigenvalues_with_rate: Vec<[f64; 2]>,
+    /// Rate, rad/s.
+    pub rate_rad_s: f64,
+    /// f0 of the uniform resonator, Hz.
+    pub uniform_frequency_hz: f64,
+    /// The imperfections.
+    pub mass_harmonics: Vec<hrg_model::density::DensityHarmonic>,
+    /// The point masses.
+    pub point_masses: Vec<hrg_model::frequency_split::PointMass>,
+}
+
+/// Runs `hrg split`.
+pub fn split(r: &Resonator, args: &ImperfectionArgs, json: bool) -> Result<String, CliError> {
+    let imp = args.resolve(r)?;
+    let ideal = hrg_model::derive(r.mode, r.pole_angle_deg)?;
+    let d = hrg_model::derive_imperfect(r.mode, r.pole_angle_deg)?;
+    let model = d.split_model(&ideal);
+    let res = model.split(r, &imp.harmonics, &imp.point_masses)?;
+    let sys = model.system(r, &imp.harmonics, &imp.point_masses);
+    let ev = sys
+        .eigenvalues(0.0, None)
+        .ok_or_else(|| internal("the Schur decomposition did not converge"))?;
+    let evr = sys
+        .eigenvalues(imp.rate, r.quality_factor)
+        .ok_or_else(|| internal("the Schur decomposition did not converge"))?;
+    let exact = d.integrals.first_order.render(
+        hrg_algebra::Style::Text,
+        &hrg_algebra::render::Options::integrated(),
+    );
+    if json {
+        let doc = SplitJson {
+            mode: r.mode,
+            frequencies_hz: res.frequencies_hz,
+            frequency_split_hz: res.frequency_split_hz,
+            first_order_split_hz: res.first_order_split_hz,
+            first_order_coefficient: model.c_n,
+            first_order_coefficient_exact: exact,
+            low_frequency_axis_deg: res.low_frequency_axis_deg,
+            high_frequency_axis_deg: res.high_frequency_axis_deg,
+            mass_matrix: res.mass_matrix,
+            eigenvalues: ev.iter().map(|(a, b)| [*a, *b]).collect(),
+            eigenvalues_with_rate: evr.iter().map(|(a, b)| [*a, *b]).collect(),
+            rate_rad_s: imp.rate,
+            uniform_frequency_hz: res.uniform_frequency_hz,
+            mass_harmonics: imp.harmonics.clone(),
+            point_masses: imp.point_masses.clone(),
+        };
+        let mut s = serde_json::to_string_pretty(&doc).map_err(internal)?;
+        s.push('\n');
+        return Ok(s);
+    }
+    let mut s = format!(
+        "Imperfect resonator, mode n = {}, pole angle {}°\n",
+        r.mode,
+        render::input(r.pole_angle_deg)
+    );
+    let line = |s: &mut String, name: &str, v: String| s.push_str(&format!("  {name:<34} {v}\n"));
+    line(
+        &mut s,
+        "f (low, high)",
+        format!(
+            "{} Hz, {} Hz",
+            num(res.frequencies_hz[0]),
+            num(res.frequencies_hz[1])
+        ),
+    );
+    line(
+        &mut s,
+        "frequency split Δf",
+        format!("{} Hz", num(res.frequency_split_hz)),
+    );
+    line(
+        &mut s,
+        "first order f̄ (μ₊ - μ₋)/(2 μ̄)",
+        format!("{} Hz", num(res.first_order_split_hz)),
+    );
+    line(&mut s, "c_n", format!("{} = {exact}", num(model.c_n)));
+    line(
+        &mut s,
+        "lower-frequency axis (antinode)",
+        format!("{}°", num(res.low_frequency_axis_deg)),
+    );
+    line(
+        &mut s,
+        "higher-frequency axis (antinode)",
+        format!("{}°", num(res.high_frequency_axis_deg)),
+    );
+    let f = hrg_model::frequency_split::frequencies_from_eigenvalues(&evr);
+    if f.len() == 2 {
+        line(
+            &mut s,
+            &format!("with Ω = {} rad/s: f", render::input(imp.rate)),
+            format!(
+                "{} Hz, {} Hz (Δf = {} Hz)",
+                num(f[0]),
+                num(f[1]),
+                num(f[1] - f[0])
+            ),
+        );
+    }
+    Ok(s)
+}
+
+fn histogram_text(s: &Summary) -> String {
+    let max = s.histogram.iter().map(|b| b.2).max().unwrap_or(1).max(1);
+    let mut out = String::new();
+    for (lo, hi, c) in &s.histogram {
+        let bar = "█".repeat((c * 50).div_ceil(max));
+        out.push_str(&format!(
+            "  {:>12} - {:>12} Hz {:>9} {bar}\n",
+            num(*lo),
+            num(*hi),
+            c
+        ));
+    }
+    out
+}
+
+/// Writes `text` to `path` atomically (a temporary file renamed into place), so that an
+/// error leaves no partial file.
+pub fn write_atomic(path: &Path, text: &str) -> Result<(), CliError> {
+    let dir = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(Path::new("."));
+    let name = path
+        .file_name()
+        .ok_or_else(|| input_error(format!("invalid --csv {}", path.display())))?;
+    let tmp = dir.join(format!(
+        ".{}.tmp-{}",
+        name.to_string_lossy(),
+        std::process::id()
+    ));
+    std::fs::write(&tmp, text)
+        .map_err(|e| input_error(format!("cannot write --csv {}: {e}", path.display())))?;
+    std::fs::rename(&tmp, path).map_err(|e| {
+        let _ = std::fs::remove_file(&tmp);
+        input_error(format!("cannot write --csv {}: {e}", path.display()))
+    })
+}
+
+/// Runs `hrg montecarlo`.
+pub fn montecarlo(
+    r: &Resonator,
+    c: &Config,
+    csv: Option<&Path>,
+    json: bool,
+) -> Result<String, CliError> {
+    if c.samples == 0 || c.samples > 100_000_000 {
+        return Err(input_error(format!(
+            "invalid --samples {}: allowed range is 1 <= samples <= 100000000",
+            c.samples
+        )));
+    }
+    if !(c.max_amplitude.is_finite()
+        && c.max_amplitude > 0.0
+        && c.max_amplitude * (c.kmax as f64 + 1.0) < 1.0)
+    {
+        return Err(input_error(format!(
+            "invalid --max-amplitude {}: allowed range is 0 < max-amplitude < 1/(harmonics + 1) = {} (the density must stay positive)",
+            c.max_amplitude,
+            1.0 / (c.kmax as f64 + 1.0)
+        )));
+    }
+    if c.bins == 0 || c.bins > 10_000 {
+        return Err(input_error(format!(
+            "invalid --bins {}: allowed range is 1 <= bins <= 10000",
+            c.bins
+        )));
+    }
+    let ideal = hrg_model::derive(r.mode, r.pole_angle_deg)?;
+    let d = hrg_model::derive_imperfect(r.mode, r.pole_angle_deg)?;
+    let model = d.split_model(&ideal);
+    let summary = hrg_model::montecarlo::run(&model, r, c);
+    if let Some(path) = csv {
+        let mut text = String::from("bin_low_hz,bin_high_hz,count\n");
+        for (lo, hi, n) in &summary.histogram {
+            text.push_str(&format!("{lo:e},{hi:e},{n}\n"));
+        }
+        write_atomic(path, &text)?;
+    }
+    if json {
+        #[derive(Serialize)]
+        struct Doc<'a> {
+            config: &'a Config,
+            summary: &'a Summary,
+        }
+        let mut s = serde_json::to_string_pretty(&Doc {
+            config: c,
+            summary: &summary,
+        })
+        .map_err(internal)?;
+        s.push('\n');
+        return Ok(s);
+    }
+    let mut s = format!(
+        "Monte Carlo: {} resonators, mode n = {}, harmonics k = 0..{} with amplitudes uniform in [0, {}], seed {}\n",
+        summary.samples,
+        r.mode,
+        c.kmax,
+        render::input(c.max_amplitude),
+        c.seed
+    );
+    s.push_str(&format!(
+        "  split Δf: mean {} Hz, std {} Hz, min {} Hz, max {} Hz\n  median {} Hz, 90% {} Hz, 99% {} Hz\n",
+        num(summary.mean_hz),
+        num(summary.std_hz),
+        num(summary.min_hz),
+        num(summary.max_hz),
+        num(summary.quantiles_hz[0]),
+        num(summary.quantiles_hz[1]),
+        num(summary.quantiles_hz[2])
+    ));
+    s.push_str(&histogram_text(&summary));
+    Ok(s)
+}
