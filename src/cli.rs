@@ -53,6 +53,12 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Regenerates the documentation (Markdown, SVG figures with CSV, offline HTML) from the steps.
+    Docs {
+        /// Output directory.
+        #[arg(long, default_value = "docs")]
+        out: PathBuf,
+    },
     /// Monte Carlo study of the split over random density harmonics.
     Montecarlo {
         /// Resonator.
@@ -352,6 +358,21 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
         }) => {
             let merged = merge(&cli.resonator, resonator);
             crate::split::split(&merged.resolve()?, imperfections, *json)
+        }
+        Some(Command::Docs { out }) => {
+            let files = hrg_docs::site::generate().map_err(|e| CliError {
+                message: e,
+                status: 1,
+            })?;
+            hrg_docs::site::write(out, &files).map_err(|e| CliError {
+                message: e,
+                status: 1,
+            })?;
+            Ok(format!(
+                "wrote {} files under {}\n",
+                files.len(),
+                out.display()
+            ))
         }
         Some(Command::Montecarlo {
             resonator,

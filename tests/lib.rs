@@ -4,6 +4,7 @@
 
 mod anchors;
 mod cli;
+mod docs;
 mod reference;
 mod scaling;
 mod snapshots;

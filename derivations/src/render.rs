@@ -298,7 +298,8 @@ fn latex_relation(r: &str) -> &str {
     }
 }
 
-fn equation_latex(e: &Equation) -> String {
+/// The LaTeX of a whole equation `lhs rel rhs`.
+pub fn equation_latex(e: &Equation) -> String {
     format!(
         "{} {} {}",
         e.lhs.latex,

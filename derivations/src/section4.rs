@@ -57,18 +57,16 @@ fn real_part(re: f64, im: f64) -> String {
     }
 }
 
-fn set(s: &BTreeSet<u32>) -> String {
+fn set(s: &BTreeSet<u32>) -> (String, String) {
     if s.is_empty() {
-        "none".into()
-    } else {
-        format!(
-            "k ∈ {{{}}}",
-            s.iter()
-                .map(|k| k.to_string())
-                .collect::<Vec<_>>()
-                .join(", ")
-        )
+        return ("none".into(), "\\text{none}".into());
     }
+    let list = s
+        .iter()
+        .map(|k| k.to_string())
+        .collect::<Vec<_>>()
+        .join(", ");
+    (format!("k ∈ {{{list}}}"), format!("k \\in \\{{{list}\\}}"))
 }
 
 fn sym(name: &str, latex: &str) -> Symbol {
@@ -158,22 +156,22 @@ pub fn steps(
     s.relation(
         ("harmonics in M", "\\text{harmonics in } M"),
         ":",
-        (set(&ke.survival.mass), set(&ke.survival.mass)),
+        set(&ke.survival.mass),
     )
     .relation(
         ("harmonics in G", "\\text{harmonics in } G"),
         ":",
-        (set(&ke.survival.gyroscopic), set(&ke.survival.gyroscopic)),
+        set(&ke.survival.gyroscopic),
     )
     .relation(
         ("harmonics in C", "\\text{harmonics in } C"),
         ":",
-        (set(&ke.survival.centrifugal), set(&ke.survival.centrifugal)),
+        set(&ke.survival.centrifugal),
     )
     .relation(
         ("harmonics in f, g", "\\text{harmonics in } f, g"),
         ":",
-        (set(&ke.survival.forcing), set(&ke.survival.forcing)),
+        set(&ke.survival.forcing),
     );
     let si = &d.integrals;
     for i in [&si.i_m, &si.j, &si.i_c, &si.j_c] {

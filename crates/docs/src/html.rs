@@ -1,0 +1,217 @@
+//! The offline HTML rendering of the docs: every equation as MathML generated here (no script,
+//! no CDN, no font files), figures inlined as SVG, one self-contained file per page.
+
+use crate::figures::Figure;
+use crate::mathml::to_mathml;
+use crate::pages::{CONVENTIONS, Inputs, PAGES};
+use hrg_derivations::render::{equation_latex, num};
+use hrg_derivations::{Derivation, Step};
+
+/// Escapes text for HTML.
+pub fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+const STYLE: &str = "body{font-family:serif;max-width:60rem;margin:2rem auto;padding:0 1rem;line-height:1.45;color:#111}\
+nav{font-family:sans-serif;font-size:.9rem;margin-bottom:1.5rem}nav a{margin-right:1rem}\
+h1{font-size:1.6rem}h2{font-size:1.2rem;margin-top:2.2rem;border-bottom:1px solid #ccc}\
+.source{font-style:italic;color:#444}.eq{overflow-x:auto;margin:.4rem 0}math[display=block]{margin:.3rem 0}\
+table{border-collapse:collapse;margin:.8rem 0;font-size:.92rem}td,th{border:1px solid #bbb;padding:.2rem .5rem;text-align:left}\
+mtable.matrix{border-left:1.5px solid #222;border-right:1.5px solid #222;padding:0 .3em;background-image:linear-gradient(#222,#222),linear-gradient(#222,#222),linear-gradient(#222,#222),linear-gradient(#222,#222);background-size:.3em 1.5px;background-repeat:no-repeat;background-position:top left,bottom left,top right,bottom right}figure{margin:1.5rem 0}figure svg{max-width:100%;height:auto}figcaption{font-style:italic}code{font-family:monospace}";
+
+fn page(title: &str, body: &str) -> String {
+    let nav: String = PAGES
+        .iter()
+        .map(|(stem, t)| format!("<a href=\"{stem}.html\">{}</a>", esc(t)))
+        .collect();
+    format!(
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<meta name=\"generator\" content=\"hrg docs\">\n<title>{}</title>\n<style>{STYLE}</style>\n</head>\n<body>\n<nav>{nav}</nav>\n{body}</body>\n</html>\n",
+        esc(title)
+    )
+}
+
+fn math(latex: &str, block: bool) -> Result<String, String> {
+    to_mathml(latex, block).map_err(|e| format!("{e} (in: {latex})"))
+}
+
+fn step_html(s: &Step, index: usize) -> Result<String, String> {
+    let mut out = format!(
+        "<section id=\"{}\">\n<h2>Step {index}. {}</h2>\n<p class=\"source\">Source: {}</p>\n<p>{}</p>\n",
+        esc(&s.id),
+        esc(&s.title),
+        esc(&s.source),
+        esc(&s.explanation)
+    );
+    for e in &s.equations {
+        out.push_str(&format!(
+            "<div class=\"eq\">{}</div>\n",
+            math(&equation_latex(e), true)?
+        ));
+    }
+    if !s.numbers.is_empty() {
+        out.push_str("<table class=\"numbers\">\n<tr><th>quantity</th><th>value</th><th>unit</th><th>note</th></tr>\n");
+        for n in &s.numbers {
+            out.push_str(&format!(
+                "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                math(&n.label.latex, false)?,
+                esc(&num(n.value)),
+                esc(&n.unit),
+                esc(&n.note)
+            ));
+        }
+        out.push_str("</table>\n");
+    }
+    for t in &s.tables {
+        out.push_str(&format!(
+            "<table class=\"data\">\n<caption>{}</caption>\n<tr>",
+            esc(&t.title)
+        ));
+        for h in &t.headers {
+            out.push_str(&format!("<th>{}</th>", esc(h)));
+        }
+        out.push_str("</tr>\n");
+        for r in &t.rows {
+            out.push_str("<tr>");
+            for x in r {
+                out.push_str(&format!("<td>{}</td>", esc(&num(*x))));
+            }
+            out.push_str("</tr>\n");
+        }
+        out.push_str("</table>\n");
+    }
+    out.push_str("</section>\n");
+    Ok(out)
+}
+
+fn derivation_html(d: &Derivation) -> Result<String, String> {
+    let mut out = format!("<h1>{}</h1>\n<p>{}</p>\n", esc(&d.title), esc(&d.summary));
+    for (i, s) in d.steps.iter().enumerate() {
+        out.push_str(&step_html(s, i + 1)?);
+    }
+    Ok(out)
+}
+
+fn figure_html(f: &Figure) -> String {
+    // The SVG is inlined; strip nothing, it has no XML prolog.
+    format!(
+        "<figure id=\"{}\">\n{}\n<figcaption>{} Data: <a href=\"../figures/{}.csv\">{}.csv</a>.</figcaption>\n</figure>\n",
+        esc(&f.name),
+        f.svg.trim(),
+        esc(&f.caption),
+        f.name,
+        f.name
+    )
+}
+
+fn fig<'a>(figs: &'a [Figure], name: &str) -> Option<&'a Figure> {
+    figs.iter().find(|f| f.name == name)
+}
+
+/// Inline Markdown of the conventions prose: `code`, **bold**.
+fn inline(s: &str) -> String {
+    let mut out = String::new();
+    let mut code = false;
+    let mut bold = false;
+    let chars: Vec<char> = s.chars().collect();
+    let mut i = 0;
+    while i < chars.len() {
+        let c = chars[i];
+        if c == '`' {
+            out.push_str(if code { "</code>" } else { "<code>" });
+            code = !code;
+        } else if c == '*' && chars.get(i + 1) == Some(&'*') && !code {
+            out.push_str(if bold { "</strong>" } else { "<strong>" });
+            bold = !bold;
+            i += 1;
+        } else {
+            out.push_str(&esc(&c.to_string()));
+        }
+        i += 1;
+    }
+    out
+}
+
+/// The conventions prose (a Markdown subset: headings, lists, paragraphs) as HTML.
+pub fn conventions_html() -> String {
+    let mut out = String::new();
+    let mut in_list = false;
+    let mut item: Option<String> = None;
+    let flush = |out: &mut String, item: &mut Option<String>| {
+        if let Some(it) = item.take() {
+            out.push_str(&format!("<li>{}</li>\n", inline(&it)));
+        }
+    };
+    for line in CONVENTIONS.lines() {
+        if let Some(h) = line.strip_prefix("## ") {
+            flush(&mut out, &mut item);
+            if in_list {
+                out.push_str("</ul>\n");
+                in_list = false;
+            }
+            out.push_str(&format!("<h2>{}</h2>\n", inline(h)));
+        } else if let Some(h) = line.strip_prefix("# ") {
+            out.push_str(&format!("<h1>{}</h1>\n", inline(h)));
+        } else if let Some(rest) = line.strip_prefix("- ") {
+            flush(&mut out, &mut item);
+            if !in_list {
+                out.push_str("<ul>\n");
+                in_list = true;
+            }
+            item = Some(rest.to_string());
+        } else if line.starts_with("  ") && item.is_some() {
+            if let Some(it) = item.as_mut() {
+                it.push(' ');
+                it.push_str(line.trim());
+            }
+        } else if line.trim().is_empty() {
+            flush(&mut out, &mut item);
+        } else {
+            flush(&mut out, &mut item);
+            out.push_str(&format!("<p>{}</p>\n", inline(line)));
+        }
+    }
+    flush(&mut out, &mut item);
+    if in_list {
+        out.push_str("</ul>\n");
+    }
+    out
+}
+
+/// The HTML pages: `(file name, text)`.
+pub fn pages(inp: &Inputs) -> Result<Vec<(String, String)>, String> {
+    let mut index = String::from(
+        "<h1>hrg documentation</h1>\n<p>Generated from the derivation steps (the same values the snapshot tests lock). Every equation below is MathML produced by the generator: this page needs no network, script or font file.</p>\n<ul>\n",
+    );
+    for (stem, title) in PAGES.iter().skip(1) {
+        index.push_str(&format!(
+            "<li><a href=\"{stem}.html\">{}</a></li>\n",
+            esc(title)
+        ));
+    }
+    index.push_str("</ul>\n");
+    if let Some(f) = fig(inp.figures, "fig7") {
+        index.push_str(&figure_html(f));
+    }
+    let mut ideal = derivation_html(inp.ideal)?;
+    for name in ["fig7", "precession"] {
+        if let Some(f) = fig(inp.figures, name) {
+            ideal.push_str(&figure_html(f));
+        }
+    }
+    let mut split = derivation_html(inp.split)?;
+    if let Some(f) = fig(inp.figures, "fig8") {
+        split.push_str(&figure_html(f));
+    }
+    Ok(vec![
+        ("index.html".into(), page(PAGES[0].1, &index)),
+        ("ideal-resonator.html".into(), page(PAGES[1].1, &ideal)),
+        ("mass-nonuniformity.html".into(), page(PAGES[2].1, &split)),
+        (
+            "conventions.html".into(),
+            page(PAGES[3].1, &conventions_html()),
+        ),
+    ])
+}

@@ -1,0 +1,473 @@
+//! A converter from the LaTeX subset that the derivation emits to MathML Core, so that the HTML
+//! docs typeset every equation offline, natively in the browser, with no script or font.
+//!
+//! Supported: letters, digits, operators; `^ _` with braces; `\frac`, `\tfrac`, `\sqrt`,
+//! `\dot`, `\ddot`, `\bar`, `\mathbf`, `\mathrm`, `\text`; Greek letters; `\sin \cos \tan \cot
+//! \ln \det`; `\partial \int \approx \times \pm \mp \in \ldots \Rightarrow`; `\left( ... \right)`;
+//! `\begin{pmatrix} a & b \\ c & d \end{pmatrix}`; spacing `\, \; \quad \ `. Anything else is an
+//! error naming the command, so an unsupported construct cannot slip into the docs.
+
+use std::fmt::Write;
+
+#[derive(Clone, Debug, PartialEq)]
+enum Tok {
+    Cmd(String),
+    Char(char),
+    Open,
+    Close,
+    Sup,
+    Sub,
+    Amp,
+    RowSep,
+}
+
+fn tokenize(s: &str) -> Vec<Tok> {
+    let chars: Vec<char> = s.chars().collect();
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < chars.len() {
+        let c = chars[i];
+        match c {
+            '\\' => {
+                i += 1;
+                if i >= chars.len() {
+                    out.push(Tok::Char('\\'));
+                    break;
+                }
+                let d = chars[i];
+                if d.is_ascii_alphabetic() {
+                    let start = i;
+                    while i < chars.len() && chars[i].is_ascii_alphabetic() {
+                        i += 1;
+                    }
+                    out.push(Tok::Cmd(chars[start..i].iter().collect()));
+                    continue;
+                } else if d == '\\' {
+                    out.push(Tok::RowSep);
+                } else {
+                    out.push(Tok::Cmd(d.to_string()));
+                }
+                i += 1;
+                continue;
+            }
+            '{' => out.push(Tok::Open),
+            '}' => out.push(Tok::Close),
+            '^' => out.push(Tok::Sup),
+            '_' => out.push(Tok::Sub),
+            '&' => out.push(Tok::Amp),
+            _ => out.push(Tok::Char(c)),
+        }
+        i += 1;
+    }
+    out
+}
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+fn greek(name: &str) -> Option<&'static str> {
+    Some(match name {
+        "alpha" => "α",
+        "beta" => "β",
+        "gamma" => "γ",
+        "delta" => "δ",
+        "varepsilon" | "epsilon" => "ε",
+        "theta" => "θ",
+        "vartheta" => "ϑ",
+        "kappa" => "κ",
+        "lambda" => "λ",
+        "mu" => "μ",
+        "nu" => "ν",
+        "pi" => "π",
+        "rho" => "ρ",
+        "sigma" => "σ",
+        "tau" => "τ",
+        "upsilon" => "υ",
+        "varphi" | "phi" => "φ",
+        "chi" => "χ",
+        "omega" => "ω",
+        "Delta" => "Δ",
+        "Lambda" => "Λ",
+        "Omega" => "Ω",
+        "Pi" => "Π",
+        _ => return None,
+    })
+}
+
+fn operator(name: &str) -> Option<&'static str> {
+    Some(match name {
+        "approx" => "≈",
+        "times" => "×",
+        "pm" => "±",
+        "mp" => "∓",
+        "in" => "∈",
+        "ldots" => "…",
+        "Rightarrow" => "⇒",
+        "partial" => "∂",
+        "{" => "{",
+        "}" => "}",
+        "coloneqq" => "≔",
+        _ => return None,
+    })
+}
+
+/// An accent over its argument. A single letter takes the combining character (`p` + U+0307),
+/// which every text font draws; browsers without an OpenType MATH font draw no stretchy
+/// accent in `<mover>` (a bar, in particular, vanishes), so `<mover>` is only the fallback for
+/// longer arguments.
+fn accent(arg: &str, combining: char, spacing: &str) -> String {
+    let inner = arg
+        .strip_prefix("<mrow>")
+        .and_then(|x| x.strip_suffix("</mrow>"))
+        .unwrap_or(arg);
+    if let Some(letter) = inner
+        .strip_prefix("<mi>")
+        .and_then(|x| x.strip_suffix("</mi>"))
+    {
+        let mut chars = letter.chars();
+        if let (Some(c), None) = (chars.next(), chars.next()) {
+            // a two-character <mi> is upright, so a Latin letter takes its mathematical italic form
+            return format!("<mi>{}{combining}</mi>", math_letter(c, 0x1D434, 0x1D44E));
+        }
+    }
+    format!("<mover accent=\"true\">{arg}<mo>{spacing}</mo></mover>")
+}
+
+/// The mathematical alphanumeric form of a Latin letter (`upper`/`lower` are the code points of
+/// `A`/`a` in the style: italic `0x1D434/0x1D44E`, bold `0x1D400/0x1D41A`); others unchanged.
+/// MathML Core honours no `mathvariant` but `normal`, so styles are spelled in the characters.
+fn math_letter(c: char, upper: u32, lower: u32) -> char {
+    if c == 'h' && lower == 0x1D44E {
+        return 'ℎ'; // the italic h is in the letterlike block
+    }
+    let code = if c.is_ascii_uppercase() {
+        upper + (c as u32 - 'A' as u32)
+    } else if c.is_ascii_lowercase() {
+        lower + (c as u32 - 'a' as u32)
+    } else {
+        return c;
+    };
+    char::from_u32(code).unwrap_or(c)
+}
+
+const FUNCTIONS: [&str; 6] = ["sin", "cos", "tan", "cot", "ln", "det"];
+
+struct Parser {
+    toks: Vec<Tok>,
+    pos: usize,
+}
+
+type R = Result<String, String>;
+
+impl Parser {
+    fn peek(&self) -> Option<&Tok> {
+        self.toks.get(self.pos)
+    }
+
+    fn next(&mut self) -> Option<Tok> {
+        let t = self.toks.get(self.pos).cloned();
+        self.pos += 1;
+        t
+    }
+
+    /// A sequence of items until `}` (consumed when `braced`), `&`, `\\`, `\right`, `\end`.
+    fn seq(&mut self, braced: bool) -> R {
+        let mut items: Vec<String> = Vec::new();
+        loop {
+            match self.peek() {
+                None => {
+                    if braced {
+                        return Err("unbalanced {".into());
+                    }
+                    break;
+                }
+                Some(Tok::Close) => {
+                    if braced {
+                        self.pos += 1;
+                    }
+                    break;
+                }
+                Some(Tok::Amp) | Some(Tok::RowSep) => break,
+                Some(Tok::Cmd(c)) if c == "right" || c == "end" => break,
+                Some(Tok::Sup) | Some(Tok::Sub) => {
+                    let base = items.pop().unwrap_or_else(|| "<mrow></mrow>".into());
+                    items.push(self.scripts(base)?);
+                }
+                _ => {
+                    let a = self.atom()?;
+                    let function = FUNCTIONS.iter().any(|f| a == format!("<mi>{f}</mi>"));
+                    if function {
+                        // scripts bind to the function name, then the application operator
+                        let a = self.scripts(a)?;
+                        items.push(a);
+                        items.push("<mo>&#x2061;</mo>".into());
+                    } else {
+                        items.push(a);
+                    }
+                }
+            }
+        }
+        Ok(format!("<mrow>{}</mrow>", items.concat()))
+    }
+
+    fn scripts(&mut self, base: String) -> R {
+        let mut sub = None;
+        let mut sup = None;
+        while let Some(t) = self.peek() {
+            match t {
+                Tok::Sub => {
+                    self.pos += 1;
+                    sub = Some(self.argument()?);
+                }
+                Tok::Sup => {
+                    self.pos += 1;
+                    sup = Some(self.argument()?);
+                }
+                _ => break,
+            }
+        }
+        Ok(match (sub, sup) {
+            (Some(a), Some(b)) => format!("<msubsup>{base}{a}{b}</msubsup>"),
+            (Some(a), None) => format!("<msub>{base}{a}</msub>"),
+            (None, Some(b)) => format!("<msup>{base}{b}</msup>"),
+            (None, None) => base,
+        })
+    }
+
+    /// A braced group or a single atom.
+    fn argument(&mut self) -> R {
+        match self.peek() {
+            Some(Tok::Open) => {
+                self.pos += 1;
+                self.seq(true)
+            }
+            Some(_) => self.atom(),
+            None => Err("missing argument".into()),
+        }
+    }
+
+    fn raw_group(&mut self) -> Result<String, String> {
+        if self.next() != Some(Tok::Open) {
+            return Err("expected {".into());
+        }
+        let mut depth = 1;
+        let mut s = String::new();
+        while let Some(t) = self.next() {
+            match t {
+                Tok::Open => {
+                    depth += 1;
+                    s.push('{');
+                }
+                Tok::Close => {
+                    depth -= 1;
+                    if depth == 0 {
+                        return Ok(s);
+                    }
+                    s.push('}');
+                }
+                Tok::Char(c) => s.push(c),
+                Tok::Cmd(c) => {
+                    if c == " " {
+                        s.push(' ');
+                    } else {
+                        s.push('\\');
+                        s.push_str(&c);
+                    }
+                }
+                Tok::Sup => s.push('^'),
+                Tok::Sub => s.push('_'),
+                Tok::Amp => s.push('&'),
+                Tok::RowSep => s.push_str("\\\\"),
+            }
+        }
+        Err("unbalanced { in \\text".into())
+    }
+
+    fn atom(&mut self) -> R {
+        let t = self.next().ok_or("unexpected end")?;
+        match t {
+            Tok::Open => self.seq(true),
+            Tok::Char(c) if c.is_ascii_digit() || c == '.' => {
+                let mut s = c.to_string();
+                while let Some(Tok::Char(d)) = self.peek() {
+                    if d.is_ascii_digit() || *d == '.' {
+                        s.push(*d);
+                        self.pos += 1;
+                    } else {
+                        break;
+                    }
+                }
+                Ok(format!("<mn>{s}</mn>"))
+            }
+            Tok::Char(c) if c.is_alphabetic() => Ok(format!("<mi>{}</mi>", esc(&c.to_string()))),
+            Tok::Char(' ') => Ok(String::new()),
+            Tok::Char('\'') => Ok("<mo>′</mo>".into()),
+            Tok::Char(c) => {
+                let s = match c {
+                    '-' => "−".to_string(),
+                    other => other.to_string(),
+                };
+                Ok(format!("<mo>{}</mo>", esc(&s)))
+            }
+            Tok::Cmd(name) => self.command(&name),
+            Tok::Close => Err("unbalanced }".into()),
+            Tok::Sup | Tok::Sub => Err("misplaced script".into()),
+            Tok::Amp | Tok::RowSep => Err("misplaced & or \\\\ outside a matrix".into()),
+        }
+    }
+
+    fn command(&mut self, name: &str) -> R {
+        if let Some(g) = greek(name) {
+            return Ok(format!("<mi>{g}</mi>"));
+        }
+        if let Some(o) = operator(name) {
+            return Ok(format!("<mo>{}</mo>", esc(o)));
+        }
+        match name {
+            "frac" | "tfrac" => {
+                let a = self.argument()?;
+                let b = self.argument()?;
+                Ok(format!("<mfrac>{a}{b}</mfrac>"))
+            }
+            "sqrt" => Ok(format!("<msqrt>{}</msqrt>", self.argument()?)),
+            "dot" => Ok(accent(&self.argument()?, '\u{307}', "˙")),
+            "ddot" => Ok(accent(&self.argument()?, '\u{308}', "¨")),
+            "bar" => Ok(accent(&self.argument()?, '\u{304}', "¯")),
+            "mathbf" => {
+                let a = self.argument()?;
+                // bold upright letters, spelled as mathematical bold characters
+                let mut out = String::new();
+                let mut rest = a.as_str();
+                while let Some(i) = rest.find("<mi>") {
+                    out.push_str(&rest[..i + 4]);
+                    rest = &rest[i + 4..];
+                    let j = rest.find("</mi>").unwrap_or(rest.len());
+                    out.extend(rest[..j].chars().map(|c| math_letter(c, 0x1D400, 0x1D41A)));
+                    rest = &rest[j..];
+                }
+                out.push_str(rest);
+                Ok(out)
+            }
+            "mathrm" => {
+                let s = self.raw_group()?;
+                Ok(format!("<mi mathvariant=\"normal\">{}</mi>", esc(&s)))
+            }
+            "text" => {
+                let s = self.raw_group()?;
+                Ok(format!("<mtext>{}</mtext>", esc(&s).replace(' ', "&#xA0;")))
+            }
+            f if FUNCTIONS.contains(&f) => Ok(format!("<mi>{f}</mi>")),
+            "int" => Ok("<mo largeop=\"true\">∫</mo>".into()),
+            "," => Ok("<mspace width=\"0.17em\"></mspace>".into()),
+            ";" => Ok("<mspace width=\"0.28em\"></mspace>".into()),
+            " " => Ok("<mspace width=\"0.25em\"></mspace>".into()),
+            "quad" => Ok("<mspace width=\"1em\"></mspace>".into()),
+            "left" => {
+                let open = self.delimiter()?;
+                let body = self.seq(false)?;
+                match self.next() {
+                    Some(Tok::Cmd(c)) if c == "right" => {}
+                    _ => return Err("\\left without \\right".into()),
+                }
+                let close = self.delimiter()?;
+                Ok(format!(
+                    "<mrow><mo stretchy=\"true\">{open}</mo>{body}<mo stretchy=\"true\">{close}</mo></mrow>"
+                ))
+            }
+            "begin" => {
+                let env = self.raw_group()?;
+                if env != "pmatrix" {
+                    return Err(format!("unsupported environment {env}"));
+                }
+                let mut rows = Vec::new();
+                let mut row = Vec::new();
+                loop {
+                    let cell = self.seq(false)?;
+                    row.push(format!("<mtd>{cell}</mtd>"));
+                    match self.next() {
+                        Some(Tok::Amp) => continue,
+                        Some(Tok::RowSep) => {
+                            rows.push(format!("<mtr>{}</mtr>", row.concat()));
+                            row.clear();
+                        }
+                        Some(Tok::Cmd(c)) if c == "end" => {
+                            let _ = self.raw_group()?;
+                            rows.push(format!("<mtr>{}</mtr>", row.concat()));
+                            break;
+                        }
+                        _ => return Err("unterminated pmatrix".into()),
+                    }
+                }
+                // Bracket-like borders (styled by the page) stand in for stretchy parentheses,
+                // which browsers draw only with an OpenType MATH font.
+                Ok(format!(
+                    "<mtable class=\"matrix\">{}</mtable>",
+                    rows.concat()
+                ))
+            }
+            other => Err(format!("unsupported LaTeX command \\{other}")),
+        }
+    }
+
+    fn delimiter(&mut self) -> Result<String, String> {
+        match self.next() {
+            Some(Tok::Char(c)) => Ok(esc(&c.to_string())),
+            Some(Tok::Cmd(c)) if c == "{" || c == "}" => Ok(c),
+            _ => Err("expected a delimiter after \\left or \\right".into()),
+        }
+    }
+}
+
+/// Converts LaTeX math to MathML; `block` selects display style.
+pub fn to_mathml(latex: &str, block: bool) -> Result<String, String> {
+    let mut p = Parser {
+        toks: tokenize(latex),
+        pos: 0,
+    };
+    let body = p.seq(false)?;
+    if p.pos < p.toks.len() {
+        return Err(format!("unexpected token {:?} in {latex}", p.toks[p.pos]));
+    }
+    let mut out = String::new();
+    let display = if block { " display=\"block\"" } else { "" };
+    let _ = write!(out, "<math{display}>{body}</math>");
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn converts_the_subset() {
+        let m = to_mathml("\\frac{a_{1}}{\\sin^{2}\\theta} + \\dot{p}", false).unwrap();
+        assert_eq!(
+            m,
+            "<math><mrow><mfrac><mrow><msub><mi>a</mi><mrow><mn>1</mn></mrow></msub></mrow><mrow><msup><mi>sin</mi><mrow><mn>2</mn></mrow></msup><mo>&#x2061;</mo><mi>θ</mi></mrow></mfrac><mo>+</mo><mi>𝑝\u{307}</mi></mrow></math>"
+        );
+        assert!(
+            to_mathml("\\begin{pmatrix} 1 & 0 \\\\ 0 & 1 \\end{pmatrix}", true)
+                .unwrap()
+                .contains("<mtable class=\"matrix\"><mtr><mtd>")
+        );
+        assert!(
+            to_mathml("\\left(a\\right)", true)
+                .unwrap()
+                .contains("stretchy")
+        );
+        assert!(
+            to_mathml("\\text{harmonics in } M", true)
+                .unwrap()
+                .contains("<mtext>harmonics&#xA0;in&#xA0;</mtext>")
+        );
+        assert!(
+            to_mathml("\\unknown x", true)
+                .unwrap_err()
+                .contains("\\unknown")
+        );
+        assert!(to_mathml("\\frac{a", true).is_err());
+    }
+}

@@ -1,0 +1,126 @@
+//! The whole `docs/` tree as data: generated in memory, then written or compared.
+
+use crate::pages::{self, Inputs};
+use hrg_derivations::section4::Imperfections;
+use hrg_model::Resonator;
+use hrg_model::density::DensityHarmonic;
+use std::path::Path;
+
+/// One generated file, path relative to `docs/`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct File {
+    /// Relative path, `/`-separated.
+    pub path: String,
+    /// Contents.
+    pub bytes: Vec<u8>,
+}
+
+/// The example imperfections of the §4 page: a 4th harmonic of relative amplitude 10⁻³ with
+/// its maxima at 10°, and a case rate of 10 rad/s.
+pub fn example_imperfections() -> Imperfections {
+    Imperfections {
+        harmonics: vec![DensityHarmonic {
+            order: 4,
+            amplitude: 1e-3,
+            phase_deg: 10.0,
+        }],
+        point_masses: vec![],
+        rate: 10.0,
+    }
+}
+
+/// Generates every file of `docs/`.
+pub fn generate() -> Result<Vec<File>, String> {
+    let r = Resonator::default();
+    let imp = example_imperfections();
+    let ideal = hrg_derivations::section3::ideal(&r).map_err(|e| e.to_string())?;
+    let split = hrg_derivations::section4::imperfect(&r, &imp).map_err(|e| e.to_string())?;
+    let figures = crate::figures::all().map_err(|e| e.to_string())?;
+    let inp = Inputs {
+        ideal: &ideal,
+        split: &split,
+        figures: &figures,
+    };
+    let mut files = vec![
+        File {
+            path: "index.md".into(),
+            bytes: pages::index(&inp).into_bytes(),
+        },
+        File {
+            path: "ideal-resonator.md".into(),
+            bytes: pages::ideal(&inp).into_bytes(),
+        },
+        File {
+            path: "mass-nonuniformity.md".into(),
+            bytes: pages::split(&inp).into_bytes(),
+        },
+        File {
+            path: "conventions.md".into(),
+            bytes: pages::conventions().into_bytes(),
+        },
+    ];
+    for f in &figures {
+        files.push(File {
+            path: format!("figures/{}.svg", f.name),
+            bytes: f.svg.clone().into_bytes(),
+        });
+        files.push(File {
+            path: format!("figures/{}.csv", f.name),
+            bytes: f.csv.clone().into_bytes(),
+        });
+    }
+    for (name, text) in crate::html::pages(&inp)? {
+        files.push(File {
+            path: format!("html/{name}"),
+            bytes: text.into_bytes(),
+        });
+    }
+    Ok(files)
+}
+
+/// Writes the files under `dir` (each through a temporary file renamed into place; nothing is
+/// written unless everything was generated).
+pub fn write(dir: &Path, files: &[File]) -> Result<(), String> {
+    for f in files {
+        let path = dir.join(&f.path);
+        if let Some(parent) = path.parent() {
+            std::fs::create_dir_all(parent).map_err(|e| format!("{}: {e}", parent.display()))?;
+        }
+        let tmp = path.with_extension("tmp-hrg");
+        std::fs::write(&tmp, &f.bytes).map_err(|e| format!("{}: {e}", tmp.display()))?;
+        std::fs::rename(&tmp, &path).map_err(|e| format!("{}: {e}", path.display()))?;
+    }
+    Ok(())
+}
+
+/// The files under `dir` that differ from (or are missing against) the generated ones, and the
+/// files there that the generator does not produce.
+pub fn stale(dir: &Path, files: &[File]) -> (Vec<String>, Vec<String>) {
+    let mut differ = Vec::new();
+    for f in files {
+        match std::fs::read(dir.join(&f.path)) {
+            Ok(b) if b == f.bytes => {}
+            _ => differ.push(f.path.clone()),
+        }
+    }
+    let mut extra = Vec::new();
+    let known: std::collections::BTreeSet<&str> = files.iter().map(|f| f.path.as_str()).collect();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        if let Ok(rd) = std::fs::read_dir(&d) {
+            for e in rd.flatten() {
+                let p = e.path();
+                if p.is_dir() {
+                    stack.push(p);
+                } else if let Ok(rel) = p.strip_prefix(dir) {
+                    let rel = rel.to_string_lossy().replace('\\', "/");
+                    if !known.contains(rel.as_str()) {
+                        extra.push(rel);
+                    }
+                }
+            }
+        }
+    }
+    extra.sort();
+    (differ, extra)
+}

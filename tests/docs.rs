@@ -1,0 +1,112 @@
+//! The committed `docs/` must be what the generator produces from the current derivation:
+//! regenerate everything in memory and compare byte for byte.
+
+use std::path::Path;
+
+#[test]
+fn docs_are_current() {
+    let files = hrg_docs::site::generate().expect("the docs generate");
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs");
+    let (stale, extra) = hrg_docs::site::stale(&dir, &files);
+    assert!(
+        stale.is_empty(),
+        "stale or missing docs files: {}; regenerate them with `{}` and commit",
+        stale
+            .iter()
+            .map(|p| format!("docs/{p}"))
+            .collect::<Vec<_>>()
+            .join(", "),
+        hrg_docs::pages::COMMAND
+    );
+    assert!(
+        extra.is_empty(),
+        "files under docs/ that the generator does not produce: {}; remove them or teach the generator",
+        extra.join(", ")
+    );
+}
+
+#[test]
+fn generation_is_deterministic_and_complete() {
+    let a = hrg_docs::site::generate().unwrap();
+    let b = hrg_docs::site::generate().unwrap();
+    assert_eq!(a, b);
+    let paths: Vec<&str> = a.iter().map(|f| f.path.as_str()).collect();
+    for p in [
+        "index.md",
+        "ideal-resonator.md",
+        "mass-nonuniformity.md",
+        "conventions.md",
+        "figures/fig7.svg",
+        "figures/fig7.csv",
+        "figures/fig8.svg",
+        "figures/fig8.csv",
+        "figures/precession.svg",
+        "figures/precession.csv",
+        "html/index.html",
+    ] {
+        assert!(paths.contains(&p), "{p} missing");
+    }
+    // Every step of both derivations is on its page, and every equation became MathML.
+    let text =
+        |p: &str| String::from_utf8(a.iter().find(|f| f.path == p).unwrap().bytes.clone()).unwrap();
+    let ideal = hrg_derivations::section3::ideal(&hrg_model::Resonator::default()).unwrap();
+    let md = text("ideal-resonator.md");
+    let html = text("html/ideal-resonator.html");
+    for s in &ideal.steps {
+        assert!(md.contains(&format!("<a id=\"{}\"></a>", s.id)), "{}", s.id);
+        assert!(
+            html.contains(&format!("<section id=\"{}\">", s.id)),
+            "{}",
+            s.id
+        );
+    }
+    let eqs: usize = ideal.steps.iter().map(|s| s.equations.len()).sum();
+    assert!(html.matches("<math display=\"block\">").count() >= eqs);
+    assert!(
+        !html.contains("\\frac") && !html.contains("$$"),
+        "raw LaTeX left in the HTML"
+    );
+    let split = hrg_derivations::section4::imperfect(
+        &hrg_model::Resonator::default(),
+        &hrg_docs::site::example_imperfections(),
+    )
+    .unwrap();
+    let md4 = text("mass-nonuniformity.md");
+    for s in &split.steps {
+        assert!(
+            md4.contains(&format!("<a id=\"{}\"></a>", s.id)),
+            "{}",
+            s.id
+        );
+    }
+}
+
+#[test]
+fn figure_data_have_the_expected_trends() {
+    let fig7 = hrg_docs::figures::fig7().unwrap();
+    let mut series: std::collections::BTreeMap<String, Vec<(f64, f64, f64)>> = Default::default();
+    for line in fig7.csv.lines().skip(1) {
+        let c: Vec<&str> = line.split(',').collect();
+        series.entry(c[0].to_string()).or_default().push((
+            c[1].parse().unwrap(),
+            c[2].parse().unwrap(),
+            c[3].parse().unwrap(),
+        ));
+    }
+    let rising = |v: &[(f64, f64, f64)]| v.windows(2).all(|w| w[1].1 > w[0].1 && w[1].2 > w[0].2);
+    let falling = |v: &[(f64, f64, f64)]| v.windows(2).all(|w| w[1].1 < w[0].1 && w[1].2 < w[0].2);
+    assert!(rising(&series["E"]) && rising(&series["h"]));
+    assert!(falling(&series["rho"]) && falling(&series["R"]) && falling(&series["R/h"]));
+    // f falls with ν for the shell (1/√(1+ν)); the ring model has no ν.
+    let nu = &series["nu"];
+    assert!(nu.windows(2).all(|w| w[1].1 < w[0].1 && w[1].2 == w[0].2));
+    let fig8 = hrg_docs::figures::fig8().unwrap();
+    let rows: Vec<Vec<f64>> = fig8
+        .csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert!(rows.windows(2).all(|w| w[1][1] > w[0][1]));
+    assert_eq!(rows[0][1], 0.0);
+}

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Checks the offline HTML docs in headless Chromium: every page loads from file:// with no
+# network, every <math> element is typeset (non-empty box), no raw LaTeX is visible, the
+# figures are there. Screenshots go to target/html-check/ for a person to look at.
+# Installs Debian's chromium when it is missing (CI runs as root).
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+
+if ! command -v chromium >/dev/null 2>&1; then
+  if [ "$(id -u)" = "0" ]; then
+    echo "installing chromium (Debian package)"
+    apt-get update -qq >/dev/null
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium >/dev/null
+  else
+    echo "chromium is not installed and this user cannot install it" >&2
+    exit 1
+  fi
+fi
+
+out=target/html-check
+mkdir -p "$out"
+profile="$(mktemp -d)"
+trap 'rm -rf "$profile"' EXIT
+flags=(--headless --no-sandbox --disable-gpu --disable-quic --no-first-run
+       --disable-background-networking --disable-component-update --disable-sync
+       --user-data-dir="$profile" --allow-file-access-from-files)
+
+dom="$(timeout 120 chromium "${flags[@]}" --virtual-time-budget=20000 --dump-dom \
+  "file://$PWD/tests/html/harness.html" 2>/dev/null)"
+result="$(printf '%s' "$dom" | grep -o '<pre id="result">HTML-CHECK [^<]*' | head -n 1 | sed 's/^<pre id="result">//')"
+if [ -z "$result" ]; then
+  echo "the harness produced no result (did the pages load?)" >&2
+  exit 1
+fi
+echo "$result"
+case "$result" in
+  "HTML-CHECK PASS"*) ;;
+  *) exit 1 ;;
+esac
+
+for page in index ideal-resonator mass-nonuniformity conventions; do
+  timeout 120 chromium "${flags[@]}" --window-size=1200,3000 \
+    --screenshot="$out/$page.png" "file://$PWD/docs/html/$page.html" >/dev/null 2>&1
+done
+echo "screenshots in $out/"
