@@ -119,11 +119,11 @@ fn main() {
         1,
         5,
         || {
-            black_box(hrg_model::montecarlo::run(&model, &r, &cfg));
+            black_box(hrg_model::montecarlo::run(&model, &r, &cfg).unwrap());
         },
     );
     let one = hrg_model::montecarlo::Config { threads: 1, ..cfg };
     measure("Monte Carlo, 1 000 000 resonators, 1 thread", 1, 3, || {
-        black_box(hrg_model::montecarlo::run(&model, &r, &one));
+        black_box(hrg_model::montecarlo::run(&model, &r, &one).unwrap());
     });
 }

@@ -4,7 +4,7 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use hrg_derivations::section4::Imperfections;
 use hrg_derivations::{Format, render};
 use hrg_model::density::DensityHarmonic;
-use hrg_model::frequency_split::PointMass;
+use hrg_model::point_mass::PointMass;
 use hrg_model::{ModelError, Resonator};
 use std::fmt;
 use std::path::PathBuf;
@@ -289,11 +289,7 @@ impl ResonatorArgs {
                     input_error(format!("cannot read --resonator {}: {e}", path.display()))
                 })?;
                 Resonator::from_toml(&text).map_err(|e| {
-                    input_error(format!(
-                        "invalid resonator file {}: {}",
-                        path.display(),
-                        e.lines().collect::<Vec<_>>().join(" ")
-                    ))
+                    input_error(format!("invalid resonator file {}: {e}", path.display()))
                 })?
             }
             None => Resonator::default(),

@@ -46,7 +46,7 @@ pub struct SplitJson {
     /// The imperfections.
     pub mass_harmonics: Vec<hrg_model::density::DensityHarmonic>,
     /// The point masses.
-    pub point_masses: Vec<hrg_model::frequency_split::PointMass>,
+    pub point_masses: Vec<hrg_model::point_mass::PointMass>,
 }
 
 /// Runs `hrg split`.
@@ -56,7 +56,8 @@ pub fn split(r: &Resonator, args: &ImperfectionArgs, json: bool) -> Result<Strin
     let d = hrg_model::derive_imperfect(r.mode, r.pole_angle_deg)?;
     let model = d.split_model(&ideal);
     let res = model.split(r, &imp.harmonics, &imp.point_masses)?;
-    let sys = model.system(r, &imp.harmonics, &imp.point_masses);
+    let sys = model.system(r, &imp.harmonics, &imp.point_masses)?;
+    hrg_model::state_equations::check_rate(imp.rate, sys.reference_rate())?;
     let ev = sys
         .eigenvalues(0.0, None)
         .ok_or_else(|| internal("the Schur decomposition did not converge"))?;
@@ -115,18 +116,26 @@ pub fn split(r: &Resonator, args: &ImperfectionArgs, json: bool) -> Result<Strin
         format!("{} Hz", num(res.first_order_split_hz)),
     );
     line(&mut s, "c_n", format!("{} = {exact}", num(model.c_n)));
-    line(
-        &mut s,
-        "lower-frequency axis (antinode)",
-        format!("{}°", num(res.low_frequency_axis_deg)),
-    );
-    line(
-        &mut s,
-        "higher-frequency axis (antinode)",
-        format!("{}°", num(res.high_frequency_axis_deg)),
-    );
-    let f = hrg_model::frequency_split::frequencies_from_eigenvalues(&evr);
-    if f.len() == 2 {
+    if res.degenerate {
+        line(
+            &mut s,
+            "principal axes",
+            "undefined (equal frequencies)".into(),
+        );
+    } else {
+        line(
+            &mut s,
+            "lower-frequency axis (antinode)",
+            format!("{}°", num(res.low_frequency_axis_deg)),
+        );
+        line(
+            &mut s,
+            "higher-frequency axis (antinode)",
+            format!("{}°", num(res.high_frequency_axis_deg)),
+        );
+    }
+    let f = hrg_model::state_equations::frequencies_from_eigenvalues(&evr);
+    if f.len() == 2 && imp.rate != 0.0 {
         line(
             &mut s,
             &format!("with Ω = {} rad/s: f", render::input(imp.rate)),
@@ -186,32 +195,11 @@ pub fn montecarlo(
     csv: Option<&Path>,
     json: bool,
 ) -> Result<String, CliError> {
-    if c.samples == 0 || c.samples > 100_000_000 {
-        return Err(input_error(format!(
-            "invalid --samples {}: allowed range is 1 <= samples <= 100000000",
-            c.samples
-        )));
-    }
-    if !(c.max_amplitude.is_finite()
-        && c.max_amplitude > 0.0
-        && c.max_amplitude * (c.kmax as f64 + 1.0) < 1.0)
-    {
-        return Err(input_error(format!(
-            "invalid --max-amplitude {}: allowed range is 0 < max-amplitude < 1/(harmonics + 1) = {} (the density must stay positive)",
-            c.max_amplitude,
-            1.0 / (c.kmax as f64 + 1.0)
-        )));
-    }
-    if c.bins == 0 || c.bins > 10_000 {
-        return Err(input_error(format!(
-            "invalid --bins {}: allowed range is 1 <= bins <= 10000",
-            c.bins
-        )));
-    }
+    c.validate()?;
     let ideal = hrg_model::derive(r.mode, r.pole_angle_deg)?;
     let d = hrg_model::derive_imperfect(r.mode, r.pole_angle_deg)?;
     let model = d.split_model(&ideal);
-    let summary = hrg_model::montecarlo::run(&model, r, c);
+    let summary = hrg_model::montecarlo::run(&model, r, c)?;
     if let Some(path) = csv {
         let mut text = String::from("bin_low_hz,bin_high_hz,count\n");
         for (lo, hi, n) in &summary.histogram {

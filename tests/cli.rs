@@ -86,6 +86,24 @@ fn bad_values_exit_2_with_one_line_naming_the_option() {
         (vec!["frequency", "--radius", "NaN"], "--radius"),
         (vec!["derive", "--density", "0"], "--density"),
         (vec!["--youngs-modulus", "inf"], "--youngs-modulus"),
+        (
+            vec!["frequency", "--radius", "1e300", "--thickness", "1e299"],
+            "--radius",
+        ),
+        (
+            vec!["frequency", "--radius", "1e-300", "--thickness", "1e-301"],
+            "--radius",
+        ),
+        (vec!["frequency", "--thickness", "0.01"], "--thickness"),
+        (
+            vec!["frequency", "--pole-angle-deg", "89.99999999999999"],
+            "--pole-angle-deg",
+        ),
+        (vec!["frequency", "--mode", "13"], "--mode"),
+        (
+            vec!["frequency", "--quality-factor", "0"],
+            "--quality-factor",
+        ),
     ] {
         let (code, out, err) = hrg(&args);
         assert_eq!(code, 2, "{args:?}: {err}");

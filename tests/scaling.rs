@@ -53,31 +53,77 @@ fn frequency_scales_as_sqrt_e_over_rho_one_plus_nu() {
 }
 
 #[test]
-fn precession_factor_is_independent_of_size_and_material() {
-    let base = Resonator::default();
-    let k0 = eval(&base).precession_factor;
-    for r in [
-        Resonator {
-            radius: 0.03,
-            ..base.clone()
-        },
-        Resonator {
-            thickness: 0.0003,
-            ..base.clone()
-        },
-        Resonator {
-            youngs_modulus: 200e9,
-            density: 7800.0,
-            poisson_ratio: 0.3,
-            ..base.clone()
-        },
-        Resonator {
-            poisson_ratio: -0.5,
-            ..base.clone()
-        },
-    ] {
-        assert_eq!(eval(&r).precession_factor, k0);
+fn precession_factor_is_free_of_size_and_material_symbols() {
+    // K = -I_g/(n I_m): the prefactors π ρ h R² of G and m cancel in the derivation, so its
+    // closed form contains no R, h, E, ν, ρ (only numbers, ln 2, π and functions of θ₀).
+    for (n, pole) in [(2, 0.0), (3, 20.0), (5, 40.0)] {
+        let d = derive(n, pole).unwrap();
+        let f = &d.frequency.precession_factor;
+        for e in [&f.num, &f.den] {
+            for s in e.symbols() {
+                assert!(
+                    matches!(s, hrg_algebra::Symbol::Const(_)),
+                    "K depends on {} (n = {n})",
+                    s.text()
+                );
+            }
+        }
+        // while ω₀² does depend on them
+        let w = d.frequency.omega0_squared.symbols();
+        for name in ["R", "h", "ρ", "D", "ν"] {
+            assert!(
+                w.contains(&hrg_algebra::Symbol::param(name)),
+                "ω₀² lacks {name}"
+            );
+        }
     }
+}
+
+/// ω₀² from the derived symbolic expression `k/m = π D (1 - ν) I_k R⁻² / (π ρ h R² I_m)`,
+/// with `D = E h³ / (12 (1 - ν²))`: a route independent of `Coefficients::evaluate`.
+fn omega0_squared_symbolic(r: &Resonator) -> f64 {
+    let d = derive(r.mode, r.pole_angle_deg).unwrap();
+    let bending = r.youngs_modulus * r.thickness.powi(3) / (12.0 * (1.0 - r.poisson_ratio.powi(2)));
+    let i_k = d.mode_energy.stiffness_integral.value();
+    let i_m = d.kinetic.mass_integral.value();
+    let env = |s: &hrg_algebra::Symbol| -> Option<f64> {
+        use hrg_algebra::Symbol as S;
+        Some(match s {
+            x if *x == S::pi() => std::f64::consts::PI,
+            x if *x == S::param("D") => bending,
+            x if *x == S::param("ν") => r.poisson_ratio,
+            x if *x == S::param("I_k") => i_k,
+            x if *x == S::param("I_m") => i_m,
+            x if *x == S::param("ρ") => r.density,
+            x if *x == S::param("h") => r.thickness,
+            x if *x == S::param("R") => r.radius,
+            _ => return None,
+        })
+    };
+    d.frequency.omega0_squared.eval(&env, 0.0, 0.0).unwrap()
+}
+
+#[test]
+fn symbolic_and_evaluated_frequencies_agree_and_scale() {
+    let base = Resonator::default();
+    let w2 = omega0_squared_symbolic(&base);
+    let f0 = eval(&base).natural_frequency_hz;
+    let fs = w2.sqrt() / (2.0 * std::f64::consts::PI);
+    assert!(rel(fs, f0) < 1e-14, "{fs} vs {f0}");
+    let scaled = Resonator {
+        radius: 2.0 * base.radius,
+        thickness: 3.0 * base.thickness,
+        ..base.clone()
+    };
+    assert!(rel(omega0_squared_symbolic(&scaled), w2 * 9.0 / 16.0) < 1e-13);
+    let material = Resonator {
+        youngs_modulus: 3.0 * base.youngs_modulus,
+        density: 2.0 * base.density,
+        poisson_ratio: 0.3,
+        ..base.clone()
+    };
+    let expect = w2 * 1.5 * (1.0 + base.poisson_ratio) / 1.3;
+    assert!(rel(omega0_squared_symbolic(&material), expect) < 1e-13);
 }
 
 #[test]

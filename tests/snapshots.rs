@@ -54,7 +54,7 @@ fn split_default_with_a_4th_harmonic() {
 #[test]
 fn split_n3_with_a_6th_harmonic_and_a_point_mass() {
     use hrg_model::density::DensityHarmonic;
-    use hrg_model::frequency_split::PointMass;
+    use hrg_model::point_mass::PointMass;
     let imp = hrg_derivations::section4::Imperfections {
         harmonics: vec![DensityHarmonic {
             order: 6,

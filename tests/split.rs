@@ -4,7 +4,9 @@
 
 use hrg_algebra::{Expr, Fraction, Symbol, qi};
 use hrg_model::density::{self, DensityHarmonic};
-use hrg_model::frequency_split::{PointMass, SplitModel, frequencies_from_eigenvalues};
+use hrg_model::frequency_split::SplitModel;
+use hrg_model::point_mass::PointMass;
+use hrg_model::state_equations::frequencies_from_eigenvalues;
 use hrg_model::{Resonator, derive, derive_imperfect};
 use std::collections::BTreeSet;
 use std::f64::consts::PI;
@@ -59,7 +61,11 @@ fn other_harmonics_leave_the_frequencies_equal_in_numbers() {
     ];
     let s = m.split(&r, &hs, &[]).unwrap();
     assert_eq!(s.frequency_split_hz, 0.0);
-    let ev = m.system(&r, &hs, &[]).eigenvalues(0.0, None).unwrap();
+    let ev = m
+        .system(&r, &hs, &[])
+        .unwrap()
+        .eigenvalues(0.0, None)
+        .unwrap();
     let f = frequencies_from_eigenvalues(&ev);
     assert!((f[1] - f[0]).abs() < 1e-9 * f[0], "{f:?}");
 }
@@ -125,7 +131,7 @@ fn mass_matrix_agrees_with_a_brute_force_quadrature() {
             h(2 * n, 0.03, 17.0),
             h(2 * n + 1, 0.04, 3.0),
         ];
-        let fast = m.system(&r, &hs, &[]).mass;
+        let fast = m.system(&r, &hs, &[]).unwrap().mass;
         let brute = brute_force_mass(n, &r, &hs);
         for i in 0..2 {
             for j in 0..2 {
@@ -180,6 +186,7 @@ fn first_order_anchor_and_linearity() {
         // the exact split against nalgebra's Schur eigenvalues of the state matrix
         let ev = m
             .system(&r, &[h(4, eps, 25.0)], &[])
+            .unwrap()
             .eigenvalues(0.0, None)
             .unwrap();
         let f = frequencies_from_eigenvalues(&ev);
@@ -194,14 +201,13 @@ fn first_order_anchor_and_linearity() {
         );
         assert!(((f[0] - s.frequencies_hz[0]) / f[0]).abs() < 1e-13);
         // The deflated matrix A² + I resolves the split itself to 1e-9 at every ε.
-        let sys = m.system(&r, &[h(4, eps, 25.0)], &[]);
-        let defl = sys.split_from_deflated().unwrap();
+        let sys = m.system(&r, &[h(4, eps, 25.0)], &[]).unwrap();
+        let (fd, defl) = sys.deflated_frequencies().unwrap();
         assert!(
             ((defl - s.frequency_split_hz) / s.frequency_split_hz).abs() < 1e-9,
             "ε = {eps}: deflated {defl} vs {}",
             s.frequency_split_hz
         );
-        let fd = sys.frequencies_from_deflated().unwrap();
         assert!(((fd[0] - s.frequencies_hz[0]) / fd[0]).abs() < 1e-13);
     }
 }
@@ -262,7 +268,7 @@ fn axes_follow_the_phase_and_the_lower_mode_sits_on_the_density_maxima() {
 fn point_masses_exact_eigenproblem() {
     let m = model(2, 0.0);
     let r = Resonator::default();
-    let mbar = m.system(&r, &[], &[]).mean_mass;
+    let mbar = m.system(&r, &[], &[]).unwrap().mean_mass;
     let f0 = m.split(&r, &[], &[]).unwrap().frequencies_hz[0];
     // A small mass at the rim: first order Δf = f0 m_i (U² + W² - V²)/(2 m̄) = f0 m_i n²/(2 m̄)
     let mi = 1e-7;
@@ -280,8 +286,8 @@ fn point_masses_exact_eigenproblem() {
     let first = f0 * mi * 4.0 / (2.0 * mbar);
     assert!(((s.frequency_split_hz - first) / first).abs() < 1e-3);
     assert!((s.low_frequency_axis_deg - 30.0).abs() < 1e-9);
-    // Removing the same mass 45° away is the same split with the same lower axis... of the
-    // other family: the lower mode's antinode is then at 30° + 45° - 45° ... i.e. 30°.
+    // Removing the same mass 45° away (on the other mode's antinode) lightens that mode: the
+    // same split, and the lower mode's antinode is again at 30°.
     let s2 = m
         .split(
             &r,
@@ -350,7 +356,7 @@ fn rotation_split_adds_in_quadrature() {
     let r = Resonator::default();
     let k = derive(2, 0.0).unwrap().frequency.precession_factor_value;
     let rate = 20.0;
-    let uniform = m.system(&r, &[], &[]);
+    let uniform = m.system(&r, &[], &[]).unwrap();
     let f = frequencies_from_eigenvalues(&uniform.eigenvalues(rate, None).unwrap());
     let rot = 2.0 * 2.0 * k * rate / (2.0 * PI);
     assert!(
@@ -360,8 +366,12 @@ fn rotation_split_adds_in_quadrature() {
     );
     let hs = [h(4, 1e-3, 0.0)];
     let mass_split = m.split(&r, &hs, &[]).unwrap().frequency_split_hz;
-    let both =
-        frequencies_from_eigenvalues(&m.system(&r, &hs, &[]).eigenvalues(rate, None).unwrap());
+    let both = frequencies_from_eigenvalues(
+        &m.system(&r, &hs, &[])
+            .unwrap()
+            .eigenvalues(rate, None)
+            .unwrap(),
+    );
     let expect = (mass_split * mass_split + rot * rot).sqrt();
     assert!(((both[1] - both[0]) - expect).abs() < 1e-3 * expect);
     // Damping makes the real parts -ω0/(2Q).
@@ -394,9 +404,10 @@ fn monte_carlo_is_deterministic_and_independent_of_threads() {
         bins: 10,
         threads: 1,
     };
-    let a = hrg_model::montecarlo::run(&m, &r, &cfg);
+    let a = hrg_model::montecarlo::run(&m, &r, &cfg).unwrap();
     let b =
-        hrg_model::montecarlo::run(&m, &r, &hrg_model::montecarlo::Config { threads: 2, ..cfg });
+        hrg_model::montecarlo::run(&m, &r, &hrg_model::montecarlo::Config { threads: 2, ..cfg })
+            .unwrap();
     assert_eq!(a, b);
     assert_eq!(a.histogram.iter().map(|x| x.2).sum::<usize>(), 20_000);
     // ε4 uniform in [0, A] with a random phase: the split is uniform in [0, c₂ A f0], mean half of it.

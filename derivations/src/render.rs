@@ -165,7 +165,24 @@ fn rhs_text(rhs: &Rhs, lead: &str) -> String {
             grouping,
             integrated,
         } => wrap(lead, &expr_terms(expr, grouping, Style::Text, *integrated)),
-        Rhs::Fraction(f) => format!("{lead}{}", f.render(Style::Text, &Options::integrated())),
+        Rhs::Fraction(f) => {
+            let one = format!("{lead}{}", f.render(Style::Text, &Options::integrated()));
+            if one.chars().count() <= WIDTH {
+                return one;
+            }
+            // Too long for a line: the numerator, then "/ (denominator)", each wrapped.
+            let o = Options::integrated();
+            let num = wrap(
+                &format!("{lead}("),
+                &arender::terms_with(&f.num, Style::Text, &o),
+            );
+            let indent = " ".repeat(lead.chars().count());
+            let den = wrap(
+                &format!("{indent}/ ("),
+                &arender::terms_with(&f.den, Style::Text, &o),
+            );
+            format!("{num})\n{den})")
+        }
         Rhs::Vector { components, basis } => {
             let parts: Vec<String> = components
                 .iter()
@@ -343,11 +360,31 @@ fn number_line(n: &crate::step::Number) -> String {
     format!("    {} = {}{unit}{note}", n.label.text, num(n.value))
 }
 
+/// A table cell: input columns on the [`grid`] format, the others with fixed precision.
+fn cell(t: &crate::step::Table, j: usize, x: f64) -> String {
+    if j < t.input_columns { grid(x) } else { num(x) }
+}
+
+/// A grid value (a table's input column): 6 significant digits, trailing zeros dropped.
+pub fn grid(x: f64) -> String {
+    let s = float(x, 6);
+    if s.contains('.') && !s.contains('e') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
+/// Escapes `|` for a Markdown table cell.
+fn md_cell(s: &str) -> String {
+    s.replace('|', "\\|")
+}
+
 fn table_text(t: &crate::step::Table) -> String {
     let cells: Vec<Vec<String>> = t
         .rows
         .iter()
-        .map(|r| r.iter().map(|x| num(*x)).collect())
+        .map(|r| r.iter().enumerate().map(|(j, x)| cell(t, j, *x)).collect())
         .collect();
     let widths: Vec<usize> = (0..t.headers.len())
         .map(|j| {
@@ -385,7 +422,11 @@ fn table_markdown(t: &crate::step::Table) -> String {
     for r in &t.rows {
         out.push_str(&format!(
             "| {} |\n",
-            r.iter().map(|x| num(*x)).collect::<Vec<_>>().join(" | ")
+            r.iter()
+                .enumerate()
+                .map(|(j, x)| cell(t, j, *x))
+                .collect::<Vec<_>>()
+                .join(" | ")
         ));
     }
     out.push('\n');
@@ -440,8 +481,8 @@ pub fn step_markdown(s: &Step, index: usize) -> String {
                 "| ${}$ | {} | {} | {} |\n",
                 n.label.latex,
                 num(n.value),
-                n.unit,
-                n.note
+                md_cell(&n.unit),
+                md_cell(&n.note)
             ));
         }
         out.push('\n');
@@ -482,6 +523,20 @@ pub fn step_latex(s: &Step, index: usize) -> String {
         }
         out.push_str("\\end{itemize}\n");
     }
+    for t in &s.tables {
+        out.push_str(&format!(
+            "\\begin{{tabular}}{{{}}}\n\\multicolumn{{{}}}{{l}}{{{}}}\\\\\n{} \\\\\n",
+            "r".repeat(t.headers.len()),
+            t.headers.len(),
+            t.title,
+            t.headers.join(" & ")
+        ));
+        for r in &t.rows {
+            let cells: Vec<String> = r.iter().enumerate().map(|(j, x)| cell(t, j, *x)).collect();
+            out.push_str(&format!("{} \\\\\n", cells.join(" & ")));
+        }
+        out.push_str("\\end{tabular}\n");
+    }
     out
 }
 
@@ -508,6 +563,7 @@ pub fn derivation(d: &Derivation, format: Format) -> String {
             }
         }
         Format::Latex => {
+            out.push_str("% Compile with lualatex or xelatex (the prose is Unicode), e.g. inside\n% \\documentclass{article}\\usepackage{amsmath,mathtools,unicode-math}\\begin{document} ... \\end{document}\n");
             out.push_str(&format!("\\section*{{{}}}\n{}\n\n", d.title, d.summary));
             for (i, s) in d.steps.iter().enumerate() {
                 out.push_str(&step_latex(s, i + 1));

@@ -5,8 +5,8 @@
 
 use crate::render::{input, num};
 use crate::step::{Derivation, Grouping, Step};
-use hrg_algebra::render::{self as arender, Options};
-use hrg_algebra::{Expr, Style, Symbol};
+use hrg_algebra::render::{self as arender};
+use hrg_algebra::{Expr, Style};
 use hrg_model::integrals::NamedIntegral;
 use hrg_model::{IdealDerivation, ModelError, Resonator, Results};
 
@@ -83,10 +83,6 @@ pub fn ideal(r: &Resonator) -> Result<Derivation, ModelError> {
     Ok(steps(&d, r, &res))
 }
 
-fn sym(s: &Symbol) -> Expr {
-    Expr::sym(s.clone())
-}
-
 /// The steps of §3 from a derivation and the numbers of a resonator.
 pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
     let n = d.n;
@@ -98,7 +94,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         "3.1-geometry",
         "Geometry and coordinate systems",
         "paper §3.1-3.2; Novozhilov, Thin shell theory, §1-2",
-        "The mid-surface is the sphere of radius R; θ is the meridian angle from the pole and φ the circumferential angle, both fixed to the body (the case). The local frame e₁, e₂, m is obtained by normalising ∂r/∂θ and ∂r/∂φ; the Lamé parameters are their lengths, and Rodrigues' formula ∂m/∂θ = (A/R₁) e₁ gives the principal radii. Every identity below is computed from the position vector; the code checks that the frame is orthonormal and right-handed (e₁ × e₂ = m) and that m points outward, so w > 0 is an outward displacement.",
+        "The mid-surface is the sphere of radius R; θ is the meridian angle from the pole and φ the circumferential angle, both fixed to the body (the case). The local frame e₁, e₂, m is obtained by normalising ∂r/∂θ and ∂r/∂φ; the Lamé parameters are their lengths, and Rodrigues' formula ∂m/∂θ = (A/R₁) e₁ gives the principal radii. Every identity below is computed from the position vector; the code checks that the frame is orthonormal and right-handed (e₁ × e₂ = m) and that ∂m/∂θ = e₁; m = r/R is the outward normal by construction, so w > 0 is an outward displacement.",
     );
     s.eq_vector("r", "\\mathbf{r}", cart(&g.position), &CART)
         .eq_vector(
@@ -242,13 +238,13 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         de.bending.clone(),
     )
     .equation(
-        "membrane density, C = Ē h",
-        "\\text{membrane}, C = \\bar{E} h",
+        "W_m, membrane density (C := Ē h)",
+        "W_m\\ (C \\coloneqq \\bar{E} h)",
         de.membrane_in_c.clone(),
     )
     .equation(
-        "bending density, D = Ē h³/12",
-        "\\text{bending}, D = \\bar{E} h^3/12",
+        "W_b, bending density (D := Ē h³/12)",
+        "W_b\\ (D \\coloneqq \\bar{E} h^3/12)",
         de.bending_in_d.clone(),
     );
     steps.push(s);
@@ -291,19 +287,19 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
             Grouping::Fields,
         )
         .eq_grouped(
-            "ODE 1: R ε_α / (p cos nφ)",
+            &format!("ODE 1: R ε_α / (p cos {n}φ)"),
             "\\text{ODE}_1",
             md.odes.odes[0].clone(),
             Grouping::Fields,
         )
         .eq_grouped(
-            "ODE 2: R ε_β / (p cos nφ)",
+            &format!("ODE 2: R ε_β / (p cos {n}φ)"),
             "\\text{ODE}_2",
             md.odes.odes[1].clone(),
             Grouping::Fields,
         )
         .eq_grouped(
-            "ODE 3: R γ_αβ / (p sin nφ)",
+            &format!("ODE 3: R γ_αβ / (p sin {n}φ)"),
             "\\text{ODE}_3",
             md.odes.odes[2].clone(),
             Grouping::Fields,
@@ -609,7 +605,8 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         .relation(("dϑ/dt", "\\dot\\vartheta"), "=", (format!("-({ups}) Ω / {n} = -K Ω,   ϑ = ϑ₀ - K ∫ Ω dt"), format!("-({ups_l})\\,\\Omega/{n} = -K\\Omega,\\quad \\vartheta = \\vartheta_0 - K\\int\\Omega\\,dt")))
         .eq_fraction(&format!("K = -I_g / ({n} I_m)"), &format!("K = -I_g/({n} I_m)"), fr.precession_factor.clone())
         .eq_fraction("Λ = I_k / (12 I_m)", "\\Lambda = I_k/(12 I_m)", fr.frequency_constant.clone())
-        .relation(("ω₀²", "\\omega_0^2"), "=", ("k/m = D (1 - ν) I_k / (ρ h R⁴ I_m) = Λ E h² / ((1 + ν) ρ R⁴)".into(), "k/m = \\frac{D(1-\\nu) I_k}{\\rho h R^4 I_m} = \\Lambda\\frac{E h^2}{(1+\\nu)\\rho R^4}".into()))
+        .equation("ω₀² = k/m", "\\omega_0^2 = k/m", d.frequency.omega0_squared.clone())
+        .relation(("ω₀²", "\\omega_0^2"), "=", ("Λ E h² / ((1 + ν) ρ R⁴), with D (1 - ν) = E h³ / (12 (1 + ν))".into(), "\\Lambda\\frac{E h^2}{(1+\\nu)\\rho R^4},\\quad D(1-\\nu) = \\frac{E h^3}{12(1+\\nu)}".into()))
         .eq_fraction("c = I_c / I_m", "c = I_c/I_m", fr.centrifugal.clone());
     s.number(
         "K",
@@ -720,8 +717,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
     // Step 10. Ring comparison.
     let rg = &d.ring;
     let nn = n as f64;
-    let ring_w2 = rg_value(&rg.frequency_constant) * r.youngs_modulus * r.thickness.powi(2)
-        / (r.density * r.radius.powi(4));
+    let ring_f = rg.frequency_hz(r);
     let mut s = Step::new(
         "3.9-ring-comparison",
         "Comparison model: the thin ring",
@@ -770,7 +766,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
     .number(
         "f_ring",
         "f_\\text{ring}",
-        ring_w2.sqrt() / (2.0 * std::f64::consts::PI),
+        ring_f,
         "Hz",
         "ring of the same R, h, material",
     )
@@ -804,10 +800,4 @@ pub fn rg_value(f: &hrg_algebra::Fraction) -> f64 {
     let pole = hrg_algebra::PoleAngle::CLOSED;
     let v = |e: &Expr| hrg_algebra::integrate::value(e, pole).unwrap_or(f64::NAN);
     v(&f.num) / v(&f.den)
-}
-
-/// Unused-import guard for `sym` and `Options` (kept for future steps).
-#[allow(dead_code)]
-fn _unused(s: &Symbol) -> (Expr, Options) {
-    (sym(s), Options::default())
 }

@@ -9,8 +9,10 @@ use crate::render::{input, num};
 use crate::step::{Derivation, Grouping, Step};
 use hrg_algebra::{Expr, Monomial, Name, Symbol, Var, q};
 use hrg_model::density::{self, DensityHarmonic};
-use hrg_model::frequency_split::{PointMass, mass_symbols, omega};
+use hrg_model::frequency_split::{mass_symbols, omega};
 use hrg_model::lagrange::{lagrange, matrix, omega0, quality};
+use hrg_model::point_mass::PointMass;
+use hrg_model::state_equations::frequencies_from_eigenvalues;
 use hrg_model::{IdealDerivation, ImperfectDerivation, ModelError, Resonator};
 use std::collections::BTreeSet;
 
@@ -48,9 +50,14 @@ impl Imperfections {
     }
 }
 
+/// `true` when a real part is below the round-off of the eigenvalue (`|Re λ| < 1e-9 |Im λ|`).
+fn below_round_off(re: f64, im: f64) -> bool {
+    re.abs() < 1e-9 * im.abs()
+}
+
 /// The real part of an eigenvalue in words: zero when below round-off.
 fn real_part(re: f64, im: f64) -> String {
-    if re.abs() < 1e-9 * im.abs() {
+    if below_round_off(re, im) {
         "real part 0 to round-off".into()
     } else {
         format!("real part {} 1/s", num(re))
@@ -97,7 +104,8 @@ pub fn steps(
     let k2n = 2 * n;
     let model = d.split_model(ideal);
     let res = model.split(r, &imp.harmonics, &imp.point_masses)?;
-    let sys = model.system(r, &imp.harmonics, &imp.point_masses);
+    let sys = model.system(r, &imp.harmonics, &imp.point_masses)?;
+    hrg_model::state_equations::check_rate(imp.rate, sys.reference_rate())?;
     let mut steps = Vec::new();
 
     // Step 1. Density model and kinetic energy.
@@ -207,11 +215,11 @@ pub fn steps(
 
     // Step 2. Motion equations.
     let [mpp, mpq, mqq] = mass_symbols();
-    let gs = sym("g", "g");
+    let gs = hrg_model::kinetic_energy::gyro_symbol();
     let (cpp, cpq, cqq) = (
-        sym("c_pp", "c_{pp}"),
-        sym("c_pq", "c_{pq}"),
-        sym("c_qq", "c_{qq}"),
+        sym("C_pp", "C_{pp}"),
+        sym("C_pq", "C_{pq}"),
+        sym("C_qq", "C_{qq}"),
     );
     let (fp, fq, gp, gq) = (
         sym("f_p", "f_p"),
@@ -246,7 +254,7 @@ pub fn steps(
         "4.1-motion-equations",
         "Motion equations with mass non-uniformity",
         "paper §4.1; Goldstein §1.4-1.5",
-        "Lagrange's equations of the general quadratic forms of the previous step, with the entries as symbols (m_pq = M_pq, g = G_pq = -G_qp, c_ij = C_ij, f and g the forcing vectors; G_pp = G_qq = 0 was shown above), the stiffness k (the density does not change the strain energy) and the dissipation F = (ω₀/Q) m (ṗ² + q̇²)/2. The general form keeps every term; the paper's form ignores the input rate and the damping.",
+        "Lagrange's equations of the general quadratic forms of the previous step, with the entries as symbols (m_ij = M_ij, G = G_pq = -G_qp, C_ij, the forcing vectors f and g; G_pp = G_qq = 0 was shown above), the stiffness k (the density does not change the strain energy) and the dissipation F = (ω₀/Q) m (ṗ² + q̇²)/2 with m = π ρ₀ h R² I_m, the modal mass of the uniform resonator. The general form keeps every term; the paper's form ignores the input rate and the damping.",
     );
     s.eq_grouped("L", "L", l.clone(), Grouping::Coordinates);
     for tm in &terms {
@@ -343,17 +351,44 @@ pub fn steps(
     // Step 4. Characteristic equation and split.
     let cp = &d.characteristic;
     let w = omega();
+    // The quadratic in ω²: a ω⁴ + b ω² + c, its coefficients read off and its discriminant
+    // b² - 4ac computed and compared with k² [(m_pp - m_qq)² + 4 m_pq²].
+    let by_w = cp.collect(|x| *x == w);
+    let coef = |k: i32| {
+        by_w.get(&Monomial::power(w.clone(), k))
+            .cloned()
+            .unwrap_or_default()
+    };
+    let (qa, qb, qc) = (
+        coef(4),
+        coef(2),
+        by_w.get(&Monomial::one()).cloned().unwrap_or_default(),
+    );
+    let disc = &(&qb * &qb) - &(&qa * &qc).scale(&hrg_algebra::qi(4));
+    let diff = &ex(&mpp) - &ex(&mqq);
+    let expect =
+        &(&kk * &kk) * &(&(&diff * &diff) + &(&ex(&mpq) * &ex(&mpq)).scale(&hrg_algebra::qi(4)));
+    let disc_ok = disc == expect;
     let mut s = Step::new(
         "4.2-characteristic-equation",
         "Characteristic equation and the frequency split",
         "paper §4.2, Eqs. (60)-(63)",
         &format!(
-            "det(k I - ω² M) = 0 is a biquadratic in ω (a quadratic in ω²). Its roots are ω² = k/μ± with μ± the eigenvalues of M. The split is computed from the discriminant, ω_h - ω_l = k (μ₊ - μ₋) / (μ₊ μ₋ (ω_h + ω_l)), never by subtracting the two nearly equal roots. To first order in ε_{k2n}, μ₊ - μ₋ = π ρ₀ h R² J ε_{k2n}, so Δf/f₀ = c_{n} ε_{k2n} with c_{n} = J/(2 I_m): only the {k2n}th harmonic (and the shift ε₀) enter, which is the paper's finding.",
+            "det(k I - ω² M) = 0 is a biquadratic in ω (a quadratic a ω⁴ + b ω² + c in ω²); its coefficients are read off and its discriminant b² - 4ac is computed, which equals k² [(m_pp - m_qq)² + 4 m_pq²]{}. Its roots are ω² = k/μ± with μ± the eigenvalues of M. The split is computed from the discriminant, ω_h - ω_l = k (μ₊ - μ₋) / (μ₊ μ₋ (ω_h + ω_l)), never by subtracting the two nearly equal roots. To first order in ε_{k2n}, μ₊ - μ₋ = π ρ₀ h R² J ε_{k2n}, so Δf/f₀ = c_{n} ε_{k2n} with c_{n} = J/(2 I_m): only the {k2n}th harmonic (and the shift ε₀) enter, which is the paper's finding. The nalgebra cross-check takes the Schur eigenvalues of the state matrix A (their difference is limited by round-off near ±j ω₀) and of A² + I built from the anisotropic mass (which resolves the split itself).",
+            if disc_ok {
+                " (checked exactly)"
+            } else {
+                " (it does NOT: see the code)"
+            }
         ),
     );
     s.eq_grouped("det(k I - ω² M)", "\\det(kI - \\omega^2 M)", cp.clone(), Grouping::Symbols(vec![w.clone()]))
+        .equation("a (ω⁴)", "a\\ (\\omega^4)", qa.clone())
+        .equation("b (ω²)", "b\\ (\\omega^2)", qb.clone())
+        .equation("c", "c", qc.clone())
+        .eq_grouped("b² - 4ac", "b^2 - 4ac", disc.clone(), Grouping::Symbols(vec![Symbol::param("k")]))
         .relation(("ω²", "\\omega^2"), "=", (
-            "k [(m_pp + m_qq) ∓ √((m_pp - m_qq)² + 4 m_pq²)] / (2 Δ) = k / μ±".into(),
+            "(-b ∓ √(b² - 4ac)) / (2a) = k [(m_pp + m_qq) ∓ √((m_pp - m_qq)² + 4 m_pq²)] / (2 Δ) = k / μ±".into(),
             "\\frac{k\\left[(m_{pp}+m_{qq}) \\mp \\sqrt{(m_{pp}-m_{qq})^2 + 4 m_{pq}^2}\\right]}{2\\Delta} = \\frac{k}{\\mu_\\pm}".into(),
         ))
         .eq_fraction(&format!("c_{n} = J / (2 I_m)"), &format!("c_{{{n}}} = J/(2 I_m)"), si.first_order.clone());
@@ -362,7 +397,7 @@ pub fn steps(
         &format!("c_{{{n}}}"),
         si.first_order_value,
         "",
-        "first-order split per unit ε_2n",
+        &format!("first-order split per unit ε_{k2n}"),
     )
     .number("f_low", "f_\\text{low}", res.frequencies_hz[0], "Hz", "")
     .number("f_high", "f_\\text{high}", res.frequencies_hz[1], "Hz", "")
@@ -378,16 +413,25 @@ pub fn steps(
         "\\Delta f^{(1)}",
         res.first_order_split_hz,
         "Hz",
-        "c_n ε_2n f₀ with the mean mass",
+        "f̄ (μ₊ - μ₋)/(2 μ̄); for a pure 2n-th harmonic c_n ε_2n f̄",
     );
-    let fe = hrg_model::frequency_split::frequencies_from_eigenvalues(&ev);
+    let fe = frequencies_from_eigenvalues(&ev);
     if fe.len() == 2 {
         s.number(
-            "Δf (Schur eigenvalues)",
-            "\\Delta f_\\text{Schur}",
+            "Δf (Schur, A)",
+            "\\Delta f_\\text{Schur}(A)",
             fe[1] - fe[0],
             "Hz",
-            "nalgebra cross-check",
+            "difference of two eigenvalues near ±j ω₀: good to a few ε_mach f₀",
+        );
+    }
+    if let Some((_, split)) = sys.deflated_frequencies() {
+        s.number(
+            "Δf (Schur, A² + I)",
+            "\\Delta f_\\text{Schur}(A^2+I)",
+            split,
+            "Hz",
+            "nalgebra cross-check resolving the split",
         );
     }
     steps.push(s);
@@ -402,20 +446,31 @@ pub fn steps(
             input(90.0 / n as f64)
         ),
     );
-    s.number(
-        "ϑ_low",
-        "\\vartheta_\\text{low}",
-        res.low_frequency_axis_deg,
-        "deg",
-        "antinode of the lower mode, in [0, 180/n)",
-    )
-    .number(
-        "ϑ_high",
-        "\\vartheta_\\text{high}",
-        res.high_frequency_axis_deg,
-        "deg",
-        "antinode of the higher mode",
-    );
+    if res.degenerate {
+        s.relation(
+            ("axes", "\\text{axes}"),
+            ":",
+            (
+                "undefined: the two frequencies are equal".into(),
+                "\\text{undefined: the two frequencies are equal}".into(),
+            ),
+        );
+    } else {
+        s.number(
+            "ϑ_low",
+            "\\vartheta_\\text{low}",
+            res.low_frequency_axis_deg,
+            "deg",
+            "antinode of the lower mode, in [0, 180/n)",
+        )
+        .number(
+            "ϑ_high",
+            "\\vartheta_\\text{high}",
+            res.high_frequency_axis_deg,
+            "deg",
+            "antinode of the higher mode",
+        );
+    }
     for h in imp.harmonics.iter().filter(|h| h.order == k2n) {
         s.number(
             &format!("φ_{k2n}"),
@@ -442,14 +497,25 @@ pub fn steps(
             }
         ),
     );
-    let uniform = model.system(r, &[], &[]);
-    for (label, syst, rt) in [
-        ("mass only", &sys, 0.0),
-        ("rotation only", &uniform, rate),
-        ("mass and rotation", &sys, rate),
-    ] {
+    s.number(
+        "Δf (mass only)",
+        "\\Delta f\\ (\\text{mass only})",
+        res.frequency_split_hz,
+        "Hz",
+        "Ω = 0, from the discriminant (step 4)",
+    );
+    let uniform = model.system(r, &[], &[])?;
+    let cases: &[(&str, &hrg_model::state_equations::System, f64)] = if rate == 0.0 {
+        &[]
+    } else {
+        &[
+            ("rotation only", &uniform, rate),
+            ("mass and rotation", &sys, rate),
+        ]
+    };
+    for &(label, syst, rt) in cases {
         if let Some(ev) = syst.eigenvalues(rt, r.quality_factor) {
-            let f = hrg_model::frequency_split::frequencies_from_eigenvalues(&ev);
+            let f = frequencies_from_eigenvalues(&ev);
             if f.len() == 2 {
                 s.number(
                     &format!("Δf ({label})"),
@@ -460,7 +526,7 @@ pub fn steps(
                 );
             }
             if let Some((re, im)) = ev.first() {
-                let re = if re.abs() < 1e-9 * im.abs() { 0.0 } else { *re };
+                let re = if below_round_off(*re, *im) { 0.0 } else { *re };
                 s.number(
                     &format!("Re λ ({label})"),
                     &format!("\\mathrm{{Re}}\\,\\lambda\\ (\\text{{{label}}})"),
@@ -523,8 +589,9 @@ pub fn steps(
         .map(|h| h.amplitude.abs())
         .fold(0.0_f64, f64::max)
         .max(1e-3)
-        * 2.0;
-    let rows: Vec<Vec<f64>> = (0..=10)
+        .mul_add(2.0, 0.0)
+        .min(0.5); // the density stays positive
+    let rows = (0..=10)
         .map(|i| {
             let e = eps_max * i as f64 / 10.0;
             let hs = [DensityHarmonic {
@@ -532,12 +599,10 @@ pub fn steps(
                 amplitude: e,
                 phase_deg: 0.0,
             }];
-            let sr = model
-                .split(r, &hs, &[])
-                .expect("a small harmonic keeps M positive definite");
-            vec![e, sr.frequency_split_hz, sr.first_order_split_hz]
+            let sr = model.split(r, &hs, &[])?;
+            Ok(vec![e, sr.frequency_split_hz, sr.first_order_split_hz])
         })
-        .collect();
+        .collect::<Result<Vec<Vec<f64>>, ModelError>>()?;
     let mut s = Step::new(
         "4.5-fig8-split-against-amplitude",
         &format!(
@@ -551,6 +616,7 @@ pub fn steps(
     s.table(
         "split against amplitude",
         &[&format!("ε_{k2n}"), "Δf exact (Hz)", "Δf first order (Hz)"],
+        1,
         rows,
     );
     steps.push(s);

@@ -111,6 +111,8 @@ pub struct Table {
     pub headers: Vec<String>,
     /// Rows.
     pub rows: Vec<Vec<f64>>,
+    /// How many leading columns are inputs (printed as given rather than to fixed precision).
+    pub input_columns: usize,
 }
 
 /// One step of a derivation.
@@ -243,11 +245,18 @@ impl Step {
     }
 
     /// Adds a table.
-    pub fn table(&mut self, title: &str, headers: &[&str], rows: Vec<Vec<f64>>) -> &mut Self {
+    pub fn table(
+        &mut self,
+        title: &str,
+        headers: &[&str],
+        input_columns: usize,
+        rows: Vec<Vec<f64>>,
+    ) -> &mut Self {
         self.tables.push(Table {
             title: title.into(),
             headers: headers.iter().map(|h| h.to_string()).collect(),
             rows,
+            input_columns,
         });
         self
     }

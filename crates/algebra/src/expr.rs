@@ -12,7 +12,7 @@ use crate::fourier::Harmonic;
 use crate::rational::{Q, qi};
 use crate::symbol::{Symbol, Var};
 use crate::theta::ThetaFn;
-use num_traits::{One, Zero};
+use num_traits::Zero;
 use std::collections::BTreeMap;
 use std::ops::{Add, Mul, Neg, Sub};
 
@@ -304,16 +304,6 @@ impl Expr {
         out
     }
 
-    /// `true` when no term depends on `φ`.
-    pub fn is_phi_free(&self) -> bool {
-        self.terms.keys().all(|(_, h)| h.is_one())
-    }
-
-    /// `true` when no coefficient depends on `θ`.
-    pub fn is_theta_free(&self) -> bool {
-        self.terms.values().all(|c| c.as_constant().is_some())
-    }
-
     /// The symbols that occur.
     pub fn symbols(&self) -> Vec<Symbol> {
         let mut v: Vec<Symbol> = self
@@ -465,11 +455,6 @@ impl std::iter::Sum for Expr {
     fn sum<I: Iterator<Item = Expr>>(iter: I) -> Expr {
         iter.fold(Expr::zero(), |a, b| a + b)
     }
-}
-
-/// `1` as an expression (shorthand).
-pub fn one() -> Expr {
-    Expr::rational(Q::one())
 }
 
 impl Expr {

@@ -28,7 +28,23 @@ impl Fraction {
     /// `num / den` in normal form (scaled so that the coefficients are coprime integers).
     pub fn new(num: Expr, den: Expr) -> Fraction {
         let (Some(a), Some(b)) = (constant_coeffs(&num), constant_coeffs(&den)) else {
-            return Fraction { num, den };
+            // Coefficients that depend on θ₀: only make the first rendered term of the
+            // denominator positive.
+            let first = den
+                .terms()
+                .find(|(m, h, c)| !(m.is_one() && h.is_one() && c.as_constant().is_some()))
+                .or_else(|| den.terms().next());
+            let negative = first.is_some_and(|(_, _, c)| {
+                crate::trig::render(c, Style::Text, &crate::trig::Angle::THETA0).negative
+            });
+            return if negative {
+                Fraction {
+                    num: -&num,
+                    den: -&den,
+                }
+            } else {
+                Fraction { num, den }
+            };
         };
         let mut lcm = BigInt::one();
         for c in a.iter().chain(b.iter()) {

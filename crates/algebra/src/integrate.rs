@@ -233,8 +233,53 @@ pub fn integrate_theta(f: &ThetaFn, lower: PoleAngle) -> Result<Expr, AlgebraErr
     Ok(&upper - &lower_expr)
 }
 
-/// Numerical value of an exact θ-integral result (as returned by [`integrate_theta`]).
+/// `ln 2` and `π` to 50 significant digits, as exact rationals.
+const LN2_50: &str = "0.69314718055994530941723212145817656807550013436026";
+const PI_50: &str = "3.14159265358979323846264338327950288419716939937510";
+
+fn decimal(s: &str) -> Q {
+    let (int, frac) = s.split_once('.').unwrap_or((s, ""));
+    let digits: num_bigint::BigInt = format!("{int}{frac}").parse().expect("a decimal literal");
+    Q::new(
+        digits,
+        num_bigint::BigInt::from(10u32).pow(frac.len() as u32),
+    )
+}
+
+/// The value of `r0 + Σ r_i ln2^a π^b` in 50-digit rational arithmetic, rounded once to `f64`;
+/// `None` when the expression has another symbol or a non-constant coefficient. This keeps
+/// the closed forms exact to the last bit even when their terms cancel (`331760 ln 2 - ...`).
+fn value_ln2_pi(e: &Expr) -> Option<f64> {
+    let (ln2, pi) = (decimal(LN2_50), decimal(PI_50));
+    let mut sum = Q::zero();
+    for (m, h, c) in e.terms() {
+        if !h.is_one() {
+            return None;
+        }
+        let mut v = c.as_constant()?;
+        for (s, k) in m.factors() {
+            let base = if *s == Symbol::ln2() {
+                &ln2
+            } else if *s == Symbol::pi() {
+                &pi
+            } else {
+                return None;
+            };
+            v *= base.pow(k);
+        }
+        sum += v;
+    }
+    Some(to_f64(&sum))
+}
+
+/// Numerical value of an exact θ-integral result (as returned by [`integrate_theta`]): for a
+/// closed pole in 50-digit arithmetic, otherwise in `f64` (the constants of `θ₀` are `f64`).
 pub fn value(result: &Expr, lower: PoleAngle) -> Result<f64, AlgebraError> {
+    if lower.is_closed()
+        && let Some(v) = value_ln2_pi(result)
+    {
+        return Ok(v);
+    }
     result.eval(&|s| lower.constant_value(s), lower.radians(), 0.0)
 }
 
@@ -268,6 +313,33 @@ mod tests {
         let v = value(&integrate_theta(&f, th0).unwrap(), th0).unwrap();
         // ∫ csc^2 = [-cot θ] = cot θ0
         assert!((v - 1.0 / 0.3_f64.tan()).abs() < 1e-14);
+    }
+
+    #[test]
+    fn high_precision_constants_round_to_the_f64_constants() {
+        let c = PoleAngle::CLOSED;
+        assert_eq!(
+            value(&Expr::sym(Symbol::pi()), c).unwrap(),
+            std::f64::consts::PI
+        );
+        assert_eq!(
+            value(&Expr::sym(Symbol::ln2()), c).unwrap(),
+            std::f64::consts::LN_2
+        );
+        // 331760 ln 2 - 14487008/63 loses ~6 digits in f64; the 50-digit route does not.
+        let e = &Expr::sym(Symbol::ln2()).scale(&qi(331760)) - &Expr::rational(q(14487008, 63));
+        // mpmath, 40 digits: 6.000686059519344324420678456721716793411
+        let reference = 6.000_686_059_519_344_f64;
+        let hp = value(&e, c).unwrap();
+        assert!(
+            (hp - reference).abs() <= f64::EPSILON * reference,
+            "{hp} vs {reference}"
+        );
+        let naive = 331760.0 * std::f64::consts::LN_2 - 14487008.0 / 63.0;
+        assert!(
+            (naive - reference).abs() > 1e3 * f64::EPSILON * reference,
+            "the naive sum is not worse"
+        );
     }
 
     #[test]

@@ -5,7 +5,7 @@
 
 use num_bigint::BigInt;
 use num_rational::BigRational;
-use num_traits::{One, Signed, ToPrimitive, Zero};
+use num_traits::{One, Signed, ToPrimitive};
 
 /// An exact rational number (arbitrary precision, always in lowest terms).
 pub type Q = BigRational;
@@ -21,17 +21,9 @@ pub fn qi(n: i64) -> Q {
     Q::from_integer(BigInt::from(n))
 }
 
-/// The nearest `f64` of an exact rational (correct for the sizes met in the derivation).
+/// The nearest `f64` of an exact rational (`num-rational` rounds large ratios correctly).
 pub fn to_f64(x: &Q) -> f64 {
-    if let Some(v) = x.to_f64()
-        && v.is_finite()
-    {
-        return v;
-    }
-    // Very large numerator and denominator: scale both down before dividing.
-    let n = x.numer().to_f64().unwrap_or(f64::NAN);
-    let d = x.denom().to_f64().unwrap_or(f64::NAN);
-    n / d
+    x.to_f64().unwrap_or(f64::NAN)
 }
 
 /// Plain-text form: `3`, `-3/2`.
@@ -52,14 +44,4 @@ pub fn latex(x: &Q) -> String {
     } else {
         format!("\\frac{{{}}}{{{}}}", x.numer(), x.denom())
     }
-}
-
-/// `true` when `x` is `1` or `-1`.
-pub fn is_unit(x: &Q) -> bool {
-    x.abs().is_one()
-}
-
-/// `true` when `x` is zero.
-pub fn is_zero(x: &Q) -> bool {
-    x.is_zero()
 }

@@ -163,9 +163,20 @@ pub fn term(
         Style::Text => h.text(),
         Style::Latex => h.latex(),
     };
-    // Reading order: rational, symbols, trigonometric factors of θ, harmonic of φ.
+    // Reading order: rational, symbols, trigonometric factors of θ, harmonic of φ. When the
+    // term has a denominator, the rational's denominator joins it (`u_φ / (2 R² sin θ)`
+    // rather than `1/2 u_φ / (R² sin θ)`).
+    let has_den = !mono_den.is_empty() || r.den.is_some();
+    let split_rational = has_den && !r.lead.denom().is_one();
     let mut num: Vec<String> = Vec::new();
-    if !r.rational.is_empty() {
+    let mut den: Vec<String> = Vec::new();
+    if split_rational {
+        let top = Q::from_integer(r.lead.numer().clone());
+        if !top.is_one() {
+            num.push(style.rational(&top));
+        }
+        den.push(r.lead.denom().to_string());
+    } else if !r.rational.is_empty() {
         num.push(r.rational.clone());
     }
     if !mono_num.is_empty() {
@@ -183,7 +194,10 @@ pub fn term(
     if num.is_empty() {
         num.push("1".into());
     }
-    let mut den: Vec<String> = Vec::new();
+    if let (Some(bare), true) = (&r.bare_sum, num.len() == 1 && !has_den && !r.negative) {
+        // a lone positive sum needs no parentheses (a negated one keeps them: -(a - b))
+        num = vec![bare.clone()];
+    }
     if !mono_den.is_empty() {
         den.push(mono_den);
     }
@@ -292,11 +306,6 @@ pub fn collected(e: &Expr, pred: impl Fn(&Symbol) -> bool, style: Style, opts: &
         }
     }
     join_terms(&terms)
-}
-
-/// `true` when `x` is one (shorthand used by renderers).
-pub fn is_one(x: &Q) -> bool {
-    x.is_one()
 }
 
 #[cfg(test)]

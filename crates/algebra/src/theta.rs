@@ -11,7 +11,7 @@
 //! exactly when their canonical forms are equal, so `==` is an exact zero test.
 
 use crate::poly::Poly;
-use crate::rational::{Q, q, qi, to_f64};
+use crate::rational::{Q, q, qi};
 use num_traits::{One, Zero};
 use std::ops::{Add, Mul, Neg, Sub};
 
@@ -213,11 +213,6 @@ impl ThetaFn {
             (&g.num.shift_up((a - g.a) as usize) * &f.pow(b - g.b)).clone()
         };
         (lift(self), lift(other), a, b)
-    }
-
-    /// Value as `f64` of the exact constant, if the function is constant.
-    pub fn constant_f64(&self) -> Option<f64> {
-        self.as_constant().map(|c| to_f64(&c))
     }
 }
 

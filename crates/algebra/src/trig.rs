@@ -157,16 +157,17 @@ pub struct Rendered {
     pub negative: bool,
     /// The magnitude.
     pub body: String,
-    /// `true` when `body` is a single product (no top-level `+`/`-`).
-    pub atomic: bool,
-    /// `true` when the magnitude is exactly 1 (and `body` is `1`).
-    pub unit: bool,
     /// The denominator (`sin^m θ`), when there is one.
     pub den: Option<String>,
     /// The rational factor's magnitude (empty when 1).
     pub rational: String,
+    /// The rational factor's magnitude as a number.
+    pub lead: Q,
     /// The trigonometric factors (empty for a constant).
     pub trig: String,
+    /// When the function is a bare sum `P(cos θ) + sin θ Q(cos θ)` (no other factor), that sum
+    /// without parentheses, for a term in which it stands alone.
+    pub bare_sum: Option<String>,
 }
 
 impl Rendered {
@@ -192,15 +193,15 @@ pub fn render(f: &ThetaFn, style: Style, var: &Angle) -> Rendered {
         return Rendered {
             negative: c.is_negative(),
             body: style.rational(&c.abs()),
-            atomic: true,
-            unit: c.abs().is_one(),
             den: None,
+            lead: c.abs(),
             rational: if c.abs().is_one() {
                 String::new()
             } else {
                 style.rational(&c.abs())
             },
             trig: String::new(),
+            bare_sum: None,
         };
     }
     let tf = TrigForm::of(f).expect("non-zero");
@@ -241,7 +242,7 @@ pub fn render(f: &ThetaFn, style: Style, var: &Angle) -> Rendered {
     }
     if content_atomic {
         if content != "1" {
-            factors.push(content);
+            factors.push(content.clone());
         }
     } else {
         factors.push(format!("({content})"));
@@ -249,6 +250,8 @@ pub fn render(f: &ThetaFn, style: Style, var: &Angle) -> Rendered {
     if tf.e != 0 {
         factors.push(tan_half(tf.e, style, var));
     }
+    let bare_sum = (!content_atomic && tf.s == 0 && tf.e == 0 && tf.m == 0 && lead.is_one())
+        .then(|| content.clone());
     let trig = factors.join(style.product_sep());
     let rational = if lead.abs().is_one() {
         String::new()
@@ -262,15 +265,14 @@ pub fn render(f: &ThetaFn, style: Style, var: &Angle) -> Rendered {
         (false, false) => format!("{rational}{}{trig}", style.product_sep()),
     };
     let den = (tf.m > 0).then(|| sin_pow(tf.m, style, var));
-    let unit = body == "1";
     Rendered {
-        negative: negative ^ lead.is_negative(),
+        negative,
         body,
-        atomic: true,
-        unit,
         den,
+        lead: lead.abs(),
         rational,
         trig,
+        bare_sum,
     }
 }
 
@@ -440,11 +442,6 @@ pub fn round_trips(f: &ThetaFn) -> bool {
     }
 }
 
-/// `n` as a rational (shorthand for tests).
-pub fn qn(n: i64) -> Q {
-    qi(n)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -457,7 +454,7 @@ mod tests {
     fn rayleigh_functions_read_as_in_the_paper() {
         let t2 = ThetaFn::tan_half_pow(2);
         let u = &ThetaFn::sin() * &t2;
-        let w = -(&(&ThetaFn::constant(qn(2)) + &ThetaFn::cos()) * &t2);
+        let w = -(&(&ThetaFn::constant(qi(2)) + &ThetaFn::cos()) * &t2);
         assert_eq!(text(&u), "sin θ tan²(θ/2)");
         assert_eq!(text(&w), "-(2 + cos θ) tan²(θ/2)");
         let f = &ThetaFn::tan_half_pow(4) * &ThetaFn::csc().pow(3);

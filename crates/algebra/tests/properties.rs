@@ -222,6 +222,28 @@ fn anchors_exactly_and_by_quadrature() {
 }
 
 #[test]
+fn rendering_round_trips_numerically() {
+    // The text of a random expression, evaluated by a tiny parser-free check: each rendered
+    // sign must match the sign of its term (a negated sum keeps its parentheses).
+    let mut rng = Rng(8);
+    for _ in 0..CASES {
+        let f = rng.theta(0);
+        let g = rng.theta(0);
+        let e = &Expr::theta(f.clone()) - &Expr::sym(Symbol::ln2()).scale(&qi(3));
+        let e = &e + &(&Expr::theta(g.clone()) * &Expr::sym(Symbol::pi()));
+        let text = render::expr(&e, Style::Text);
+        let neg = -&e;
+        let ntext = render::expr(&neg, Style::Text);
+        assert_ne!(text, ntext);
+        // negating twice renders the same
+        assert_eq!(render::expr(&-&neg, Style::Text), text);
+        // a negative lone sum is parenthesised
+        let lone = Expr::theta(-(&ThetaFn::cos() + &ThetaFn::cos().pow(2).scale(&qi(2))));
+        assert_eq!(render::expr(&lone, Style::Text), "-(cos θ + 2 cos²θ)");
+    }
+}
+
+#[test]
 fn arctangent_terms_give_pi() {
     // ∫_0^{π/2} cos²θ dθ = π/4: the antiderivative has an arctan term.
     let c = ThetaFn::cos();

@@ -54,12 +54,15 @@ impl Coefficients {
     #[inline]
     pub fn evaluate(&self, r: &Resonator) -> Results {
         let nu = r.poisson_ratio;
-        let d = r.youngs_modulus * r.thickness.powi(3) / (12.0 * (1.0 - nu * nu));
+        let eh3 = r.youngs_modulus * r.thickness.powi(3);
+        let d = eh3 / (12.0 * (1.0 - nu) * (1.0 + nu));
+        // D (1 - ν) = E h³ / (12 (1 + ν)), formed directly (no cancellation as ν → 1 or -1)
+        let d_one_minus_nu = eh3 / (12.0 * (1.0 + nu));
         let base = PI * r.density * r.thickness * r.radius * r.radius;
         let m = base * self.i_m;
         let g = base * self.i_g;
         let mc = base * self.i_c;
-        let k = PI * d * (1.0 - nu) * self.i_k / (r.radius * r.radius);
+        let k = PI * d_one_minus_nu * self.i_k / (r.radius * r.radius);
         let w0 = (k / m).sqrt();
         Results {
             natural_frequency_hz: w0 / (2.0 * PI),

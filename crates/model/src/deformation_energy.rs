@@ -189,7 +189,7 @@ pub fn mode_energy(
         .substitute(&|x| syms.iter().position(|y| y == x).map(|i| values[i].clone()))?;
     let area = &g.lame_a * &g.lame_b;
     let density = &dens * &area;
-    let phi_integrated = density.integrate_phi().scale(&q(1, 1));
+    let phi_integrated = density.integrate_phi();
     // Coefficient of p²: π D R^-2 (G0(θ) + ν G1(θ)).
     let coords = |x: &Symbol| matches!(x, Symbol::Coord { .. });
     let p2 = Monomial::power(Symbol::coord("p"), 2);

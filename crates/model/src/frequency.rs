@@ -12,7 +12,7 @@
 
 use crate::error::ModelError;
 use crate::integrals::NamedIntegral;
-use crate::lagrange::{MotionEquations, centrifugal_per_mass, omega0, precession, quality};
+use crate::lagrange::{MotionEquations, precession, quality};
 use hrg_algebra::{Expr, Fraction, Monomial, Symbol, qi};
 
 /// What step 8 establishes.
@@ -38,6 +38,8 @@ pub struct FrequencyAnalysis {
     pub centrifugal_value: f64,
     /// `c = (n² + 1) K / 2` holds exactly.
     pub centrifugal_identity: bool,
+    /// `ω₀² = k/m` with `k = π D (1 - ν) I_k / R²` and `m = π ρ h R² I_m` (symbols).
+    pub omega0_squared: Expr,
 }
 
 fn rate_order(m: &Monomial) -> (i32, bool) {
@@ -106,7 +108,16 @@ pub fn frequency_analysis(
     // c = (n²+1) K / 2  <=>  2 n I_c = -(n²+1) I_g
     let centrifugal_identity =
         i_c.exact.scale(&qi(2 * n as i64)) == i_g.exact.scale(&qi(-(n as i64 * n as i64 + 1)));
-    let _ = (omega0(), centrifugal_per_mass());
+    // ω₀² = k/m from the symbolic stiffness and modal mass.
+    let mass = Monomial::from_pairs([
+        (Symbol::pi(), 1),
+        (Symbol::param("ρ"), 1),
+        (Symbol::param("h"), 1),
+        (Symbol::param("R"), 2),
+        (Symbol::param("I_m"), 1),
+    ]);
+    let inv_mass = Monomial::from_pairs(mass.factors().map(|(s, e)| (s.clone(), -e)));
+    let omega0_squared = crate::deformation_energy::stiffness_symbolic().times_monomial(&inv_mass);
     Ok(FrequencyAnalysis {
         reduced,
         coriolis_coefficient: a,
@@ -118,5 +129,6 @@ pub fn frequency_analysis(
         centrifugal,
         centrifugal_value,
         centrifugal_identity,
+        omega0_squared,
     })
 }

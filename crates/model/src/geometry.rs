@@ -202,8 +202,13 @@ impl Geometry {
             && m_phi == cart_scale(&self.e2, &th(ThetaFn::sin()))
     }
 
-    /// The position vector on the local frame: `r = R m`.
+    /// The position vector on the local frame, `(r·e1, r·e2, r·m)`, computed from the
+    /// Cartesian components (it is `R m`).
     pub fn position_local(&self) -> Local {
-        Local::new(Expr::zero(), Expr::zero(), radius())
+        Local::new(
+            cart_dot(&self.position, &self.e1),
+            cart_dot(&self.position, &self.e2),
+            cart_dot(&self.position, &self.m),
+        )
     }
 }

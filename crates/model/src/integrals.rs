@@ -5,6 +5,9 @@ use crate::error::ModelError;
 use hrg_algebra::{Expr, Name, PoleAngle, ThetaFn, integrate::value, integrate_theta};
 use hrg_quadrature::{Estimate, Options};
 
+/// The largest relative disagreement accepted between the exact and the quadrature values.
+pub const TOLERANCE: f64 = 1e-9;
+
 /// `I = ∫_{θ0}^{π/2} f(θ) dθ` with a name, its integrand, its exact value and its quadrature.
 #[derive(Clone, Debug)]
 pub struct NamedIntegral {
@@ -34,14 +37,23 @@ impl NamedIntegral {
         let exact_value = value(&exact, pole)?;
         let quadrature =
             hrg_quadrature::integrate_theta(&integrand, pole.radians(), &Options::default())?;
-        Ok(NamedIntegral {
+        let out = NamedIntegral {
             name,
             meaning: meaning.into(),
             integrand,
             exact,
             exact_value,
             quadrature,
-        })
+        };
+        // The two routes must agree: the quadrature converged to 1e-14, and the closed form is
+        // exact up to its evaluation in f64.
+        if out.relative_discrepancy() > TOLERANCE {
+            return Err(ModelError::Structure(format!(
+                "the exact ({}) and quadrature ({}) values of {} disagree",
+                out.exact_value, out.quadrature.value, out.name.text
+            )));
+        }
+        Ok(out)
     }
 
     /// The value used for numbers (quadrature).

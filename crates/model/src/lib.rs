@@ -14,7 +14,11 @@
 //! 8. [`frequency`]: natural frequency and precession factor;
 //! 9. [`coefficients`]: numbers for a resonator;
 //!
-//! with the thin-ring comparison in [`ring`].
+//! with the thin-ring comparison in [`ring`], and for the imperfect resonator (paper §4):
+//! [`density`] (harmonics), [`mass_nonuniformity`] (kinetic energy and its quadratic forms),
+//! [`split_integrals`] (the θ-integrals, exactly identified), [`point_mass`],
+//! [`state_equations`] (state matrix and eigenvalues), [`frequency_split`] (characteristic
+//! equation, split, principal axes) and [`montecarlo`].
 //!
 //! Requirements. Changing `n`, `θ0` or the material flows through every step; the derived
 //! structure is checked (an unexpected form is a [`ModelError::Structure`], never a panic).
@@ -34,9 +38,12 @@ pub mod kinetic_energy;
 pub mod lagrange;
 pub mod mass_nonuniformity;
 pub mod montecarlo;
+pub mod point_mass;
 pub mod rayleigh;
 pub mod resonator;
 pub mod ring;
+pub mod split_integrals;
+pub mod state_equations;
 pub mod strains;
 
 pub use coefficients::{Coefficients, Results};
@@ -72,15 +79,20 @@ pub struct IdealDerivation {
     pub ring: ring::RingModel,
 }
 
-/// Derives every step for mode `n` and pole angle `θ0` (degrees).
-pub fn derive(n: u32, pole_angle_deg: f64) -> Result<IdealDerivation, ModelError> {
-    let check = Resonator {
+/// Validates a mode number and a pole angle (degrees) as the resonator file would.
+fn checked_pole(n: u32, pole_angle_deg: f64) -> Result<PoleAngle, ModelError> {
+    Resonator {
         mode: n,
         pole_angle_deg,
         ..Resonator::default()
-    };
-    check.validate()?;
-    let pole = PoleAngle::new(pole_angle_deg.to_radians())?;
+    }
+    .validate()?;
+    Ok(PoleAngle::new(pole_angle_deg.to_radians())?)
+}
+
+/// Derives every step for mode `n` and pole angle `θ0` (degrees).
+pub fn derive(n: u32, pole_angle_deg: f64) -> Result<IdealDerivation, ModelError> {
+    let pole = checked_pole(n, pole_angle_deg)?;
     let geometry = geometry::sphere();
     if !geometry.identities_hold() {
         return Err(ModelError::Structure(
@@ -132,27 +144,21 @@ pub struct ImperfectDerivation {
     /// The kinetic energy with the symbolic density.
     pub kinetic: mass_nonuniformity::NonUniformKinetic,
     /// The θ-integrals and the exact first-order law.
-    pub integrals: frequency_split::SplitIntegrals,
+    pub integrals: split_integrals::SplitIntegrals,
     /// The kinetic energy of a unit point mass, as functions of `(θ, φ)`.
-    pub point_mass: frequency_split::PointMassForms,
+    pub point_mass: point_mass::PointMassForms,
     /// `det(k I - ω² M)`.
     pub characteristic: hrg_algebra::Expr,
 }
 
 /// Derives the imperfect resonator's steps for mode `n` and pole angle `θ0` (degrees).
 pub fn derive_imperfect(n: u32, pole_angle_deg: f64) -> Result<ImperfectDerivation, ModelError> {
-    let check = Resonator {
-        mode: n,
-        pole_angle_deg,
-        ..Resonator::default()
-    };
-    check.validate()?;
-    let pole = PoleAngle::new(pole_angle_deg.to_radians())?;
+    let pole = checked_pole(n, pole_angle_deg)?;
     let g = geometry::sphere();
     let disp = rayleigh::Profiles::rayleigh(n).displacement(n);
     let kinetic = mass_nonuniformity::kinetic(&g, &disp, n, 2 * n + 2, pole)?;
-    let integrals = frequency_split::split_integrals(&kinetic, pole)?;
-    let point_mass = frequency_split::point_mass_forms(&g, &disp)?;
+    let integrals = split_integrals::split_integrals(&kinetic, pole)?;
+    let point_mass = point_mass::point_mass_forms(&g, &disp)?;
     Ok(ImperfectDerivation {
         n,
         kinetic,
@@ -167,8 +173,8 @@ impl ImperfectDerivation {
     pub fn split_model(&self, ideal: &IdealDerivation) -> frequency_split::SplitModel {
         frequency_split::SplitModel::new(
             &self.integrals,
-            ideal.mode_energy.stiffness_integral.value(),
-            Some(self.point_mass.clone()),
+            ideal.coefficients(),
+            self.point_mass.clone(),
         )
     }
 }

@@ -14,8 +14,8 @@ use crate::error::ModelError;
 use crate::geometry::Geometry;
 use crate::kinetic_energy::velocity;
 use crate::strains::Displacement;
-use hrg_algebra::{Expr, Monomial, PoleAngle, Symbol, q, qi};
-use std::collections::{BTreeMap, BTreeSet};
+use hrg_algebra::{Expr, Monomial, PoleAngle, Symbol, qi};
+use std::collections::BTreeSet;
 
 fn coord(name: &str, dt: u8) -> Symbol {
     Symbol::Coord {
@@ -58,7 +58,6 @@ impl KineticForms {
             used.insert(Monomial::from_pairs(pairs.iter().cloned()));
             get(&pairs)
         };
-        let half = q(1, 2);
         let mut mass: [[Expr; 2]; 2] = Default::default();
         let mut centrifugal: [[Expr; 2]; 2] = Default::default();
         let mut gyroscopic: [[Expr; 2]; 2] = Default::default();
@@ -83,7 +82,6 @@ impl KineticForms {
         mass[1][0] = mpq;
         centrifugal[0][1] = cpq.clone();
         centrifugal[1][0] = cpq;
-        let _ = half;
         let velocity_forcing = [
             take(vec![(om.clone(), 1), (coord("p", 1), 1)]),
             take(vec![(om.clone(), 1), (coord("q", 1), 1)]),
@@ -229,7 +227,6 @@ pub fn kinetic(
             }
         }
     }
-    let _: BTreeMap<u32, ()> = BTreeMap::new();
     Ok(NonUniformKinetic {
         n,
         kmax,

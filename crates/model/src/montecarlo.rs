@@ -8,6 +8,7 @@
 //! the number of threads.
 
 use crate::density::DensityHarmonic;
+use crate::error::ModelError;
 use crate::frequency_split::SplitModel;
 use crate::resonator::Resonator;
 use serde::Serialize;
@@ -75,6 +76,64 @@ pub struct Summary {
 
 const CHUNKS: usize = 64;
 
+/// The largest study (every sample is kept, 8 bytes each, for the quantiles).
+pub const MAX_SAMPLES: usize = 20_000_000;
+/// The highest harmonic order drawn.
+pub const MAX_HARMONICS: u32 = 64;
+/// The most threads started.
+pub const MAX_THREADS: usize = 256;
+
+impl Config {
+    /// Checks every parameter; the error names it and its allowed range.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        let bad = |field: &str, value: String, allowed: String| {
+            Err(ModelError::Parameter {
+                field: field.into(),
+                value,
+                allowed,
+            })
+        };
+        if self.samples == 0 || self.samples > MAX_SAMPLES {
+            return bad(
+                "samples",
+                self.samples.to_string(),
+                format!("1 <= samples <= {MAX_SAMPLES}"),
+            );
+        }
+        if self.kmax > MAX_HARMONICS {
+            return bad(
+                "harmonics",
+                self.kmax.to_string(),
+                format!("0 <= harmonics <= {MAX_HARMONICS}"),
+            );
+        }
+        if self.threads > MAX_THREADS {
+            return bad(
+                "threads",
+                self.threads.to_string(),
+                format!("0 <= threads <= {MAX_THREADS} (0: all cores)"),
+            );
+        }
+        if self.bins == 0 || self.bins > 10_000 {
+            return bad("bins", self.bins.to_string(), "1 <= bins <= 10000".into());
+        }
+        let limit = 1.0 / (self.kmax as f64 + 1.0);
+        if !(self.max_amplitude.is_finite()
+            && self.max_amplitude > 0.0
+            && self.max_amplitude < limit)
+        {
+            return bad(
+                "max_amplitude",
+                self.max_amplitude.to_string(),
+                format!(
+                    "0 < max-amplitude < 1/(harmonics + 1) = {limit} (the density must stay positive)"
+                ),
+            );
+        }
+        Ok(())
+    }
+}
+
 fn chunk(model: &SplitModel, r: &Resonator, c: &Config, index: usize, count: usize) -> Vec<f64> {
     let mut rng = SplitMix64::new(c.seed ^ (index as u64).wrapping_mul(0xD1B5_4A32_D192_ED03));
     let mut out = Vec::with_capacity(count);
@@ -103,13 +162,15 @@ fn chunk(model: &SplitModel, r: &Resonator, c: &Config, index: usize, count: usi
     out
 }
 
-/// Runs a study.
-pub fn run(model: &SplitModel, r: &Resonator, c: &Config) -> Summary {
+/// Runs a study (after [`Config::validate`]).
+pub fn run(model: &SplitModel, r: &Resonator, c: &Config) -> Result<Summary, ModelError> {
+    c.validate()?;
     let threads = if c.threads == 0 {
         std::thread::available_parallelism().map_or(1, |n| n.get())
     } else {
         c.threads
-    };
+    }
+    .min(CHUNKS);
     let per = c.samples / CHUNKS;
     let extra = c.samples % CHUNKS;
     let sizes: Vec<usize> = (0..CHUNKS).map(|i| per + usize::from(i < extra)).collect();
@@ -132,7 +193,7 @@ pub fn run(model: &SplitModel, r: &Resonator, c: &Config) -> Summary {
         }
     });
     let mut all: Vec<f64> = results.into_iter().flatten().collect();
-    summarise(&mut all, c.bins)
+    Ok(summarise(&mut all, c.bins))
 }
 
 fn summarise(v: &mut [f64], bins: usize) -> Summary {

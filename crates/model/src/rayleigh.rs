@@ -13,7 +13,7 @@
 
 use crate::geometry::Geometry;
 use crate::strains::{Displacement, Strains, kirchhoff_love};
-use hrg_algebra::{AlgebraError, Expr, Harmonic, Monomial, Symbol, ThetaFn, Var, qi};
+use hrg_algebra::{AlgebraError, Expr, Harmonic, Monomial, Symbol, ThetaFn, qi};
 
 /// The coordinates `p` and `q`.
 pub fn coords() -> (Expr, Expr) {
@@ -206,9 +206,4 @@ impl Mode {
             self.regular.w.eval_t_exact(&one).unwrap_or_default(),
         ]
     }
-}
-
-/// `d/dθ` of an expression (re-exported for the narrative).
-pub fn d_theta(e: &Expr) -> Expr {
-    e.derivative(Var::Theta)
 }

@@ -48,35 +48,85 @@ impl Default for Resonator {
 /// The largest mode number accepted (the exact algebra grows with `n`).
 pub const MAX_MODE: u32 = 12;
 
-fn bad(field: &str, value: impl ToString, allowed: &str) -> ModelError {
+/// A value as the user would write it: scientific when very large or small.
+pub fn show(x: f64) -> String {
+    if x.is_finite() && x != 0.0 && !(1e-4..1e6).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
+fn bad(field: &str, value: impl Shown, allowed: &str) -> ModelError {
     ModelError::Parameter {
         field: field.into(),
-        value: value.to_string(),
+        value: value.shown(),
         allowed: allowed.into(),
     }
 }
 
-fn positive(field: &str, x: f64) -> Result<(), ModelError> {
-    if x.is_finite() && x > 0.0 {
-        Ok(())
-    } else {
-        Err(bad(field, x, "a finite number > 0"))
+/// Values that an error message shows.
+trait Shown {
+    fn shown(&self) -> String;
+}
+
+impl Shown for f64 {
+    fn shown(&self) -> String {
+        show(*self)
     }
 }
 
+impl Shown for u32 {
+    fn shown(&self) -> String {
+        self.to_string()
+    }
+}
+
+fn within(field: &str, x: f64, lo: f64, hi: f64, allowed: &str) -> Result<(), ModelError> {
+    if x.is_finite() && x >= lo && x <= hi {
+        Ok(())
+    } else {
+        Err(bad(field, x, allowed))
+    }
+}
+
+/// The largest pole angle accepted, degrees.
+pub const MAX_POLE_ANGLE_DEG: f64 = 80.0;
+
 impl Resonator {
-    /// Checks every parameter against its allowed range; the error names the field.
+    /// Checks every parameter against its allowed range; the error names the field. The ranges
+    /// are those of a thin shell in double precision: `1e-4 <= R <= 10` m, `R/h >= 5`,
+    /// `1e6 <= E <= 1e13` Pa, `-1 < ν < 0.5`, `1 <= ρ <= 1e5` kg/m³, `0 <= θ0 <= 80°`
+    /// (beyond, the cap leaves a narrow band whose closed forms lose their digits),
+    /// `2 <= n <= 12`, `1 <= Q <= 1e12`.
     pub fn validate(&self) -> Result<(), ModelError> {
-        positive("radius", self.radius)?;
-        positive("thickness", self.thickness)?;
-        if self.thickness >= self.radius {
+        within(
+            "radius",
+            self.radius,
+            1e-4,
+            10.0,
+            "1e-4 <= radius <= 10 (m)",
+        )?;
+        if !(self.thickness.is_finite()
+            && self.thickness > 0.0
+            && self.thickness <= self.radius / 5.0)
+        {
             return Err(bad(
                 "thickness",
                 self.thickness,
-                "0 < thickness < radius (a thin shell)",
+                &format!(
+                    "0 < thickness <= radius/5 = {} m (a thin shell)",
+                    self.radius / 5.0
+                ),
             ));
         }
-        positive("youngs_modulus", self.youngs_modulus)?;
+        within(
+            "youngs_modulus",
+            self.youngs_modulus,
+            1e6,
+            1e13,
+            "1e6 <= youngs_modulus <= 1e13 (Pa)",
+        )?;
         if !(self.poisson_ratio.is_finite()
             && self.poisson_ratio > -1.0
             && self.poisson_ratio < 0.5)
@@ -87,17 +137,20 @@ impl Resonator {
                 "-1 < poisson_ratio < 0.5",
             ));
         }
-        positive("density", self.density)?;
-        if !(self.pole_angle_deg.is_finite()
-            && self.pole_angle_deg >= 0.0
-            && self.pole_angle_deg < 90.0)
-        {
-            return Err(bad(
-                "pole_angle_deg",
-                self.pole_angle_deg,
-                "0 <= pole_angle_deg < 90",
-            ));
-        }
+        within(
+            "density",
+            self.density,
+            1.0,
+            1e5,
+            "1 <= density <= 1e5 (kg/m³)",
+        )?;
+        within(
+            "pole_angle_deg",
+            self.pole_angle_deg,
+            0.0,
+            MAX_POLE_ANGLE_DEG,
+            "0 <= pole_angle_deg <= 80 (degrees; 90 is the rim)",
+        )?;
         if !(2..=MAX_MODE).contains(&self.mode) {
             return Err(bad(
                 "mode",
@@ -106,7 +159,13 @@ impl Resonator {
             ));
         }
         if let Some(qf) = self.quality_factor {
-            positive("quality_factor", qf)?;
+            within(
+                "quality_factor",
+                qf,
+                1.0,
+                1e12,
+                "1 <= quality_factor <= 1e12",
+            )?;
         }
         Ok(())
     }
@@ -129,13 +188,15 @@ impl Resonator {
             pole_angle_deg: Option<f64>,
             mode: Option<u32>,
             quality_factor: Option<f64>,
+            // `name` and `description` document the file; they are accepted and ignored.
             #[serde(default)]
+            #[allow(dead_code)]
             name: Option<String>,
             #[serde(default)]
+            #[allow(dead_code)]
             description: Option<String>,
         }
         let p: Partial = toml_parse(text)?;
-        let _ = (&p.name, &p.description);
         let d = Resonator::default();
         Ok(Resonator {
             radius: p.radius.unwrap_or(d.radius),
@@ -150,6 +211,18 @@ impl Resonator {
     }
 }
 
+/// Parses TOML; the error is one line: the parser's message and its line and column.
 fn toml_parse<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, String> {
-    toml::from_str(text).map_err(|e| e.to_string())
+    toml::from_str(text).map_err(|e: toml::de::Error| {
+        let msg = e.message().trim().replace('\n', " ");
+        match e.span() {
+            Some(span) => {
+                let before = &text[..span.start.min(text.len())];
+                let line = before.matches('\n').count() + 1;
+                let col = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+                format!("line {line}, column {col}: {msg}")
+            }
+            None => msg,
+        }
+    })
 }

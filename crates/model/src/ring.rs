@@ -39,6 +39,19 @@ fn at_rim(e: &Expr) -> Result<Expr, ModelError> {
     })
 }
 
+impl RingModel {
+    /// The ring's natural frequency (Hz) for the radius, thickness and material of `r`:
+    /// `ω² = Λ_ring E h² / (ρ R⁴)`.
+    pub fn frequency_hz(&self, r: &crate::resonator::Resonator) -> f64 {
+        let v = |e: &Expr| {
+            hrg_algebra::integrate::value(e, hrg_algebra::PoleAngle::CLOSED).unwrap_or(f64::NAN)
+        };
+        let lambda = v(&self.frequency_constant.num) / v(&self.frequency_constant.den);
+        (lambda * r.youngs_modulus * r.thickness.powi(2) / (r.density * r.radius.powi(4))).sqrt()
+            / (2.0 * std::f64::consts::PI)
+    }
+}
+
 /// Derives the ring model for mode `n`.
 pub fn ring(g: &Geometry, n: u32) -> Result<RingModel, ModelError> {
     let zero = Expr::zero();
@@ -72,7 +85,8 @@ pub fn ring(g: &Geometry, n: u32) -> Result<RingModel, ModelError> {
     let bend = (&k2 * &k2).integrate_phi();
     let key_p2 = Monomial::power(Symbol::coord("p"), 2);
     let kcoef = bend.coefficient(&key_p2, |s| matches!(s, Symbol::Coord { .. }));
-    // κ₂² has R⁻⁴ and π: k / (π E I / R³) = 2 × coefficient × R⁴ / π ... ½ k = ½ E I R ∮ κ² → k = E I R ∫ κ² / (p²)
+    // Π = ½ E I R ∮ κ₂² dφ = ½ k (p² + q²), so k = E I R × (coefficient of p² in ∮ κ₂² dφ);
+    // that coefficient is π S / R⁴, hence k / (π E I / R³) = S = coefficient × R⁴ / π.
     let stiffness = kcoef.times_monomial(&Monomial::from_pairs([
         (Symbol::param("R"), 4),
         (Symbol::pi(), -1),

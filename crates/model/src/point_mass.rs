@@ -1,0 +1,94 @@
+//! Step 4.4. Point masses added or removed on the shell (trimming; the equivalent-mass models
+//! of Fox 1990 and Bisegna & Caruso).
+//!
+//! A point mass `m_i` at `(θ_i, φ_i)` adds its kinetic energy `½ m_i |V(θ_i, φ_i)|²` with the
+//! same velocity `V = ds/dt + Ω z × (r + s)` as the shell; its forms (mass, Coriolis,
+//! centrifugal) are those of a unit mass evaluated at the point.
+
+use crate::error::ModelError;
+use crate::geometry::Geometry;
+use crate::mass_nonuniformity::KineticForms;
+use crate::strains::Displacement;
+use hrg_algebra::{Expr, Monomial, Symbol};
+use nalgebra::Matrix2;
+use serde::Serialize;
+
+/// A point mass added (`mass_kg > 0`) or removed (`< 0`) at `(θ, φ)` on the mid-surface.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct PointMass {
+    /// Mass, kg (negative: removed material).
+    pub mass_kg: f64,
+    /// Meridian angle, degrees from the pole.
+    pub theta_deg: f64,
+    /// Azimuth, degrees.
+    pub phi_deg: f64,
+}
+
+impl PointMass {
+    /// Checks that the point lies on the shell (`θ0 <= θ <= 90°`) and the values are finite.
+    pub fn validate(&self, pole_angle_deg: f64) -> Result<(), ModelError> {
+        let bad = |value: String, allowed: &str| ModelError::Parameter {
+            field: "point_mass".into(),
+            value,
+            allowed: allowed.into(),
+        };
+        if !(self.mass_kg.is_finite() && self.phi_deg.is_finite()) {
+            return Err(bad(
+                format!("{},{},{}", self.mass_kg, self.theta_deg, self.phi_deg),
+                "finite numbers",
+            ));
+        }
+        if !(self.theta_deg.is_finite()
+            && self.theta_deg >= pole_angle_deg
+            && self.theta_deg <= 90.0)
+        {
+            return Err(bad(
+                format!("θ = {}°", self.theta_deg),
+                &format!("a point on the shell: {pole_angle_deg} <= θ <= 90 degrees"),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// The kinetic-energy forms of a unit point mass, as functions of `(θ, φ)`.
+#[derive(Clone, Debug)]
+pub struct PointMassForms {
+    /// `½ |V|²` of the mode at a point, in forms (entries functions of `θ, φ`).
+    pub forms: KineticForms,
+}
+
+/// Derives `½ |V(θ, φ)|²` of the mode (unit mass), the kinetic energy of a point mass.
+pub fn point_mass_forms(g: &Geometry, disp: &Displacement) -> Result<PointMassForms, ModelError> {
+    let unit = Expr::int(1);
+    let v = crate::kinetic_energy::velocity(g, &Displacement::general(), &unit);
+    let total: Expr = v.density_parts.iter().cloned().sum();
+    // velocity() gives ½ ρ h |V|²; with ρ = 1 remove h.
+    let t = disp
+        .substitute_into(&total)?
+        .times_monomial(&Monomial::power(Symbol::param("h"), -1));
+    Ok(PointMassForms {
+        forms: KineticForms::from_kinetic(&t)?,
+    })
+}
+
+impl PointMassForms {
+    /// The mass, Coriolis and centrifugal matrices of a point mass (kg), evaluated at its
+    /// place for a resonator of radius `radius`; an error when an entry cannot be evaluated.
+    pub fn matrices(&self, pm: &PointMass, radius: f64) -> Result<[Matrix2<f64>; 3], ModelError> {
+        let th = pm.theta_deg.to_radians();
+        let ph = pm.phi_deg.to_radians();
+        let env = |s: &Symbol| (*s == Symbol::param("R")).then_some(radius);
+        let ev = |e: &Expr| -> Result<f64, ModelError> { Ok(e.eval(&env, th, ph)? * pm.mass_kg) };
+        let m2 = |x: &[[Expr; 2]; 2]| -> Result<Matrix2<f64>, ModelError> {
+            Ok(Matrix2::new(
+                ev(&x[0][0])?,
+                ev(&x[0][1])?,
+                ev(&x[1][0])?,
+                ev(&x[1][1])?,
+            ))
+        };
+        let f = &self.forms;
+        Ok([m2(&f.mass)?, m2(&f.gyroscopic)?, m2(&f.centrifugal)?])
+    }
+}
