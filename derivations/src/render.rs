@@ -309,7 +309,7 @@ fn equation_text(e: &Equation) -> String {
 fn latex_relation(r: &str) -> &str {
     match r {
         "≈" => "\\approx",
-        ":=" => "\\coloneqq",
+        ":=" => ":=",
         "⇒" => "\\Rightarrow",
         other => other,
     }

@@ -239,12 +239,12 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
     )
     .equation(
         "W_m, membrane density (C := Ē h)",
-        "W_m\\ (C \\coloneqq \\bar{E} h)",
+        "W_m\\ (C := \\bar{E} h)",
         de.membrane_in_c.clone(),
     )
     .equation(
         "W_b, bending density (D := Ē h³/12)",
-        "W_b\\ (D \\coloneqq \\bar{E} h^3/12)",
+        "W_b\\ (D := \\bar{E} h^3/12)",
         de.bending_in_d.clone(),
     );
     steps.push(s);

@@ -38,5 +38,5 @@ pub use fraction::Fraction;
 pub use integrate::{PoleAngle, antiderivative, integrate_theta};
 pub use rational::{Q, q, qi};
 pub use render::Style;
-pub use symbol::{Name, Symbol, Var};
+pub use symbol::{DensityPart, Name, Symbol, Var};
 pub use theta::ThetaFn;

@@ -151,7 +151,12 @@ pub fn term(
     opts: &Options,
 ) -> (bool, String) {
     let r = trig::render(c, style, &opts.angle);
-    let (statics, dynamics) = m.split(|s| matches!(s, Symbol::Const(_) | Symbol::Param(_)));
+    let (statics, dynamics) = m.split(|s| {
+        matches!(
+            s,
+            Symbol::Const(_) | Symbol::Param(_) | Symbol::Density { .. }
+        )
+    });
     let (mono_num, mono_den) = monomial_fraction(&statics, style);
     let (dyn_num, dyn_den) = monomial_fraction(&dynamics, style);
     let mono_den = [mono_den, dyn_den]

@@ -79,6 +79,17 @@ fn latex_of(text: &str) -> String {
     out
 }
 
+/// The part of a density harmonic that a [`Symbol::Density`] amplitude stands for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum DensityPart {
+    /// `ε₀`, the uniform shift (`k = 0`).
+    Shift,
+    /// `a_k = ε_k cos kφ_k`.
+    Cos,
+    /// `b_k = ε_k sin kφ_k`.
+    Sin,
+}
+
 /// The independent variables that a symbol may depend on.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Var {
@@ -97,6 +108,13 @@ pub enum Symbol {
     Const(Name),
     /// A time-independent physical parameter: `R`, `h`, `E`, `ν`, `ρ`, `D`, `C`, `ε_4`, ...
     Param(Name),
+    /// A density-harmonic amplitude of `ρ(φ) = ρ₀ [1 + ε₀ + Σ (a_k cos kφ + b_k sin kφ)]`.
+    Density {
+        /// Which amplitude.
+        part: DensityPart,
+        /// The order `k` (0 for the shift).
+        k: u32,
+    },
     /// The case rate `Ω` (`dt = 0`) and its time derivatives.
     Rate {
         /// Order of the time derivative.
@@ -238,6 +256,11 @@ impl Symbol {
     pub fn text(&self) -> String {
         match self {
             Symbol::Const(n) | Symbol::Param(n) => n.text.clone(),
+            Symbol::Density { part, k } => match part {
+                DensityPart::Shift => "ε₀".into(),
+                DensityPart::Cos => format!("a_{k}"),
+                DensityPart::Sin => format!("b_{k}"),
+            },
             Symbol::Rate { dt } => dotted("Ω", *dt),
             Symbol::Coord { name, dt } => dotted(name, *dt),
             Symbol::Field {
@@ -265,6 +288,11 @@ impl Symbol {
     pub fn latex(&self) -> String {
         match self {
             Symbol::Const(n) | Symbol::Param(n) => n.latex.clone(),
+            Symbol::Density { part, k } => match part {
+                DensityPart::Shift => "\\varepsilon_0".into(),
+                DensityPart::Cos => format!("a_{{{k}}}"),
+                DensityPart::Sin => format!("b_{{{k}}}"),
+            },
             Symbol::Rate { dt } => dotted_latex("\\Omega", *dt),
             Symbol::Coord { name, dt } => dotted_latex(name, *dt),
             Symbol::Field {

@@ -7,7 +7,8 @@
 //! where `P, Q ∈ Q[c]`, `m >= 0` is the least power for which such a form exists
 //! (`m = max(0, ⌈(d - v)/2⌉)`, `v` and `d` the orders of `f` at `t = 0` and `t = ∞`), and `e`
 //! is the exponent in the admissible range `[d - m, v + m]` that gives the fewest terms
-//! (ties: the larger `e`). The conversion uses `1/(1+t^2) = (1 + cos θ)/2`,
+//! (ties: the smallest `|e|`, then the larger `e`); powers of `sin θ` are then factored out of
+//! the bracket (`sin² θ = 1 - cos² θ`) and cancelled against the denominator. The conversion uses `1/(1+t^2) = (1 + cos θ)/2`,
 //! `t^2/(1+t^2) = (1 - cos θ)/2` and `t/(1+t^2) = sin θ / 2`. So Rayleigh's functions print as
 //! `sin θ tan²(θ/2)` and `-(2 + cos θ) tan²(θ/2)`.
 

@@ -6,7 +6,7 @@
 //! `ρ(φ) = ρ0 [1 + ε_0 + Σ_{k>=1} (a_k cos kφ + b_k sin kφ)]`.
 
 use crate::error::ModelError;
-use hrg_algebra::{Expr, Harmonic, Name, Symbol};
+use hrg_algebra::{DensityPart, Expr, Harmonic, Name, Symbol};
 use serde::Serialize;
 
 /// `ρ0`, the mean density.
@@ -16,36 +16,37 @@ pub fn rho0() -> Symbol {
 
 /// `ε_0`.
 pub fn eps0() -> Symbol {
-    Symbol::Param(Name::new("ε₀", "\\varepsilon_0"))
+    Symbol::Density {
+        part: DensityPart::Shift,
+        k: 0,
+    }
 }
 
 /// `a_k = ε_k cos kφ_k`.
 pub fn a(k: u32) -> Symbol {
-    Symbol::Param(Name::new(&format!("a_{k}"), &format!("a_{{{k}}}")))
+    Symbol::Density {
+        part: DensityPart::Cos,
+        k,
+    }
 }
 
 /// `b_k = ε_k sin kφ_k`.
 pub fn b(k: u32) -> Symbol {
-    Symbol::Param(Name::new(&format!("b_{k}"), &format!("b_{{{k}}}")))
+    Symbol::Density {
+        part: DensityPart::Sin,
+        k,
+    }
 }
 
 /// `true` for the harmonic symbols `ε_0, a_k, b_k`.
 pub fn is_harmonic_symbol(s: &Symbol) -> bool {
-    match s {
-        Symbol::Param(n) => n.text == "ε₀" || n.text.starts_with("a_") || n.text.starts_with("b_"),
-        _ => false,
-    }
+    matches!(s, Symbol::Density { .. })
 }
 
 /// The harmonic order of a harmonic symbol.
 pub fn order_of(s: &Symbol) -> Option<u32> {
     match s {
-        Symbol::Param(n) if n.text == "ε₀" => Some(0),
-        Symbol::Param(n) => n
-            .text
-            .strip_prefix("a_")
-            .or_else(|| n.text.strip_prefix("b_"))
-            .and_then(|k| k.parse().ok()),
+        Symbol::Density { k, .. } => Some(*k),
         _ => None,
     }
 }
