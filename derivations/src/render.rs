@@ -210,6 +210,7 @@ fn rhs_text(rhs: &Rhs, lead: &str) -> String {
             };
             wrap(lead, &terms)
         }
+        Rhs::Product(fs) => format!("{lead}{}", product(fs, Style::Text)),
         Rhs::Matrix(m) => {
             let cells: Vec<Vec<String>> = m
                 .iter()
@@ -247,6 +248,34 @@ fn rhs_text(rhs: &Rhs, lead: &str) -> String {
     }
 }
 
+/// A product of factors: each factor with more than one term in parentheses.
+fn product(fs: &[Expr], style: Style) -> String {
+    let parts: Vec<String> = fs
+        .iter()
+        .map(|f| {
+            let mut terms = arender::terms_with(f, style, &Options::default());
+            // a factor such as 1 - ν reads with its constant first
+            let has_constant = f
+                .terms()
+                .any(|(m, h, c)| m.is_one() && h.is_one() && c.as_constant().is_some());
+            if has_constant && terms.len() > 1 {
+                terms.rotate_right(1);
+            }
+            let s = arender::join_terms(&terms);
+            // a quotient is wrapped too, so that "a / b (1 - ν)" cannot be misread
+            if f.len() > 1 || (style == Style::Text && s.contains(" / ") && fs.len() > 1) {
+                match style {
+                    Style::Text => format!("({s})"),
+                    Style::Latex => format!("\\left({s}\\right)"),
+                }
+            } else {
+                s
+            }
+        })
+        .collect();
+    parts.join(style.product_sep())
+}
+
 /// The LaTeX of a right-hand side.
 pub fn rhs_latex(rhs: &Rhs) -> String {
     match rhs {
@@ -282,6 +311,7 @@ pub fn rhs_latex(rhs: &Rhs) -> String {
                 parts.join(" + ").replace("+ -", "- ")
             }
         }
+        Rhs::Product(fs) => product(fs, Style::Latex),
         Rhs::Matrix(m) => {
             let rows: Vec<String> = m
                 .iter()

@@ -414,14 +414,14 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         Grouping::Coordinates,
     )
     .eq_grouped("χ", "\\chi", md.strains.chi.clone(), Grouping::Coordinates)
-    .eq_grouped(
+    .eq_factored(
         "∫ (bending density) A B dφ",
         "\\int_0^{2\\pi} (\\ldots) A B\\,d\\varphi",
         me.phi_integrated.clone(),
-        Grouping::Coordinates,
+        &modal_factors(),
     );
     integral_equations(&mut s, &me.stiffness_integral);
-    s.eq_grouped("Π", "\\Pi", me.potential.clone(), Grouping::Coordinates);
+    s.eq_factored("Π", "\\Pi", me.potential.clone(), &modal_factors());
     integral_numbers(&mut s, &me.stiffness_integral);
     s.number(
         "k",
@@ -605,7 +605,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         .relation(("dϑ/dt", "\\dot\\vartheta"), "=", (format!("-({ups}) Ω / {n} = -K Ω,   ϑ = ϑ₀ - K ∫ Ω dt"), format!("-({ups_l})\\,\\Omega/{n} = -K\\Omega,\\quad \\vartheta = \\vartheta_0 - K\\int\\Omega\\,dt")))
         .eq_fraction(&format!("K = -I_g / ({n} I_m)"), &format!("K = -I_g/({n} I_m)"), fr.precession_factor.clone())
         .eq_fraction("Λ = I_k / (12 I_m)", "\\Lambda = I_k/(12 I_m)", fr.frequency_constant.clone())
-        .equation("ω₀² = k/m", "\\omega_0^2 = k/m", d.frequency.omega0_squared.clone())
+        .eq_factored("ω₀² = k/m", "\\omega_0^2 = k/m", d.frequency.omega0_squared.clone(), &modal_factors())
         .relation(("ω₀²", "\\omega_0^2"), "=", ("Λ E h² / ((1 + ν) ρ R⁴), with D (1 - ν) = E h³ / (12 (1 + ν))".into(), "\\Lambda\\frac{E h^2}{(1+\\nu)\\rho R^4},\\quad D(1-\\nu) = \\frac{E h^3}{12(1+\\nu)}".into()))
         .eq_fraction("c = I_c / I_m", "c = I_c/I_m", fr.centrifugal.clone());
     s.number(
@@ -789,6 +789,16 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         ),
         steps,
     }
+}
+
+/// The factors the physics predicts in the energies: `1 - ν` and `p² + q²`.
+fn modal_factors() -> [crate::factor::Factor; 2] {
+    use crate::factor::Factor;
+    use hrg_algebra::Symbol;
+    [
+        Factor::OneMinus(Symbol::param("ν")),
+        Factor::SumOfSquares(Symbol::coord("p"), Symbol::coord("q")),
+    ]
 }
 
 fn sub(k: usize) -> &'static str {

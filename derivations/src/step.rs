@@ -65,6 +65,9 @@ pub enum Rhs {
     },
     /// A quotient of exact expressions.
     Fraction(Fraction),
+    /// A product of factors, shown factored (the product is checked against the expanded
+    /// expression when the equation is built).
+    Product(Vec<Expr>),
     /// A column vector of components on a named basis.
     Vector {
         /// Components.
@@ -183,6 +186,31 @@ impl Step {
                 grouping: Grouping::Plain,
                 integrated: true,
             },
+        });
+        self
+    }
+
+    /// Adds `lhs = expr`, shown as the product of the factors found by
+    /// [`crate::factor::factorise`] (or expanded when none is found).
+    pub fn eq_factored(
+        &mut self,
+        text: &str,
+        latex: &str,
+        expr: Expr,
+        candidates: &[crate::factor::Factor],
+    ) -> &mut Self {
+        let rhs = match crate::factor::factorise(&expr, candidates) {
+            Some(factors) => Rhs::Product(factors),
+            None => Rhs::Expr {
+                expr,
+                grouping: Grouping::Plain,
+                integrated: false,
+            },
+        };
+        self.equations.push(Equation {
+            lhs: Label::new(text, latex),
+            relation: "=",
+            rhs,
         });
         self
     }

@@ -254,68 +254,82 @@ impl Symbol {
 
     /// Plain-text spelling: `ṗ`, `Ω̇`, `u_θφ`, `ẇ`.
     pub fn text(&self) -> String {
-        match self {
-            Symbol::Const(n) | Symbol::Param(n) => n.text.clone(),
-            Symbol::Density { part, k } => match part {
-                DensityPart::Shift => "ε₀".into(),
-                DensityPart::Cos => format!("a_{k}"),
-                DensityPart::Sin => format!("b_{k}"),
-            },
-            Symbol::Rate { dt } => dotted("Ω", *dt),
-            Symbol::Coord { name, dt } => dotted(name, *dt),
-            Symbol::Field {
-                name,
-                d_theta,
-                d_phi,
-                dt,
-            } => {
-                let base = dotted(name, *dt);
-                if d_theta + d_phi == 0 {
-                    base
-                } else {
-                    format!(
-                        "{base}_{}{}",
-                        "θ".repeat(*d_theta as usize),
-                        "φ".repeat(*d_phi as usize)
-                    )
-                }
-            }
-            Symbol::Profile { name, d_theta } => format!("{name}{}", "′".repeat(*d_theta as usize)),
-        }
+        self.spell(&TEXT)
     }
 
     /// LaTeX spelling: `\dot{p}`, `\dot{\Omega}`, `u_{\theta\varphi}`.
     pub fn latex(&self) -> String {
+        self.spell(&LATEX)
+    }
+
+    fn spell(&self, sp: &Spelling) -> String {
         match self {
-            Symbol::Const(n) | Symbol::Param(n) => n.latex.clone(),
+            Symbol::Const(n) | Symbol::Param(n) => (sp.name)(n),
             Symbol::Density { part, k } => match part {
-                DensityPart::Shift => "\\varepsilon_0".into(),
-                DensityPart::Cos => format!("a_{{{k}}}"),
-                DensityPart::Sin => format!("b_{{{k}}}"),
+                DensityPart::Shift => sp.eps0.into(),
+                DensityPart::Cos => (sp.sub)("a", &k.to_string()),
+                DensityPart::Sin => (sp.sub)("b", &k.to_string()),
             },
-            Symbol::Rate { dt } => dotted_latex("\\Omega", *dt),
-            Symbol::Coord { name, dt } => dotted_latex(name, *dt),
+            Symbol::Rate { dt } => (sp.dotted)(sp.omega, *dt),
+            Symbol::Coord { name, dt } => (sp.dotted)(name, *dt),
             Symbol::Field {
                 name,
                 d_theta,
                 d_phi,
                 dt,
             } => {
-                let base = dotted_latex(name, *dt);
+                let base = (sp.dotted)(name, *dt);
                 if d_theta + d_phi == 0 {
                     base
                 } else {
-                    format!(
-                        "{base}_{{{}{}}}",
-                        "\\theta".repeat(*d_theta as usize),
-                        "\\varphi".repeat(*d_phi as usize)
-                    )
+                    let jet = format!(
+                        "{}{}",
+                        sp.theta.repeat(*d_theta as usize),
+                        sp.phi.repeat(*d_phi as usize)
+                    );
+                    (sp.sub)(&base, &jet)
                 }
             }
-            Symbol::Profile { name, d_theta } => format!("{name}{}", "'".repeat(*d_theta as usize)),
+            Symbol::Profile { name, d_theta } => {
+                format!("{name}{}", sp.prime.repeat(*d_theta as usize))
+            }
         }
     }
 }
+
+/// How one output style spells the parts of a symbol.
+struct Spelling {
+    name: fn(&Name) -> String,
+    sub: fn(&str, &str) -> String,
+    dotted: fn(&str, u8) -> String,
+    eps0: &'static str,
+    omega: &'static str,
+    theta: &'static str,
+    phi: &'static str,
+    prime: &'static str,
+}
+
+const TEXT: Spelling = Spelling {
+    name: |n| n.text.clone(),
+    sub: |b, s| format!("{b}_{s}"),
+    dotted,
+    eps0: "ε₀",
+    omega: "Ω",
+    theta: "θ",
+    phi: "φ",
+    prime: "′",
+};
+
+const LATEX: Spelling = Spelling {
+    name: |n| n.latex.clone(),
+    sub: |b, s| format!("{b}_{{{s}}}"),
+    dotted: dotted_latex,
+    eps0: "\\varepsilon_0",
+    omega: "\\Omega",
+    theta: "\\theta",
+    phi: "\\varphi",
+    prime: "'",
+};
 
 fn dotted(base: &str, dt: u8) -> String {
     match dt {
