@@ -10,9 +10,11 @@ use std::fmt;
 use std::path::PathBuf;
 
 const ABOUT: &str = "Exact, step-by-step derivation of the motion equations of the hemispherical \
-resonator gyroscope (Huo, Ren, Yi & Wang 2020): natural frequency, precession factor.\n\n\
+resonator gyroscope (Huo, Ren, Yi & Wang 2020): natural frequency, precession factor, and the \
+frequency split caused by mass non-uniformity.\n\n\
 Modal coordinates p, q are normalised so that the rim meridional amplitude is 1 (U(π/2) = 1).\n\
-With no command, `hrg` runs `hrg derive` on the given (or the default) resonator.";
+With no command, `hrg` prints every step of the ideal-resonator derivation (`hrg derive`) for \
+the resonator options given, or for the built-in default resonator.";
 
 /// The command line.
 #[derive(Parser, Debug)]
@@ -117,19 +119,19 @@ pub struct ResonatorArgs {
     /// Resonator file (TOML, keys as the options with underscores: radius = 0.015).
     #[arg(long, value_name = "FILE.toml", global = true)]
     pub resonator: Option<PathBuf>,
-    /// Mid-surface radius R, m (default 0.015).
+    /// Mid-surface radius R, m, 1e-4 <= R <= 10 (default 0.015).
     #[arg(long, value_name = "M", global = true, allow_negative_numbers = true)]
     pub radius: Option<f64>,
-    /// Wall thickness h, m (default 0.001).
+    /// Wall thickness h, m, 0 < h <= R/5 (default 0.001).
     #[arg(long, value_name = "M", global = true, allow_negative_numbers = true)]
     pub thickness: Option<f64>,
-    /// Young's modulus E, Pa (default 76.7e9).
+    /// Young's modulus E, Pa, 1e6 <= E <= 1e13 (default 76.7e9).
     #[arg(long, value_name = "PA", global = true, allow_negative_numbers = true)]
     pub youngs_modulus: Option<f64>,
     /// Poisson's ratio ν, -1 < ν < 0.5 (default 0.17).
     #[arg(long, value_name = "X", global = true, allow_negative_numbers = true)]
     pub poisson_ratio: Option<f64>,
-    /// Density ρ, kg/m³ (default 2200).
+    /// Density ρ, kg/m³, 1 <= ρ <= 1e5 (default 2200).
     #[arg(
         long,
         value_name = "KG_PER_M3",
@@ -137,13 +139,13 @@ pub struct ResonatorArgs {
         allow_negative_numbers = true
     )]
     pub density: Option<f64>,
-    /// Pole (stem) angle θ₀, degrees, 0 <= θ₀ < 90 (default 0).
+    /// Pole (stem) angle θ₀, degrees, 0 <= θ₀ <= 80 (default 0).
     #[arg(long, value_name = "DEG", global = true, allow_negative_numbers = true)]
     pub pole_angle_deg: Option<f64>,
-    /// Mode number n >= 2 (default 2).
+    /// Mode number n, 2 <= n <= 12 (default 2).
     #[arg(long, value_name = "N", global = true, allow_negative_numbers = true)]
     pub mode: Option<i64>,
-    /// Quality factor Q > 0 (default: no damping).
+    /// Quality factor Q, 1 <= Q <= 1e12 (default: no damping).
     #[arg(long, value_name = "Q", global = true, allow_negative_numbers = true)]
     pub quality_factor: Option<f64>,
 }
@@ -281,6 +283,19 @@ pub fn input_error(message: String) -> CliError {
 }
 
 impl ResonatorArgs {
+    /// `true` when any option is given.
+    pub fn is_set(&self) -> bool {
+        self.resonator.is_some()
+            || self.radius.is_some()
+            || self.thickness.is_some()
+            || self.youngs_modulus.is_some()
+            || self.poisson_ratio.is_some()
+            || self.density.is_some()
+            || self.pole_angle_deg.is_some()
+            || self.mode.is_some()
+            || self.quality_factor.is_some()
+    }
+
     /// The resonator: the default, then the file, then each option; validated.
     pub fn resolve(&self) -> Result<Resonator, CliError> {
         let mut r = match &self.resonator {
@@ -356,6 +371,11 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
             crate::split::split(&merged.resolve()?, imperfections, *json)
         }
         Some(Command::Docs { out }) => {
+            if cli.resonator.is_set() {
+                return Err(input_error(
+                    "hrg docs documents the built-in default resonator; remove the resonator options".into(),
+                ));
+            }
             let files = hrg_docs::site::generate().map_err(|e| CliError {
                 message: e,
                 status: 1,

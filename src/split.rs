@@ -14,6 +14,24 @@ fn internal(e: impl std::fmt::Display) -> CliError {
     }
 }
 
+/// An eigenvalue `λ = re + j im` of the state equations.
+#[derive(Serialize)]
+pub struct Eigenvalue {
+    /// `Re λ`, 1/s (`-σ`, the decay rate; 0 when below round-off, `|Re λ| < 1e-9 |Im λ|`).
+    pub re_per_s: f64,
+    /// `Im λ`, rad/s.
+    pub im_rad_per_s: f64,
+}
+
+fn labelled(ev: &[(f64, f64)]) -> Vec<Eigenvalue> {
+    ev.iter()
+        .map(|&(re, im)| Eigenvalue {
+            re_per_s: if re.abs() < 1e-9 * im.abs() { 0.0 } else { re },
+            im_rad_per_s: im,
+        })
+        .collect()
+}
+
 /// `hrg split --json`.
 #[derive(Serialize)]
 pub struct SplitJson {
@@ -35,10 +53,12 @@ pub struct SplitJson {
     pub high_frequency_axis_deg: f64,
     /// kg.
     pub mass_matrix: [[f64; 2]; 2],
-    /// Eigenvalues `(re, im)` of the state matrix, 1/s, no rotation.
-    pub eigenvalues: Vec<[f64; 2]>,
+    /// Eigenvalues of the state matrix, no rotation, no damping.
+    pub eigenvalues: Vec<Eigenvalue>,
     /// Eigenvalues with the given rate and damping.
-    pub eigenvalues_with_rate: Vec<[f64; 2]>,
+    pub eigenvalues_with_rate: Vec<Eigenvalue>,
+    /// `(f_low, f_high)` with the given rate and damping (case frame), Hz.
+    pub frequencies_with_rate_hz: Vec<f64>,
     /// Rate, rad/s.
     pub rate_rad_s: f64,
     /// f0 of the uniform resonator, Hz.
@@ -79,8 +99,11 @@ pub fn split(r: &Resonator, args: &ImperfectionArgs, json: bool) -> Result<Strin
             low_frequency_axis_deg: res.low_frequency_axis_deg,
             high_frequency_axis_deg: res.high_frequency_axis_deg,
             mass_matrix: res.mass_matrix,
-            eigenvalues: ev.iter().map(|(a, b)| [*a, *b]).collect(),
-            eigenvalues_with_rate: evr.iter().map(|(a, b)| [*a, *b]).collect(),
+            eigenvalues: labelled(&ev),
+            eigenvalues_with_rate: labelled(&evr),
+            frequencies_with_rate_hz: hrg_model::state_equations::frequencies_from_eigenvalues(
+                &evr,
+            ),
             rate_rad_s: imp.rate,
             uniform_frequency_hz: res.uniform_frequency_hz,
             mass_harmonics: imp.harmonics.clone(),
@@ -115,7 +138,11 @@ pub fn split(r: &Resonator, args: &ImperfectionArgs, json: bool) -> Result<Strin
         "first order f̄ (μ₊ - μ₋)/(2 μ̄)",
         format!("{} Hz", num(res.first_order_split_hz)),
     );
-    line(&mut s, "c_n", format!("{} = {exact}", num(model.c_n)));
+    line(
+        &mut s,
+        &format!("c_{} (Δf/f₀ per unit ε_{})", r.mode, 2 * r.mode),
+        format!("{} = {exact}", num(model.c_n)),
+    );
     if res.degenerate {
         line(
             &mut s,
@@ -126,19 +153,19 @@ pub fn split(r: &Resonator, args: &ImperfectionArgs, json: bool) -> Result<Strin
         line(
             &mut s,
             "lower-frequency axis (antinode)",
-            format!("{}°", num(res.low_frequency_axis_deg)),
+            format!("{}°", render::grid(res.low_frequency_axis_deg)),
         );
         line(
             &mut s,
             "higher-frequency axis (antinode)",
-            format!("{}°", num(res.high_frequency_axis_deg)),
+            format!("{}°", render::grid(res.high_frequency_axis_deg)),
         );
     }
     let f = hrg_model::state_equations::frequencies_from_eigenvalues(&evr);
     if f.len() == 2 && imp.rate != 0.0 {
         line(
             &mut s,
-            &format!("with Ω = {} rad/s: f", render::input(imp.rate)),
+            &format!("with Ω = {} rad/s: f (case frame)", render::input(imp.rate)),
             format!(
                 "{} Hz, {} Hz (Δf = {} Hz)",
                 num(f[0]),
@@ -147,6 +174,9 @@ pub fn split(r: &Resonator, args: &ImperfectionArgs, json: bool) -> Result<Strin
             ),
         );
     }
+    s.push_str(
+        "  (M: mass matrix; μ₊ ≥ μ₋ its eigenvalues, μ̄ their mean, f̄ = √(k/μ̄)/2π; axes are body\n   azimuths of an antinode, in [0°, 180°/n))\n",
+    );
     Ok(s)
 }
 
@@ -210,10 +240,12 @@ pub fn montecarlo(
     if json {
         #[derive(Serialize)]
         struct Doc<'a> {
+            resonator: &'a Resonator,
             config: &'a Config,
             summary: &'a Summary,
         }
         let mut s = serde_json::to_string_pretty(&Doc {
+            resonator: r,
             config: c,
             summary: &summary,
         })
@@ -222,7 +254,7 @@ pub fn montecarlo(
         return Ok(s);
     }
     let mut s = format!(
-        "Monte Carlo: {} resonators, mode n = {}, harmonics k = 0..{} with amplitudes uniform in [0, {}], seed {}\n",
+        "Monte Carlo: {} resonators, mode n = {}, harmonics k = 0..{} with amplitudes uniform in [0, {}] and phases uniform in [0°, 360°/k), seed {}\n",
         summary.samples,
         r.mode,
         c.kmax,
@@ -235,10 +267,24 @@ pub fn montecarlo(
         num(summary.std_hz),
         num(summary.min_hz),
         num(summary.max_hz),
-        num(summary.quantiles_hz[0]),
-        num(summary.quantiles_hz[1]),
-        num(summary.quantiles_hz[2])
+        num(summary.quantiles_hz.median),
+        num(summary.quantiles_hz.p90),
+        num(summary.quantiles_hz.p99)
     ));
+    if c.kmax < 2 * r.mode {
+        s.push_str(&format!(
+            "  note: the {}th harmonic, the only one that splits the frequencies, is not drawn (--harmonics {} < 2n): every split is 0\n",
+            2 * r.mode,
+            c.kmax
+        ));
+    } else {
+        s.push_str(&format!(
+            "  (only ε_0 and ε_{} enter the split; with |ε_{}| uniform the split is uniform in [0, c_{} A f₀])\n",
+            2 * r.mode,
+            2 * r.mode,
+            r.mode
+        ));
+    }
     s.push_str(&histogram_text(&summary));
     Ok(s)
 }

@@ -89,14 +89,23 @@ fn figure_data_have_the_expected_trends() {
         let c: Vec<&str> = line.split(',').collect();
         series.entry(c[0].to_string()).or_default().push((
             c[1].parse().unwrap(),
-            c[2].parse().unwrap(),
-            c[3].parse().unwrap(),
+            c[4].parse().unwrap(),
+            c[5].parse().unwrap(),
         ));
     }
     let rising = |v: &[(f64, f64, f64)]| v.windows(2).all(|w| w[1].1 > w[0].1 && w[1].2 > w[0].2);
     let falling = |v: &[(f64, f64, f64)]| v.windows(2).all(|w| w[1].1 < w[0].1 && w[1].2 < w[0].2);
     assert!(rising(&series["E"]) && rising(&series["h"]));
-    assert!(falling(&series["rho"]) && falling(&series["R"]) && falling(&series["R/h"]));
+    assert!(falling(&series["rho"]) && falling(&series["R"]));
+    assert!(
+        falling(&series["R/h (R varied; h = 1 mm)"])
+            && falling(&series["R/h (h varied; R = 15 mm)"])
+    );
+    // at equal R/h, varying R moves f more than varying h (the paper's remark on Fig. 7(f))
+    let by_r = &series["R/h (R varied; h = 1 mm)"];
+    let by_h = &series["R/h (h varied; R = 15 mm)"];
+    let span = |v: &[(f64, f64, f64)]| v[0].1 / v[v.len() - 1].1;
+    assert!(span(by_r) > span(by_h));
     // f falls with ν for the shell (1/√(1+ν)); the ring model has no ν.
     let nu = &series["nu"];
     assert!(nu.windows(2).all(|w| w[1].1 < w[0].1 && w[1].2 == w[0].2));

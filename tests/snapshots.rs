@@ -5,11 +5,29 @@
 use hrg_derivations::render::step_text;
 use hrg_model::Resonator;
 
+/// The inputs, recorded in each snapshot's header so that a reviewer sees what was derived.
+fn description(r: &Resonator, summary: &str) -> String {
+    format!(
+        "R = {} m, h = {} m, E = {} Pa, ν = {}, ρ = {} kg/m³, θ₀ = {}°, n = {}, Q = {}. {summary}",
+        r.radius,
+        r.thickness,
+        r.youngs_modulus,
+        r.poisson_ratio,
+        r.density,
+        r.pole_angle_deg,
+        r.mode,
+        r.quality_factor
+            .map_or("none".to_string(), |q| q.to_string())
+    )
+}
+
 fn snapshot_steps(r: &Resonator) {
     let d = hrg_derivations::section3::ideal(r).unwrap();
-    for (i, s) in d.steps.iter().enumerate() {
-        insta::assert_snapshot!(format!("ideal_{:02}_{}", i + 1, s.id), step_text(s, i + 1));
-    }
+    insta::with_settings!({ description => description(r, &d.title) }, {
+        for (i, s) in d.steps.iter().enumerate() {
+            insta::assert_snapshot!(format!("ideal_{:02}_{}", i + 1, s.id), step_text(s, i + 1));
+        }
+    });
 }
 
 #[test]
@@ -28,12 +46,14 @@ fn ideal_resonator_files() {
 
 fn snapshot_imperfect(tag: &str, r: &Resonator, imp: &hrg_derivations::section4::Imperfections) {
     let d = hrg_derivations::section4::imperfect(r, imp).unwrap();
-    for (i, s) in d.steps.iter().enumerate() {
-        insta::assert_snapshot!(
-            format!("split_{tag}_{:02}_{}", i + 1, s.id),
-            step_text(s, i + 1)
-        );
-    }
+    insta::with_settings!({ description => description(r, &d.summary) }, {
+        for (i, s) in d.steps.iter().enumerate() {
+            insta::assert_snapshot!(
+                format!("split_{tag}_{:02}_{}", i + 1, s.id),
+                step_text(s, i + 1)
+            );
+        }
+    });
 }
 
 #[test]

@@ -523,16 +523,36 @@ pub fn step_markdown(s: &Step, index: usize) -> String {
     out
 }
 
+/// Escapes prose for LaTeX text mode (the Unicode letters stay; a Unicode engine sets them).
+fn tex_text(s: &str) -> String {
+    let mut out = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '\\' => out.push_str("\\textbackslash{}"),
+            '_' | '&' | '%' | '$' | '#' | '{' | '}' => {
+                out.push('\\');
+                out.push(c);
+            }
+            '^' => out.push_str("\\^{}"),
+            '~' => out.push_str("\\~{}"),
+            _ => out.push(c),
+        }
+    }
+    out
+}
+
 /// One step as LaTeX.
 pub fn step_latex(s: &Step, index: usize) -> String {
     let mut out = String::new();
     out.push_str(&format!(
         "\\subsection*{{Step {index}. {}}}\\label{{{}}}\n",
-        s.title, s.id
+        tex_text(&s.title),
+        s.id
     ));
     out.push_str(&format!(
         "\\emph{{Source: {}}}\n\n{}\n\n",
-        s.source, s.explanation
+        tex_text(&s.source),
+        tex_text(&s.explanation)
     ));
     for e in &s.equations {
         out.push_str(&format!(
@@ -543,12 +563,16 @@ pub fn step_latex(s: &Step, index: usize) -> String {
     if !s.numbers.is_empty() {
         out.push_str("\\begin{itemize}\n");
         for n in &s.numbers {
+            let note = if n.note.is_empty() {
+                String::new()
+            } else {
+                format!(" ({})", tex_text(&n.note))
+            };
             out.push_str(&format!(
-                "\\item ${}$ = {} {} {}\n",
+                "\\item ${}$ = {} {}{note}\n",
                 n.label.latex,
                 num(n.value),
-                n.unit,
-                n.note
+                tex_text(&n.unit)
             ));
         }
         out.push_str("\\end{itemize}\n");
@@ -558,8 +582,12 @@ pub fn step_latex(s: &Step, index: usize) -> String {
             "\\begin{{tabular}}{{{}}}\n\\multicolumn{{{}}}{{l}}{{{}}}\\\\\n{} \\\\\n",
             "r".repeat(t.headers.len()),
             t.headers.len(),
-            t.title,
-            t.headers.join(" & ")
+            tex_text(&t.title),
+            t.headers
+                .iter()
+                .map(|h| tex_text(h))
+                .collect::<Vec<_>>()
+                .join(" & ")
         ));
         for r in &t.rows {
             let cells: Vec<String> = r.iter().enumerate().map(|(j, x)| cell(t, j, *x)).collect();
@@ -593,8 +621,12 @@ pub fn derivation(d: &Derivation, format: Format) -> String {
             }
         }
         Format::Latex => {
-            out.push_str("% Compile with lualatex or xelatex (the prose is Unicode), e.g. inside\n% \\documentclass{article}\\usepackage{amsmath,mathtools,unicode-math}\\begin{document} ... \\end{document}\n");
-            out.push_str(&format!("\\section*{{{}}}\n{}\n\n", d.title, d.summary));
+            out.push_str("% Compile with lualatex or xelatex (the prose is Unicode), e.g. inside\n% \\documentclass{article}\\usepackage{amsmath,fontspec}\\setmainfont{DejaVu Serif}\\begin{document} ... \\end{document}\n% (a main font with Greek, such as DejaVu Serif, is needed for the prose)\n");
+            out.push_str(&format!(
+                "\\section*{{{}}}\n{}\n\n",
+                tex_text(&d.title),
+                tex_text(&d.summary)
+            ));
             for (i, s) in d.steps.iter().enumerate() {
                 out.push_str(&step_latex(s, i + 1));
                 out.push('\n');

@@ -156,7 +156,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
     let mut s = Step::new(
         "3.3-kirchhoff-love-strains",
         "Kirchhoff-Love geometric deformation equations",
-        "paper §3.3, Eqs. (9)-(10); Love's first approximation (Novozhilov §5, Soedel ch. 2)",
+        "paper §3.3 (its Eq. (9)); Love's first approximation (Novozhilov, Thin shell theory, §5; Soedel, Vibrations of shells and plates, ch. 2)",
         "The general relations for a shell of revolution in lines-of-curvature coordinates α = θ, β = φ, written once over the jets of unknown displacement fields u (meridional), v (circumferential) and w (outward normal), with A = R, B = R sin θ, R₁ = R₂ = R substituted. β_α and β_β are the rotations of the normal; κ₁, κ₂ the changes of curvature; τ the engineering twist and χ = τ/2 the tensor twist that the bending energy uses.",
     );
     s.eq_grouped(
@@ -205,7 +205,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
     let mut s = Step::new(
         "3.3-deformation-energy",
         "Strains through the thickness and the deformation energy",
-        "paper §3.3, Eqs. (11)-(16); Novozhilov §6; Soedel §2.8",
+        "paper §3.3 (its Eqs. (14)-(16)); Novozhilov §6; Soedel §2.8",
         "Kirchhoff-Love: normals stay normal and unstretched, so the strains at distance z from the mid-surface are linear in z (z/R neglected). The plane-stress law with Ē = E/(1-ν²) and shear modulus Ē(1-ν)/2 gives the stresses; the energy density is integrated over z ∈ [-h/2, h/2] exactly (odd powers of z vanish). The result splits into a membrane part, with C = Ē h, and a bending-torsion part, with D = Ē h³/12; cross terms cancel. Π = ∫∫ (membrane + bending) A B dθ dφ. The vibration amplitude is small and the mid-surface is taken as inextensional (ε_α = ε_β = γ_αβ = 0), so the membrane integral drops and Π ≈ ∫∫ (bending part) A B dθ dφ.",
     );
     s.equation(
@@ -254,11 +254,11 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
     let mut s = Step::new(
         "3.4-mode-function",
         &format!("The mode function of order n = {n} (Rayleigh's inextensional mode)"),
-        "paper §3.4, Eqs. (17)-(19); Rayleigh, Theory of Sound §234-235",
+        "paper §3.4 (its Eq. (17)); Rayleigh, The Theory of Sound (1894), §234-235",
         &format!(
             "The displacement is separated into meridian profiles U(θ), V(θ), W(θ) and the generalised coordinates p(t), q(t); the minus sign on q cos {n}φ in v makes the q-mode inextensional too. Substituting the separated form into the general membrane strains of step 2 and equating the coefficients to zero gives three ODEs. Their general solution has two branches; the second (C₂) is singular at the pole (cot^n(θ/2) → ∞), so the regular branch with C₁ = 1 (Rayleigh's functions) is kept{}. Both branches are substituted back into the ODEs and into the general strains: the residuals below are computed, not asserted. Rim values normalise the coordinates: U(π/2) = 1, so p and q are the rim meridional amplitude in metres.",
             if r.pole_angle_deg > 0.0 {
-                ", as the paper does, although with a stem the second branch would be admissible"
+                ", as the paper does, although with a stem the second branch would be admissible; no boundary condition is imposed at θ₀, the stem only shortens the meridian integrals"
             } else {
                 ""
             }
@@ -390,7 +390,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
     let mut s = Step::new(
         "3.4-mode-deformation-energy",
         "Curvatures and deformation energy of the mode",
-        "paper §3.3-3.4, Eq. (16) with (17)",
+        "paper §3.3-3.4 (its Eq. (16) with Eq. (17))",
         &format!(
             "The mode's curvatures and twist follow from the general relations of step 2. The bending density of step 3, times A B = R² sin θ, is integrated over φ ∈ [0, 2π) exactly by orthogonality. The ν-free and ν parts of the coefficient are exact opposites, so the energy carries the factor (1 - ν){}; what remains is one θ-integral I_k, evaluated by Gauss-Legendre quadrature and, independently, exactly. Π = k (p² + q²)/2 with k = π D (1 - ν) I_k / R². The pole: {}.",
             if me.one_minus_nu_factor {
@@ -587,7 +587,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
     let mut s = Step::new(
         "3.7-frequency-and-precession",
         "Natural frequency and precession factor",
-        "paper §3.7, Eqs. (35)-(46)",
+        "paper §3.7 (its Eqs. (35) and (44))",
         &format!(
             "Neglecting Ω², Ω̇ and ω₀/Q leaves the reduced equations below. The coefficient of Ω q̇ in the p equation is read off and is the negative of that of Ω ṗ in the q equation, so with Z = p + j q the pair becomes one complex equation. For constant Ω its solution is Z = e^(-j υ Ω t) [D₁ e^(j ω t) + D₂ e^(-j ω t)] with ω = √(ω₀² + υ² Ω²): the vector Z turns at -υ Ω in the complex plane, so the standing wave, whose pattern has {n}-fold symmetry, turns at -υ Ω / {n} = -K Ω on the body (it lags the case; (1 - K) Ω in inertial space). K, ω₀² and c follow in closed form from the θ-integrals; the exact forms are shown and evaluated. The identity c = (n² + 1) K / 2 is checked exactly{}.",
             if fr.centrifugal_identity {
@@ -642,7 +642,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
     let mut s = Step::new(
         "3.8-numbers",
         "Numbers for the resonator in hand",
-        "paper §3.8 (Tables 1-4 are not available; physics brief §7 for the default)",
+        "paper §3.8 (its Tables 1-4 are not available; the default is a typical fused-silica resonator)",
         &format!(
             "Every coefficient evaluated for R = {} m, h = {} m, E = {} Pa, ν = {}, ρ = {} kg/m³, θ₀ = {}°, n = {}{}. The θ-integrals come from the quadrature route; the modal coordinates are normalised by U(π/2) = 1.",
             input(r.radius),
@@ -721,7 +721,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
     let mut s = Step::new(
         "3.9-ring-comparison",
         "Comparison model: the thin ring",
-        "Bryan (1890); Fox (1990); physics brief §6",
+        "Bryan, Proc. Camb. Phil. Soc. 7 (1890) 101-111; Fox, J. Sound Vib. 142 (1990) 227-243",
         "A thin ring of radius R and radial thickness h at the rim (θ = π/2), in its inextensional in-plane mode U = 0, V = 1, W = -n, computed by the same machinery: the same velocity V = ds/dt + Ω z × (r + s) and the shell's κ₂ at the rim, with kinetic energy ∫ ρ A |V|²/2 R dφ and bending energy ∫ E I κ₂²/2 R dφ, I/A = h²/12. Its precession factor 2/(n² + 1) and frequency n²(n² - 1)²/(12 (n² + 1)) E h²/(ρ R⁴) are the classical results; the shell is shown beside it.",
     );
     s.equation(

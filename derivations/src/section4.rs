@@ -372,9 +372,9 @@ pub fn steps(
     let mut s = Step::new(
         "4.2-characteristic-equation",
         "Characteristic equation and the frequency split",
-        "paper §4.2, Eqs. (60)-(63)",
+        "paper §4.2 (its Eq. (63))",
         &format!(
-            "det(k I - ω² M) = 0 is a biquadratic in ω (a quadratic a ω⁴ + b ω² + c in ω²); its coefficients are read off and its discriminant b² - 4ac is computed, which equals k² [(m_pp - m_qq)² + 4 m_pq²]{}. Its roots are ω² = k/μ± with μ± the eigenvalues of M. The split is computed from the discriminant, ω_h - ω_l = k (μ₊ - μ₋) / (μ₊ μ₋ (ω_h + ω_l)), never by subtracting the two nearly equal roots. To first order in ε_{k2n}, μ₊ - μ₋ = π ρ₀ h R² J ε_{k2n}, so Δf/f₀ = c_{n} ε_{k2n} with c_{n} = J/(2 I_m): only the {k2n}th harmonic (and the shift ε₀) enter, which is the paper's finding. The nalgebra cross-check takes the Schur eigenvalues of the state matrix A (their difference is limited by round-off near ±j ω₀) and of A² + I built from the anisotropic mass (which resolves the split itself).",
+            "det(k I - ω² M) = 0 is a biquadratic in ω (a quadratic B₂ ω⁴ + B₁ ω² + B₀ in ω²); its coefficients are read off and its discriminant B₁² - 4 B₂ B₀ is computed, which equals k² [(m_pp - m_qq)² + 4 m_pq²]{}. Its roots are ω² = k/μ± with μ± the eigenvalues of M. The split is computed from the discriminant, ω_h - ω_l = k (μ₊ - μ₋) / (μ₊ μ₋ (ω_h + ω_l)), never by subtracting the two nearly equal roots. To first order in ε_{k2n}, μ₊ - μ₋ = π ρ₀ h R² J ε_{k2n}, so Δf/f₀ = c_{n} ε_{k2n} with c_{n} = J/(2 I_m): only the {k2n}th harmonic (and the shift ε₀) enter, which is the paper's finding. The nalgebra cross-check takes the Schur eigenvalues of the state matrix A (their difference is limited by round-off near ±j ω₀) and of A² + I built from the anisotropic mass (which resolves the split itself).",
             if disc_ok {
                 " (checked exactly)"
             } else {
@@ -383,13 +383,13 @@ pub fn steps(
         ),
     );
     s.eq_grouped("det(k I - ω² M)", "\\det(kI - \\omega^2 M)", cp.clone(), Grouping::Symbols(vec![w.clone()]))
-        .equation("a (ω⁴)", "a\\ (\\omega^4)", qa.clone())
-        .equation("b (ω²)", "b\\ (\\omega^2)", qb.clone())
-        .equation("c", "c", qc.clone())
-        .eq_grouped("b² - 4ac", "b^2 - 4ac", disc.clone(), Grouping::Symbols(vec![Symbol::param("k")]))
+        .equation("B₂ (of ω⁴)", "B_2", qa.clone())
+        .equation("B₁ (of ω²)", "B_1", qb.clone())
+        .equation("B₀", "B_0", qc.clone())
+        .eq_grouped("B₁² - 4 B₂ B₀", "B_1^2 - 4 B_2 B_0", disc.clone(), Grouping::Symbols(vec![Symbol::param("k")]))
         .relation(("ω²", "\\omega^2"), "=", (
-            "(-b ∓ √(b² - 4ac)) / (2a) = k [(m_pp + m_qq) ∓ √((m_pp - m_qq)² + 4 m_pq²)] / (2 Δ) = k / μ±".into(),
-            "\\frac{k\\left[(m_{pp}+m_{qq}) \\mp \\sqrt{(m_{pp}-m_{qq})^2 + 4 m_{pq}^2}\\right]}{2\\Delta} = \\frac{k}{\\mu_\\pm}".into(),
+            "(-B₁ ∓ √(B₁² - 4 B₂ B₀)) / (2 B₂) = k [(m_pp + m_qq) ∓ √((m_pp - m_qq)² + 4 m_pq²)] / (2 Δ) = k / μ±".into(),
+            "\\frac{-B_1 \\mp \\sqrt{B_1^2 - 4 B_2 B_0}}{2 B_2} = \\frac{k\\left[(m_{pp}+m_{qq}) \\mp \\sqrt{(m_{pp}-m_{qq})^2 + 4 m_{pq}^2}\\right]}{2\\Delta} = \\frac{k}{\\mu_\\pm}".into(),
         ))
         .eq_fraction(&format!("c_{n} = J / (2 I_m)"), &format!("c_{{{n}}} = J/(2 I_m)"), si.first_order.clone());
     s.number(
@@ -440,7 +440,7 @@ pub fn steps(
     let mut s = Step::new(
         "4.2-principal-axes",
         "The two principal (inherent rigid) axes",
-        "paper §4.2, Figs. 9-10",
+        "paper §4.2 (its Eq. (67), Figs. 9-10)",
         &format!(
             "M ẍ + k x = 0 is a two-dimensional mass-spring system whose principal axes are the eigenvectors of M: tan 2ψ = 2 M_pq / (M_pp - M_qq) in the (p, q) plane. Since (p, q) = A (cos nϑ, sin nϑ) for a standing wave with antinode at ϑ, the body azimuth is ϑ = ψ/n; the two axes are π/(2n) = {}° apart. The heavier axis (larger μ) has the lower frequency; for a pure {k2n}th harmonic 2ψ = 2n φ_{k2n}, so the lower mode's antinodes sit on the density maxima φ = φ_{k2n} + j π/n.",
             input(90.0 / n as f64)
@@ -489,7 +489,7 @@ pub fn steps(
         "With rotation and damping: eigenvalues of the full state matrix",
         "paper §3.6 with §4.1",
         &format!(
-            "The full equations M ẍ + (Ω (G - Gᵀ) + D) ẋ + (k I - Ω² C) x = Ω² g - Ω̇ f, with D = (ω₀/Q) m I. For constant Ω the forcing only shifts the equilibrium; the eigenvalues of the state matrix show how the mass split and the rotation-induced split (≈ 2 n K Ω / 2π in frequency) combine: they add in quadrature, √(Δf_mass² + Δf_rot²), to first order. Rate Ω = {} rad/s{}.",
+            "The full equations M ẍ + (Ω (G - Gᵀ) + D) ẋ + (k I - Ω² C + Ω̇ G) x = Ω² g - Ω̇ f (step 2), with D = (ω₀/Q) m I; here Ω is constant, so Ω̇ = 0. For constant Ω the forcing only shifts the equilibrium; the eigenvalues of the state matrix show how the mass split and the rotation-induced split (≈ 2 n K Ω / 2π in frequency) combine: they add in quadrature, √(Δf_mass² + Δf_rot²), to first order. Rate Ω = {} rad/s{}.",
             input(rate),
             match r.quality_factor {
                 Some(qf) => format!(", Q = {}", input(qf)),
@@ -505,14 +505,17 @@ pub fn steps(
         "Ω = 0, from the discriminant (step 4)",
     );
     let uniform = model.system(r, &[], &[])?;
-    let cases: &[(&str, &hrg_model::state_equations::System, f64)] = if rate == 0.0 {
-        &[]
-    } else {
-        &[
-            ("rotation only", &uniform, rate),
-            ("mass and rotation", &sys, rate),
-        ]
-    };
+    let cases: &[(&str, &hrg_model::state_equations::System, f64)] =
+        if rate == 0.0 && r.quality_factor.is_none() {
+            &[]
+        } else if rate == 0.0 {
+            &[("mass only, damped", &sys, 0.0)]
+        } else {
+            &[
+                ("rotation only", &uniform, rate),
+                ("mass and rotation", &sys, rate),
+            ]
+        };
     for &(label, syst, rt) in cases {
         if let Some(ev) = syst.eigenvalues(rt, r.quality_factor) {
             let f = frequencies_from_eigenvalues(&ev);
@@ -525,14 +528,18 @@ pub fn steps(
                     &format!("f = {}, {} Hz", num(f[0]), num(f[1])),
                 );
             }
-            if let Some((re, im)) = ev.first() {
-                let re = if below_round_off(*re, *im) { 0.0 } else { *re };
+            // the decay rate σ = -Re λ of each mode (the eigenvalues with Im λ > 0)
+            let mut modes: Vec<(f64, f64)> =
+                ev.iter().copied().filter(|(_, im)| *im > 0.0).collect();
+            modes.sort_by(|x, y| x.1.total_cmp(&y.1));
+            for (i, (re, im)) in modes.iter().enumerate() {
+                let sigma = if below_round_off(*re, *im) { 0.0 } else { -re };
                 s.number(
-                    &format!("Re λ ({label})"),
-                    &format!("\\mathrm{{Re}}\\,\\lambda\\ (\\text{{{label}}})"),
-                    re,
+                    &format!("σ{} ({label})", i + 1),
+                    &format!("\\sigma_{}\\ (\\text{{{label}}})", i + 1),
+                    sigma,
                     "1/s",
-                    "decay rate; 0 means below round-off, |Re λ| < 1e-9 |Im λ|",
+                    "decay rate -Re λ of the lower/higher mode; 0 below round-off",
                 );
             }
         }
@@ -544,7 +551,7 @@ pub fn steps(
     let mut s = Step::new(
         "4.4-point-masses",
         "Point masses (trimming and equivalent-mass models)",
-        "Fox (1990); Choi & Kim; Bisegna & Caruso (equivalent imperfection mass)",
+        "Fox, J. Sound Vib. 142 (1990) 227-243; the point-mass and equivalent-mass models of refs. 18, 20 and 21 of the paper",
         "A point mass m_i at (θ_i, φ_i) on the mid-surface adds its kinetic energy ½ m_i |V(θ_i, φ_i)|², with the same velocity as the shell; its contribution to M per unit mass is read off below (functions of θ, φ; a negative mass is removed material). The exact 2×2 eigenproblem of the total M gives the split and the axes, not only the first order.",
     );
     s.equation("ΔM_pp / m_i", "\\Delta M_{pp}/m_i", pf.mass[0][0].clone())

@@ -166,36 +166,101 @@ pub fn fig7() -> Result<Figure, ModelError> {
             / (2.0 * PI)
     };
     type Setter = fn(&mut Resonator, f64);
-    let params: [(&str, &str, f64, f64, f64, Setter); 6] = [
-        ("E", "E (GPa)", 50.0, 100.0, 1e9, |r, v| {
-            r.youngs_modulus = v
-        }),
-        ("rho", "ρ (kg/m³)", 1600.0, 2800.0, 1.0, |r, v| {
-            r.density = v
-        }),
-        ("nu", "ν", 0.05, 0.35, 1.0, |r, v| r.poisson_ratio = v),
-        ("h", "h (mm)", 0.5, 1.5, 1e-3, |r, v| r.thickness = v),
-        ("R", "R (mm)", 10.0, 25.0, 1e-3, |r, v| r.radius = v),
-        ("R/h", "R/h (h = 1 mm)", 10.0, 40.0, 1.0, |r, v| {
-            r.radius = v * r.thickness
-        }),
+    /// (CSV key, axis label, from, to, SI scale, setters: one curve pair per setter)
+    type Sweep<'a> = (&'a str, &'a str, f64, f64, f64, &'a [(&'a str, Setter)]);
+    let params: [Sweep; 6] = [
+        (
+            "E",
+            "E (GPa)",
+            50.0,
+            100.0,
+            1e9,
+            &[("", |r, v| r.youngs_modulus = v)],
+        ),
+        (
+            "rho",
+            "ρ (kg/m³)",
+            1600.0,
+            2800.0,
+            1.0,
+            &[("", |r, v| r.density = v)],
+        ),
+        (
+            "nu",
+            "ν",
+            0.05,
+            0.35,
+            1.0,
+            &[("", |r, v| r.poisson_ratio = v)],
+        ),
+        (
+            "h",
+            "h (mm)",
+            0.5,
+            1.5,
+            1e-3,
+            &[("", |r, v| r.thickness = v)],
+        ),
+        (
+            "R",
+            "R (mm)",
+            10.0,
+            25.0,
+            1e-3,
+            &[("", |r, v| r.radius = v)],
+        ),
+        (
+            "R/h",
+            "R/h",
+            10.0,
+            40.0,
+            1.0,
+            &[
+                (" (R varied; h = 1 mm)", |r, v| r.radius = v * r.thickness),
+                (" (h varied; R = 15 mm)", |r, v| r.thickness = r.radius / v),
+            ],
+        ),
     ];
     let mut panels = Vec::new();
     let mut rows = Vec::new();
-    for (key, label, a, b, scale, set) in params {
-        let mut shell = Vec::new();
-        let mut rg = Vec::new();
-        for x in lin(a, b, 31) {
-            let mut r = base.clone();
-            set(&mut r, x * scale);
-            r.validate()?;
-            let f = c.evaluate(&r).natural_frequency_hz;
-            let fr = ring(&r);
-            shell.push((x, f));
-            rg.push((x, fr));
-            rows.push(vec![key.to_string(), num(x * scale), num(f), num(fr)]);
+    let colors = [(BLUE_, RED_), (GREEN_, RGBColor(148, 103, 189))];
+    for (key, label, a, b, scale, setters) in params {
+        let mut curves = Vec::new();
+        let mut rising = false;
+        for (k, (tag, set)) in setters.iter().enumerate() {
+            let mut shell = Vec::new();
+            let mut rg = Vec::new();
+            for x in lin(a, b, 31) {
+                let mut r = base.clone();
+                set(&mut r, x * scale);
+                r.validate()?;
+                let f = c.evaluate(&r).natural_frequency_hz;
+                let fr = ring(&r);
+                shell.push((x, f));
+                rg.push((x, fr));
+                rows.push(vec![
+                    format!("{key}{tag}"),
+                    num(x * scale),
+                    num(r.radius),
+                    num(r.thickness),
+                    num(f),
+                    num(fr),
+                ]);
+            }
+            rising = shell.last().map(|p| p.1) > shell.first().map(|p| p.1);
+            curves.push(Curve {
+                width: 2,
+                label: format!("shell{tag}"),
+                color: colors[k].0,
+                points: shell,
+            });
+            curves.push(Curve {
+                width: 2,
+                label: format!("ring{tag}"),
+                color: colors[k].1,
+                points: rg,
+            });
         }
-        let rising = shell.last().map(|p| p.1) > shell.first().map(|p| p.1);
         panels.push(Panel {
             legend: if rising {
                 SeriesLabelPosition::UpperLeft
@@ -205,28 +270,15 @@ pub fn fig7() -> Result<Figure, ModelError> {
             title: format!("f against {label}"),
             x_label: label.into(),
             y_label: "f (Hz)".into(),
-            curves: vec![
-                Curve {
-                    width: 2,
-                    label: "shell".into(),
-                    color: BLUE_,
-                    points: shell,
-                },
-                Curve {
-                    width: 2,
-                    label: "ring".into(),
-                    color: RED_,
-                    points: rg,
-                },
-            ],
+            curves,
         });
     }
     let svg = draw(&panels, 3, (420, 320)).map_err(ModelError::Structure)?;
     Ok(Figure {
         name: "fig7".into(),
-        caption: "Natural frequency of the n = 2 mode against E, ρ, ν, h, R and R/h, each varied around the default resonator; the thin ring of the same R, h and material beside the shell (paper Fig. 7).".into(),
+        caption: "Natural frequency of the n = 2 mode against E, ρ, ν, h, R and R/h (R/h once by R at h = 1 mm, once by h at R = 15 mm), each varied around the default resonator; the thin ring of the same R, h and material beside the shell (paper Fig. 7).".into(),
         svg,
-        csv: csv(&["parameter", "value_si", "f_shell_hz", "f_ring_hz"], &rows),
+        csv: csv(&["parameter", "value_si", "radius_m", "thickness_m", "f_shell_hz", "f_ring_hz"], &rows),
     })
 }
 
@@ -348,7 +400,7 @@ pub fn precession() -> Result<Figure, ModelError> {
     let svg = draw(&panels, 2, (480, 360)).map_err(ModelError::Structure)?;
     Ok(Figure {
         name: "precession".into(),
-        caption: "The precession factor K against the pole (stem) angle for n = 2, 3, 4, and against the mode number, with the thin ring.".into(),
+        caption: "The precession factor K against the pole (stem) angle for n = 2, 3, 4 (Rayleigh's regular mode with the meridian integrals cut at θ₀; no boundary condition is imposed at the stem), and against the mode number, with the thin ring.".into(),
         svg,
         csv: csv(&["series", "n", "pole_angle_deg", "K"], &rows),
     })

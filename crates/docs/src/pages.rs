@@ -157,6 +157,39 @@ pub const CONVENTIONS: &str = r#"# Conventions, and what differs from the paper
   wave then turns at `−K Ω` relative to the case (it lags; `(1 − K) Ω` in inertial space), which the
   time-domain test of the derived equations confirms.
 
+## Symbols that share a letter
+The derivation follows the paper's and the textbooks' letters, so a few stand for more than one
+thing; the context (and the step) tells which:
+- `D`: the bending stiffness `E h³/(12(1 − ν²))`; in §4 also the damping matrix `(ω₀/Q) m 1`; `D₁, D₂`
+  are integration constants of `Z`.
+- `C`: the membrane stiffness `E h/(1 − ν²)`; in the §3 matrix form the velocity (damping and
+  Coriolis) matrix; in §4 the centrifugal matrix `C_pp, C_pq, C_qq`; `C₁, C₂` the constants of the
+  mode's general solution.
+- `c`: the centrifugal coefficient per unit modal mass; `c_n` (e.g. `c₂`) the first-order split
+  coefficient.
+- `z`: the symmetry axis (a unit vector) and, in step 3, the distance from the mid-surface.
+- `W`: the normal mode profile, and `W(z)`, `W_m`, `W_b` the energy densities; `V`: the
+  circumferential profile and the absolute velocity; `τ`: the engineering twist and `τ_αβ` the
+  shear stress.
+- `A`: the Lamé parameter, the ring's cross-section and the state matrix; `I`: the identity, the
+  ring's second moment of area, and `I_m, I_g, I_c, I_k, J, J_c` the θ-integrals.
+- Cartesian unit vectors are `x, y, z` in the text output and `i, j, k` in the LaTeX; `j` is also
+  the imaginary unit of `Z = p + j q`, and `k` the modal stiffness.
+
+## References
+- Y. Huo, S. Ren, G. Yi, C. Wang, Motion equations of hemispherical resonator and analysis of
+  frequency split caused by slight mass non-uniformity, Chinese Journal of Aeronautics, 2020
+  (issue 10). Equation numbers quoted in the steps are those its surviving text mentions.
+- V. V. Novozhilov, Thin Shell Theory; W. Soedel, Vibrations of Shells and Plates (the
+  Kirchhoff-Love relations, Love's first approximation).
+- Lord Rayleigh, The Theory of Sound (1894), §234-235 (the inextensional mode).
+- G. H. Bryan, On the beats in the vibrations of a revolving cylinder or bell, Proc. Camb. Phil.
+  Soc. 7 (1890) 101-111 (the ring's precession factor).
+- C. H. J. Fox, A simple theory for the analysis and correction of frequency splitting in
+  slightly imperfect rings, J. Sound Vib. 142 (1990) 227-243 (point masses).
+- H. Goldstein, Classical Mechanics (Lagrange's equations, the Coriolis theorem, Rayleigh's
+  dissipation function).
+
 ## What differs from the paper, and why
 - **What we could not check.** Only the paper's text survives (its equations and tables were lost),
   so its sign conventions cannot be read off. We choose `w` outward (the sign of `W` flips for an
@@ -164,7 +197,8 @@ pub const CONVENTIONS: &str = r#"# Conventions, and what differs from the paper
   `χ = τ/2` with the factor `2(1 − ν)χ²` (see above), the combination that gives the independently
   known `ω₀² = 21/(120 ln 2 − 74) · E h²/((1 + ν) ρ R⁴)` for `n = 2`.
 - **Numbers.** The paper's Table 1 (its resonator) is not available; the default resonator is a
-  typical fused-silica shell (physics brief §7), so our numbers are not the paper's Tables 2-4.
+  typical fused-silica shell (R = 15 mm, h = 1 mm, E = 76.7 GPa, ν = 0.17, ρ = 2200 kg/m³), so our
+  numbers are not the paper's Tables 2-4.
 - **Density harmonics.** We keep every harmonic `k = 0 .. 2n + 2` symbolically and let the exact
   `φ`-integration show which survive; the paper states the result for the 4th harmonic. We also give
   the forcing terms that the `n`-th harmonic produces under rotation, and point masses.

@@ -159,7 +159,10 @@ impl SplitModel {
         if !(mu_minus > 0.0 && mu_plus.is_finite()) {
             return Err(ModelError::Parameter {
                 field: if points.is_empty() { "mass_harmonic" } else { "point_mass" }.into(),
-                value: format!("smallest eigenvalue of the mass matrix μ₋ = {mu_minus:e} kg"),
+                value: format!(
+                    "smallest eigenvalue of the mass matrix μ₋ = {} kg",
+                    crate::resonator::show(mu_minus)
+                ),
                 allowed: "point masses and harmonics that keep the mass matrix positive definite (μ₋ > 0)".into(),
             });
         }

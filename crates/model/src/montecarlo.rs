@@ -55,6 +55,17 @@ pub struct Config {
     pub threads: usize,
 }
 
+/// Percentiles of the split, Hz.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct Quantiles {
+    /// 50th percentile.
+    pub median: f64,
+    /// 90th percentile.
+    pub p90: f64,
+    /// 99th percentile.
+    pub p99: f64,
+}
+
 /// The distribution of the split.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Summary {
@@ -69,7 +80,7 @@ pub struct Summary {
     /// Largest split, Hz.
     pub max_hz: f64,
     /// Median, 90th and 99th percentiles, Hz.
-    pub quantiles_hz: [f64; 3],
+    pub quantiles_hz: Quantiles,
     /// `(low, high, count)` per bin.
     pub histogram: Vec<(f64, f64, usize)>,
 }
@@ -219,7 +230,11 @@ fn summarise(v: &mut [f64], bins: usize) -> Summary {
         std_hz: var.sqrt(),
         min_hz: lo,
         max_hz: hi,
-        quantiles_hz: [q(0.5), q(0.9), q(0.99)],
+        quantiles_hz: Quantiles {
+            median: q(0.5),
+            p90: q(0.9),
+            p99: q(0.99),
+        },
         histogram: counts
             .into_iter()
             .enumerate()

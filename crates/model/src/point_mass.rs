@@ -32,6 +32,12 @@ impl PointMass {
             value,
             allowed: allowed.into(),
         };
+        if self.mass_kg == 0.0 {
+            return Err(bad(
+                format!("{},{},{}", self.mass_kg, self.theta_deg, self.phi_deg),
+                "a non-zero mass (kg > 0 added, kg < 0 removed)",
+            ));
+        }
         if !(self.mass_kg.is_finite() && self.phi_deg.is_finite()) {
             return Err(bad(
                 format!("{},{},{}", self.mass_kg, self.theta_deg, self.phi_deg),
