@@ -507,7 +507,10 @@ fn frequency(args: &ResonatorArgs, json: bool) -> Result<String, CliError> {
     );
     line(&mut s, "ring: K", doc.ring.precession_factor, "");
     line(&mut s, "ring: f", doc.ring.natural_frequency_hz, "Hz");
-    for (name, i) in &doc.integrals {
+    for name in ["I_m", "I_g", "I_c", "I_k"] {
+        let Some(i) = doc.integrals.get(name) else {
+            continue;
+        };
         s.push_str(&format!(
             "  {name:<28} {} = {}\n",
             render::num(i.value),

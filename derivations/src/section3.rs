@@ -59,7 +59,19 @@ fn integral_numbers(step: &mut Step, i: &NamedIntegral) {
         i.exact_value,
         "",
         &format!(
-            "closed form evaluated; |quadrature - exact| / |exact| = {}",
+            "closed form evaluated {}; |quadrature - exact| / |exact| = {}",
+            if i.exact
+                .symbols()
+                .iter()
+                .any(|s| *s == hrg_algebra::Symbol::theta0()
+                    || *s == hrg_algebra::Symbol::ln_tan_half_theta0()
+                    || *s == hrg_algebra::Symbol::ln_cos_half_theta0())
+                || !i.exact.terms().all(|(_, _, c)| c.as_constant().is_some())
+            {
+                "in f64 (its terms in θ₀ cancel: the quadrature is the more accurate)"
+            } else {
+                "in 50-digit arithmetic"
+            },
             crate::render::float(i.relative_discrepancy(), 2)
         ),
     );
