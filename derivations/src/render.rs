@@ -184,31 +184,7 @@ fn rhs_text(rhs: &Rhs, lead: &str) -> String {
             format!("{num})\n{den})")
         }
         Rhs::Vector { components, basis } => {
-            let parts: Vec<String> = components
-                .iter()
-                .zip(basis)
-                .filter(|(c, _)| !c.is_zero())
-                .map(|(c, b)| {
-                    let s = arender::expr(c, Style::Text);
-                    if c.len() > 1 {
-                        format!("({s}) {}", b.text)
-                    } else {
-                        format!("{s} {}", b.text)
-                    }
-                })
-                .collect();
-            let terms: Vec<(bool, String)> = if parts.is_empty() {
-                vec![(false, "0".into())]
-            } else {
-                parts
-                    .into_iter()
-                    .map(|p| match p.strip_prefix('-') {
-                        Some(rest) => (true, rest.to_string()),
-                        None => (false, p),
-                    })
-                    .collect()
-            };
-            wrap(lead, &terms)
+            wrap(lead, &vector_terms(components, basis, Style::Text))
         }
         Rhs::Product(fs) => format!("{lead}{}", product(fs, Style::Text)),
         Rhs::Matrix(m) => {
@@ -245,6 +221,44 @@ fn rhs_text(rhs: &Rhs, lead: &str) -> String {
                 .join("\n")
         }
         Rhs::Text(l) => format!("{lead}{}", l.text),
+    }
+}
+
+/// The signed terms `c₁ e₁ + c₂ e₂ + ...` of a vector on a basis (zero components dropped; a
+/// component with several terms in parentheses).
+fn vector_terms(
+    components: &[Expr],
+    basis: &[crate::step::Label],
+    style: Style,
+) -> Vec<(bool, String)> {
+    let terms: Vec<(bool, String)> = components
+        .iter()
+        .zip(basis)
+        .filter(|(c, _)| !c.is_zero())
+        .map(|(c, b)| {
+            let name = match style {
+                Style::Text => &b.text,
+                Style::Latex => &b.latex,
+            };
+            if c.len() > 1 {
+                let s = arender::expr(c, style);
+                match style {
+                    Style::Text => (false, format!("({s}) {name}")),
+                    Style::Latex => (false, format!("\\left({s}\\right) {name}")),
+                }
+            } else {
+                let s = arender::expr(c, style);
+                match s.strip_prefix('-') {
+                    Some(rest) => (true, format!("{rest}{}{name}", style.product_sep())),
+                    None => (false, format!("{s}{}{name}", style.product_sep())),
+                }
+            }
+        })
+        .collect();
+    if terms.is_empty() {
+        vec![(false, "0".into())]
+    } else {
+        terms
     }
 }
 
@@ -292,24 +306,7 @@ pub fn rhs_latex(rhs: &Rhs) -> String {
         }
         Rhs::Fraction(f) => f.render(Style::Latex, &Options::integrated()),
         Rhs::Vector { components, basis } => {
-            let parts: Vec<String> = components
-                .iter()
-                .zip(basis)
-                .filter(|(c, _)| !c.is_zero())
-                .map(|(c, b)| {
-                    let s = arender::expr(c, Style::Latex);
-                    if c.len() > 1 {
-                        format!("\\left({s}\\right) {}", b.latex)
-                    } else {
-                        format!("{s}\\,{}", b.latex)
-                    }
-                })
-                .collect();
-            if parts.is_empty() {
-                "0".into()
-            } else {
-                parts.join(" + ").replace("+ -", "- ")
-            }
+            arender::join_terms(&vector_terms(components, basis, Style::Latex))
         }
         Rhs::Product(fs) => product(fs, Style::Latex),
         Rhs::Matrix(m) => {
