@@ -58,16 +58,8 @@ fn snapshot_imperfect(tag: &str, r: &Resonator, imp: &hrg_derivations::section4:
 
 #[test]
 fn split_default_with_a_4th_harmonic() {
-    use hrg_model::density::DensityHarmonic;
-    let imp = hrg_derivations::section4::Imperfections {
-        harmonics: vec![DensityHarmonic {
-            order: 4,
-            amplitude: 1e-3,
-            phase_deg: 10.0,
-        }],
-        point_masses: vec![],
-        rate: 10.0,
-    };
+    // the case of the docs' §4 page: ε₄ = 10⁻³ with its maxima at 10°, Ω = 10 rad/s
+    let imp = hrg_docs::site::example_imperfections();
     snapshot_imperfect("default_eps4", &Resonator::default(), &imp);
 }
 
