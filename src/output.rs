@@ -96,11 +96,8 @@ pub fn frequency(d: &IdealDerivation, r: &Resonator, res: &Results) -> Frequency
     ] {
         integrals.insert(i.name.text.clone(), IntegralJson::of(i));
     }
-    let ring_k = hrg_derivations::section3::rg_value(&d.ring.precession_factor);
-    let ring_l = hrg_derivations::section3::rg_value(&d.ring.frequency_constant);
-    let ring_f = (ring_l * r.youngs_modulus * r.thickness.powi(2) / (r.density * r.radius.powi(4)))
-        .sqrt()
-        / (2.0 * std::f64::consts::PI);
+    let ring_k = d.ring.precession_factor_value();
+    let ring_f = d.ring.frequency_hz(r);
     FrequencyJson {
         mode: r.mode,
         pole_angle_deg: r.pole_angle_deg,

@@ -764,7 +764,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
     s.number(
         "K_ring",
         "K_\\text{ring}",
-        rg_value(&rg.precession_factor),
+        rg.precession_factor_value(),
         "",
         &format!("2/(n² + 1) = {}", num(2.0 / (nn * nn + 1.0))),
     )
@@ -815,11 +815,4 @@ fn modal_factors() -> [crate::factor::Factor; 2] {
 
 fn sub(k: usize) -> &'static str {
     ["₀", "₁", "₂", "₃"][k.min(3)]
-}
-
-/// The numerical value of an exact fraction of constants (`π`, `ln 2`).
-pub fn rg_value(f: &hrg_algebra::Fraction) -> f64 {
-    let pole = hrg_algebra::PoleAngle::CLOSED;
-    let v = |e: &Expr| hrg_algebra::integrate::value(e, pole).unwrap_or(f64::NAN);
-    v(&f.num) / v(&f.den)
 }

@@ -75,6 +75,11 @@ impl Fraction {
         }
     }
 
+    /// The value of a quotient of constants (`ln 2`, `π`, functions of `θ₀`) for a pole angle.
+    pub fn value(&self, lower: crate::integrate::PoleAngle) -> Result<f64, crate::AlgebraError> {
+        Ok(crate::integrate::value(&self.num, lower)? / crate::integrate::value(&self.den, lower)?)
+    }
+
     /// Exact equality by cross-multiplication.
     pub fn equals(&self, other: &Fraction) -> bool {
         &self.num * &other.den == &other.num * &self.den

@@ -9,11 +9,9 @@
 //!   mode number (shell and ring).
 
 use hrg_derivations::render::num;
-use hrg_derivations::section3::rg_value;
 use hrg_model::density::DensityHarmonic;
 use hrg_model::{ModelError, Resonator};
 use plotters::prelude::*;
-use std::f64::consts::PI;
 
 /// A generated figure: its base name, SVG text and CSV text.
 #[derive(Clone, Debug, PartialEq)]
@@ -160,11 +158,7 @@ pub fn fig7() -> Result<Figure, ModelError> {
     let base = Resonator::default();
     let d = hrg_model::derive(base.mode, base.pole_angle_deg)?;
     let c = d.coefficients();
-    let ring_l = rg_value(&d.ring.frequency_constant);
-    let ring = |r: &Resonator| {
-        (ring_l * r.youngs_modulus * r.thickness.powi(2) / (r.density * r.radius.powi(4))).sqrt()
-            / (2.0 * PI)
-    };
+    let ring = |r: &Resonator| d.ring.frequency_hz(r);
     type Setter = fn(&mut Resonator, f64);
     /// (CSV key, axis label, from, to, SI scale, setters: one curve pair per setter)
     type Sweep<'a> = (&'a str, &'a str, f64, f64, f64, &'a [(&'a str, Setter)]);
@@ -362,7 +356,7 @@ pub fn precession() -> Result<Figure, ModelError> {
     for n in 2..=8u32 {
         let d = hrg_model::derive(n, 0.0)?;
         let k = d.frequency.precession_factor_value;
-        let kr = rg_value(&d.ring.precession_factor);
+        let kr = d.ring.precession_factor_value();
         shell.push((n as f64, k));
         ring.push((n as f64, kr));
         rows.push(vec!["mode".into(), n.to_string(), "0".into(), num(k)]);

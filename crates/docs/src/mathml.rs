@@ -7,8 +7,6 @@
 //! `\begin{pmatrix} a & b \\ c & d \end{pmatrix}`; spacing `\, \; \quad \ `. Anything else is an
 //! error naming the command, so an unsupported construct cannot slip into the docs.
 
-use std::fmt::Write;
-
 #[derive(Clone, Debug, PartialEq)]
 enum Tok {
     Cmd(String),
@@ -431,10 +429,8 @@ pub fn to_mathml(latex: &str, block: bool) -> Result<String, String> {
     if p.pos < p.toks.len() {
         return Err(format!("unexpected token {:?} in {latex}", p.toks[p.pos]));
     }
-    let mut out = String::new();
     let display = if block { " display=\"block\"" } else { "" };
-    let _ = write!(out, "<math{display}>{body}</math>");
-    Ok(out)
+    Ok(format!("<math{display}>{body}</math>"))
 }
 
 #[cfg(test)]

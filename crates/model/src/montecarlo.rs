@@ -145,7 +145,13 @@ impl Config {
     }
 }
 
-fn chunk(model: &SplitModel, r: &Resonator, c: &Config, index: usize, count: usize) -> Vec<f64> {
+fn chunk(
+    model: &SplitModel,
+    r: &Resonator,
+    c: &Config,
+    index: usize,
+    count: usize,
+) -> Result<Vec<f64>, ModelError> {
     let mut rng = SplitMix64::new(c.seed ^ (index as u64).wrapping_mul(0xD1B5_4A32_D192_ED03));
     let mut out = Vec::with_capacity(count);
     let mut hs = Vec::with_capacity(c.kmax as usize + 1);
@@ -164,13 +170,9 @@ fn chunk(model: &SplitModel, r: &Resonator, c: &Config, index: usize, count: usi
                 phase_deg,
             });
         }
-        let split = model
-            .split(r, &hs, &[])
-            .map(|s| s.frequency_split_hz)
-            .unwrap_or(f64::NAN);
-        out.push(split);
+        out.push(model.split(r, &hs, &[])?.frequency_split_hz);
     }
-    out
+    Ok(out)
 }
 
 /// Runs a study (after [`Config::validate`]).
@@ -185,7 +187,8 @@ pub fn run(model: &SplitModel, r: &Resonator, c: &Config) -> Result<Summary, Mod
     let per = c.samples / CHUNKS;
     let extra = c.samples % CHUNKS;
     let sizes: Vec<usize> = (0..CHUNKS).map(|i| per + usize::from(i < extra)).collect();
-    let mut results: Vec<Vec<f64>> = vec![Vec::new(); CHUNKS];
+    let mut results: Vec<Result<Vec<f64>, ModelError>> =
+        (0..CHUNKS).map(|_| Ok(Vec::new())).collect();
     std::thread::scope(|scope| {
         let mut handles = Vec::new();
         for t in 0..threads {
@@ -203,7 +206,10 @@ pub fn run(model: &SplitModel, r: &Resonator, c: &Config) -> Result<Summary, Mod
             }
         }
     });
-    let mut all: Vec<f64> = results.into_iter().flatten().collect();
+    let mut all = Vec::with_capacity(c.samples);
+    for r in results {
+        all.extend(r?);
+    }
     Ok(summarise(&mut all, c.bins))
 }
 

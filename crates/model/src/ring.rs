@@ -11,7 +11,7 @@ use crate::error::ModelError;
 use crate::geometry::Geometry;
 use crate::kinetic_energy::{by_coordinates, density, velocity};
 use crate::strains::{Displacement, kirchhoff_love};
-use hrg_algebra::{Expr, Fraction, Monomial, Symbol, ThetaFn, qi};
+use hrg_algebra::{Expr, Fraction, Monomial, PoleAngle, Symbol, ThetaFn, qi};
 
 /// What the ring comparison establishes.
 #[derive(Clone, Debug)]
@@ -40,14 +40,26 @@ fn at_rim(e: &Expr) -> Result<Expr, ModelError> {
 }
 
 impl RingModel {
+    /// `K_ring` as a number (exact rationals: no constant to evaluate).
+    pub fn precession_factor_value(&self) -> f64 {
+        self.precession_factor
+            .value(PoleAngle::CLOSED)
+            .unwrap_or(f64::NAN)
+    }
+
+    /// `Λ_ring = ω² ρ R⁴ / (E h²)` as a number.
+    pub fn frequency_constant_value(&self) -> f64 {
+        self.frequency_constant
+            .value(PoleAngle::CLOSED)
+            .unwrap_or(f64::NAN)
+    }
+
     /// The ring's natural frequency (Hz) for the radius, thickness and material of `r`:
     /// `ω² = Λ_ring E h² / (ρ R⁴)`.
     pub fn frequency_hz(&self, r: &crate::resonator::Resonator) -> f64 {
-        let v = |e: &Expr| {
-            hrg_algebra::integrate::value(e, hrg_algebra::PoleAngle::CLOSED).unwrap_or(f64::NAN)
-        };
-        let lambda = v(&self.frequency_constant.num) / v(&self.frequency_constant.den);
-        (lambda * r.youngs_modulus * r.thickness.powi(2) / (r.density * r.radius.powi(4))).sqrt()
+        (self.frequency_constant_value() * r.youngs_modulus * r.thickness.powi(2)
+            / (r.density * r.radius.powi(4)))
+        .sqrt()
             / (2.0 * std::f64::consts::PI)
     }
 }
