@@ -1,1 +1,41 @@
-//! # hrg-fem: axisymmetric solid finite elements of the resonator (issue 8; under construction).
+//! # hrg-fem: axisymmetric solid finite elements of the resonator, with stem and fillets
+//!
+//! Definition. Semi-analytical (Fourier-harmonic) finite elements for 3-D linear elasticity
+//! of an isotropic solid of revolution: for harmonic `n`, `u_r = U cos n phi`,
+//! `u_phi = V sin n phi`, `u_z = W cos n phi` with `U, V, W` on the meridian section, all `1/r`
+//! terms of the strains kept, no shell theory. The steps, one module each:
+//!
+//! 1. [`geometry`]: boundary curves and Coons blocks (exact arcs);
+//! 2. [`mesh`]: the resonator's blocks (shell, stem), 9-node elements, graded at corners;
+//! 3. [`element`]: strains, stiffness, consistent mass of harmonic `n`;
+//! 4. [`assembly`]: axis regularity, clamped faces, RCM numbering, profile storage;
+//! 5. [`skyline`]: `L D L^T` of `K - sigma M`;
+//! 6. [`eigen`]: shift-invert Lanczos;
+//! 7. [`wineglass`]: the wineglass mode and its MAC with Rayleigh's shape;
+//! 8. [`modal`], [`gyroscopic`], [`split`]: modal mass, precession factor, split coefficient;
+//! 9. [`solution`]: one mesh; [`refinement`]: observed order and Richardson; [`analysis`]:
+//!    the tolerance-driven sequence.
+//!
+//! Requirements. Inputs validated by [`analysis::validate`]; every discretised result carries
+//! an error estimate and an observed order.
+//!
+//! Reference. Zienkiewicz & Taylor, *The finite element method* (vol. 1 ch. 8-9, vol. 2 §9);
+//! Huo, Ren, Yi & Wang, Chinese J. Aeronautics 2020 (Fig. 6, 7, Table 2).
+
+pub mod analysis;
+pub mod assembly;
+pub mod eigen;
+pub mod element;
+pub mod geometry;
+pub mod gyroscopic;
+pub mod mesh;
+pub mod modal;
+pub mod refinement;
+pub mod skyline;
+pub mod solution;
+pub mod split;
+pub mod wineglass;
+
+pub use analysis::{Analysis, analyse};
+pub use element::Material;
+pub use mesh::{Shape, Stem};

@@ -1,0 +1,265 @@
+//! The analysis of a resonator: validated geometry, the tolerance-driven mesh sequence, and
+//! the inextensional model of the same shell for comparison.
+//!
+//! Definition. Meshes of the levels [`crate::refinement::LEVELS`] are solved in turn
+//! ([`crate::solution::solve`]); from the third on, each of `f`, `K`, `c` and the modal mass is
+//! extrapolated ([`crate::refinement::richardson`]) and the sequence stops when the largest
+//! relative error estimate of `f`, `K` and `c` is below the tolerance. The inextensional
+//! (paper) model is evaluated by `hrg-model` for the pole angle `theta0` of the shell, or, with a
+//! stem, `theta0 = asin(r_s / R)` (the stem radius seen on the mid-surface).
+//!
+//! Requirements (each violation names its field): `0 <= stem_radius < R - h/2`; lengths and
+//! fillet radii finite and `>= 0`; a stem has `stem_radius > 0` and a positive length, and no
+//! pole cut; `stem_inner_length < R - h/2` (the stem stays inside the bowl); fillets need the
+//! stem part they round and must fit (see [`validate`]); `1e-9 <= tolerance <= 1e-2`.
+//!
+//! Reference. Paper §5 (FE validation, Table 2).
+
+use crate::element::Material;
+use crate::mesh::{Shape, Stem};
+use crate::refinement::{Extrapolated, LEVELS, estimate};
+use crate::solution::{MeshSolution, solve};
+use hrg_model::{ModelError, Resonator};
+
+/// The number of modes of harmonic `n` computed on each mesh.
+pub const MODES: usize = 4;
+
+/// What the analysis reports.
+#[derive(Clone, Debug)]
+pub struct Analysis {
+    /// Wineglass frequency, Hz.
+    pub natural_frequency_hz: Extrapolated,
+    /// Precession factor `K`.
+    pub precession_factor: Extrapolated,
+    /// Split coefficient `c` (`Delta f / f0` per unit `eps_2n`).
+    pub split_coefficient: Extrapolated,
+    /// Modal mass (rim meridional amplitude 1), kg.
+    pub modal_mass_kg: Extrapolated,
+    /// The meshes solved, coarse to fine.
+    pub meshes: Vec<MeshSolution>,
+    /// `true` when the estimate reached the tolerance.
+    pub converged: bool,
+    /// The tolerance asked for.
+    pub tolerance: f64,
+    /// The inextensional model of the same shell.
+    pub inextensional: Inextensional,
+}
+
+/// The paper's inextensional model for the same shell.
+#[derive(Clone, Copy, Debug)]
+pub struct Inextensional {
+    /// The pole angle used, degrees.
+    pub pole_angle_deg: f64,
+    /// `f0`, Hz.
+    pub natural_frequency_hz: f64,
+    /// `K`.
+    pub precession_factor: f64,
+    /// Modal mass, kg.
+    pub modal_mass_kg: f64,
+    /// `c_n`.
+    pub split_coefficient: f64,
+}
+
+impl Analysis {
+    /// The finest mesh.
+    pub fn finest(&self) -> &MeshSolution {
+        self.meshes.last().expect("at least one mesh")
+    }
+
+    /// The largest relative error estimate of `f`, `K`, `c`.
+    pub fn relative_error(&self) -> f64 {
+        relative(&[
+            self.natural_frequency_hz,
+            self.precession_factor,
+            self.split_coefficient,
+        ])
+    }
+}
+
+fn relative(xs: &[Extrapolated]) -> f64 {
+    xs.iter()
+        .map(|x| x.error / x.value.abs())
+        .fold(0.0, f64::max)
+}
+
+fn bad(field: &str, value: f64, allowed: String) -> ModelError {
+    ModelError::Parameter {
+        field: field.into(),
+        value: hrg_model::resonator::show(value),
+        allowed,
+    }
+}
+
+/// The smallest tolerance accepted.
+pub const MIN_TOLERANCE: f64 = 1e-9;
+/// The largest tolerance accepted.
+pub const MAX_TOLERANCE: f64 = 1e-2;
+
+/// Validates the resonator, the stem and the tolerance (module doc); the error names the field.
+pub fn validate(r: &Resonator, stem: &Stem, tolerance: f64) -> Result<(), ModelError> {
+    r.validate()?;
+    let a = r.radius - 0.5 * r.thickness;
+    let b = r.radius + 0.5 * r.thickness;
+    for (field, v) in [
+        ("stem_radius", stem.radius),
+        ("stem_inner_length", stem.inner_length),
+        ("stem_outer_length", stem.outer_length),
+        ("inner_fillet_radius", stem.inner_fillet_radius),
+        ("outer_fillet_radius", stem.outer_fillet_radius),
+    ] {
+        if !(v.is_finite() && v >= 0.0) {
+            return Err(bad(field, v, format!("{field} >= 0 (m)")));
+        }
+    }
+    if stem.radius >= a {
+        return Err(bad(
+            "stem_radius",
+            stem.radius,
+            format!("0 <= stem_radius < R - h/2 = {} m (inside the bowl)", a),
+        ));
+    }
+    let has_length = stem.inner_length > 0.0 || stem.outer_length > 0.0;
+    if stem.radius > 0.0 && !has_length {
+        return Err(bad(
+            "stem_radius",
+            stem.radius,
+            "0 unless stem_inner_length or stem_outer_length is positive".into(),
+        ));
+    }
+    if stem.radius == 0.0 && has_length {
+        let (field, v) = if stem.inner_length > 0.0 {
+            ("stem_inner_length", stem.inner_length)
+        } else {
+            ("stem_outer_length", stem.outer_length)
+        };
+        return Err(bad(field, v, format!("0 unless stem_radius > 0 (m)")));
+    }
+    if stem.is_present() && r.pole_angle_deg != 0.0 {
+        return Err(bad(
+            "pole_angle_deg",
+            r.pole_angle_deg,
+            "0 with a stem (the stem replaces the clamped cut)".into(),
+        ));
+    }
+    if stem.inner_length >= a {
+        return Err(bad(
+            "stem_inner_length",
+            stem.inner_length,
+            format!("0 <= stem_inner_length < R - h/2 = {a} m (inside the bowl)"),
+        ));
+    }
+    if stem.outer_length > 10.0 * b {
+        return Err(bad(
+            "stem_outer_length",
+            stem.outer_length,
+            format!("0 <= stem_outer_length <= 10 (R + h/2) = {} m", 10.0 * b),
+        ));
+    }
+    let _ = crate::mesh::fillet_limits(r.radius, r.thickness, stem)?;
+    if !(tolerance.is_finite() && (MIN_TOLERANCE..=MAX_TOLERANCE).contains(&tolerance)) {
+        return Err(bad(
+            "tolerance",
+            tolerance,
+            "1e-9 <= tolerance <= 1e-2 (relative)".into(),
+        ));
+    }
+    Ok(())
+}
+
+/// The shape of a resonator with a stem.
+pub fn shape(r: &Resonator, stem: &Stem) -> Shape {
+    Shape {
+        radius: r.radius,
+        thickness: r.thickness,
+        pole_angle: r.pole_angle(),
+        stem: *stem,
+        clamped: true,
+    }
+}
+
+/// The material of a resonator.
+pub fn material(r: &Resonator) -> Material {
+    Material {
+        youngs_modulus: r.youngs_modulus,
+        poisson_ratio: r.poisson_ratio,
+        density: r.density,
+    }
+}
+
+/// The inextensional model of the same shell (module doc for the pole angle).
+pub fn inextensional(r: &Resonator, stem: &Stem) -> Result<Inextensional, ModelError> {
+    let pole_angle_deg = if stem.is_present() {
+        (stem.radius / r.radius).asin().to_degrees()
+    } else {
+        r.pole_angle_deg
+    };
+    let shell = Resonator {
+        pole_angle_deg,
+        ..r.clone()
+    };
+    let d = hrg_model::derive(r.mode, pole_angle_deg)?;
+    let res = d.coefficients().evaluate(&shell);
+    let imp = hrg_model::derive_imperfect(r.mode, pole_angle_deg)?;
+    Ok(Inextensional {
+        pole_angle_deg,
+        natural_frequency_hz: res.natural_frequency_hz,
+        precession_factor: res.precession_factor,
+        modal_mass_kg: res.modal_mass_kg,
+        split_coefficient: imp.integrals.first_order_value,
+    })
+}
+
+/// Runs the mesh sequence for a shape until the relative error estimate is below
+/// `tolerance` (or the sequence ends); returns the extrapolated values and the meshes.
+pub fn refine(
+    shape: &Shape,
+    mat: &Material,
+    n: u32,
+    tolerance: f64,
+) -> Result<(Vec<MeshSolution>, [Extrapolated; 4], bool), String> {
+    let mut meshes: Vec<MeshSolution> = Vec::new();
+    let mut converged = false;
+    let mut ex = None;
+    for &level in LEVELS.iter() {
+        meshes.push(solve(shape, mat, n, level, MODES)?);
+        if meshes.len() < 3 {
+            continue;
+        }
+        let levels: Vec<usize> = meshes.iter().map(|m| m.level).collect();
+        let take = |f: fn(&MeshSolution) -> f64| -> Extrapolated {
+            let v: Vec<f64> = meshes.iter().map(f).collect();
+            estimate(&levels, &v)
+        };
+        let e = [
+            take(|m| m.frequency_hz),
+            take(|m| m.precession_factor),
+            take(|m| m.split_coefficient),
+            take(|m| m.modal_mass_kg),
+        ];
+        let rel = relative(&e[..3]);
+        ex = Some(e);
+        if rel < tolerance {
+            converged = true;
+            break;
+        }
+    }
+    let ex = ex.ok_or("fewer than three meshes")?;
+    Ok((meshes, ex, converged))
+}
+
+/// The whole analysis of a resonator with a stem (validated first).
+pub fn analyse(r: &Resonator, stem: &Stem, tolerance: f64) -> Result<Analysis, ModelError> {
+    validate(r, stem, tolerance)?;
+    let (meshes, ex, converged) =
+        refine(&shape(r, stem), &material(r), r.mode, tolerance).map_err(ModelError::Structure)?;
+    Ok(Analysis {
+        natural_frequency_hz: ex[0],
+        precession_factor: ex[1],
+        split_coefficient: ex[2],
+        modal_mass_kg: ex[3],
+        meshes,
+        converged,
+        tolerance,
+        inextensional: inextensional(r, stem)?,
+    })
+}

@@ -1,0 +1,126 @@
+//! The lowest eigenpairs of `K x = lambda M x` by shift-invert Lanczos.
+//!
+//! Definition. With a shift `sigma < 0` below the spectrum (`K >= 0`, `M > 0`), the operator
+//! `A = (K - sigma M)^{-1} M` is self-adjoint in the `M` inner product, and its eigenvalues
+//! `theta = 1 / (lambda - sigma)` are largest for the lowest `lambda`. Lanczos in the `M`
+//! inner product (with full re-orthogonalisation, applied twice) builds `A Q_j = Q_j T_j +
+//! beta_j q_{j+1} e_j^T`; the Ritz pairs `(theta_i, Q_j s_i)` of the tridiagonal `T_j` have the
+//! residual `||A y_i - theta_i y_i||_M = beta_j |e_j^T s_i|`, which bounds
+//! `|theta_i - theta_true|` (Kahan-Parlett). Iteration stops when this bound is below
+//! `1e-13 theta_i` for the wanted count. `K - sigma M` is factorised once
+//! ([`crate::skyline::Skyline::factor`]); every step costs one solve.
+//!
+//! Requirements. `sigma < 0`, so `K - sigma M` is positive definite even for a free body
+//! (`lambda = 0` is then found as `theta = -1/sigma`).
+//!
+//! Reference. Ericsson & Ruhe, *The spectral transformation Lanczos method*, Math. Comp. 35
+//! (1980); Parlett, *The symmetric eigenvalue problem* (1998), ch. 13; Grimes, Lewis & Simon,
+//! SIAM J. Matrix Anal. Appl. 15 (1994).
+
+use crate::skyline::Skyline;
+use nalgebra::{DMatrix, SymmetricEigen};
+
+/// Eigenpairs, lowest first; `vectors[i]` is `M`-normalised.
+#[derive(Clone, Debug)]
+pub struct Eigenpairs {
+    /// `lambda_i = omega_i^2`.
+    pub values: Vec<f64>,
+    /// Eigenvectors.
+    pub vectors: Vec<Vec<f64>>,
+    /// Lanczos steps taken.
+    pub steps: usize,
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+/// The `count` lowest eigenpairs of `K x = lambda M x` with the shift `sigma < 0`.
+pub fn lowest(k: &Skyline, m: &Skyline, count: usize, sigma: f64) -> Result<Eigenpairs, String> {
+    let n = k.n;
+    let count = count.min(n);
+    let factor = k
+        .shifted(m, sigma)
+        .factor()
+        .map_err(|j| format!("K - sigma M is not positive definite (pivot {j})"))?;
+    let max_steps = n.min((4 * count + 40).max(60));
+    // start vector: a fixed, smooth but generic vector, made M-unit
+    let mut q: Vec<f64> = (0..n)
+        .map(|i| 1.0 + ((i as f64) * 0.7548776662).sin())
+        .collect();
+    let mut mq = vec![0.0; n];
+    m.mul(&q, &mut mq);
+    let nrm = dot(&q, &mq).sqrt();
+    q.iter_mut().for_each(|v| *v /= nrm);
+    mq.iter_mut().for_each(|v| *v /= nrm);
+    let mut qs: Vec<Vec<f64>> = Vec::new();
+    let mut mqs: Vec<Vec<f64>> = Vec::new();
+    let mut alpha: Vec<f64> = Vec::new();
+    let mut beta: Vec<f64> = Vec::new();
+    let mut result = None;
+    for step in 0..max_steps {
+        let mut w = mq.clone();
+        factor.solve(&mut w);
+        let a = dot(&w, &mq);
+        qs.push(q);
+        mqs.push(mq);
+        alpha.push(a);
+        // full re-orthogonalisation in the M inner product, twice
+        for _ in 0..2 {
+            for (qi, mqi) in qs.iter().zip(&mqs) {
+                let c = dot(&w, mqi);
+                w.iter_mut().zip(qi).for_each(|(x, y)| *x -= c * y);
+            }
+        }
+        let mut mw = vec![0.0; n];
+        m.mul(&w, &mut mw);
+        let b = dot(&w, &mw).max(0.0).sqrt();
+        let j = alpha.len();
+        let check = j >= count && (j % 5 == 0 || j == max_steps || b < 1e-300);
+        if check || step + 1 == max_steps {
+            let mut t = DMatrix::zeros(j, j);
+            for i in 0..j {
+                t[(i, i)] = alpha[i];
+                if i + 1 < j {
+                    t[(i, i + 1)] = beta[i];
+                    t[(i + 1, i)] = beta[i];
+                }
+            }
+            let eig = SymmetricEigen::new(t);
+            let mut idx: Vec<usize> = (0..j).collect();
+            idx.sort_by(|&x, &y| eig.eigenvalues[y].total_cmp(&eig.eigenvalues[x]));
+            let converged = idx[..count].iter().all(|&i| {
+                let th = eig.eigenvalues[i];
+                b * eig.eigenvectors[(j - 1, i)].abs() <= 1e-13 * th.abs()
+            });
+            if converged || step + 1 == max_steps || b < 1e-300 {
+                result = Some((eig, idx));
+                break;
+            }
+        }
+        if b < 1e-300 {
+            break;
+        }
+        beta.push(b);
+        q = w.iter().map(|v| v / b).collect();
+        mq = mw.iter().map(|v| v / b).collect();
+    }
+    let (eig, idx) = result.ok_or("Lanczos produced no Ritz values")?;
+    let mut values = Vec::with_capacity(count);
+    let mut vectors = Vec::with_capacity(count);
+    for &i in idx.iter().take(count) {
+        let th = eig.eigenvalues[i];
+        values.push(sigma + 1.0 / th);
+        let mut y = vec![0.0; n];
+        for (l, ql) in qs.iter().enumerate() {
+            let c = eig.eigenvectors[(l, i)];
+            y.iter_mut().zip(ql).for_each(|(a, b)| *a += c * b);
+        }
+        vectors.push(y);
+    }
+    Ok(Eigenpairs {
+        values,
+        vectors,
+        steps: alpha.len(),
+    })
+}

@@ -1,0 +1,169 @@
+//! Symmetric matrices in profile (skyline) storage and their `L D L^T` factorisation.
+//!
+//! Definition. Column `j` of the upper triangle is stored from its first structurally non-zero
+//! row `f_j` down to the diagonal. `A = L D L^T` is computed column by column (Crout, "active
+//! column" form): for `f_j <= i < j`, `g_ij = a_ij - sum_{k = max(f_i, f_j)}^{i-1} l_ki g_kj`,
+//! `l_ij = g_ij / d_i`, and `d_j = a_jj - sum_i l_ij g_ij`. The fill stays inside the profile,
+//! so storage and work are `O(N b)` and `O(N b^2)` for a mean column height `b`; with the
+//! reverse Cuthill-McKee node order of [`crate::assembly`] the long, thin meridian section has
+//! `b` of a few element layers, far below any dense `O(N^3)` route.
+//!
+//! Why not a general sparse Cholesky (e.g. faer): on a strip-like 2-D mesh the profile of the
+//! RCM order is within a small factor of a nested-dissection fill, the code is a few dozen
+//! lines, checked in the tests against nalgebra's dense Cholesky, and it adds no dependency.
+//!
+//! Requirements. The matrix is symmetric; the factorisation reports a non-positive pivot
+//! (a matrix that is not positive definite) as an error.
+//!
+//! Reference. Bathe, *Finite element procedures* (1996), §8.2.3 (the active-column solver);
+//! Felippa, *Solution of linear equations with skyline-stored symmetric matrix*, Comput.
+//! Struct. 5 (1975).
+
+/// A symmetric matrix in profile storage.
+#[derive(Clone, Debug)]
+pub struct Skyline {
+    /// Order.
+    pub n: usize,
+    /// First stored row of each column.
+    pub first: Vec<usize>,
+    /// Start of each column in `values` (length `n + 1`).
+    pub start: Vec<usize>,
+    /// Column `j` holds rows `first[j] ..= j`.
+    pub values: Vec<f64>,
+}
+
+impl Skyline {
+    /// A zero matrix with the profile given by the first row of each column.
+    pub fn zeros(first: Vec<usize>) -> Skyline {
+        let n = first.len();
+        let mut start = Vec::with_capacity(n + 1);
+        let mut acc = 0;
+        start.push(0);
+        for (j, &f) in first.iter().enumerate() {
+            acc += j + 1 - f;
+            start.push(acc);
+        }
+        Skyline {
+            n,
+            first,
+            start,
+            values: vec![0.0; acc],
+        }
+    }
+
+    /// Adds `v` to `a_ij` (and, by symmetry, `a_ji`); `(i, j)` must lie in the profile.
+    #[inline]
+    pub fn add(&mut self, i: usize, j: usize, v: f64) {
+        let (i, j) = if i <= j { (i, j) } else { (j, i) };
+        debug_assert!(i >= self.first[j]);
+        self.values[self.start[j] + i - self.first[j]] += v;
+    }
+
+    /// `a_ij` (zero outside the profile).
+    pub fn get(&self, i: usize, j: usize) -> f64 {
+        let (i, j) = if i <= j { (i, j) } else { (j, i) };
+        if i < self.first[j] {
+            0.0
+        } else {
+            self.values[self.start[j] + i - self.first[j]]
+        }
+    }
+
+    /// `y = A x`.
+    pub fn mul(&self, x: &[f64], y: &mut [f64]) {
+        y.iter_mut().for_each(|v| *v = 0.0);
+        for j in 0..self.n {
+            let f = self.first[j];
+            let col = &self.values[self.start[j]..self.start[j + 1]];
+            let (off, diag) = col.split_at(col.len() - 1);
+            let xj = x[j];
+            let acc: f64 = off.iter().zip(&x[f..j]).map(|(a, b)| a * b).sum();
+            y[f..j]
+                .iter_mut()
+                .zip(off)
+                .for_each(|(yi, a)| *yi += a * xj);
+            y[j] += acc + diag[0] * xj;
+        }
+    }
+
+    /// `self - sigma * other` (same profile).
+    pub fn shifted(&self, other: &Skyline, sigma: f64) -> Skyline {
+        let mut out = self.clone();
+        for (a, b) in out.values.iter_mut().zip(&other.values) {
+            *a -= sigma * b;
+        }
+        out
+    }
+
+    /// Factorises `A = L D L^T` in place (module doc); `Err(j)` names a column whose pivot is
+    /// not positive.
+    pub fn factor(mut self) -> Result<Factor, usize> {
+        let n = self.n;
+        let mut diag = vec![0.0; n];
+        for j in 0..n {
+            let fj = self.first[j];
+            let sj = self.start[j];
+            // g_ij for i in fj..j (in place in column j)
+            for i in fj..j {
+                let fi = self.first[i];
+                let m = fi.max(fj);
+                if m < i {
+                    let si = self.start[i];
+                    let li = &self.values[si + (m - fi)..si + (i - fi)];
+                    let gj = &self.values[sj + (m - fj)..sj + (i - fj)];
+                    let dot: f64 = li.iter().zip(gj).map(|(a, b)| a * b).sum();
+                    self.values[sj + (i - fj)] -= dot;
+                }
+            }
+            let mut d = self.values[sj + (j - fj)];
+            for i in fj..j {
+                let g = self.values[sj + (i - fj)];
+                let l = g / diag[i];
+                d -= l * g;
+                self.values[sj + (i - fj)] = l;
+            }
+            if !(d > 0.0 && d.is_finite()) {
+                return Err(j);
+            }
+            diag[j] = d;
+            self.values[sj + (j - fj)] = 1.0;
+        }
+        Ok(Factor { l: self, d: diag })
+    }
+}
+
+/// `A = L D L^T` (unit `L` in the profile of `A`).
+#[derive(Clone, Debug)]
+pub struct Factor {
+    l: Skyline,
+    d: Vec<f64>,
+}
+
+impl Factor {
+    /// Solves `A x = b` in place.
+    pub fn solve(&self, x: &mut [f64]) {
+        let l = &self.l;
+        for j in 0..l.n {
+            let f = l.first[j];
+            let col = &l.values[l.start[j]..l.start[j + 1] - 1];
+            let dot: f64 = col.iter().zip(&x[f..j]).map(|(a, b)| a * b).sum();
+            x[j] -= dot;
+        }
+        for (xj, d) in x.iter_mut().zip(&self.d) {
+            *xj /= d;
+        }
+        for j in (0..l.n).rev() {
+            let f = l.first[j];
+            let xj = x[j];
+            let col = &l.values[l.start[j]..l.start[j + 1] - 1];
+            for (xi, a) in x[f..j].iter_mut().zip(col) {
+                *xi -= a * xj;
+            }
+        }
+    }
+
+    /// The pivots `d_j`.
+    pub fn pivots(&self) -> &[f64] {
+        &self.d
+    }
+}

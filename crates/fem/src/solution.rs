@@ -1,0 +1,106 @@
+//! One mesh, one harmonic: the lowest modes, the wineglass mode and its quantities.
+//!
+//! Definition. For the mesh of a [`Shape`] at a [`Density`], the lowest `count` modes of
+//! harmonic `n` are computed ([`crate::eigen::lowest`]) with the shift
+//! `sigma = -omega_ref^2 / 2`, `omega_ref^2 = 2.29 E h^2 / ((1 + nu) rho R^4)` (about the
+//! inextensional `omega0^2` of `n = 2`; only the speed of Lanczos depends on it). The
+//! wineglass mode ([`crate::wineglass`]) gives `f = sqrt(lambda) / (2 pi)`, `K`
+//! ([`crate::gyroscopic`]), `c` ([`crate::split`]) and the modal mass ([`crate::modal`]).
+//!
+//! Reference. As the modules named.
+
+use crate::assembly::assemble;
+use crate::eigen::lowest;
+use crate::element::Material;
+use crate::mesh::{Density, Mesh, Shape, mesh};
+use crate::modal::{at, integrals};
+use crate::wineglass::{MidSurface, is_wineglass, mac, mid_surface};
+use crate::{gyroscopic, split};
+use std::f64::consts::PI;
+
+/// Gauss points per direction.
+pub const GAUSS: usize = 4;
+
+/// The results on one mesh.
+#[derive(Clone, Debug)]
+pub struct MeshSolution {
+    /// Refinement level.
+    pub level: usize,
+    /// Unknowns.
+    pub dofs: usize,
+    /// Elements.
+    pub elements: usize,
+    /// The lowest frequencies of harmonic `n`, Hz.
+    pub harmonic_frequencies_hz: Vec<f64>,
+    /// Index of the wineglass mode in `harmonic_frequencies_hz`.
+    pub wineglass_index: usize,
+    /// Wineglass frequency, Hz.
+    pub frequency_hz: f64,
+    /// Precession factor `K`.
+    pub precession_factor: f64,
+    /// Split coefficient `c`.
+    pub split_coefficient: f64,
+    /// Modal mass (rim meridional amplitude 1), kg.
+    pub modal_mass_kg: f64,
+    /// MAC with Rayleigh's shape.
+    pub mode_mac: f64,
+    /// The mid-surface displacements of the wineglass mode (rim meridional amplitude 1).
+    pub mid_surface: MidSurface,
+}
+
+/// `omega_ref^2` of the module doc, rad²/s².
+pub fn reference_omega2(shape: &Shape, mat: &Material) -> f64 {
+    2.29 * mat.youngs_modulus * shape.thickness.powi(2)
+        / ((1.0 + mat.poisson_ratio) * mat.density * shape.radius.powi(4))
+}
+
+/// Solves one mesh (module doc).
+pub fn solve(
+    shape: &Shape,
+    mat: &Material,
+    n: u32,
+    level: usize,
+    count: usize,
+) -> Result<MeshSolution, String> {
+    let msh: Mesh = mesh(shape, &Density::for_shape(shape, level));
+    let sys = assemble(&msh, n, mat, GAUSS);
+    let sigma = -0.5 * reference_omega2(shape, mat);
+    let eig = lowest(&sys.k, &sys.m, count, sigma)?;
+    let freqs: Vec<f64> = eig
+        .values
+        .iter()
+        .map(|&l| l.max(0.0).sqrt() / (2.0 * PI))
+        .collect();
+    let mut found = None;
+    for (i, x) in eig.vectors.iter().enumerate() {
+        let ms = mid_surface(&msh, &sys.dofs, x, 4);
+        if is_wineglass(&ms) {
+            found = Some((i, ms));
+            break;
+        }
+    }
+    let (wi, mut ms) = found.ok_or_else(|| {
+        format!("no wineglass mode among the lowest {count} modes of harmonic {n}")
+    })?;
+    let x = &eig.vectors[wi];
+    let ints = integrals(&msh, &sys.dofs, x, mat, GAUSS);
+    // rim meridional amplitude: u = -U_z at (R, 0) (s = 1, t = 1/2 of the shell block)
+    let (u_rim, _) = at(&msh, &sys.dofs, x, 0, 1.0, 0.5);
+    let u_mer = -u_rim[2];
+    for v in [&mut ms.u, &mut ms.v, &mut ms.w] {
+        v.iter_mut().for_each(|a| *a /= u_mer);
+    }
+    Ok(MeshSolution {
+        level,
+        dofs: sys.dofs.count,
+        elements: msh.elements.len(),
+        harmonic_frequencies_hz: freqs.clone(),
+        wineglass_index: wi,
+        frequency_hz: freqs[wi],
+        precession_factor: gyroscopic::precession_factor(&ints, n),
+        split_coefficient: split::split_coefficient(&ints),
+        modal_mass_kg: PI * ints.a / (u_mer * u_mer),
+        mode_mac: mac(&ms, n),
+        mid_surface: ms,
+    })
+}
