@@ -1,0 +1,314 @@
+//! Verification of the axisymmetric solid elements against exact 3-D elasticity and
+//! independent closed forms (kept small: these run in debug builds).
+
+use hrg_fem::analysis::{inextensional, material, shape};
+use hrg_fem::assembly::assemble;
+use hrg_fem::eigen::lowest;
+use hrg_fem::element::Material;
+use hrg_fem::geometry::{Block, Curve, Edge, breaks};
+use hrg_fem::mesh::{Mesh, from_blocks};
+use hrg_fem::refinement::richardson;
+use hrg_fem::solution::solve;
+use hrg_fem::{Stem, gyroscopic};
+use hrg_model::Resonator;
+use std::f64::consts::PI;
+
+/// `mu = rho = 1`, `nu = 1/4` (so the shear wave speed is 1).
+const UNIT: Material = Material {
+    youngs_modulus: 2.5,
+    poisson_ratio: 0.25,
+    density: 1.0,
+};
+
+fn rect(r0: f64, r1: f64, z0: f64, z1: f64, ns: usize, nt: usize) -> Block {
+    Block {
+        bottom: Curve::Line {
+            a: [r0, z0],
+            b: [r1, z0],
+        },
+        top: Curve::Line {
+            a: [r0, z1],
+            b: [r1, z1],
+        },
+        left: Curve::Line {
+            a: [r0, z0],
+            b: [r0, z1],
+        },
+        right: Curve::Line {
+            a: [r1, z0],
+            b: [r1, z1],
+        },
+        s_breaks: breaks(ns, 1.0, 1.0),
+        t_breaks: breaks(nt, 1.0, 1.0),
+        edges: [Edge::Free; 4],
+    }
+}
+
+/// The hollow sphere `a <= rho <= b` (all of it: `0 <= theta <= pi`), free.
+fn hollow_sphere(a: f64, b: f64, ns: usize, nt: usize) -> Mesh {
+    let arc = |rho: f64| Curve::Arc {
+        c: [0.0, 0.0],
+        rho,
+        theta0: 0.0,
+        theta1: PI,
+    };
+    let blk = Block {
+        bottom: arc(a),
+        top: arc(b),
+        left: Curve::Line {
+            a: [0.0, a],
+            b: [0.0, b],
+        },
+        right: Curve::Line {
+            a: [0.0, -a],
+            b: [0.0, -b],
+        },
+        s_breaks: breaks(ns, 1.0, 1.0),
+        t_breaks: breaks(nt, 1.0, 1.0),
+        edges: [Edge::Free; 4],
+    };
+    from_blocks(vec![blk], b)
+}
+
+// Spherical Bessel functions of the first and second kind, orders 0..=2 (closed forms).
+fn sj(l: u32, x: f64) -> f64 {
+    let (s, c) = x.sin_cos();
+    match l {
+        0 => s / x,
+        1 => s / (x * x) - c / x,
+        _ => (3.0 / (x * x) - 1.0) * s / x - 3.0 * c / (x * x),
+    }
+}
+fn sy(l: u32, x: f64) -> f64 {
+    let (s, c) = x.sin_cos();
+    match l {
+        0 => -c / x,
+        1 => -c / (x * x) - s / x,
+        _ => -(3.0 / (x * x) - 1.0) * c / x - 3.0 * s / (x * x),
+    }
+}
+
+/// The torsional frequency equation of a free hollow sphere: with `u_phi = A(rho) dP_l/dtheta`,
+/// `A = alpha j_l(k rho) + beta y_l(k rho)`, the free surfaces need `A' - A/rho = 0`, i.e.
+/// `g(k a) h(k b) - g(k b) h(k a) = 0` with `g(x) = x j_{l-1}(x) - (l+2) j_l(x)` (and `h` with
+/// `y`), from `x f_l' = x f_{l-1} - (l+1) f_l` (Love, *Treatise*, §195; Eringen & Suhubi,
+/// *Elastodynamics* vol. 2, §8.13).
+fn torsion_det(l: u32, k: f64, a: f64, b: f64) -> f64 {
+    let g = |x: f64| x * sj(l - 1, x) - (l as f64 + 2.0) * sj(l, x);
+    let h = |x: f64| x * sy(l - 1, x) - (l as f64 + 2.0) * sy(l, x);
+    g(k * a) * h(k * b) - g(k * b) * h(k * a)
+}
+
+/// The lowest positive root of the torsional frequency equation (scan, then bisection).
+fn torsion_root(l: u32, a: f64, b: f64) -> f64 {
+    let mut k0 = 0.05;
+    let mut f0 = torsion_det(l, k0, a, b);
+    loop {
+        let k1 = k0 + 0.01;
+        let f1 = torsion_det(l, k1, a, b);
+        if f0 * f1 < 0.0 {
+            let (mut lo, mut hi) = (k0, k1);
+            for _ in 0..200 {
+                let mid = 0.5 * (lo + hi);
+                if torsion_det(l, lo, a, b) * torsion_det(l, mid, a, b) <= 0.0 {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            return 0.5 * (lo + hi);
+        }
+        k0 = k1;
+        f0 = f1;
+    }
+}
+
+/// The torsional (`U = W = 0`) eigenvalues among the lowest `count` of harmonic 0.
+fn torsional_omegas(mesh: &Mesh, count: usize, sigma: f64) -> Vec<f64> {
+    let sys = assemble(mesh, 0, &UNIT, 4);
+    let eig = lowest(&sys.k, &sys.m, count, sigma).expect("eigenpairs");
+    let mut out = Vec::new();
+    for (lam, x) in eig.values.iter().zip(&eig.vectors) {
+        let (mut v2, mut all2) = (0.0, 0.0);
+        for k in 0..mesh.nodes.len() {
+            let u = sys.dofs.nodal(x, k);
+            v2 += u[1] * u[1];
+            all2 += u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+        }
+        if v2 > (1.0 - 1e-9) * all2 && *lam > 1e-2 {
+            out.push(lam.sqrt());
+        }
+    }
+    out
+}
+
+#[test]
+fn torsional_modes_of_a_free_hollow_sphere_to_1e_8() {
+    // a = 1/2, b = 1, mu = rho = 1: omega = k. The lowest torsional modes are l = 2, then l = 1.
+    let (a, b) = (0.5, 1.0);
+    let k2 = torsion_root(2, a, b);
+    let levels = [3usize, 4, 6];
+    let mut w2 = Vec::new();
+    for &m in &levels {
+        let mesh = hollow_sphere(a, b, 6 * m, 2 * m);
+        let t = torsional_omegas(&mesh, 6, -1.0);
+        w2.push(t[0]);
+    }
+    let ex = richardson(&levels, &w2);
+    println!("exact {k2}, meshes {w2:?}");
+    let p = ex.order.expect("an observed order");
+    println!(
+        "hollow sphere, l = 2 torsion: exact k = {k2:.12}; meshes {w2:?}; observed order {p:.3}; \
+         Richardson {:.12} (error {:.2e}, estimate {:.2e})",
+        ex.value,
+        (ex.value - k2).abs() / k2,
+        ex.error / ex.value
+    );
+    for (i, w) in w2.iter().enumerate() {
+        assert!(*w > k2, "conforming elements give upper bounds");
+        if i > 0 {
+            assert!(*w < w2[i - 1], "monotone decrease under refinement");
+        }
+    }
+    // quadratic elements: eigenvalue error h^4
+    assert!((3.5..4.6).contains(&p), "observed order {p}");
+    assert!((ex.value - k2).abs() / k2 < 1e-8, "{} vs {k2}", ex.value);
+    assert!((w2[2] - k2).abs() / k2 < 1e-5);
+}
+
+#[test]
+fn spherical_bessel_closed_forms_satisfy_the_recurrence() {
+    // j_{l+1} + j_{l-1} = (2l+1)/x j_l, same for y (independent check of the closed forms)
+    for &x in &[0.3, 1.7, 5.2] {
+        assert!((sj(2, x) + sj(0, x) - 3.0 / x * sj(1, x)).abs() < 1e-12);
+        assert!((sy(2, x) + sy(0, x) - 3.0 / x * sy(1, x)).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn rigid_body_modes_of_a_free_hollow_cylinder_are_zero() {
+    // Straight-sided blocks make r, z bilinear in the element coordinates, so every rigid
+    // motion lies in the element space: harmonic 0 (axial translation, rotation about z) and
+    // harmonic 1 (lateral translation, tilting) each give two zero frequencies.
+    let mesh = from_blocks(vec![rect(0.0, 1.0, 0.0, 1.5, 3, 4)], 1.5);
+    for n in [0u32, 1] {
+        let sys = assemble(&mesh, n, &UNIT, 4);
+        let eig = lowest(&sys.k, &sys.m, 4, -0.5).expect("eigenpairs");
+        let v = &eig.values;
+        println!("solid cylinder, harmonic {n}: lambda = {v:?}");
+        assert!(
+            v[0].abs() < 1e-10 * v[2] && v[1].abs() < 1e-10 * v[2],
+            "{v:?}"
+        );
+        assert!(v[2] > 0.1, "only two rigid modes: {v:?}");
+    }
+    // harmonic 2 has none
+    let sys = assemble(&mesh, 2, &UNIT, 4);
+    let eig = lowest(&sys.k, &sys.m, 2, -0.5).expect("eigenpairs");
+    assert!(eig.values[0] > 0.1);
+}
+
+#[test]
+fn rigid_body_modes_of_a_free_hemisphere_vanish_under_refinement() {
+    // With exact (non-polynomial) arc geometry the rotations are not exactly in the element
+    // space: their frequencies are not zero but vanish with the mesh, far below the wineglass.
+    let mut r = Resonator::default();
+    r.thickness = 0.002;
+    let mut sh = shape(&r, &Stem::default());
+    sh.clamped = false;
+    let mat = material(&r);
+    for n in [0u32, 1] {
+        let mut prev = f64::INFINITY;
+        for level in [1usize, 2] {
+            let m = hrg_fem::mesh::mesh(&sh, &hrg_fem::mesh::Density::for_shape(&sh, level));
+            let sys = assemble(&m, n, &mat, 4);
+            let eig = lowest(&sys.k, &sys.m, 3, -1e8).expect("eigenpairs");
+            let v = &eig.values;
+            let rigid = v[0].abs().max(v[1].abs());
+            println!("free hemisphere, harmonic {n}, level {level}: lambda = {v:?}");
+            assert!(rigid < 1e-4 * v[2], "{v:?}");
+            assert!(rigid < prev);
+            prev = rigid;
+        }
+    }
+}
+
+#[test]
+fn thin_ring_in_plane_flexure_matches_the_closed_forms() {
+    // A free ring of radius 1, radial width w = 1/100, axial height 2w: in its n = 2 in-plane
+    // flexural mode the frequency is Hoppe's omega^2 = E I n^2 (n^2-1)^2 / (rho A R^4 (n^2+1))
+    // (I = H w^3 / 12) and the precession factor Bryan's 2 / (n^2 + 1), both up to O((w/R)^2).
+    let w = 0.01;
+    let mesh = from_blocks(vec![rect(1.0 - 0.5 * w, 1.0 + 0.5 * w, -w, w, 2, 4)], 1.0);
+    let n = 2u32;
+    let sys = assemble(&mesh, n, &UNIT, 4);
+    let eig = lowest(&sys.k, &sys.m, 1, -1e-6).expect("eigenpairs");
+    let nn = (n * n) as f64;
+    let i = 2.0 * w * w.powi(3) / 12.0;
+    let area = 2.0 * w * w;
+    let hoppe = UNIT.youngs_modulus * i * nn * (nn - 1.0).powi(2) / (area * (nn + 1.0));
+    println!("ring: lambda = {}, Hoppe {hoppe}", eig.values[0]);
+    assert!((eig.values[0] / hoppe - 1.0).abs() < 2e-3);
+    let ints = hrg_fem::modal::integrals(&mesh, &sys.dofs, &eig.vectors[0], &UNIT, 4);
+    let k = gyroscopic::precession_factor(&ints, n);
+    println!(
+        "ring: K = {k}, Bryan {}",
+        gyroscopic::ring_precession_factor(n)
+    );
+    assert!((k - 0.4).abs() < 1e-3, "{k}");
+    assert_eq!(gyroscopic::ring_precession_factor(n), 0.4);
+}
+
+#[test]
+fn skyline_factorisation_matches_dense_cholesky() {
+    let mesh = from_blocks(vec![rect(0.0, 1.0, 0.0, 1.0, 2, 2)], 1.0);
+    let sys = assemble(&mesh, 1, &UNIT, 3);
+    let a = sys.k.shifted(&sys.m, -0.7);
+    let n = a.n;
+    let dense = nalgebra::DMatrix::from_fn(n, n, |i, j| a.get(i, j));
+    let rhs: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).cos()).collect();
+    let mut x = rhs.clone();
+    a.clone().factor().expect("SPD").solve(&mut x);
+    let chol = nalgebra::Cholesky::new(dense.clone()).expect("SPD");
+    let y = chol.solve(&nalgebra::DVector::from_vec(rhs.clone()));
+    for i in 0..n {
+        assert!((x[i] - y[i]).abs() < 1e-10 * y.amax(), "{i}");
+    }
+    // and the product
+    let mut ax = vec![0.0; n];
+    a.mul(&x, &mut ax);
+    for i in 0..n {
+        assert!((ax[i] - rhs[i]).abs() < 1e-9);
+    }
+}
+
+#[test]
+fn default_resonator_frequencies_decrease_on_nested_meshes() {
+    let r = Resonator::default();
+    let sh = shape(&r, &Stem::default());
+    let mat = material(&r);
+    let sols: Vec<_> = [1usize, 2, 4]
+        .iter()
+        .map(|&l| solve(&sh, &mat, 2, l, 4).expect("solution"))
+        .collect();
+    for w in sols.windows(2) {
+        for (a, b) in w[0]
+            .harmonic_frequencies_hz
+            .iter()
+            .zip(&w[1].harmonic_frequencies_hz)
+        {
+            assert!(b < a, "{b} < {a}");
+        }
+    }
+    let s = &sols[2];
+    println!(
+        "default resonator, level 4: f = {} Hz, K = {}, c = {}, MAC = {}",
+        s.frequency_hz, s.precession_factor, s.split_coefficient, s.mode_mac
+    );
+    assert_eq!(s.wineglass_index, 0);
+    assert!(s.mode_mac > 0.999);
+    // the 3-D frequency is about 12 % below the inextensional model's
+    let inx = inextensional(&r, &Stem::default()).expect("model");
+    let ratio = inx.natural_frequency_hz / s.frequency_hz;
+    assert!((1.10..1.14).contains(&ratio), "{ratio}");
+}
