@@ -91,6 +91,29 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// 3-D axisymmetric solid finite elements of the resonator with its stem: f, K, split.
+    Fem {
+        /// Resonator file (TOML; as --resonator, with the stem keys stem_radius, ...).
+        #[arg(value_name = "RESONATOR")]
+        file: Option<PathBuf>,
+        /// Resonator.
+        #[command(flatten)]
+        resonator: ResonatorArgs,
+        /// Stem and fillets.
+        #[command(flatten)]
+        stem: crate::fem::StemArgs,
+        /// Relative error to refine to, 1e-9 <= REL <= 1e-2.
+        #[arg(
+            long,
+            value_name = "REL",
+            default_value_t = 1e-5,
+            allow_negative_numbers = true
+        )]
+        tolerance: f64,
+        /// Print one JSON object.
+        #[arg(long)]
+        json: bool,
+    },
     /// The ideal resonator's results: f₀, K and the coefficients.
     Frequency {
         /// Resonator.
@@ -412,6 +435,24 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
                 threads: *threads,
             };
             crate::split::montecarlo(&r, &cfg, csv.as_deref(), *json)
+        }
+        Some(Command::Fem {
+            file,
+            resonator,
+            stem,
+            tolerance,
+            json,
+        }) => {
+            let mut merged = merge(&cli.resonator, resonator);
+            if let Some(f) = file {
+                if merged.resonator.is_some() {
+                    return Err(input_error(
+                        "give the resonator file either as RESONATOR or as --resonator".into(),
+                    ));
+                }
+                merged.resonator = Some(f.clone());
+            }
+            crate::fem::fem(&merged, stem, *tolerance, *json)
         }
         Some(Command::Frequency { resonator, json }) => {
             let merged = merge(&cli.resonator, resonator);

@@ -195,6 +195,18 @@ impl Resonator {
             #[serde(default)]
             #[allow(dead_code)]
             description: Option<String>,
+            // The stem keys are read by `hrg fem` ([`StemKeys::from_toml`]); the shell model
+            // accepts and ignores them (it sees the stem through `pole_angle_deg`).
+            #[allow(dead_code)]
+            stem_radius: Option<f64>,
+            #[allow(dead_code)]
+            stem_inner_length: Option<f64>,
+            #[allow(dead_code)]
+            stem_outer_length: Option<f64>,
+            #[allow(dead_code)]
+            inner_fillet_radius: Option<f64>,
+            #[allow(dead_code)]
+            outer_fillet_radius: Option<f64>,
         }
         let p: Partial = toml_parse(text)?;
         let d = Resonator::default();
@@ -208,6 +220,30 @@ impl Resonator {
             mode: p.mode.unwrap_or(d.mode),
             quality_factor: p.quality_factor.or(d.quality_factor),
         })
+    }
+}
+
+/// The stem keys of a resonator file (lengths in m), read by the 3-D model (`hrg fem`); the
+/// same names with dashes are its options.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct StemKeys {
+    /// Stem radius.
+    pub stem_radius: Option<f64>,
+    /// Length of the stem inside the bowl.
+    pub stem_inner_length: Option<f64>,
+    /// Length of the stem outside the bowl.
+    pub stem_outer_length: Option<f64>,
+    /// Fillet radius at the inner corner.
+    pub inner_fillet_radius: Option<f64>,
+    /// Fillet radius at the outer corner.
+    pub outer_fillet_radius: Option<f64>,
+}
+
+impl StemKeys {
+    /// The stem keys present in a resonator file (other keys are left to
+    /// [`Resonator::from_toml`]).
+    pub fn from_toml(text: &str) -> Result<StemKeys, String> {
+        toml_parse(text)
     }
 }
 

@@ -1,0 +1,252 @@
+//! `hrg fem`: the 3-D axisymmetric finite-element check of the resonator (rendering only; the
+//! physics is in `hrg-fem`).
+
+use crate::cli::{CliError, ResonatorArgs, input_error};
+use hrg_fem::Stem;
+use hrg_fem::analysis::{Analysis, analyse};
+use hrg_fem::refinement::Extrapolated;
+use hrg_model::resonator::StemKeys;
+use serde::Serialize;
+
+/// The stem options of `hrg fem` (each overrides the resonator file's key of the same name
+/// with underscores).
+#[derive(clap::Args, Debug, Clone, Default)]
+pub struct StemArgs {
+    /// Stem radius r_s, m, 0 <= r_s < R - h/2 (default 0: no stem).
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub stem_radius: Option<f64>,
+    /// Length of the stem inside the bowl, from the inner pole point down, m (default 0).
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub stem_inner_length: Option<f64>,
+    /// Length of the stem outside the bowl, from the outer pole point up, m (default 0).
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub stem_outer_length: Option<f64>,
+    /// Fillet radius at the inner stem-shell corner, m (default 0: sharp).
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub inner_fillet_radius: Option<f64>,
+    /// Fillet radius at the outer stem-shell corner, m (default 0: sharp).
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub outer_fillet_radius: Option<f64>,
+}
+
+/// The JSON document of `hrg fem --json`.
+#[derive(Serialize)]
+struct FemDoc {
+    mode: u32,
+    natural_frequency_hz: f64,
+    error_estimate_hz: f64,
+    observed_order: Option<f64>,
+    precession_factor: f64,
+    precession_factor_error: f64,
+    split_coefficient: f64,
+    split_coefficient_error: f64,
+    modal_mass_kg: f64,
+    relative_error_estimate: f64,
+    tolerance: f64,
+    converged: bool,
+    inextensional_pole_angle_deg: f64,
+    inextensional_frequency_hz: f64,
+    inextensional_precession_factor: f64,
+    inextensional_split_coefficient: f64,
+    inextensional_modal_mass_kg: f64,
+    frequency_ratio: f64,
+    mode_mac: f64,
+    wineglass_mode_index: usize,
+    harmonic_frequencies_hz: Vec<f64>,
+    dofs: usize,
+    elements: usize,
+    meshes: Vec<MeshDoc>,
+    stem: StemKeys,
+}
+
+#[derive(Serialize)]
+struct MeshDoc {
+    level: usize,
+    dofs: usize,
+    elements: usize,
+    natural_frequency_hz: f64,
+    precession_factor: f64,
+    split_coefficient: f64,
+}
+
+/// Resolves the stem: the resonator file's keys, then the options.
+fn stem(args: &ResonatorArgs, opts: &StemArgs) -> Result<Stem, CliError> {
+    let keys = match &args.resonator {
+        Some(path) => {
+            let text = std::fs::read_to_string(path).map_err(|e| {
+                input_error(format!("cannot read --resonator {}: {e}", path.display()))
+            })?;
+            StemKeys::from_toml(&text).map_err(|e| {
+                input_error(format!("invalid resonator file {}: {e}", path.display()))
+            })?
+        }
+        None => StemKeys::default(),
+    };
+    let pick = |o: Option<f64>, k: Option<f64>| o.or(k).unwrap_or(0.0);
+    Ok(Stem {
+        radius: pick(opts.stem_radius, keys.stem_radius),
+        inner_length: pick(opts.stem_inner_length, keys.stem_inner_length),
+        outer_length: pick(opts.stem_outer_length, keys.stem_outer_length),
+        inner_fillet_radius: pick(opts.inner_fillet_radius, keys.inner_fillet_radius),
+        outer_fillet_radius: pick(opts.outer_fillet_radius, keys.outer_fillet_radius),
+    })
+}
+
+/// Runs `hrg fem`.
+pub fn fem(
+    args: &ResonatorArgs,
+    opts: &StemArgs,
+    tolerance: f64,
+    json: bool,
+) -> Result<String, CliError> {
+    let r = args.resolve()?;
+    let st = stem(args, opts)?;
+    let a = analyse(&r, &st, tolerance)?;
+    if json {
+        let mut s = serde_json::to_string_pretty(&doc(&a, &r, &st)).map_err(|e| CliError {
+            message: e.to_string(),
+            status: 1,
+        })?;
+        s.push('\n');
+        return Ok(s);
+    }
+    Ok(text(&a, &r, &st))
+}
+
+fn doc(a: &Analysis, r: &hrg_model::Resonator, st: &Stem) -> FemDoc {
+    let fin = a.finest();
+    FemDoc {
+        mode: r.mode,
+        natural_frequency_hz: a.natural_frequency_hz.value,
+        error_estimate_hz: a.natural_frequency_hz.error,
+        observed_order: a.natural_frequency_hz.order,
+        precession_factor: a.precession_factor.value,
+        precession_factor_error: a.precession_factor.error,
+        split_coefficient: a.split_coefficient.value,
+        split_coefficient_error: a.split_coefficient.error,
+        modal_mass_kg: a.modal_mass_kg.value,
+        relative_error_estimate: a.relative_error(),
+        tolerance: a.tolerance,
+        converged: a.converged,
+        inextensional_pole_angle_deg: a.inextensional.pole_angle_deg,
+        inextensional_frequency_hz: a.inextensional.natural_frequency_hz,
+        inextensional_precession_factor: a.inextensional.precession_factor,
+        inextensional_split_coefficient: a.inextensional.split_coefficient,
+        inextensional_modal_mass_kg: a.inextensional.modal_mass_kg,
+        frequency_ratio: a.inextensional.natural_frequency_hz / a.natural_frequency_hz.value,
+        mode_mac: fin.mode_mac,
+        wineglass_mode_index: fin.wineglass_index,
+        harmonic_frequencies_hz: fin.harmonic_frequencies_hz.clone(),
+        dofs: fin.dofs,
+        elements: fin.elements,
+        meshes: a
+            .meshes
+            .iter()
+            .map(|m| MeshDoc {
+                level: m.level,
+                dofs: m.dofs,
+                elements: m.elements,
+                natural_frequency_hz: m.frequency_hz,
+                precession_factor: m.precession_factor,
+                split_coefficient: m.split_coefficient,
+            })
+            .collect(),
+        stem: StemKeys {
+            stem_radius: Some(st.radius),
+            stem_inner_length: Some(st.inner_length),
+            stem_outer_length: Some(st.outer_length),
+            inner_fillet_radius: Some(st.inner_fillet_radius),
+            outer_fillet_radius: Some(st.outer_fillet_radius),
+        },
+    }
+}
+
+/// `value ± error` with the value rounded to the error's leading digit (plus one guard digit)
+/// and the error to two significant digits.
+pub fn with_error(x: &Extrapolated) -> String {
+    let e = x.error.max(x.value.abs() * 1e-15);
+    let digits = (-(e.log10().floor()) as i32 + 1).max(0) as usize;
+    format!("{:.*} ± {:.1e}", digits, x.value, e)
+}
+
+fn text(a: &Analysis, r: &hrg_model::Resonator, st: &Stem) -> String {
+    let fin = a.finest();
+    let mut s = String::new();
+    let stem_text = if st.is_present() {
+        format!(
+            "stem r_s = {} m, inside {} m, outside {} m, sharp corners",
+            st.radius, st.inner_length, st.outer_length
+        )
+    } else if r.pole_angle_deg > 0.0 {
+        format!("clamped cut at θ₀ = {}°", r.pole_angle_deg)
+    } else {
+        "closed free pole, no stem".to_string()
+    };
+    s.push_str(&format!(
+        "3-D axisymmetric solid FE, harmonic n = {}, {stem_text}\n",
+        r.mode
+    ));
+    let order = match a.natural_frequency_hz.order {
+        Some(p) => format!("observed order {p:.1}"),
+        None => "no observed order (not extrapolated)".into(),
+    };
+    s.push_str(&format!(
+        "  natural frequency f        {} Hz  (Richardson, {order})\n",
+        with_error(&a.natural_frequency_hz)
+    ));
+    s.push_str(&format!(
+        "  precession factor K        {}\n",
+        with_error(&a.precession_factor)
+    ));
+    s.push_str(&format!(
+        "  split coefficient Δf/(f ε) {}  (per unit amplitude of the {}-th density harmonic)\n",
+        with_error(&a.split_coefficient),
+        2 * r.mode
+    ));
+    s.push_str(&format!(
+        "  modal mass m               {:.6e} kg  (rim meridional amplitude 1)\n",
+        a.modal_mass_kg.value
+    ));
+    s.push_str(&format!(
+        "  relative error estimate    {:.1e} (tolerance {:.0e}{})\n",
+        a.relative_error(),
+        a.tolerance,
+        if a.converged { "" } else { ", NOT reached" }
+    ));
+    s.push_str(&format!(
+        "  wineglass mode             mode {} of harmonic {}, MAC with Rayleigh's shape {:.4}\n",
+        fin.wineglass_index + 1,
+        r.mode,
+        fin.mode_mac
+    ));
+    let hf: Vec<String> = fin
+        .harmonic_frequencies_hz
+        .iter()
+        .map(|f| format!("{f:.0}"))
+        .collect();
+    s.push_str(&format!(
+        "  lowest modes of harmonic {} {} Hz (finest mesh)\n",
+        r.mode,
+        hf.join(", ")
+    ));
+    s.push_str(&format!(
+        "  meshes                     {} (finest: {} dofs, {} elements)\n",
+        a.meshes.len(),
+        fin.dofs,
+        fin.elements
+    ));
+    let inx = &a.inextensional;
+    s.push_str(&format!(
+        "Inextensional shell model (paper §3, pole angle {:.4}°)\n",
+        inx.pole_angle_deg
+    ));
+    s.push_str(&format!(
+        "  f₀ = {:.2} Hz, K = {:.6}, c_n = {:.6}, m = {:.6e} kg\n",
+        inx.natural_frequency_hz, inx.precession_factor, inx.split_coefficient, inx.modal_mass_kg
+    ));
+    s.push_str(&format!(
+        "  frequency ratio model / FE = {:.4}\n",
+        inx.natural_frequency_hz / a.natural_frequency_hz.value
+    ));
+    s
+}
