@@ -22,7 +22,7 @@ use crate::solution::{MeshSolution, solve};
 use hrg_model::{ModelError, Resonator};
 
 /// The number of modes of harmonic `n` computed on each mesh.
-pub const MODES: usize = 4;
+pub const MODES: usize = 3;
 
 /// What the analysis reports.
 #[derive(Clone, Debug)]
@@ -199,14 +199,33 @@ pub fn inextensional(r: &Resonator, stem: &Stem) -> Result<Inextensional, ModelE
     };
     let d = hrg_model::derive(r.mode, pole_angle_deg)?;
     let res = d.coefficients().evaluate(&shell);
-    let imp = hrg_model::derive_imperfect(r.mode, pole_angle_deg)?;
     Ok(Inextensional {
         pole_angle_deg,
         natural_frequency_hz: res.natural_frequency_hz,
         precession_factor: res.precession_factor,
         modal_mass_kg: res.modal_mass_kg,
-        split_coefficient: imp.integrals.first_order_value,
+        split_coefficient: rayleigh_split(r.mode, pole_angle_deg.to_radians()),
     })
+}
+
+/// The shell model's split coefficient `c_n = J / (2 I_m)`, `J = int (U^2 + W^2 - V^2) sin`,
+/// `I_m = int (U^2 + V^2 + W^2) sin` over `[theta0, pi/2]` for Rayleigh's shape, by 64-point
+/// Gauss-Legendre quadrature (the exact closed form is `hrg_model::derive_imperfect`'s, which
+/// costs a symbolic derivation; the tests check the two agree).
+pub fn rayleigh_split(n: u32, theta0: f64) -> f64 {
+    let rule = hrg_quadrature::GaussLegendre::new()
+        .rule(64)
+        .expect("a 64-point rule");
+    let (a, b) = (theta0, std::f64::consts::FRAC_PI_2);
+    let (mut j, mut im) = (0.0, 0.0);
+    for &(x, w) in rule {
+        let th = 0.5 * (b - a) * x + 0.5 * (a + b);
+        let [u, v, ww] = crate::wineglass::rayleigh(n, th);
+        let s = th.sin() * w;
+        j += (u * u + ww * ww - v * v) * s;
+        im += (u * u + v * v + ww * ww) * s;
+    }
+    j / (2.0 * im)
 }
 
 /// Runs the mesh sequence for a shape until the relative error estimate is below

@@ -7,7 +7,7 @@
 //! beta_j q_{j+1} e_j^T`; the Ritz pairs `(theta_i, Q_j s_i)` of the tridiagonal `T_j` have the
 //! residual `||A y_i - theta_i y_i||_M = beta_j |e_j^T s_i|`, which bounds
 //! `|theta_i - theta_true|` (Kahan-Parlett). Iteration stops when this bound is below
-//! `1e-13 theta_i` for the wanted count. `K - sigma M` is factorised once
+//! `1e-12 theta_i` for the wanted count (checked every third step). `K - sigma M` is factorised once
 //! ([`crate::skyline::Skyline::factor`]); every step costs one solve.
 //!
 //! Requirements. `sigma < 0`, so `K - sigma M` is positive definite even for a free body
@@ -17,7 +17,7 @@
 //! (1980); Parlett, *The symmetric eigenvalue problem* (1998), ch. 13; Grimes, Lewis & Simon,
 //! SIAM J. Matrix Anal. Appl. 15 (1994).
 
-use crate::skyline::Skyline;
+use crate::skyline::{Skyline, dot};
 use nalgebra::{DMatrix, SymmetricEigen};
 
 /// Eigenpairs, lowest first; `vectors[i]` is `M`-normalised.
@@ -29,10 +29,6 @@ pub struct Eigenpairs {
     pub vectors: Vec<Vec<f64>>,
     /// Lanczos steps taken.
     pub steps: usize,
-}
-
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
 /// The `count` lowest eigenpairs of `K x = lambda M x` with the shift `sigma < 0`.
@@ -76,7 +72,7 @@ pub fn lowest(k: &Skyline, m: &Skyline, count: usize, sigma: f64) -> Result<Eige
         m.mul(&w, &mut mw);
         let b = dot(&w, &mw).max(0.0).sqrt();
         let j = alpha.len();
-        let check = j >= count && (j % 5 == 0 || j == max_steps || b < 1e-300);
+        let check = j >= count && (j % 3 == 0 || j == max_steps || b < 1e-300);
         if check || step + 1 == max_steps {
             let mut t = DMatrix::zeros(j, j);
             for i in 0..j {
@@ -91,7 +87,7 @@ pub fn lowest(k: &Skyline, m: &Skyline, count: usize, sigma: f64) -> Result<Eige
             idx.sort_by(|&x, &y| eig.eigenvalues[y].total_cmp(&eig.eigenvalues[x]));
             let converged = idx[..count].iter().all(|&i| {
                 let th = eig.eigenvalues[i];
-                b * eig.eigenvectors[(j - 1, i)].abs() <= 1e-13 * th.abs()
+                b * eig.eigenvectors[(j - 1, i)].abs() <= 1e-12 * th.abs()
             });
             if converged || step + 1 == max_steps || b < 1e-300 {
                 result = Some((eig, idx));

@@ -186,8 +186,8 @@ pub fn blocks(shape: &Shape, d: &Density) -> Vec<Block> {
     let za = (a * a - rs * rs).sqrt();
     let zb = (b * b - rs * rs).sqrt();
     let t_breaks = breaks(nt, if inner { g } else { rim }, if outer { g } else { rim });
-    let per_h =
-        |len: f64| m * d.through_thickness * ((len / shape.thickness).round() as usize).max(1);
+    // stem and core: about one element per wall thickness at level 1
+    let per_h = |len: f64| m * ((len / shape.thickness).round() as usize).max(1);
     let core_s = breaks(per_h(rs), 1.0, g);
     let mut out = vec![
         Block {

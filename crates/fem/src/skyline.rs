@@ -19,6 +19,28 @@
 //! Felippa, *Solution of linear equations with skyline-stored symmetric matrix*, Comput.
 //! Struct. 5 (1975).
 
+/// `sum a_i b_i` with four partial sums (lets the compiler use SIMD lanes).
+#[inline]
+pub fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let mut acc = [0.0f64; 4];
+    let ca = a.chunks_exact(4);
+    let cb = b.chunks_exact(4);
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    for (x, y) in ca.zip(cb) {
+        acc[0] += x[0] * y[0];
+        acc[1] += x[1] * y[1];
+        acc[2] += x[2] * y[2];
+        acc[3] += x[3] * y[3];
+    }
+    let mut tail = 0.0;
+    for (x, y) in ra.iter().zip(rb) {
+        tail += x * y;
+    }
+    (acc[0] + acc[2]) + (acc[1] + acc[3]) + tail
+}
+
 /// A symmetric matrix in profile storage.
 #[derive(Clone, Debug)]
 pub struct Skyline {
@@ -77,7 +99,7 @@ impl Skyline {
             let col = &self.values[self.start[j]..self.start[j + 1]];
             let (off, diag) = col.split_at(col.len() - 1);
             let xj = x[j];
-            let acc: f64 = off.iter().zip(&x[f..j]).map(|(a, b)| a * b).sum();
+            let acc = dot(off, &x[f..j]);
             y[f..j]
                 .iter_mut()
                 .zip(off)
@@ -111,8 +133,8 @@ impl Skyline {
                     let si = self.start[i];
                     let li = &self.values[si + (m - fi)..si + (i - fi)];
                     let gj = &self.values[sj + (m - fj)..sj + (i - fj)];
-                    let dot: f64 = li.iter().zip(gj).map(|(a, b)| a * b).sum();
-                    self.values[sj + (i - fj)] -= dot;
+                    let d = dot(li, gj);
+                    self.values[sj + (i - fj)] -= d;
                 }
             }
             let mut d = self.values[sj + (j - fj)];
@@ -146,8 +168,8 @@ impl Factor {
         for j in 0..l.n {
             let f = l.first[j];
             let col = &l.values[l.start[j]..l.start[j + 1] - 1];
-            let dot: f64 = col.iter().zip(&x[f..j]).map(|(a, b)| a * b).sum();
-            x[j] -= dot;
+            let d = dot(col, &x[f..j]);
+            x[j] -= d;
         }
         for (xj, d) in x.iter_mut().zip(&self.d) {
             *xj /= d;

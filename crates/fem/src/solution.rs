@@ -30,6 +30,8 @@ pub struct MeshSolution {
     pub dofs: usize,
     /// Elements.
     pub elements: usize,
+    /// Lanczos steps taken.
+    pub lanczos_steps: usize,
     /// The lowest frequencies of harmonic `n`, Hz.
     pub harmonic_frequencies_hz: Vec<f64>,
     /// Index of the wineglass mode in `harmonic_frequencies_hz`.
@@ -94,6 +96,7 @@ pub fn solve(
         level,
         dofs: sys.dofs.count,
         elements: msh.elements.len(),
+        lanczos_steps: eig.steps,
         harmonic_frequencies_hz: freqs.clone(),
         wineglass_index: wi,
         frequency_hz: freqs[wi],

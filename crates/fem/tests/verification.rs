@@ -312,3 +312,71 @@ fn default_resonator_frequencies_decrease_on_nested_meshes() {
     let ratio = inx.natural_frequency_hz / s.frequency_hz;
     assert!((1.10..1.14).contains(&ratio), "{ratio}");
 }
+
+#[test]
+fn thin_limit_approaches_the_inextensional_model() {
+    // As R/h grows, f, K and c of the 3-D wineglass mode tend to the inextensional model's.
+    // Measured rates (level 2 meshes): 1 - f_FE/f0 ~ (h/R)^0.6 (the membrane energy of the
+    // rim's bending boundary layer, ~ sqrt(h/R), which the inextensional model leaves out),
+    // K ~ (h/R)^2, c ~ (h/R)^1.7.
+    let ln2 = std::f64::consts::LN_2;
+    let k_exact = (48.0 * ln2 - 32.0) / (60.0 * ln2 - 37.0);
+    let c_exact = (12.0 * ln2 - 5.0) / (2.0 * (60.0 * ln2 - 37.0));
+    // the quadrature route of the shell model's c_n against the closed form (physics brief §6)
+    let c_quad = hrg_fem::analysis::rayleigh_split(2, 0.0);
+    assert!((c_quad - c_exact).abs() < 1e-13, "{c_quad} vs {c_exact}");
+    let mut dev = Vec::new();
+    for rh in [20.0, 40.0, 80.0] {
+        let mut r = Resonator::default();
+        r.thickness = r.radius / rh;
+        let inx = inextensional(&r, &Stem::default()).expect("model");
+        assert!((inx.precession_factor - k_exact).abs() < 1e-12);
+        let s = solve(&shape(&r, &Stem::default()), &material(&r), 2, 2, 3).expect("solution");
+        let d = [
+            1.0 - s.frequency_hz / inx.natural_frequency_hz,
+            1.0 - s.precession_factor / k_exact,
+            1.0 - s.split_coefficient / c_exact,
+        ];
+        println!(
+            "R/h = {rh}: f_FE = {:.3} Hz, f0 = {:.3} Hz; 1 - f/f0 = {:.3e}, 1 - K/K0 = {:.3e}, 1 - c/c0 = {:.3e}, MAC {:.6}",
+            s.frequency_hz, inx.natural_frequency_hz, d[0], d[1], d[2], s.mode_mac
+        );
+        dev.push(d);
+    }
+    let rate = |i: usize| {
+        (
+            (dev[1][i] / dev[2][i]).ln() / 2f64.ln(),
+            (dev[0][i] / dev[1][i]).ln() / 2f64.ln(),
+        )
+    };
+    for (i, lo) in [(0usize, 0.5), (1, 1.8), (2, 1.5)] {
+        let (r12, r01) = rate(i);
+        println!("quantity {i}: observed rates {r01:.2}, {r12:.2}");
+        assert!(dev.iter().all(|d| d[i] > 0.0), "FE below the model");
+        assert!(r01 > lo && r12 > lo, "rate of quantity {i}: {r01}, {r12}");
+    }
+    assert!(dev[2][0] < 0.05 && dev[2][1] < 3e-4 && dev[2][2] < 2e-4);
+}
+
+#[test]
+fn a_clamped_stem_stiffens_the_wineglass_mode() {
+    // The stem (r_s = 3 mm, 5 mm inside and outside the bowl, clamped ends) holds the pole:
+    // the wineglass mode is still identified, still Rayleigh-like, and stiffer than the free cap.
+    let r = Resonator::default();
+    let stem = Stem {
+        radius: 0.003,
+        inner_length: 0.005,
+        outer_length: 0.005,
+        ..Stem::default()
+    };
+    let mat = material(&r);
+    let free = solve(&shape(&r, &Stem::default()), &mat, 2, 2, 3).expect("free");
+    let held = solve(&shape(&r, &stem), &mat, 2, 2, 3).expect("stem");
+    println!(
+        "free cap f = {:.2} Hz, stem f = {:.2} Hz, MAC {:.5}",
+        free.frequency_hz, held.frequency_hz, held.mode_mac
+    );
+    assert!(held.frequency_hz > free.frequency_hz);
+    assert!(held.frequency_hz < 1.03 * free.frequency_hz);
+    assert!(held.mode_mac > 0.999);
+}
