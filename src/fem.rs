@@ -199,13 +199,13 @@ fn text(a: &Analysis, r: &hrg_model::Resonator, st: &Stem) -> String {
         with_error(&a.precession_factor)
     ));
     s.push_str(&format!(
-        "  split coefficient Δf/(f ε) {}  (per unit amplitude of the {}-th density harmonic)\n",
+        "  split coefficient Δf/(f ε) {}  (per unit amplitude of the {}th density harmonic)\n",
         with_error(&a.split_coefficient),
         2 * r.mode
     ));
     s.push_str(&format!(
-        "  modal mass m               {:.6e} kg  (rim meridional amplitude 1)\n",
-        a.modal_mass_kg.value
+        "  modal mass m               {} kg  (rim meridional amplitude 1)\n",
+        with_error(&a.modal_mass_kg)
     ));
     s.push_str(&format!(
         "  relative error estimate    {:.1e} (tolerance {:.0e}{})\n",

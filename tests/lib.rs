@@ -5,6 +5,7 @@
 mod anchors;
 mod cli;
 mod docs;
+mod fem;
 mod readme;
 mod reference;
 mod scaling;
