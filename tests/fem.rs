@@ -122,9 +122,20 @@ fn bad_geometry_exits_2_naming_the_option() {
                 "--stem-inner-length",
                 "0.003",
                 "--inner-fillet-radius",
-                "0.001",
+                "0.01",
             ],
             "--inner-fillet-radius",
+        ),
+        (
+            vec![
+                "--stem-radius",
+                "0.003",
+                "--stem-inner-length",
+                "0.003",
+                "--outer-fillet-radius",
+                "0.001",
+            ],
+            "--outer-fillet-radius",
         ),
         (
             vec![

@@ -16,6 +16,11 @@ fn main() {
         stem.inner_length = args[3].parse().unwrap();
         stem.outer_length = args[4].parse().unwrap();
     }
+    if args.len() > 6 {
+        stem.inner_fillet_radius = args[5].parse().unwrap();
+        stem.outer_fillet_radius = args[6].parse().unwrap();
+    }
+    hrg_fem::analysis::validate(&r, &stem, 1e-5).unwrap();
     let sh = shape(&r, &stem);
     let mat = material(&r);
     for level in [1usize, 2, 3, 4, 6, 8, 11] {

@@ -18,7 +18,7 @@
 
 use crate::geometry::{Block, Curve, Edge, Point, breaks};
 use std::collections::HashMap;
-use std::f64::consts::FRAC_PI_2;
+use std::f64::consts::{FRAC_PI_2, PI};
 
 /// The stem and its fillets (all lengths in m; zero means absent).
 #[derive(Clone, Copy, Debug, PartialEq, Default)]
@@ -29,9 +29,9 @@ pub struct Stem {
     pub inner_length: f64,
     /// Length of the part outside the bowl, `L_out`.
     pub outer_length: f64,
-    /// Fillet radius at the inner corner, `r_fi` (not yet meshed: must be 0).
+    /// Fillet radius at the inner corner, `r_fi`.
     pub inner_fillet_radius: f64,
-    /// Fillet radius at the outer corner, `r_fo` (not yet meshed: must be 0).
+    /// Fillet radius at the outer corner, `r_fo`.
     pub outer_fillet_radius: f64,
 }
 
@@ -177,6 +177,9 @@ pub fn blocks(shape: &Shape, d: &Density) -> Vec<Block> {
             t_breaks: breaks(nt, rim, rim),
             edges: [Edge::Free, Edge::Free, clamp(cut), Edge::Free],
         }];
+    }
+    if st.inner_fillet_radius > 0.0 || st.outer_fillet_radius > 0.0 {
+        return filleted_blocks(shape, d);
     }
     let rs = st.radius;
     let (lin, lout) = (st.inner_length, st.outer_length);
@@ -350,24 +353,307 @@ impl Mesh {
     }
 }
 
-/// Checks that the fillets fit (the fillet meshing is not implemented yet, so any positive
-/// fillet radius is rejected naming its field).
+/// A circular fillet tangent to the stem cylinder `r = r_s` and to a sphere `rho = rho_s` about
+/// the origin.
+///
+/// Inner corner (the fillet circle lies in the bowl, inside the sphere `rho = a`): centre
+/// `C = (r_s + r_f, z_c)` with `|C| = a - r_f`; outer corner (outside the sphere `rho = b`):
+/// `|C| = b + r_f`. The tangent points are `P_c = (r_s, z_c)` on the cylinder and
+/// `P_s = a C / |C|` (resp. `b C / |C|`) on the sphere, at the meridian angle `theta_f` of `C`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Fillet {
+    /// Fillet radius.
+    pub radius: f64,
+    /// Centre.
+    pub centre: Point,
+    /// Tangent point on the cylinder.
+    pub on_stem: Point,
+    /// Tangent point on the sphere.
+    pub on_sphere: Point,
+    /// Meridian angle of the tangent point on the sphere.
+    pub theta: f64,
+    /// `true` for the outer corner.
+    pub outer: bool,
+}
+
+impl Fillet {
+    /// The fillet of radius `rf` at the inner (`outer = false`, sphere `rho = a`) or outer
+    /// (sphere `rho = b`) corner of a stem of radius `rs`; `None` if the circle does not exist.
+    pub fn new(rs: f64, sphere: f64, rf: f64, outer: bool) -> Option<Fillet> {
+        let dist = if outer { sphere + rf } else { sphere - rf };
+        let rc = rs + rf;
+        if !(dist > rc) {
+            return None;
+        }
+        let zc = (dist * dist - rc * rc).sqrt();
+        let theta = rc.atan2(zc);
+        Some(Fillet {
+            radius: rf,
+            centre: [rc, zc],
+            on_stem: [rs, zc],
+            on_sphere: [sphere * theta.sin(), sphere * theta.cos()],
+            theta,
+            outer,
+        })
+    }
+
+    /// The boundary arc from the stem tangent point to the sphere tangent point.
+    pub fn arc(&self) -> Curve {
+        Curve::Arc {
+            c: self.centre,
+            rho: self.radius,
+            theta0: -FRAC_PI_2,
+            theta1: if self.outer {
+                self.theta - PI
+            } else {
+                self.theta
+            },
+        }
+    }
+}
+
+/// The largest meridian angle of a fillet's tangent point on the sphere, rad (the shell must
+/// keep most of its meridian).
+pub const MAX_FILLET_THETA: f64 = PI / 3.0;
+
+/// Checks that the fillets fit: a fillet needs the stem part whose corner it rounds; its
+/// circle must exist (`r_s + r_f < a - r_f` inside, always outside), touch the stem within the
+/// stem's length, and touch the sphere at `theta_f <= 60°`. The error names the field.
 pub fn fillet_limits(
-    _radius: f64,
-    _thickness: f64,
+    radius: f64,
+    thickness: f64,
     stem: &Stem,
 ) -> Result<(), hrg_model::ModelError> {
-    for (field, v) in [
-        ("inner_fillet_radius", stem.inner_fillet_radius),
-        ("outer_fillet_radius", stem.outer_fillet_radius),
+    let a = radius - 0.5 * thickness;
+    let b = radius + 0.5 * thickness;
+    let bad = |field: &str, v: f64, allowed: String| hrg_model::ModelError::Parameter {
+        field: field.into(),
+        value: hrg_model::resonator::show(v),
+        allowed,
+    };
+    for (field, rf, outer, len) in [
+        (
+            "inner_fillet_radius",
+            stem.inner_fillet_radius,
+            false,
+            stem.inner_length,
+        ),
+        (
+            "outer_fillet_radius",
+            stem.outer_fillet_radius,
+            true,
+            stem.outer_length,
+        ),
     ] {
-        if v > 0.0 {
-            return Err(hrg_model::ModelError::Parameter {
-                field: field.into(),
-                value: hrg_model::resonator::show(v),
-                allowed: "0 (fillets are not meshed yet: sharp corners only)".into(),
-            });
+        if rf == 0.0 {
+            continue;
+        }
+        let side = if outer { "outer" } else { "inner" };
+        if len <= 0.0 || stem.radius <= 0.0 {
+            return Err(bad(
+                field,
+                rf,
+                format!(
+                    "0 without a stem part on the {side} side (stem_radius and stem_{side}_length > 0)"
+                ),
+            ));
+        }
+        let sphere = if outer { b } else { a };
+        let ok = Fillet::new(stem.radius, sphere, rf, outer).filter(|f| {
+            let end = if outer { b + len } else { a - len };
+            let on_stem = if outer {
+                f.on_stem[1] <= end
+            } else {
+                f.on_stem[1] >= end
+            };
+            on_stem && f.theta <= MAX_FILLET_THETA
+        });
+        if ok.is_none() {
+            // the largest radius that fits, by bisection on the monotone conditions
+            let fits = |x: f64| {
+                Fillet::new(stem.radius, sphere, x, outer).is_some_and(|f| {
+                    let end = if outer { b + len } else { a - len };
+                    (if outer {
+                        f.on_stem[1] <= end
+                    } else {
+                        f.on_stem[1] >= end
+                    }) && f.theta <= MAX_FILLET_THETA
+                })
+            };
+            let (mut lo, mut hi) = (0.0, rf);
+            for _ in 0..100 {
+                let mid = 0.5 * (lo + hi);
+                if fits(mid) {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            return Err(bad(
+                field,
+                rf,
+                format!(
+                    "0 <= {field} <= {} m (tangent to the stem within its length and to the sphere at most 60° from the pole)",
+                    hrg_model::resonator::show(lo)
+                ),
+            ));
         }
     }
     Ok(())
+}
+
+/// The blocks of a stem with at least one fillet.
+///
+/// Layout (meridian section): the inner stem `I` (rectangle up to the inner tangent point
+/// `z_c`, or up to the inner sphere where that corner is sharp), the core `C` (`r <= r_s`
+/// between `I` and the outer stem `O`), the neck `N` between the core and the shell, and the
+/// shell `S`. The interface of `C` and `N` is a circular arc through the two stem-side points
+/// of `N`, bowed toward the axis, so that no block corner sits where a fillet leaves the
+/// cylinder tangentially (a zero angle); the interface of `N` and `S` is the straight line
+/// between the two sphere-side points. Sharp corners are graded as in [`blocks`].
+fn filleted_blocks(shape: &Shape, d: &Density) -> Vec<Block> {
+    let a = shape.radius - 0.5 * shape.thickness;
+    let b = shape.radius + 0.5 * shape.thickness;
+    let st = shape.stem;
+    let m = d.level.max(1);
+    let nt = m * d.through_thickness;
+    let ns = m * d.meridian;
+    let (g, rim) = (d.grading, d.rim_grading);
+    let clamp = |yes: bool| {
+        if yes && shape.clamped {
+            Edge::Clamped
+        } else {
+            Edge::Free
+        }
+    };
+    let rs = st.radius;
+    let (lin, lout) = (st.inner_length, st.outer_length);
+    let (inner, outer) = (lin > 0.0, lout > 0.0);
+    let fi = if st.inner_fillet_radius > 0.0 {
+        Fillet::new(rs, a, st.inner_fillet_radius, false)
+    } else {
+        None
+    };
+    let fo = if st.outer_fillet_radius > 0.0 {
+        Fillet::new(rs, b, st.outer_fillet_radius, true)
+    } else {
+        None
+    };
+    let ta = (rs / a).asin();
+    let tb = (rs / b).asin();
+    let za = (a * a - rs * rs).sqrt();
+    let zb = (b * b - rs * rs).sqrt();
+    // the sphere-side angle of the neck where a side has no fillet
+    let tx = [fi.map(|f| f.theta), fo.map(|f| f.theta), Some(1.3 * ta)]
+        .into_iter()
+        .flatten()
+        .fold(0.0, f64::max);
+    let th_in = fi.map_or(tx, |f| f.theta);
+    let th_out = fo.map_or(tx, |f| f.theta);
+    // stem-side points of the neck
+    let bl = fi.map_or([rs, za], |f| f.on_stem);
+    let tl = fo.map_or([rs, zb], |f| f.on_stem);
+    let br = [a * th_in.sin(), a * th_in.cos()];
+    let tr = [b * th_out.sin(), b * th_out.cos()];
+    let sharp_in = inner && fi.is_none();
+    let sharp_out = outer && fo.is_none();
+    // the bowed interface: circle through bl and tl with sagitta delta toward the axis
+    let chord = tl[1] - bl[1];
+    let delta = (0.35 * chord).min(0.5 * rs);
+    let rb = (0.25 * chord * chord + delta * delta) / (2.0 * delta);
+    let cb = [rs - delta + rb, 0.5 * (bl[1] + tl[1])];
+    let bow = Curve::Arc {
+        c: cb,
+        rho: rb,
+        theta0: (bl[0] - cb[0]).atan2(bl[1] - cb[1]),
+        theta1: (tl[0] - cb[0]).atan2(tl[1] - cb[1]),
+    };
+    let per_h = |len: f64| m * ((len / shape.thickness).round() as usize).max(1);
+    let neck_t = breaks(
+        nt,
+        if sharp_in { g } else { 1.0 },
+        if sharp_out { g } else { 1.0 },
+    );
+    let shell_t = breaks(nt, rim, rim);
+    // the neck's t-breaks must equal the shell's (shared edge): use the shell's where no sharp
+    // corner needs grading
+    let neck_t = if sharp_in || sharp_out {
+        neck_t
+    } else {
+        shell_t.clone()
+    };
+    let core_s = breaks(per_h(rs), 1.0, if sharp_in || sharp_out { g } else { 1.0 });
+    let c_bottom = if fi.is_some() {
+        line([0.0, bl[1]], bl)
+    } else {
+        arc(a, 0.0, ta)
+    };
+    let c_top = if fo.is_some() {
+        line([0.0, tl[1]], tl)
+    } else {
+        arc(b, 0.0, tb)
+    };
+    let bottom_z = if fi.is_some() { bl[1] } else { a };
+    let top_z = if fo.is_some() { tl[1] } else { b };
+    let neck_len = per_h(th_in.max(th_out) * shape.radius).max(m);
+    let mut out = vec![
+        Block {
+            bottom: arc(a, th_in, FRAC_PI_2),
+            top: arc(b, th_out, FRAC_PI_2),
+            left: line(br, tr),
+            right: line([a, 0.0], [b, 0.0]),
+            s_breaks: breaks(ns, 1.0, rim),
+            t_breaks: neck_t.clone(),
+            edges: [Edge::Free; 4],
+        },
+        Block {
+            bottom: match fi {
+                Some(f) => f.arc(),
+                None => arc(a, ta, th_in),
+            },
+            top: match fo {
+                Some(f) => f.arc(),
+                None => arc(b, tb, th_out),
+            },
+            left: bow,
+            right: line(br, tr),
+            s_breaks: breaks(neck_len, if sharp_in || sharp_out { g } else { 1.0 }, 1.0),
+            t_breaks: neck_t.clone(),
+            edges: [Edge::Free; 4],
+        },
+        Block {
+            bottom: c_bottom,
+            top: c_top,
+            left: line([0.0, bottom_z], [0.0, top_z]),
+            right: bow,
+            s_breaks: core_s.clone(),
+            t_breaks: neck_t,
+            edges: [Edge::Free; 4],
+        },
+    ];
+    if inner {
+        let z0 = a - lin;
+        out.push(Block {
+            bottom: line([0.0, z0], [rs, z0]),
+            top: c_bottom,
+            left: line([0.0, z0], [0.0, bottom_z]),
+            right: line([rs, z0], bl),
+            s_breaks: core_s.clone(),
+            t_breaks: breaks(per_h(bl[1] - z0), 1.0, if sharp_in { g } else { 1.0 }),
+            edges: [clamp(true), Edge::Free, Edge::Free, Edge::Free],
+        });
+    }
+    if outer {
+        let z1 = b + lout;
+        out.push(Block {
+            bottom: c_top,
+            top: line([0.0, z1], [rs, z1]),
+            left: line([0.0, top_z], [0.0, z1]),
+            right: line(tl, [rs, z1]),
+            s_breaks: core_s,
+            t_breaks: breaks(per_h(z1 - tl[1]), if sharp_out { g } else { 1.0 }, 1.0),
+            edges: [Edge::Free, clamp(true), Edge::Free, Edge::Free],
+        });
+    }
+    out
 }

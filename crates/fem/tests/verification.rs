@@ -380,3 +380,82 @@ fn a_clamped_stem_stiffens_the_wineglass_mode() {
     assert!(held.frequency_hz < 1.03 * free.frequency_hz);
     assert!(held.mode_mac > 0.999);
 }
+
+/// `2 pi int r dA` over the mesh, and the sign range of the Jacobian at the Gauss points.
+fn volume(mesh: &Mesh) -> (f64, f64, f64) {
+    let pts = hrg_fem::element::gauss_points(4);
+    let (mut v, mut lo, mut hi) = (0.0, f64::INFINITY, f64::NEG_INFINITY);
+    for el in &mesh.elements {
+        let blk = &mesh.blocks[el.block];
+        for &(xi, eta, w) in &pts {
+            let sp = hrg_fem::element::sample(blk, el, xi, eta);
+            v += 2.0 * PI * w * sp.det * sp.x[0];
+            // signed determinant from the block map
+            let (s, t) = el.parameters(xi, eta);
+            let (_, xs, xt) = blk.map(s, t);
+            let det = xs[0] * xt[1] - xs[1] * xt[0];
+            lo = lo.min(det);
+            hi = hi.max(det);
+        }
+    }
+    (v, lo, hi)
+}
+
+#[test]
+fn the_mesh_geometry_is_exact_and_not_inverted() {
+    // Shell 2 pi (b^3 - a^3) / 3, inner stem pi r^2 (z_a - z_0) + cap(a), outer stem
+    // pi r^2 (z_1 - z_b) - cap(b), cap(rho) = pi k^2 (3 rho - k) / 3 with k = rho - sqrt(rho^2 - r^2):
+    // the blocks reproduce the arcs exactly, so the volumes agree to rounding.
+    let r = Resonator::default();
+    let (a, b) = (0.0145, 0.0155);
+    let stem = Stem {
+        radius: 0.003,
+        inner_length: 0.005,
+        outer_length: 0.004,
+        ..Stem::default()
+    };
+    let cap = |rho: f64| {
+        let k = rho - (rho * rho - stem.radius * stem.radius).sqrt();
+        PI * k * k * (3.0 * rho - k) / 3.0
+    };
+    let za = (a * a - stem.radius * stem.radius).sqrt();
+    let zb = (b * b - stem.radius * stem.radius).sqrt();
+    let rs2 = stem.radius * stem.radius;
+    let exact = 2.0 * PI * (b * b * b - a * a * a) / 3.0
+        + PI * rs2 * (za - (a - stem.inner_length))
+        + cap(a)
+        + PI * rs2 * (b + stem.outer_length - zb)
+        - cap(b);
+    let sh = shape(&r, &stem);
+    let m = hrg_fem::mesh::mesh(&sh, &hrg_fem::mesh::Density::for_shape(&sh, 1));
+    let (v, lo, hi) = volume(&m);
+    println!("stem volume {v:e} vs exact {exact:e}");
+    assert!((v / exact - 1.0).abs() < 1e-12, "{v} vs {exact}");
+    assert!(lo * hi > 0.0, "an inverted element");
+    // fillets add material (Pappus: the fillet's area times 2 pi times its centroid radius is
+    // positive) and never invert an element; bigger fillets add more
+    let mut prev = v;
+    for rf in [0.0005, 0.001, 0.002] {
+        let st = Stem {
+            inner_fillet_radius: rf,
+            outer_fillet_radius: rf,
+            ..stem
+        };
+        hrg_fem::analysis::validate(&r, &st, 1e-5).expect("fits");
+        let sh = shape(&r, &st);
+        let m = hrg_fem::mesh::mesh(&sh, &hrg_fem::mesh::Density::for_shape(&sh, 1));
+        let (vf, lo, hi) = volume(&m);
+        // each fillet region lies between the corner and the fillet circle: its area is at
+        // most the square r_f^2 minus the quarter circle, about 0.2146 r_f^2 (plus the sphere's
+        // bulge); at least a third of that
+        let bound = 2.0 * PI * (stem.radius + rf) * 2.0 * (1.0 - PI / 4.0) * rf * rf;
+        println!(
+            "fillets {rf}: volume added {:e} (square-minus-quarter-circle bound {bound:e})",
+            vf - v
+        );
+        assert!(lo * hi > 0.0, "an inverted element with fillets {rf}");
+        assert!(vf > prev);
+        assert!(vf - v < 1.5 * bound && vf - v > 0.3 * bound);
+        prev = vf;
+    }
+}
