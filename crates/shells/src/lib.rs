@@ -1,1 +1,28 @@
-//! # hrg-shells: shell models beyond the inextensional one (issue 9; under construction).
+//! # hrg-shells: shell models beyond the inextensional one, by Rayleigh-Ritz (issue 9)
+//!
+//! Definition. For a hemispherical shell vibrating in harmonic `n`:
+//! [`energy`] derives, in the exact algebra, the energy functionals of the Kirchhoff-Love
+//! model (membrane + bending, `u, v, w` free, mass on the mid-surface) and of a first-order
+//! shear-deformation model (two free rotations, transverse shear with `k_s = 5/6`, rotary
+//! inertia with its `z/R` terms) from the general strains of `hrg-model`;
+//! [`functional`] reads them as quadratic functionals of the meridian profiles;
+//! [`basis`] gives Legendre bases in a mapped meridian variable that respect the regularity
+//! of a closed pole or a clamped cut and leave the rim free; [`ritz`] assembles the Ritz
+//! matrices by Gauss-Legendre quadrature (with an N-against-2N convergence check), solves the
+//! generalized symmetric eigenproblem with nalgebra and evaluates the frequency, the modal
+//! mass, the precession factor `K` and the split coefficient `c_n` of the Ritz mode.
+//!
+//! Requirements. Every identification of a form is an exact check; the Ritz results carry
+//! their basis size and convergence estimate.
+//!
+//! Reference. Novozhilov, *Thin shell theory*; Kraus, *Thin elastic shells* (1967); Naghdi,
+//! *On the theory of thin elastic shells* (1957); Leissa, *Vibration of shells* (NASA SP-288,
+//! 1973); physics brief `shared/physics.md`.
+
+pub mod basis;
+pub mod energy;
+pub mod fields;
+pub mod functional;
+pub mod ritz;
+
+pub use energy::{EnergyDerivation, Model};

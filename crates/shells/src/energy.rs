@@ -1,0 +1,376 @@
+//! The energy functionals of the Kirchhoff-Love and shear-deformable models for harmonic `n`,
+//! derived in the exact algebra from the general strains (the analogue of paper §3.3-3.5 with
+//! the membrane strains and, for the shear-deformable model, the rotations kept free).
+//!
+//! Definition (both models, sphere `A = R`, `B = R sin θ`, `R₁ = R₂ = R`):
+//! - strains over general fields: the Kirchhoff-Love relations of `hrg_model::strains`; for the
+//!   shear-deformable model the changes of curvature are those of the rotations `x = ψ_θ`,
+//!   `y = ψ_φ`: `κ₁ = (1/A) ∂x/∂α + y/(A B) ∂A/∂β`, `κ₂ = (1/B) ∂y/∂β + x/(A B) ∂B/∂α`,
+//!   `τ = (A/B) ∂(x/A)/∂β + (B/A) ∂(y/B)/∂α`, `χ = τ/2`, and the transverse shear strains are
+//!   `γ₁ = x - β_α = x - u/R + (1/A) ∂w/∂α`, `γ₂ = y - β_β = y - v/R + (1/B) ∂w/∂β`
+//!   (Kirchhoff-Love is the constraint `γ₁ = γ₂ = 0`, i.e. `x = β_α`, `y = β_β`);
+//! - strain energy per unit mid-surface area:
+//!   `C/2 [ε_α² + ε_β² + 2ν ε_α ε_β + (1-ν)/2 γ²] + D/2 [κ₁² + κ₂² + 2ν κ₁ κ₂ + 2(1-ν) χ²]`
+//!   `(+ S/2 (γ₁² + γ₂²))`, `C = E h/(1-ν²)`, `D = E h³/(12(1-ν²))`, `S = k_s G h`,
+//!   `G = E/(2(1+ν))`, `k_s = 5/6` (Reissner's shear correction factor).
+//!   For a sphere this is exact for the first-order field through the thickness: the 3-D
+//!   strains of `(u + z x) e₁ + (v + z y) e₂ + w m` are `(ε + z κ)/(1 + z/R)` and
+//!   `γ_i/(1 + z/R)` (Lamé factors `(1 + z/R) A`, `(1 + z/R) B`), and the volume element
+//!   `(1 + z/R)² A B dz` cancels the `(1 + z/R)` factors exactly, so no `z/R` term survives in
+//!   the strain energy (plane stress `σ_zz = 0`; Kraus 1967 §3.2, Leissa 1973 §1.4);
+//! - kinetic energy in the case frame: `T = ½ ∫ ρ |V|² dV`, `V = ds/dt + Ω z × (r + s)`; for
+//!   Kirchhoff-Love the mass on the mid-surface (`dV = h A B`, `s = u e₁ + v e₂ + w m`), for
+//!   the shear-deformable model through the thickness with `r + s = (R + z) m + s(z)` and
+//!   `dV = (1 + z/R)² A B dz`: rotary inertia and its `z/R` couplings are kept exactly (the
+//!   `z`-polynomial is integrated exactly over `[-h/2, h/2]`);
+//! - the separated form of [`crate::fields`] substituted, the product with `A B` integrated
+//!   exactly over `φ`. Density `ρ(φ) = ρ₀ [1 + ε₀ + a_2n cos 2nφ + b_2n sin 2nφ]` (the only
+//!   harmonics that enter the mass matrix, paper §4.1 / `hrg_model::mass_nonuniformity`).
+//!
+//! Result: `Π = ½ k[P] (p² + q²)` and
+//! `T = ½ m[P] (ṗ² + q̇²) + G[P] Ω (ṗ q - q̇ p) + ...` with quadratic functionals
+//! `k, m, G` of the profiles, and `m_pp - m_qq = 2 J_a[P] a_2n` (the split functional).
+//! Every identification is an exact check (a structure error otherwise).
+
+use crate::fields::{Fields, profile_name};
+use crate::functional::QuadraticForm;
+use hrg_algebra::{Expr, Harmonic, Monomial, Name, Symbol, ThetaFn, Var, q, qi};
+use hrg_model::deformation_energy::{deformation_energy, integrate_thickness, strain_symbols};
+use hrg_model::density;
+use hrg_model::geometry::{Geometry, inv_radius, sphere};
+use hrg_model::kinetic_energy::velocity;
+use hrg_model::mass_nonuniformity::KineticForms;
+use hrg_model::{ModelError, strains};
+
+/// The shell models.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Model {
+    /// The paper's model: Rayleigh's inextensional mode, bending energy only.
+    Inextensional,
+    /// Kirchhoff-Love: membrane and bending energy, `u, v, w` free, mass on the mid-surface.
+    KirchhoffLove,
+    /// First-order shear deformation (Naghdi / Reissner-Mindlin): two free rotations,
+    /// transverse shear with `k_s = 5/6`, rotary inertia with its `z/R` terms.
+    ShearDeformable,
+}
+
+impl Model {
+    /// All models, in the order of fewer constraints.
+    pub const ALL: [Model; 3] = [
+        Model::Inextensional,
+        Model::KirchhoffLove,
+        Model::ShearDeformable,
+    ];
+
+    /// The command-line name (`kirchhoff-love`).
+    pub fn cli_name(self) -> &'static str {
+        match self {
+            Model::Inextensional => "inextensional",
+            Model::KirchhoffLove => "kirchhoff-love",
+            Model::ShearDeformable => "shear-deformable",
+        }
+    }
+
+    /// The JSON key (`kirchhoff_love`).
+    pub fn key(self) -> &'static str {
+        match self {
+            Model::Inextensional => "inextensional",
+            Model::KirchhoffLove => "kirchhoff_love",
+            Model::ShearDeformable => "shear_deformable",
+        }
+    }
+
+    /// A short title.
+    pub fn title(self) -> &'static str {
+        match self {
+            Model::Inextensional => "inextensional (Rayleigh)",
+            Model::KirchhoffLove => "Kirchhoff-Love",
+            Model::ShearDeformable => "shear-deformable",
+        }
+    }
+
+    /// The displacement fields of the model.
+    pub fn field_names(self) -> &'static [&'static str] {
+        match self {
+            Model::Inextensional | Model::KirchhoffLove => &["u", "v", "w"],
+            Model::ShearDeformable => &["u", "v", "w", "x", "y"],
+        }
+    }
+
+    /// The profile names (`U, V, W[, X, Y]`).
+    pub fn profile_names(self) -> Vec<String> {
+        self.field_names().iter().map(|f| profile_name(f)).collect()
+    }
+}
+
+/// `S = k_s G h`, the transverse shear stiffness.
+pub fn shear_stiffness() -> Symbol {
+    Symbol::param("S")
+}
+
+/// Reissner's shear correction factor `k_s = 5/6`.
+pub const SHEAR_CORRECTION: f64 = 5.0 / 6.0;
+
+/// `γ₁, γ₂`, the transverse shear strains.
+pub fn shear_strain_symbols() -> [Symbol; 2] {
+    [
+        Symbol::Param(Name::new("γ₁", "\\gamma_1")),
+        Symbol::Param(Name::new("γ₂", "\\gamma_2")),
+    ]
+}
+
+/// `z`, the distance from the mid-surface.
+pub fn z() -> Symbol {
+    Symbol::param("z")
+}
+
+/// A named strain measure.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Strain {
+    /// Text name, e.g. `κ₁`.
+    pub text: String,
+    /// LaTeX name.
+    pub latex: String,
+    /// The symbol the energy density uses.
+    pub symbol: Symbol,
+    /// Over general fields.
+    pub general: Expr,
+    /// For the separated form of harmonic `n`.
+    pub mode: Expr,
+}
+
+/// Everything the symbolic derivation of one model establishes.
+#[derive(Clone, Debug)]
+pub struct EnergyDerivation {
+    /// The model.
+    pub model: Model,
+    /// Mode number.
+    pub n: u32,
+    /// Profile names, in the order of the Ritz unknowns.
+    pub profiles: Vec<String>,
+    /// The separated form.
+    pub separated: Fields,
+    /// The strain measures.
+    pub strains: Vec<Strain>,
+    /// The strain energy per unit mid-surface area, in the strain symbols.
+    pub density: Expr,
+    /// The kinetic energy density over general fields, per unit mid-surface area (`∫ dz`
+    /// done), uniform density `ρ₀`, split by powers of `Ω`.
+    pub kinetic_general: Expr,
+    /// `Π` integrand (times `A B`, `φ`-integrated) of the separated form.
+    pub potential: Expr,
+    /// `T` integrand (times `A B`, `φ`-integrated) of the separated form, with `ε₀, a_2n, b_2n`.
+    pub kinetic: Expr,
+    /// `k[P]`: `Π = ½ k (p² + q²)`.
+    pub stiffness: QuadraticForm,
+    /// `m[P]`: the uniform modal mass.
+    pub mass: QuadraticForm,
+    /// `G[P]`: `T ⊃ G Ω (ṗ q - q̇ p)`.
+    pub gyroscopic: QuadraticForm,
+    /// `m_c[P]`: `T ⊃ ½ m_c Ω² (p² + q²)`.
+    pub centrifugal: QuadraticForm,
+    /// `J_a[P]`: `m_pp = m + J_a a_2n + ...` (so `c_n = J_a / m`).
+    pub split: QuadraticForm,
+    /// `J_c[P]`: the `a_2n` part of the centrifugal `m_pp`.
+    pub centrifugal_split: QuadraticForm,
+}
+
+fn th(f: ThetaFn) -> Expr {
+    Expr::theta(f)
+}
+
+/// Changes of curvature and twist of the rotations `x, y` (module documentation).
+pub fn rotation_curvatures(g: &Geometry, x: &Expr, y: &Expr) -> [Expr; 3] {
+    let inv_a = inv_radius();
+    let inv_b = &inv_a * &th(ThetaFn::csc());
+    let (a, b) = (&g.lame_a, &g.lame_b);
+    let da_db = a.derivative(Var::Phi);
+    let db_da = b.derivative(Var::Theta);
+    let inv_ab = &inv_a * &inv_b;
+    let k1 = &(&inv_a * &x.derivative(Var::Theta)) + &(&(y * &inv_ab) * &da_db);
+    let k2 = &(&inv_b * &y.derivative(Var::Phi)) + &(&(x * &inv_ab) * &db_da);
+    let tau = &(&(a * &inv_b) * &(x * &inv_a).derivative(Var::Phi))
+        + &(&(b * &inv_a) * &(y * &inv_b).derivative(Var::Theta));
+    [k1, k2, tau]
+}
+
+/// The general strains of a model (over the jets of general fields).
+fn general_strains(model: Model, g: &Geometry) -> Vec<(String, String, Symbol, Expr)> {
+    let kl = strains::kirchhoff_love(g);
+    let syms = strain_symbols();
+    let mut out = vec![
+        ("ε_α", "\\varepsilon_\\alpha", kl.eps_alpha.clone()),
+        ("ε_β", "\\varepsilon_\\beta", kl.eps_beta.clone()),
+        ("γ_αβ", "\\gamma_{\\alpha\\beta}", kl.gamma.clone()),
+    ];
+    match model {
+        Model::Inextensional | Model::KirchhoffLove => {
+            out.push(("κ₁", "\\kappa_1", kl.kappa1.clone()));
+            out.push(("κ₂", "\\kappa_2", kl.kappa2.clone()));
+            out.push(("χ", "\\chi", kl.chi.clone()));
+        }
+        Model::ShearDeformable => {
+            let x = Expr::sym(Symbol::field("x"));
+            let y = Expr::sym(Symbol::field("y"));
+            let [k1, k2, tau] = rotation_curvatures(g, &x, &y);
+            out.push(("κ₁", "\\kappa_1", k1));
+            out.push(("κ₂", "\\kappa_2", k2));
+            out.push(("χ", "\\chi", tau.scale(&q(1, 2))));
+            out.push(("γ₁", "\\gamma_1", &x - &kl.beta_alpha));
+            out.push(("γ₂", "\\gamma_2", &y - &kl.beta_beta));
+        }
+    }
+    let mut all_syms: Vec<Symbol> = syms.to_vec();
+    all_syms.extend(shear_strain_symbols());
+    out.into_iter()
+        .zip(all_syms)
+        .map(|((t, l, e), s)| (t.to_string(), l.to_string(), s, e))
+        .collect()
+}
+
+/// The strain energy per unit area in the strain symbols.
+fn strain_energy_density(model: Model) -> Expr {
+    let de = deformation_energy();
+    let mut e = &de.membrane_in_c + &de.bending_in_d;
+    if model == Model::ShearDeformable {
+        let [g1, g2] = shear_strain_symbols().map(Expr::sym);
+        let s = Expr::sym(shear_stiffness());
+        e = &e + &(&s * &(&(&g1 * &g1) + &(&g2 * &g2))).scale(&q(1, 2));
+    }
+    e
+}
+
+/// `ρ₀ [1 + ε₀ + a_2n cos 2nφ + b_2n sin 2nφ]`.
+pub fn split_density(n: u32) -> Expr {
+    let inner = &(&(&Expr::int(1) + &Expr::sym(density::eps0()))
+        + &(&Expr::sym(density::a(2 * n)) * &Expr::harmonic(Harmonic::Cos(2 * n))))
+        + &(&Expr::sym(density::b(2 * n)) * &Expr::harmonic(Harmonic::Sin(2 * n)));
+    &Expr::sym(density::rho0()) * &inner
+}
+
+/// The kinetic energy per unit mid-surface area over the given general fields.
+fn kinetic_density(model: Model, g: &Geometry, rho: &Expr) -> Expr {
+    let general = Fields::general(model.field_names());
+    match model {
+        Model::Inextensional | Model::KirchhoffLove => {
+            let v = velocity(g, &general.displacement(), rho);
+            v.density_parts.iter().cloned().sum()
+        }
+        Model::ShearDeformable => {
+            let zz = Expr::sym(z());
+            let f = |n: &str| general.get(n).cloned().unwrap_or_default();
+            let d = hrg_model::strains::Displacement {
+                u: &f("u") + &(&zz * &f("x")),
+                v: &f("v") + &(&zz * &f("y")),
+                // r + s = R m + s(z) + z m: the point at height z sits at (R + z) m.
+                w: &f("w") + &zz,
+            };
+            let v = velocity(g, &d, rho);
+            let per_volume: Expr = v.density_parts.iter().cloned().sum();
+            let per_volume =
+                per_volume.times_monomial(&Monomial::power(Symbol::param("h"), -1));
+            let metric = &Expr::int(1) + &(&zz * &inv_radius());
+            integrate_thickness(&(&per_volume * &(&metric * &metric)))
+        }
+    }
+}
+
+fn coeff(e: &Expr, key: &Monomial) -> Expr {
+    e.coefficient(key, |s| matches!(s, Symbol::Coord { .. } | Symbol::Rate { .. }))
+}
+
+fn uniform(e: &Expr) -> Result<Expr, ModelError> {
+    Ok(e.substitute(&|s| density::is_harmonic_symbol(s).then(Expr::zero))?)
+}
+
+/// Derives the functionals of a model for harmonic `n` (the inextensional model has no
+/// functional of its own here: it is `hrg_model::derive`).
+pub fn derive(model: Model, n: u32) -> Result<EnergyDerivation, ModelError> {
+    if model == Model::Inextensional {
+        return Err(ModelError::Structure(
+            "the inextensional model is derived by hrg_model::derive".into(),
+        ));
+    }
+    let g = sphere();
+    let profiles = model.profile_names();
+    let separated = Fields::separated(model.field_names(), n);
+    let mut strain_list = Vec::new();
+    for (text, latex, symbol, general) in general_strains(model, &g) {
+        let mode = separated.substitute_into(&general)?;
+        strain_list.push(Strain {
+            text,
+            latex,
+            symbol,
+            general,
+            mode,
+        });
+    }
+    let density = strain_energy_density(model);
+    let area = &g.lame_a * &g.lame_b;
+    let pi_density = density.substitute(&|s| {
+        strain_list
+            .iter()
+            .find(|x| x.symbol == *s)
+            .map(|x| x.mode.clone())
+    })?;
+    let potential = (&pi_density * &area).integrate_phi();
+    let p = Symbol::coord("p");
+    let qq = Symbol::coord("q");
+    let p2 = Monomial::power(p.clone(), 2);
+    let q2 = Monomial::power(qq.clone(), 2);
+    let pq = Monomial::from_pairs([(p.clone(), 1), (qq.clone(), 1)]);
+    let kp = coeff(&potential, &p2);
+    if kp != coeff(&potential, &q2) || !coeff(&potential, &pq).is_zero() {
+        return Err(ModelError::Structure(
+            "the strain energy is not of the form k (p² + q²)/2".into(),
+        ));
+    }
+    let rebuilt = &kp * &(&Expr::sym(p.clone()).pow(2) + &Expr::sym(qq.clone()).pow(2));
+    if rebuilt != potential {
+        return Err(ModelError::Structure(
+            "the strain energy has terms other than p² and q²".into(),
+        ));
+    }
+    let stiffness = QuadraticForm::new(kp.scale(&qi(2)), &profiles)?;
+
+    let kinetic_general = kinetic_density(model, &g, &Expr::sym(density::rho0()));
+    let t_general = kinetic_density(model, &g, &split_density(n));
+    let kinetic = (&separated.substitute_into(&t_general)? * &area).integrate_phi();
+    let forms = KineticForms::from_kinetic(&kinetic)?;
+    let a2n = Monomial::power(density::a(2 * n), 1);
+    let harmonic_part = |e: &Expr| e.coefficient(&a2n, density::is_harmonic_symbol);
+    let m_pp = uniform(&forms.mass[0][0])?;
+    let m_qq = uniform(&forms.mass[1][1])?;
+    let g_pq = uniform(&forms.gyroscopic[0][1])?;
+    let g_qp = uniform(&forms.gyroscopic[1][0])?;
+    let c_pp = uniform(&forms.centrifugal[0][0])?;
+    let j_pp = harmonic_part(&forms.mass[0][0]);
+    let jc_pp = harmonic_part(&forms.centrifugal[0][0]);
+    if m_pp != m_qq
+        || g_pq != -&g_qp
+        || c_pp != uniform(&forms.centrifugal[1][1])?
+        || j_pp != -harmonic_part(&forms.mass[1][1])
+        || !uniform(&forms.mass[0][1])?.is_zero()
+    {
+        return Err(ModelError::Structure(
+            "T is not of the form ½ m (ṗ² + q̇²) + G Ω (ṗ q - q̇ p) + ½ m_c Ω² (p² + q²) with a 2n-th harmonic part ± J_a a_2n".into(),
+        ));
+    }
+    Ok(EnergyDerivation {
+        model,
+        n,
+        stiffness,
+        mass: QuadraticForm::new(m_pp, &profiles)?,
+        gyroscopic: QuadraticForm::new(g_pq, &profiles)?,
+        centrifugal: QuadraticForm::new(c_pp, &profiles)?,
+        split: QuadraticForm::new(j_pp, &profiles)?,
+        centrifugal_split: QuadraticForm::new(jc_pp, &profiles)?,
+        profiles,
+        separated,
+        strains: strain_list,
+        density,
+        kinetic_general,
+        potential,
+        kinetic,
+    })
+}
