@@ -25,6 +25,40 @@ pub struct FormTerm {
     pub a: Jet,
     /// Second jet (equal to `a` for a square).
     pub b: Jet,
+    /// The coefficient for numerical evaluation.
+    pub numeric: NumericThetaFn,
+}
+
+/// A theta-function `N(t)/(t^a (1+t²)^b)` with its numerator coefficients rounded to `f64`
+/// once, for fast evaluation at many nodes (the exact form stays in [`FormTerm`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct NumericThetaFn {
+    coefficients: Vec<f64>,
+    a: i32,
+    b: i32,
+}
+
+impl NumericThetaFn {
+    /// Rounds the numerator of `f` to `f64`.
+    pub fn new(f: &ThetaFn) -> Self {
+        NumericThetaFn {
+            coefficients: f
+                .numerator()
+                .coeffs()
+                .iter()
+                .map(hrg_algebra::rational::to_f64)
+                .collect(),
+            a: f.t_denominator() as i32,
+            b: f.one_plus_t2_denominator() as i32,
+        }
+    }
+
+    /// The value at `t = tan(θ/2)` (Horner's scheme).
+    #[inline]
+    pub fn eval_t(&self, t: f64) -> f64 {
+        let num = self.coefficients.iter().rev().fold(0.0, |acc, c| acc * t + c);
+        num / (t.powi(self.a) * (1.0 + t * t).powi(self.b))
+    }
 }
 
 /// A quadratic functional of the profiles: its exact expression (an integrand in `θ`) and its
@@ -81,6 +115,7 @@ impl QuadraticForm {
             max_derivative = max_derivative.max(jets[0].1).max(jets[1].1);
             terms.push(FormTerm {
                 params,
+                numeric: NumericThetaFn::new(c),
                 coefficient: c.clone(),
                 a: jets[0],
                 b: jets[1],

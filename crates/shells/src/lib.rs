@@ -23,6 +23,8 @@ pub mod basis;
 pub mod energy;
 pub mod fields;
 pub mod functional;
+pub mod models;
 pub mod ritz;
 
 pub use energy::{EnergyDerivation, Model};
+pub use models::{ModelResult, ShellModel, evaluate};

@@ -5,7 +5,7 @@
 //! [`crate::energy`] is `F = ½ xᵀ H_F x` ([`crate::functional`]). Stationarity of
 //! `½ ω² m[x] - ½ k[x]` gives `H_k x = ω² H_m x`; the lowest eigenpair is the flexural mode of
 //! harmonic `n`. The matrices are integrated by the `N`-node Gauss-Legendre rule of
-//! `hrg-quadrature` on `[θ0, π/2]`, `N = 2 (basis size) + 16`, compared with the `2N`-node
+//! `hrg-quadrature` on `[θ0, π/2]`, `N = (basis size) + 16`, compared with the `2N`-node
 //! rule and `N` doubled until the two agree to `1e-11` (relative, max-norm) — the
 //! N-against-2N check of `hrg_quadrature::integrate`, applied to the matrices. The eigenproblem
 //! is solved by a Cholesky factor of the (Jacobi-scaled) stiffness, `L⁻¹ H_m L⁻ᵀ y = ω⁻² y`
@@ -19,8 +19,8 @@
 
 use crate::basis::{Basis, Edge};
 use crate::energy::{EnergyDerivation, SHEAR_CORRECTION, shear_stiffness};
-use crate::functional::{Jet, QuadraticForm};
-use hrg_algebra::{Symbol, ThetaFn};
+use crate::functional::{Jet, NumericThetaFn, QuadraticForm};
+use hrg_algebra::Symbol;
 use hrg_model::deformation_energy::{bending_stiffness, membrane_stiffness};
 use hrg_model::{ModelError, Resonator, density};
 use hrg_quadrature::GaussLegendre;
@@ -75,7 +75,7 @@ pub fn parameter(r: &Resonator, s: &Symbol) -> Option<f64> {
 /// the positions of its two jets in the per-node coefficient matrix.
 #[derive(Clone, Debug)]
 struct Prepared {
-    terms: Vec<(f64, ThetaFn, Jet, Jet)>,
+    terms: Vec<(f64, NumericThetaFn, Jet, Jet)>,
     /// Derivative orders used (jets `0 ..= order` of each profile).
     order: usize,
 }
@@ -87,7 +87,7 @@ fn prepare(f: &QuadraticForm, values: &[f64]) -> Prepared {
             .iter()
             .zip(values)
             .filter(|(_, v)| **v != 0.0)
-            .map(|(t, v)| (*v, t.coefficient.clone(), t.a, t.b))
+            .map(|(t, v)| (*v, t.numeric.clone(), t.a, t.b))
             .collect(),
         order: f.max_derivative as usize,
     }
@@ -118,43 +118,58 @@ fn assemble(
     let dim: usize = sizes.iter().sum();
     let mut out = vec![DMatrix::<f64>::zeros(dim, dim); prepared.len()];
     let rule = GaussLegendre::new().rule(nodes)?;
-    let mut buf = Vec::new();
-    // Φ_aᵀ (3 × N) per profile.
-    let mut phi_t: Vec<DMatrix<f64>> = sizes.iter().map(|&n| DMatrix::zeros(3, n)).collect();
-    let mut c = DMatrix::<f64>::zeros(3 * profiles, 3 * profiles);
+    let mut jets: Vec<Vec<[f64; 3]>> = vec![Vec::new(); profiles];
+    let mut c = vec![[[0.0f64; 3]; 3]; profiles * profiles];
+    let mut z: Vec<[f64; 3]> = Vec::new();
     for &(xi, w) in rule {
         let (theta, dtheta) = basis.theta_of(xi);
         let weight = w * dtheta;
-        for (p, pt) in phi_t.iter_mut().enumerate() {
-            basis.eval(p, theta, &mut buf);
-            for (k, v) in buf.iter().enumerate() {
-                for d in 0..3 {
-                    pt[(d, k)] = v[d];
-                }
-            }
+        let t = (0.5 * theta).tan();
+        for (p, j) in jets.iter_mut().enumerate() {
+            basis.eval(p, theta, j);
         }
         for (fi, f) in prepared.iter().enumerate() {
-            c.fill(0.0);
+            for blk in c.iter_mut() {
+                *blk = [[0.0; 3]; 3];
+            }
             for (v, coef, a, b) in &f.terms {
-                let x = v * coef.eval(theta) * weight;
-                let (ia, ib) = (3 * a.0 + a.1 as usize, 3 * b.0 + b.1 as usize);
-                c[(ia, ib)] += x;
-                c[(ib, ia)] += x;
+                let x = v * coef.eval_t(t) * weight;
+                let (ia, da, ib, db) = (a.0, a.1 as usize, b.0, b.1 as usize);
+                // C_{αβ} and C_{βα}, stored in the block of the ordered profile pair
+                if ia <= ib {
+                    c[ia * profiles + ib][da][db] += x;
+                }
+                if ib <= ia {
+                    c[ib * profiles + ia][db][da] += x;
+                }
             }
             let o = f.order + 1;
-            let h = &mut out[fi];
+            let h = out[fi].as_mut_slice();
             for a in 0..profiles {
                 for b in a..profiles {
-                    let cab = c.view((3 * a, 3 * b), (o, o));
-                    if cab.iter().all(|x| *x == 0.0) {
+                    let cab = &c[a * profiles + b];
+                    if cab.iter().all(|row| row.iter().all(|x| *x == 0.0)) {
                         continue;
                     }
-                    let pa = phi_t[a].rows(0, o);
-                    let pb = phi_t[b].rows(0, o);
-                    // Z = Φ_a C_ab (N_a × o), then H_ab += Z Φ_bᵀ
-                    let z = pa.transpose() * cab;
-                    let mut blk = h.view_mut((offsets[a], offsets[b]), (sizes[a], sizes[b]));
-                    blk.gemm(1.0, &z, &pb, 1.0);
+                    // z_r = Φ_a[r] C_ab, then H_ab[r][s] += z_r · Φ_b[s]
+                    z.clear();
+                    z.extend(jets[a].iter().map(|pa| {
+                        let mut zr = [0.0; 3];
+                        for (j, zj) in zr.iter_mut().enumerate().take(o) {
+                            *zj = (0..o).map(|i| pa[i] * cab[i][j]).sum();
+                        }
+                        zr
+                    }));
+                    for (s, pb) in jets[b].iter().enumerate() {
+                        let col = &mut h[(offsets[b] + s) * dim + offsets[a]..][..sizes[a]];
+                        for (hr, zr) in col.iter_mut().zip(&z) {
+                            let mut acc = 0.0;
+                            for j in 0..o {
+                                acc += zr[j] * pb[j];
+                            }
+                            *hr += acc;
+                        }
+                    }
                 }
             }
         }
@@ -220,12 +235,13 @@ impl Mode<'_> {
         let values = f.parameter_values(env)?;
         let integrand = |s: f64| {
             let (theta, dtheta) = self.basis.theta_of(s);
+            let tt = (0.5 * theta).tan();
             let p = self.profile_at(theta);
             f.terms
                 .iter()
                 .zip(&values)
                 .map(|(t, v)| {
-                    v * t.coefficient.eval(theta) * p[t.a.0][t.a.1 as usize] * p[t.b.0][t.b.1 as usize]
+                    v * t.numeric.eval_t(tt) * p[t.a.0][t.a.1 as usize] * p[t.b.0][t.b.1 as usize]
                 })
                 .sum::<f64>()
                 * dtheta
@@ -258,12 +274,13 @@ impl Mode<'_> {
         rule.iter()
             .map(|&(s, w)| {
                 let (theta, dtheta) = self.basis.theta_of(s);
+                let tt = (0.5 * theta).tan();
                 let p = self.profile_at(theta);
                 f.terms
                     .iter()
                     .zip(values)
                     .map(|(t, v)| {
-                        (v * t.coefficient.eval(theta) * p[t.a.0][t.a.1 as usize] * p[t.b.0][t.b.1 as usize]).abs()
+                        (v * t.numeric.eval_t(tt) * p[t.a.0][t.a.1 as usize] * p[t.b.0][t.b.1 as usize]).abs()
                     })
                     .sum::<f64>()
                     * dtheta
@@ -399,7 +416,7 @@ pub fn solve(
         .collect::<Result<_, ModelError>>()?;
     let np = d.profiles.len();
     let largest = (0..np).map(|p| basis.len(p)).max().unwrap_or(0);
-    let mut nodes = 2 * largest + 16;
+    let mut nodes = largest + 16;
     let mut coarse = assemble(&prepared, basis, np, nodes)?;
     let (mats, quadrature_error) = loop {
         if 2 * nodes > MAX_NODES {
@@ -485,6 +502,25 @@ pub fn solve(
         basis: basis.clone(),
         profiles: np,
     })
+}
+
+/// The assembled stiffness and mass matrices `(H_k, H_m)` of a derivation in a basis (for
+/// checks against other eigen-solvers).
+pub fn matrices(
+    d: &EnergyDerivation,
+    r: &Resonator,
+    basis: &Basis,
+) -> Result<(DMatrix<f64>, DMatrix<f64>), ModelError> {
+    let env = |s: &Symbol| parameter(r, s);
+    let prepared: Vec<Prepared> = [&d.stiffness, &d.mass]
+        .iter()
+        .map(|f| Ok(prepare(f, &f.parameter_values(&env)?)))
+        .collect::<Result<_, ModelError>>()?;
+    let largest = (0..d.profiles.len()).map(|p| basis.len(p)).max().unwrap_or(0);
+    let mut m = assemble(&prepared, basis, d.profiles.len(), 4 * largest + 64)?;
+    let hm = m.pop().unwrap_or_default();
+    let hk = m.pop().unwrap_or_default();
+    Ok((hk, hm))
 }
 
 /// The default Legendre basis of a model for a resonator (`size` functions per profile).

@@ -1,0 +1,191 @@
+//! The three models side by side: one result type, the default Ritz sizes with their
+//! convergence estimate, and the split model (mass-matrix forms) of each model.
+
+use crate::energy::{self, EnergyDerivation, Model};
+use crate::ritz::{self, RitzSolution};
+use hrg_model::frequency_split::SplitModel;
+use hrg_model::{Coefficients, ImperfectDerivation, IdealDerivation, ModelError, Resonator};
+use serde::Serialize;
+use std::f64::consts::PI;
+
+/// The default basis size (functions per profile) of a model: the frequency changes by less
+/// than `1e-9` (relative) from `size - 4` to `size` for the default resonator and for
+/// `10 <= R/h <= 60`, `n = 2, 3`, closed pole and clamped cuts (the convergence test and the
+/// model-error table check it; the result reports its own estimate).
+pub fn default_basis_size(model: Model) -> usize {
+    match model {
+        Model::Inextensional => 1,
+        Model::KirchhoffLove => 20,
+        Model::ShearDeformable => 32,
+    }
+}
+
+/// The relative basis-convergence of `f₀` that [`ShellModel::result`] aims at.
+pub const CONVERGENCE_TARGET: f64 = 1e-9;
+
+/// The largest basis size [`ShellModel::result`] tries.
+pub const MAX_BASIS_SIZE: usize = 64;
+
+/// The numbers of one model for one resonator.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ModelResult {
+    /// The model (CLI name).
+    #[serde(skip)]
+    pub model: Model,
+    /// `f₀`, Hz.
+    pub natural_frequency_hz: f64,
+    /// `K`.
+    pub precession_factor: f64,
+    /// `c_n`: `Δf/f₀` per unit `ε_2n` (first order).
+    pub split_coefficient: f64,
+    /// `m`, kg (`U(π/2) = 1`).
+    pub modal_mass_kg: f64,
+    /// `k`, N/m.
+    pub modal_stiffness_n_per_m: f64,
+    /// Ritz functions per profile (1 for the inextensional model: Rayleigh's function).
+    pub basis_size: usize,
+    /// `|f(size) - f(size - 4)| / f(size)`, the basis-convergence estimate (0 for the
+    /// inextensional model, whose mode is exact within its hypothesis).
+    pub basis_convergence: f64,
+    /// `[I_m, J, I_g, I_c, J_c]` in the paper's normalisation (`m = π ρ h R² I_m`).
+    #[serde(skip)]
+    pub integrals: [f64; 5],
+}
+
+/// A derived model, reusable for many resonators of the same `n` (and edge kind).
+#[derive(Clone, Debug)]
+pub struct ShellModel {
+    /// The symbolic derivation.
+    pub derivation: EnergyDerivation,
+}
+
+impl ShellModel {
+    /// Derives the functionals of `model` (Kirchhoff-Love or shear-deformable) for mode `n`.
+    pub fn new(model: Model, n: u32) -> Result<Self, ModelError> {
+        Ok(ShellModel {
+            derivation: energy::derive(model, n)?,
+        })
+    }
+
+    /// The Ritz solution with `size` functions per profile.
+    pub fn solve(&self, r: &Resonator, size: usize) -> Result<RitzSolution, ModelError> {
+        r.validate()?;
+        if self.derivation.n != r.mode {
+            return Err(ModelError::Structure(format!(
+                "the model was derived for n = {}, the resonator has n = {}",
+                self.derivation.n, r.mode
+            )));
+        }
+        let basis = ritz::default_basis(&self.derivation, r, size);
+        ritz::solve(&self.derivation, r, &basis)
+    }
+
+    /// The result with the default size, grown by 8 (up to [`MAX_BASIS_SIZE`]) until the
+    /// convergence estimate `|f(size) - f(size - 4)| / f(size)` is below [`CONVERGENCE_TARGET`]
+    /// (very thin shells need more functions for their rim layer).
+    pub fn result(&self, r: &Resonator) -> Result<ModelResult, ModelError> {
+        let mut size = default_basis_size(self.derivation.model);
+        loop {
+            let s = self.solve(r, size)?;
+            let coarse = self.solve(r, size - 4)?;
+            let out = from_ritz(self.derivation.model, r, &s, &coarse);
+            if out.basis_convergence <= CONVERGENCE_TARGET || size + 8 > MAX_BASIS_SIZE {
+                return Ok(out);
+            }
+            size += 8;
+        }
+    }
+}
+
+fn from_ritz(model: Model, r: &Resonator, s: &RitzSolution, coarse: &RitzSolution) -> ModelResult {
+    ModelResult {
+        model,
+        natural_frequency_hz: s.natural_frequency_hz,
+        precession_factor: s.precession_factor,
+        split_coefficient: s.split_coefficient,
+        modal_mass_kg: s.modal_mass_kg,
+        modal_stiffness_n_per_m: s.modal_stiffness_n_per_m,
+        basis_size: s.basis_size,
+        basis_convergence: ((s.natural_frequency_hz - coarse.natural_frequency_hz)
+            / s.natural_frequency_hz)
+            .abs(),
+        integrals: s.integrals(r),
+    }
+}
+
+/// The inextensional (paper's) result, from `hrg_model`.
+pub fn inextensional(
+    r: &Resonator,
+    ideal: &IdealDerivation,
+    imperfect: &ImperfectDerivation,
+) -> ModelResult {
+    let c = ideal.coefficients();
+    let res = c.evaluate(r);
+    let i = &imperfect.integrals;
+    ModelResult {
+        model: Model::Inextensional,
+        natural_frequency_hz: res.natural_frequency_hz,
+        precession_factor: res.precession_factor,
+        split_coefficient: i.first_order_value,
+        modal_mass_kg: res.modal_mass_kg,
+        modal_stiffness_n_per_m: res.modal_stiffness_n_per_m,
+        basis_size: 1,
+        basis_convergence: 0.0,
+        integrals: [
+            i.i_m.value(),
+            i.j.value(),
+            i.i_g.value(),
+            i.i_c.value(),
+            i.j_c.value(),
+        ],
+    }
+}
+
+/// The result of any model for a resonator (derives what it needs).
+pub fn evaluate(model: Model, r: &Resonator) -> Result<ModelResult, ModelError> {
+    r.validate()?;
+    match model {
+        Model::Inextensional => {
+            let ideal = hrg_model::derive(r.mode, r.pole_angle_deg)?;
+            let imperfect = hrg_model::derive_imperfect(r.mode, r.pole_angle_deg)?;
+            Ok(inextensional(r, &ideal, &imperfect))
+        }
+        _ => ShellModel::new(model, r.mode)?.result(r),
+    }
+}
+
+/// The split model of `hrg_model` (fast evaluator of the mass-matrix forms) with the
+/// integrals, stiffness and modal mass of a model's result: `I_m, J, I_g, I_c, J_c` of the
+/// model's mode, and an equivalent `I_k = k R² / (π D (1 - ν))` that reproduces the model's
+/// `k` for this resonator (the Ritz stiffness is not of the inextensional form
+/// `π D (1-ν) I_k / R²` in general: it holds for this resonator only). Point masses use the
+/// Rayleigh mode's forms, so they are accepted for the inextensional model only.
+pub fn split_model(
+    result: &ModelResult,
+    r: &Resonator,
+    ideal: &IdealDerivation,
+    imperfect: &ImperfectDerivation,
+) -> SplitModel {
+    let mut m = imperfect.split_model(ideal);
+    if result.model == Model::Inextensional {
+        return m;
+    }
+    let [i_m, j, i_g, i_c, j_c] = result.integrals;
+    let nu = r.poisson_ratio;
+    let d_one_minus_nu = r.youngs_modulus * r.thickness.powi(3) / (12.0 * (1.0 + nu));
+    let i_k = result.modal_stiffness_n_per_m * r.radius * r.radius / (PI * d_one_minus_nu);
+    m.i_m = i_m;
+    m.j = j;
+    m.i_g = i_g;
+    m.i_c = i_c;
+    m.j_c = j_c;
+    m.c_n = j / (2.0 * i_m);
+    m.ideal = Coefficients {
+        n: r.mode,
+        i_m,
+        i_g,
+        i_c,
+        i_k,
+    };
+    m
+}
