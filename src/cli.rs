@@ -1,5 +1,6 @@
 //! Argument parsing and the commands.
 
+use crate::models::ModelArg;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use hrg_derivations::section4::Imperfections;
 use hrg_derivations::{Format, render};
@@ -42,6 +43,9 @@ pub enum Command {
         /// Output format.
         #[arg(long, value_enum, default_value_t = FormatArg::Text)]
         format: FormatArg,
+        /// Shell model whose steps to show (default: the paper's inextensional model).
+        #[arg(long, value_enum)]
+        model: Option<ModelArg>,
     },
     /// The frequency split of a resonator with mass non-uniformity and point masses.
     Split {
@@ -54,6 +58,9 @@ pub enum Command {
         /// Print one JSON object.
         #[arg(long)]
         json: bool,
+        /// Shell model whose mass-matrix forms, K and stiffness to use (default inextensional).
+        #[arg(long, value_enum)]
+        model: Option<ModelArg>,
     },
     /// Regenerates the documentation (Markdown, SVG figures with CSV, offline HTML) from the steps.
     Docs {
@@ -90,6 +97,9 @@ pub enum Command {
         /// Print one JSON object instead of the histogram.
         #[arg(long)]
         json: bool,
+        /// Shell model whose split coefficient to use (default inextensional).
+        #[arg(long, value_enum)]
+        model: Option<ModelArg>,
     },
     /// The ideal resonator's results: f₀, K and the coefficients.
     Frequency {
@@ -99,6 +109,9 @@ pub enum Command {
         /// Print one JSON object.
         #[arg(long)]
         json: bool,
+        /// Shell model: inextensional (default, the paper's), kirchhoff-love, shear-deformable, or all side by side.
+        #[arg(long, value_enum)]
+        model: Option<ModelArg>,
     },
 }
 
@@ -353,22 +366,26 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
             &cli.resonator,
             &ImperfectionArgs::default(),
             FormatArg::Text,
+            None,
         ),
         Some(Command::Derive {
             resonator,
             imperfections,
             format,
+            model,
         }) => {
             let merged = merge(&cli.resonator, resonator);
-            derive(&merged, imperfections, *format)
+            derive(&merged, imperfections, *format, *model)
         }
         Some(Command::Split {
             resonator,
             imperfections,
             json,
+            model,
         }) => {
             let merged = merge(&cli.resonator, resonator);
-            crate::split::split(&merged.resolve()?, imperfections, *json)
+            let m = model.map_or(Ok(hrg_shells::Model::Inextensional), |m| m.single("split"))?;
+            crate::split::split(&merged.resolve()?, imperfections, *json, m)
         }
         Some(Command::Docs { out }) => {
             if cli.resonator.is_set() {
@@ -400,9 +417,13 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
             threads,
             csv,
             json,
+            model,
         }) => {
             let merged = merge(&cli.resonator, resonator);
             let r = merged.resolve()?;
+            let m = model.map_or(Ok(hrg_shells::Model::Inextensional), |m| {
+                m.single("montecarlo")
+            })?;
             let cfg = hrg_model::montecarlo::Config {
                 samples: *samples,
                 max_amplitude: *max_amplitude,
@@ -411,11 +432,15 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
                 bins: *bins,
                 threads: *threads,
             };
-            crate::split::montecarlo(&r, &cfg, csv.as_deref(), *json)
+            crate::split::montecarlo(&r, &cfg, csv.as_deref(), *json, m)
         }
-        Some(Command::Frequency { resonator, json }) => {
+        Some(Command::Frequency {
+            resonator,
+            json,
+            model,
+        }) => {
             let merged = merge(&cli.resonator, resonator);
-            frequency(&merged, *json)
+            frequency(&merged, *json, *model)
         }
     }
 }
@@ -438,9 +463,31 @@ fn derive(
     args: &ResonatorArgs,
     imp: &ImperfectionArgs,
     format: FormatArg,
+    model: Option<ModelArg>,
 ) -> Result<String, CliError> {
     let r = args.resolve()?;
     let imp = imp.resolve(&r)?;
+    if let Some(m) = model.filter(|m| *m != ModelArg::Inextensional) {
+        if !imp.is_empty() {
+            return Err(input_error(
+                "hrg derive --model kirchhoff-love|shear-deformable|all shows the shell-model steps of the ideal resonator; remove the imperfection options".into(),
+            ));
+        }
+        let mut out = String::new();
+        for (i, sm) in m
+            .models()
+            .into_iter()
+            .filter(|x| *x != hrg_shells::Model::Inextensional)
+            .enumerate()
+        {
+            if i > 0 {
+                out.push('\n');
+            }
+            let d = hrg_derivations::shells::derivation(&r, sm)?;
+            out.push_str(&render::derivation(&d, format_of(format)));
+        }
+        return Ok(out);
+    }
     let d = hrg_derivations::section3::ideal(&r)?;
     let mut out = render::derivation(&d, format_of(format));
     if !imp.is_empty() {
@@ -451,18 +498,38 @@ fn derive(
     Ok(out)
 }
 
-fn frequency(args: &ResonatorArgs, json: bool) -> Result<String, CliError> {
+fn frequency(
+    args: &ResonatorArgs,
+    json: bool,
+    model: Option<ModelArg>,
+) -> Result<String, CliError> {
     let r = args.resolve()?;
     let d = hrg_model::derive(r.mode, r.pole_angle_deg)?;
     let res = d.coefficients().evaluate(&r);
+    let models = match model {
+        Some(m) => Some(crate::models::results(&r, &m.models())?),
+        None => None,
+    };
     if json {
         let doc = crate::output::frequency(&d, &r, &res);
-        let mut s = serde_json::to_string_pretty(&doc).map_err(|e| CliError {
+        let mut value = serde_json::to_value(&doc).map_err(|e| CliError {
+            message: e.to_string(),
+            status: 1,
+        })?;
+        if let (Some(ms), Some(obj)) = (&models, value.as_object_mut()) {
+            obj.insert("models".into(), crate::models::json(ms)?);
+        }
+        let mut s = serde_json::to_string_pretty(&value).map_err(|e| CliError {
             message: e.to_string(),
             status: 1,
         })?;
         s.push('\n');
         return Ok(s);
+    }
+    if let (Some(ms), Some(m)) = (&models, model)
+        && m != ModelArg::Inextensional
+    {
+        return Ok(crate::models::text(&r, ms));
     }
     let doc = crate::output::frequency(&d, &r, &res);
     let mut s = String::new();

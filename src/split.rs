@@ -69,12 +69,39 @@ pub struct SplitJson {
     pub point_masses: Vec<hrg_model::point_mass::PointMass>,
 }
 
+/// The split model of a shell model (`hrg_shells::models::split_model`); point masses use
+/// the Rayleigh mode's forms and are refused with the Ritz models.
+fn shell_split_model(
+    shell: hrg_shells::Model,
+    r: &Resonator,
+    ideal: &hrg_model::IdealDerivation,
+    d: &hrg_model::ImperfectDerivation,
+    point_masses: bool,
+) -> Result<hrg_model::frequency_split::SplitModel, CliError> {
+    if shell == hrg_shells::Model::Inextensional {
+        return Ok(d.split_model(ideal));
+    }
+    if point_masses {
+        return Err(input_error(format!(
+            "invalid --point-mass with --model {}: point masses are available with --model inextensional only",
+            shell.cli_name()
+        )));
+    }
+    let res = hrg_shells::evaluate(shell, r)?;
+    Ok(hrg_shells::models::split_model(&res, r, ideal, d))
+}
+
 /// Runs `hrg split`.
-pub fn split(r: &Resonator, args: &ImperfectionArgs, json: bool) -> Result<String, CliError> {
+pub fn split(
+    r: &Resonator,
+    args: &ImperfectionArgs,
+    json: bool,
+    shell: hrg_shells::Model,
+) -> Result<String, CliError> {
     let imp = args.resolve(r)?;
     let ideal = hrg_model::derive(r.mode, r.pole_angle_deg)?;
     let d = hrg_model::derive_imperfect(r.mode, r.pole_angle_deg)?;
-    let model = d.split_model(&ideal);
+    let model = shell_split_model(shell, r, &ideal, &d, !imp.point_masses.is_empty())?;
     let res = model.split(r, &imp.harmonics, &imp.point_masses)?;
     let sys = model.system(r, &imp.harmonics, &imp.point_masses)?;
     hrg_model::state_equations::check_rate(imp.rate, sys.reference_rate())?;
@@ -84,10 +111,14 @@ pub fn split(r: &Resonator, args: &ImperfectionArgs, json: bool) -> Result<Strin
     let evr = sys
         .eigenvalues(imp.rate, r.quality_factor)
         .ok_or_else(|| internal("the Schur decomposition did not converge"))?;
-    let exact = d.integrals.first_order.render(
-        hrg_algebra::Style::Text,
-        &hrg_algebra::render::Options::integrated(),
-    );
+    let exact = if shell == hrg_shells::Model::Inextensional {
+        d.integrals.first_order.render(
+            hrg_algebra::Style::Text,
+            &hrg_algebra::render::Options::integrated(),
+        )
+    } else {
+        format!("{} model, Rayleigh-Ritz", shell.cli_name())
+    };
     if json {
         let doc = SplitJson {
             mode: r.mode,
@@ -224,11 +255,12 @@ pub fn montecarlo(
     c: &Config,
     csv: Option<&Path>,
     json: bool,
+    shell: hrg_shells::Model,
 ) -> Result<String, CliError> {
     c.validate()?;
     let ideal = hrg_model::derive(r.mode, r.pole_angle_deg)?;
     let d = hrg_model::derive_imperfect(r.mode, r.pole_angle_deg)?;
-    let model = d.split_model(&ideal);
+    let model = shell_split_model(shell, r, &ideal, &d, false)?;
     let summary = hrg_model::montecarlo::run(&model, r, c)?;
     if let Some(path) = csv {
         let mut text = String::from("bin_low_hz,bin_high_hz,count\n");

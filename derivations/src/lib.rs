@@ -15,6 +15,7 @@ pub mod factor;
 pub mod render;
 pub mod section3;
 pub mod section4;
+pub mod shells;
 pub mod step;
 
 pub use render::Format;

@@ -33,7 +33,11 @@ pub enum Edge {
 impl Edge {
     /// The edge of a resonator with pole angle `θ0` (radians).
     pub fn of_pole_angle(theta0: f64) -> Self {
-        if theta0 == 0.0 { Edge::ClosedPole } else { Edge::Clamped(theta0) }
+        if theta0 == 0.0 {
+            Edge::ClosedPole
+        } else {
+            Edge::Clamped(theta0)
+        }
     }
 
     /// `θ0`.
@@ -233,7 +237,13 @@ fn edge_factor(edge: Edge, e: i32, theta: f64) -> [f64; 3] {
     match edge {
         Edge::ClosedPole => {
             let (s, c) = theta.sin_cos();
-            let pw = |k: i32| if k <= 0 { if k == 0 { 1.0 } else { 0.0 } } else { s.powi(k) };
+            let pw = |k: i32| {
+                if k <= 0 {
+                    if k == 0 { 1.0 } else { 0.0 }
+                } else {
+                    s.powi(k)
+                }
+            };
             [
                 pw(e),
                 ef * pw(e - 1) * c,
@@ -242,7 +252,13 @@ fn edge_factor(edge: Edge, e: i32, theta: f64) -> [f64; 3] {
         }
         Edge::Clamped(t0) => {
             let d = theta - t0;
-            let pw = |k: i32| if k <= 0 { if k == 0 { 1.0 } else { 0.0 } } else { d.powi(k) };
+            let pw = |k: i32| {
+                if k <= 0 {
+                    if k == 0 { 1.0 } else { 0.0 }
+                } else {
+                    d.powi(k)
+                }
+            };
             [pw(e), ef * pw(e - 1), ef * (ef - 1.0) * pw(e - 2)]
         }
     }
@@ -308,8 +324,12 @@ mod tests {
         b.eval(0, th - h, &mut a);
         b.eval(0, th + h, &mut c);
         for k in 0..5 {
-            assert!(((c[k][0] - a[k][0]) / (2.0 * h) - o[k][1]).abs() < 1e-6 * (1.0 + o[k][1].abs()));
-            assert!(((c[k][1] - a[k][1]) / (2.0 * h) - o[k][2]).abs() < 1e-5 * (1.0 + o[k][2].abs()));
+            assert!(
+                ((c[k][0] - a[k][0]) / (2.0 * h) - o[k][1]).abs() < 1e-6 * (1.0 + o[k][1].abs())
+            );
+            assert!(
+                ((c[k][1] - a[k][1]) / (2.0 * h) - o[k][2]).abs() < 1e-5 * (1.0 + o[k][2].abs())
+            );
         }
         assert!((b.theta_of(1.0).0 - FRAC_PI_2).abs() < 1e-15);
         assert!((b.theta_of(-1.0).0 - 0.3).abs() < 1e-15);

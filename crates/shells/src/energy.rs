@@ -267,8 +267,7 @@ fn kinetic_density(model: Model, g: &Geometry, rho: &Expr) -> Expr {
             };
             let v = velocity(g, &d, rho);
             let per_volume: Expr = v.density_parts.iter().cloned().sum();
-            let per_volume =
-                per_volume.times_monomial(&Monomial::power(Symbol::param("h"), -1));
+            let per_volume = per_volume.times_monomial(&Monomial::power(Symbol::param("h"), -1));
             let metric = &Expr::int(1) + &(&zz * &inv_radius());
             integrate_thickness(&(&per_volume * &(&metric * &metric)))
         }
@@ -276,7 +275,9 @@ fn kinetic_density(model: Model, g: &Geometry, rho: &Expr) -> Expr {
 }
 
 fn coeff(e: &Expr, key: &Monomial) -> Expr {
-    e.coefficient(key, |s| matches!(s, Symbol::Coord { .. } | Symbol::Rate { .. }))
+    e.coefficient(key, |s| {
+        matches!(s, Symbol::Coord { .. } | Symbol::Rate { .. })
+    })
 }
 
 fn uniform(e: &Expr) -> Result<Expr, ModelError> {

@@ -56,7 +56,11 @@ impl NumericThetaFn {
     /// The value at `t = tan(θ/2)` (Horner's scheme).
     #[inline]
     pub fn eval_t(&self, t: f64) -> f64 {
-        let num = self.coefficients.iter().rev().fold(0.0, |acc, c| acc * t + c);
+        let num = self
+            .coefficients
+            .iter()
+            .rev()
+            .fold(0.0, |acc, c| acc * t + c);
         num / (t.powi(self.a) * (1.0 + t * t).powi(self.b))
     }
 }

@@ -4,7 +4,7 @@
 use crate::energy::{self, EnergyDerivation, Model};
 use crate::ritz::{self, RitzSolution};
 use hrg_model::frequency_split::SplitModel;
-use hrg_model::{Coefficients, ImperfectDerivation, IdealDerivation, ModelError, Resonator};
+use hrg_model::{Coefficients, IdealDerivation, ImperfectDerivation, ModelError, Resonator};
 use serde::Serialize;
 use std::f64::consts::PI;
 

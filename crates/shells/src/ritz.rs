@@ -27,7 +27,6 @@ use hrg_quadrature::GaussLegendre;
 use nalgebra::{DMatrix, DVector};
 use std::f64::consts::{FRAC_PI_2, PI};
 
-
 /// The relative (max-norm) agreement of the `N`- and `2N`-node matrices that is accepted.
 pub const QUADRATURE_TOLERANCE: f64 = 1e-11;
 
@@ -280,7 +279,10 @@ impl Mode<'_> {
                     .iter()
                     .zip(values)
                     .map(|(t, v)| {
-                        (v * t.numeric.eval_t(tt) * p[t.a.0][t.a.1 as usize] * p[t.b.0][t.b.1 as usize]).abs()
+                        (v * t.numeric.eval_t(tt)
+                            * p[t.a.0][t.a.1 as usize]
+                            * p[t.b.0][t.b.1 as usize])
+                            .abs()
                     })
                     .sum::<f64>()
                     * dtheta
@@ -387,7 +389,9 @@ pub fn lowest_mode(
         let change = (&y - &x).norm();
         x = y;
         if change <= INVERSE_ITERATION_TOLERANCE {
-            if std::env::var("HRG_DEBUG").is_ok() { eprintln!("iterations {it}"); }
+            if std::env::var("HRG_DEBUG").is_ok() {
+                eprintln!("iterations {it}");
+            }
             return Ok(x);
         }
     }
@@ -479,7 +483,9 @@ pub fn solve(
     let jc = scalar(&d.centrifugal_split)?.value;
     let w2 = k / m;
     if !(w2.is_finite() && w2 > 0.0) {
-        return Err(ModelError::Structure("the Ritz frequency is not positive".into()));
+        return Err(ModelError::Structure(
+            "the Ritz frequency is not positive".into(),
+        ));
     }
     let w0 = w2.sqrt();
     Ok(RitzSolution {
@@ -516,7 +522,10 @@ pub fn matrices(
         .iter()
         .map(|f| Ok(prepare(f, &f.parameter_values(&env)?)))
         .collect::<Result<_, ModelError>>()?;
-    let largest = (0..d.profiles.len()).map(|p| basis.len(p)).max().unwrap_or(0);
+    let largest = (0..d.profiles.len())
+        .map(|p| basis.len(p))
+        .max()
+        .unwrap_or(0);
     let mut m = assemble(&prepared, basis, d.profiles.len(), 4 * largest + 64)?;
     let hm = m.pop().unwrap_or_default();
     let hk = m.pop().unwrap_or_default();

@@ -96,8 +96,16 @@ fn thin_shell_limits() {
     let (a2, b2) = get(80.0);
     let dk = |x: &models::ModelResult| x.precession_factor - i.precession_factor;
     let dc = |x: &models::ModelResult| x.split_coefficient - i.split_coefficient;
-    assert!((1.8..2.4).contains(&rate(dk(&a1), dk(&a2))), "{}", rate(dk(&a1), dk(&a2)));
-    assert!((1.6..2.2).contains(&rate(dc(&a1), dc(&a2))), "{}", rate(dc(&a1), dc(&a2)));
+    assert!(
+        (1.8..2.4).contains(&rate(dk(&a1), dk(&a2))),
+        "{}",
+        rate(dk(&a1), dk(&a2))
+    );
+    assert!(
+        (1.6..2.2).contains(&rate(dc(&a1), dc(&a2))),
+        "{}",
+        rate(dc(&a1), dc(&a2))
+    );
     let sf = |a: &models::ModelResult, b: &models::ModelResult| {
         b.natural_frequency_hz / a.natural_frequency_hz - 1.0
     };
@@ -176,7 +184,11 @@ fn inverse_iteration_matches_dense_eigen() {
     let a = &linv * &hk * linv.transpose();
     let a = (&a + a.transpose()) * 0.5;
     let eig = nalgebra::SymmetricEigen::new(a);
-    let lmin = eig.eigenvalues.iter().cloned().fold(f64::INFINITY, f64::min);
+    let lmin = eig
+        .eigenvalues
+        .iter()
+        .cloned()
+        .fold(f64::INFINITY, f64::min);
     let w2 = s.angular_frequency_rad_s.powi(2);
     assert!((w2 / lmin - 1.0).abs() < 1e-10, "{w2} {lmin}");
 }
@@ -201,5 +213,8 @@ fn clamped_cut_and_mode_three() {
     let b = m3.result(&r3).unwrap();
     let i3 = models::evaluate(Model::Inextensional, &r3).unwrap();
     assert!(b.natural_frequency_hz < i3.natural_frequency_hz);
-    assert!(kl().solve(&r3, 8).is_err(), "a model derived for n = 2 refuses n = 3");
+    assert!(
+        kl().solve(&r3, 8).is_err(),
+        "a model derived for n = 2 refuses n = 3"
+    );
 }

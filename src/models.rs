@@ -1,0 +1,163 @@
+//! `--model` of `hrg frequency`, `hrg derive`, `hrg split` and `hrg montecarlo`: the shell
+//! models of `hrg-shells` side by side (no physics here: the numbers come from `hrg-shells`).
+
+use crate::cli::{CliError, input_error};
+use clap::ValueEnum;
+use hrg_derivations::render::num;
+use hrg_model::Resonator;
+use hrg_shells::{Model, ModelResult};
+
+/// The shell model to use.
+#[derive(Clone, Copy, Debug, ValueEnum, PartialEq, Eq)]
+pub enum ModelArg {
+    /// The paper's model: Rayleigh's inextensional mode.
+    Inextensional,
+    /// Kirchhoff-Love shell, membrane and bending, by Rayleigh-Ritz.
+    KirchhoffLove,
+    /// First-order shear-deformable shell (k_s = 5/6, rotary inertia), by Rayleigh-Ritz.
+    ShearDeformable,
+    /// All three, side by side.
+    All,
+}
+
+impl ModelArg {
+    /// The models selected.
+    pub fn models(self) -> Vec<Model> {
+        match self {
+            ModelArg::Inextensional => vec![Model::Inextensional],
+            ModelArg::KirchhoffLove => vec![Model::KirchhoffLove],
+            ModelArg::ShearDeformable => vec![Model::ShearDeformable],
+            ModelArg::All => Model::ALL.to_vec(),
+        }
+    }
+
+    /// The one model of `hrg split` / `hrg montecarlo` (`all` is refused).
+    pub fn single(self, command: &str) -> Result<Model, CliError> {
+        match self.models().as_slice() {
+            [m] => Ok(*m),
+            _ => Err(input_error(format!(
+                "invalid --model all for hrg {command}: allowed values are inextensional, kirchhoff-love, shear-deformable"
+            ))),
+        }
+    }
+}
+
+/// The results of the selected models.
+pub fn results(r: &Resonator, models: &[Model]) -> Result<Vec<ModelResult>, CliError> {
+    models
+        .iter()
+        .map(|m| hrg_shells::evaluate(*m, r).map_err(CliError::from))
+        .collect()
+}
+
+/// The `models` object of `--json`, keyed `inextensional`, `kirchhoff_love`, `shear_deformable`.
+pub fn json(results: &[ModelResult]) -> Result<serde_json::Value, CliError> {
+    let mut map = serde_json::Map::new();
+    for res in results {
+        let v = serde_json::to_value(res).map_err(|e| CliError {
+            message: e.to_string(),
+            status: 1,
+        })?;
+        map.insert(res.model.key().into(), v);
+    }
+    Ok(serde_json::Value::Object(map))
+}
+
+fn edge_note(r: &Resonator) -> String {
+    if r.pole_angle_deg == 0.0 {
+        "closed pole".into()
+    } else {
+        "Ritz models clamped at the cut; the inextensional model keeps the paper's free branch"
+            .into()
+    }
+}
+
+/// The text of `hrg frequency --model M` for one Ritz model or a table of several.
+pub fn text(r: &Resonator, results: &[ModelResult]) -> String {
+    let mut s = String::new();
+    let n = r.mode;
+    if let [res] = results {
+        s.push_str(&format!(
+            "{} shell model (Rayleigh-Ritz), mode n = {n}, pole angle {}° ({})\n",
+            res.model.title(),
+            hrg_derivations::render::input(r.pole_angle_deg),
+            edge_note(r)
+        ));
+        let line = |s: &mut String, name: &str, v: String| {
+            s.push_str(format!("  {name:<28} {v}").trim_end());
+            s.push('\n');
+        };
+        line(
+            &mut s,
+            "natural frequency f₀",
+            format!("{} Hz", num(res.natural_frequency_hz)),
+        );
+        line(&mut s, "precession factor K", num(res.precession_factor));
+        line(
+            &mut s,
+            &format!("split coefficient c_{n}"),
+            format!(
+                "{} (Δf/f₀ per unit ε_{})",
+                num(res.split_coefficient),
+                2 * n
+            ),
+        );
+        line(
+            &mut s,
+            "modal mass m",
+            format!("{} kg", num(res.modal_mass_kg)),
+        );
+        line(
+            &mut s,
+            "modal stiffness k",
+            format!("{} N/m", num(res.modal_stiffness_n_per_m)),
+        );
+        line(
+            &mut s,
+            "basis size",
+            format!(
+                "{} Legendre functions per profile, |f(N) - f(N-4)|/f = {}",
+                res.basis_size,
+                hrg_derivations::render::float(res.basis_convergence, 2)
+            ),
+        );
+        return s;
+    }
+    s.push_str(&format!(
+        "Shell models, mode n = {n}, pole angle {}° ({})\n",
+        hrg_derivations::render::input(r.pole_angle_deg),
+        edge_note(r)
+    ));
+    s.push_str(&format!(
+        "  {:<18} {:>16} {:>14} {:>14} {:>16} {:>6} {:>10}\n",
+        "model",
+        "f₀ (Hz)",
+        "K",
+        format!("c_{n}"),
+        "m (kg)",
+        "basis",
+        "Δf/f₀"
+    ));
+    let f0 = results
+        .iter()
+        .find(|x| x.model == Model::Inextensional)
+        .map(|x| x.natural_frequency_hz);
+    for res in results {
+        let rel = match f0 {
+            Some(f) => format!("{:+.2} %", 100.0 * (res.natural_frequency_hz / f - 1.0)),
+            None => String::new(),
+        };
+        s.push_str(&format!(
+            "  {:<18} {:>16} {:>14} {:>14} {:>16} {:>6} {:>10}\n",
+            res.model.cli_name(),
+            num(res.natural_frequency_hz),
+            num(res.precession_factor),
+            num(res.split_coefficient),
+            num(res.modal_mass_kg),
+            res.basis_size,
+            rel
+        ));
+    }
+    s.push_str("  (basis: Ritz functions per profile, 1 for Rayleigh's function; Δf/f₀ relative to the inextensional model)\n");
+    s
+}
