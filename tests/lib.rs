@@ -8,6 +8,7 @@ mod docs;
 mod readme;
 mod reference;
 mod scaling;
+mod shells;
 mod snapshots;
 mod split;
 mod time_domain;

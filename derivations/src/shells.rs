@@ -78,14 +78,6 @@ fn density_step(d: &EnergyDerivation) -> Step {
         d.density.clone(),
         Grouping::Plain,
     );
-    if model == Model::ShearDeformable {
-        s.eq_grouped(
-            "T density (per unit area, ∫ dz done, uniform ρ₀)",
-            "T\\ \\text{density}",
-            d.kinetic_general.clone(),
-            Grouping::Coordinates,
-        );
-    }
     s
 }
 
@@ -169,7 +161,7 @@ fn ritz_step(m: &ShellModel, r: &Resonator, res: &ModelResult) -> Result<Step, M
         "Rayleigh-Ritz discretisation and its convergence",
         "Leissa, Vibration of shells (1973) §2; Boyd, Chebyshev and Fourier spectral methods (2001) ch. 2; Parlett, The symmetric eigenvalue problem (1998)",
         &format!(
-            "Each profile is a sum of N Legendre polynomials in {map}, times an edge factor for {edge}; the rim is free. The Ritz matrices H_k, H_m (k = ½ xᵀ H_k x, m = ½ xᵀ H_m x) are integrated by Gauss-Legendre quadrature, the N_q-node rule checked against the 2N_q-node one; H_k x = ω² H_m x is solved by a Cholesky factor of H_k and inverse iteration, the mode normalised by U(π/2) = 1; G, m_c and J_a of the mode come from the adaptive quadrature of the functionals. The bases are nested, so f decreases with N (Ritz upper bounds); the table shows the digits settling (digits: -log₁₀ |f(N) - f(N-4)|/f(N), capped at 12). The default N = {} is converged to 1e-9 relative.",
+            "Each profile is a sum of N Legendre polynomials in {map}, times an edge factor for {edge}; the rim is free. The Ritz matrices H_k, H_m (k = ½ xᵀ H_k x, m = ½ xᵀ H_m x) are integrated by Gauss-Legendre quadrature, the N_q-node rule checked against the 2N_q-node one; H_k x = ω² H_m x is solved by a Cholesky factor of H_k and inverse iteration, the mode normalised by U(π/2) = 1; G, m_c and J_a of the mode come from the adaptive quadrature of the functionals. The bases are nested, so f decreases with N (Ritz upper bounds); the table shows the digits settling (digits: -log₁₀ |f(N) - f(N-4)|/f(N), capped at 11). The default N = {} is converged to 1e-9 relative.",
             default_basis_size(model)
         ),
     );

@@ -1,0 +1,111 @@
+//! The shell models of issue 9 through the command line and their steps: one snapshot per
+//! step of each Ritz model for the default resonator (prefix `shells_`), `--model` of
+//! `hrg frequency`, `hrg split`, and the refusals.
+
+use hrg_derivations::render::step_text;
+use hrg_model::Resonator;
+use hrg_shells::Model;
+use std::process::Command;
+
+fn hrg(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_hrg"))
+        .args(args)
+        .output()
+        .expect("run hrg");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+fn snapshot_model(model: Model, tag: &str) {
+    let r = Resonator::default();
+    let d = hrg_derivations::shells::derivation(&r, model).unwrap();
+    insta::with_settings!({ description => format!("default resonator. {}", d.summary) }, {
+        for (i, s) in d.steps.iter().enumerate() {
+            insta::assert_snapshot!(format!("shells_{tag}_{:02}_{}", i + 1, s.id), step_text(s, i + 1));
+        }
+    });
+}
+
+#[test]
+fn shells_kirchhoff_love_steps() {
+    snapshot_model(Model::KirchhoffLove, "kl");
+}
+
+#[test]
+fn shells_shear_deformable_steps() {
+    snapshot_model(Model::ShearDeformable, "sd");
+}
+
+#[test]
+fn frequency_json_models_and_table() {
+    let (code, out, _) = hrg(&["frequency", "--json", "--model", "all"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let models = &v["models"];
+    for key in ["inextensional", "kirchhoff_love", "shear_deformable"] {
+        for field in [
+            "natural_frequency_hz",
+            "precession_factor",
+            "split_coefficient",
+            "modal_mass_kg",
+            "basis_size",
+        ] {
+            assert!(models[key][field].is_number(), "{key}.{field}");
+        }
+    }
+    // the inextensional entry is today's frequency; the Ritz models are below it
+    let f = |k: &str| models[k]["natural_frequency_hz"].as_f64().unwrap();
+    assert_eq!(
+        f("inextensional"),
+        v["natural_frequency_hz"].as_f64().unwrap()
+    );
+    assert!(
+        f("shear_deformable") < f("kirchhoff_love") && f("kirchhoff_love") < f("inextensional")
+    );
+    // without --model the output is today's
+    let (_, plain, _) = hrg(&["frequency", "--json"]);
+    let p: serde_json::Value = serde_json::from_str(&plain).unwrap();
+    assert!(p.get("models").is_none());
+    let (_, a, _) = hrg(&["frequency"]);
+    let (_, b, _) = hrg(&["frequency", "--model", "inextensional"]);
+    assert_eq!(a, b);
+}
+
+#[test]
+fn split_with_a_model_uses_its_coefficient_and_refuses_what_it_cannot_do() {
+    let (code, out, _) = hrg(&[
+        "split",
+        "--mass-harmonic",
+        "4,1e-3",
+        "--model",
+        "kirchhoff-love",
+        "--json",
+    ]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    let c = v["first_order_coefficient"].as_f64().unwrap();
+    let f0 = v["uniform_frequency_hz"].as_f64().unwrap();
+    let df = v["frequency_split_hz"].as_f64().unwrap();
+    // Δf = c_n ε_4 f0 to first order, with the Kirchhoff-Love c_2 and f0
+    assert!((df / (c * 1e-3 * f0) - 1.0).abs() < 1e-3);
+    assert!((c - 0.36037).abs() < 1e-4 && (f0 - 5276.14).abs() < 0.01);
+    for args in [
+        vec!["split", "--model", "all"],
+        vec![
+            "split",
+            "--model",
+            "shear-deformable",
+            "--point-mass",
+            "1e-7,90,0",
+        ],
+        vec!["frequency", "--model", "membrane"],
+    ] {
+        let (code, out, err) = hrg(&args);
+        assert_eq!(code, 2, "{args:?}");
+        assert!(out.is_empty());
+        assert_eq!(err.lines().count(), 1, "{err}");
+    }
+}
