@@ -175,8 +175,8 @@ fn ritz_step(m: &ShellModel, r: &Resonator, res: &ModelResult) -> Result<Step, M
         let digits = match prev {
             Some(p) => {
                 let rel = ((f - p) / f).abs();
-                if rel <= 1e-12 {
-                    12.0
+                if rel <= 1e-11 {
+                    11.0
                 } else {
                     (-rel.log10() * 10.0).round() / 10.0
                 }
