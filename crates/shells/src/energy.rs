@@ -335,8 +335,11 @@ pub fn derive(model: Model, n: u32) -> Result<EnergyDerivation, ModelError> {
     let stiffness = QuadraticForm::new(kp.scale(&qi(2)), &profiles)?;
 
     let kinetic_general = kinetic_density(model, &g, &Expr::sym(density::rho0()));
-    let t_general = kinetic_density(model, &g, &split_density(n));
-    let kinetic = (&separated.substitute_into(&t_general)? * &area).integrate_phi();
+    // T is linear in ρ(φ) pointwise: T[ρ(φ)] = (ρ(φ)/ρ₀) T[ρ₀]; the density factor is applied
+    // after the substitution (one product instead of carrying four terms through it).
+    let factor = split_density(n).times_monomial(&Monomial::power(density::rho0(), -1));
+    let kinetic =
+        (&(&separated.substitute_into(&kinetic_general)? * &area) * &factor).integrate_phi();
     let forms = KineticForms::from_kinetic(&kinetic)?;
     let a2n = Monomial::power(density::a(2 * n), 1);
     let harmonic_part = |e: &Expr| e.coefficient(&a2n, density::is_harmonic_symbol);

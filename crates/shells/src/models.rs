@@ -16,7 +16,7 @@ pub fn default_basis_size(model: Model) -> usize {
     match model {
         Model::Inextensional => 1,
         Model::KirchhoffLove => 20,
-        Model::ShearDeformable => 32,
+        Model::ShearDeformable => 24,
     }
 }
 
@@ -188,4 +188,69 @@ pub fn split_model(
         i_k,
     };
     m
+}
+
+/// One row of the model-error table: a resonator and the three models' frequencies.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ErrorRow {
+    /// Mode number.
+    pub n: u32,
+    /// Pole (cut) angle, degrees (0: closed pole; otherwise the Ritz models are clamped there).
+    pub pole_angle_deg: f64,
+    /// `R/h`.
+    pub radius_over_thickness: f64,
+    /// `f₀` of the inextensional, Kirchhoff-Love and shear-deformable models, Hz.
+    pub frequencies_hz: [f64; 3],
+    /// The basis-convergence estimates of the two Ritz models.
+    pub basis_convergence: [f64; 2],
+}
+
+/// The model-error table of the docs: the default resonator with `R/h` in `ratios`, for
+/// `n` in `modes` and pole angles `poles` (degrees). A 3-D column can be joined on
+/// `(n, pole_angle_deg, radius_over_thickness)`.
+pub fn error_table(
+    ratios: &[f64],
+    modes: &[u32],
+    poles: &[f64],
+) -> Result<Vec<ErrorRow>, ModelError> {
+    let mut rows = Vec::new();
+    for &n in modes {
+        let kl = ShellModel::new(Model::KirchhoffLove, n)?;
+        let sd = ShellModel::new(Model::ShearDeformable, n)?;
+        for &pole in poles {
+            let ideal = hrg_model::derive(n, pole)?;
+            let c = ideal.coefficients();
+            for &rh in ratios {
+                let r = Resonator {
+                    mode: n,
+                    pole_angle_deg: pole,
+                    thickness: Resonator::default().radius / rh,
+                    ..Resonator::default()
+                };
+                let a = kl.result(&r)?;
+                let b = sd.result(&r)?;
+                rows.push(ErrorRow {
+                    n,
+                    pole_angle_deg: pole,
+                    radius_over_thickness: rh,
+                    frequencies_hz: [
+                        c.evaluate(&r).natural_frequency_hz,
+                        a.natural_frequency_hz,
+                        b.natural_frequency_hz,
+                    ],
+                    basis_convergence: [a.basis_convergence, b.basis_convergence],
+                });
+            }
+        }
+    }
+    Ok(rows)
+}
+
+/// The grid of the docs' table: `R/h = 10, 15, 20, 30, 40, 60`, `n = 2, 3`, pole `0, 10, 20°`.
+pub fn default_error_table() -> Result<Vec<ErrorRow>, ModelError> {
+    error_table(
+        &[10.0, 15.0, 20.0, 30.0, 40.0, 60.0],
+        &[2, 3],
+        &[0.0, 10.0, 20.0],
+    )
 }

@@ -5,7 +5,7 @@
 //! [`crate::energy`] is `F = ½ xᵀ H_F x` ([`crate::functional`]). Stationarity of
 //! `½ ω² m[x] - ½ k[x]` gives `H_k x = ω² H_m x`; the lowest eigenpair is the flexural mode of
 //! harmonic `n`. The matrices are integrated by the `N`-node Gauss-Legendre rule of
-//! `hrg-quadrature` on `[θ0, π/2]`, `N = (basis size) + 16`, compared with the `2N`-node
+//! `hrg-quadrature` on `[θ0, π/2]`, `N = (basis size) + 16` (at least 64 for a stretched map), compared with the `2N`-node
 //! rule and `N` doubled until the two agree to `1e-11` (relative, max-norm) — the
 //! N-against-2N check of `hrg_quadrature::integrate`, applied to the matrices. The eigenproblem
 //! is solved by a Cholesky factor of the (Jacobi-scaled) stiffness, `L⁻¹ H_m L⁻ᵀ y = ω⁻² y`
@@ -92,6 +92,53 @@ fn prepare(f: &QuadraticForm, values: &[f64]) -> Prepared {
     }
 }
 
+/// One block `(a, b)` of a column-major Hessian being accumulated.
+struct Block<'a> {
+    h: &'a mut [f64],
+    dim: usize,
+    rows: usize,
+    cols: usize,
+    /// `a == b`: only the upper triangle is accumulated (mirrored at the end).
+    diagonal: bool,
+}
+
+impl Block<'_> {
+    /// `H_ab += Φ_a C_ab Φ_bᵀ` with `O` jets (`z` is scratch space).
+    #[inline]
+    fn add<const O: usize>(
+        self,
+        ja: &[[f64; 3]],
+        jb: &[[f64; 3]],
+        cab: &[[f64; 3]; 3],
+        z: &mut Vec<[f64; 3]>,
+    ) {
+        z.clear();
+        z.extend(ja.iter().map(|pa| {
+            let mut zr = [0.0; 3];
+            for (j, zj) in zr.iter_mut().enumerate().take(O) {
+                let mut acc = 0.0;
+                for (i, p) in pa.iter().enumerate().take(O) {
+                    acc += p * cab[i][j];
+                }
+                *zj = acc;
+            }
+            zr
+        }));
+        for (s, pb) in jb.iter().enumerate() {
+            let len = if self.diagonal { s + 1 } else { ja.len() };
+            let start = (self.cols + s) * self.dim + self.rows;
+            let col = &mut self.h[start..start + len];
+            for (hr, zr) in col.iter_mut().zip(z.iter()) {
+                let mut acc = 0.0;
+                for j in 0..O {
+                    acc += zr[j] * pb[j];
+                }
+                *hr += acc;
+            }
+        }
+    }
+}
+
 /// The Ritz matrices of the given functionals (here `H_k, H_m`) with the rule of `nodes` nodes.
 ///
 /// At each node the functional is `Σ_{α,β} C_{αβ} P^α P^β` over the jets `α = (profile,
@@ -150,32 +197,31 @@ fn assemble(
                     if cab.iter().all(|row| row.iter().all(|x| *x == 0.0)) {
                         continue;
                     }
-                    // z_r = Φ_a[r] C_ab, then H_ab[r][s] += z_r · Φ_b[s]
-                    z.clear();
-                    z.extend(jets[a].iter().map(|pa| {
-                        let mut zr = [0.0; 3];
-                        for (j, zj) in zr.iter_mut().enumerate().take(o) {
-                            *zj = (0..o).map(|i| pa[i] * cab[i][j]).sum();
-                        }
-                        zr
-                    }));
-                    for (s, pb) in jets[b].iter().enumerate() {
-                        let col = &mut h[(offsets[b] + s) * dim + offsets[a]..][..sizes[a]];
-                        for (hr, zr) in col.iter_mut().zip(&z) {
-                            let mut acc = 0.0;
-                            for j in 0..o {
-                                acc += zr[j] * pb[j];
-                            }
-                            *hr += acc;
-                        }
+                    let block = Block {
+                        h: &mut *h,
+                        dim,
+                        rows: offsets[a],
+                        cols: offsets[b],
+                        diagonal: a == b,
+                    };
+                    match o {
+                        1 => block.add::<1>(&jets[a], &jets[b], cab, &mut z),
+                        2 => block.add::<2>(&jets[a], &jets[b], cab, &mut z),
+                        _ => block.add::<3>(&jets[a], &jets[b], cab, &mut z),
                     }
                 }
             }
         }
     }
-    // Mirror the upper blocks.
+    // Mirror the upper blocks (and the upper triangles of the diagonal blocks).
     for h in &mut out {
         for a in 0..profiles {
+            for r in 0..sizes[a] {
+                for s in (r + 1)..sizes[a] {
+                    let v = h[(offsets[a] + r, offsets[a] + s)];
+                    h[(offsets[a] + s, offsets[a] + r)] = v;
+                }
+            }
             for b in (a + 1)..profiles {
                 for r in 0..sizes[a] {
                     for s in 0..sizes[b] {
@@ -420,7 +466,12 @@ pub fn solve(
         .collect::<Result<_, ModelError>>()?;
     let np = d.profiles.len();
     let largest = (0..np).map(|p| basis.len(p)).max().unwrap_or(0);
-    let mut nodes = largest + 16;
+    // a stretched map needs about 64 nodes whatever the size (its exponential), a linear one N + 16
+    let mut nodes = if basis.stretch() > 0.0 {
+        (largest + 16).max(64)
+    } else {
+        largest + 16
+    };
     let mut coarse = assemble(&prepared, basis, np, nodes)?;
     let (mats, quadrature_error) = loop {
         if 2 * nodes > MAX_NODES {

@@ -1,0 +1,94 @@
+//! Benchmarks of the shell models of issue 9 (release build, `cargo bench --bench shells`).
+//!
+//! - the symbolic derivation of each model's energy functionals from the general strains
+//!   (target: under 100 ms on the 2-core reference machine);
+//! - one Ritz solution for a new material or size at the default basis size (target: under
+//!   5 ms), and the full result (default size and the size - 4 convergence estimate, i.e. two
+//!   Ritz solutions);
+//!
+//! Reports the median and the minimum over repeated runs, wall clock in process.
+
+use hrg_model::Resonator;
+use hrg_shells::models::default_basis_size;
+use hrg_shells::{Model, ShellModel};
+use std::hint::black_box;
+use std::time::{Duration, Instant};
+
+fn measure<F: FnMut()>(name: &str, batch: usize, rounds: usize, mut f: F) -> Duration {
+    let mut samples = Vec::with_capacity(rounds);
+    for _ in 0..rounds {
+        let t = Instant::now();
+        for _ in 0..batch {
+            f();
+        }
+        samples.push(t.elapsed() / batch as u32);
+    }
+    samples.sort();
+    let median = samples[rounds / 2];
+    println!(
+        "{name:<58} median {:>12?}   min {:>12?}   ({rounds} rounds x {batch})",
+        median, samples[0]
+    );
+    median
+}
+
+fn main() {
+    println!("hrg shell-model benchmarks (release)");
+    for model in [Model::KirchhoffLove, Model::ShearDeformable] {
+        measure(
+            &format!("symbolic derivation, {}, n = 2", model.cli_name()),
+            1,
+            15,
+            || {
+                black_box(ShellModel::new(black_box(model), 2).unwrap());
+            },
+        );
+    }
+    for model in [Model::KirchhoffLove, Model::ShearDeformable] {
+        let m = ShellModel::new(model, 2).unwrap();
+        let size = default_basis_size(model);
+        let mut k = 0u64;
+        measure(
+            &format!(
+                "Ritz solution, new material, {}, N = {size}",
+                model.cli_name()
+            ),
+            5,
+            15,
+            || {
+                k = k.wrapping_add(1);
+                let r = Resonator {
+                    youngs_modulus: 70e9 + (k % 100) as f64 * 1e8,
+                    poisson_ratio: 0.15 + (k % 7) as f64 * 0.01,
+                    ..Resonator::default()
+                };
+                black_box(m.solve(&r, size).unwrap().natural_frequency_hz);
+            },
+        );
+        measure(
+            &format!(
+                "Ritz solution, new size (R/h 10..40), {}, N = {size}",
+                model.cli_name()
+            ),
+            5,
+            15,
+            || {
+                k = k.wrapping_add(1);
+                let r = Resonator {
+                    thickness: 0.015 / (10.0 + (k % 31) as f64),
+                    ..Resonator::default()
+                };
+                black_box(m.solve(&r, size).unwrap().natural_frequency_hz);
+            },
+        );
+        let r = Resonator::default();
+        measure(
+            &format!("full result (N and N - 4), {}", model.cli_name()),
+            2,
+            11,
+            || {
+                black_box(m.result(&r).unwrap().natural_frequency_hz);
+            },
+        );
+    }
+}
