@@ -6,5 +6,6 @@
 
 pub mod cli;
 pub mod fem;
+pub mod models;
 pub mod output;
 pub mod split;

@@ -9,6 +9,7 @@ mod fem;
 mod readme;
 mod reference;
 mod scaling;
+mod shells;
 mod snapshots;
 mod split;
 mod time_domain;
