@@ -1,0 +1,407 @@
+//! Bounded-variable least squares: the solver of the trimming plan.
+//!
+//! Definition. For `A` (`m × N`), `b` (`m`) and bounds `0 <= x_j <= u_j` (`u_j` may be
+//! infinite), find `x` minimising `‖A x - b‖² + λ² ‖x‖²`, a strictly convex quadratic
+//! programme over a box (`λ² > 0` a tiny ridge that makes the solution unique: among the
+//! plans that cancel equally well it picks the one with the smallest sum of squared removals).
+//! The algorithm is the primal active-set method of Lawson & Hanson's NNLS extended to upper
+//! bounds (BVLS, Stark & Parker 1995): variables are held at a bound or free; the free ones
+//! solve the unconstrained subproblem (Cholesky of `H_FF`, `H = AᵀA + λ² I`); a free variable
+//! that would leave the box is stopped at the bound by the largest feasible step and fixed
+//! there; a bound variable whose gradient points into the box is freed, the one with the
+//! largest gradient first; the loop stops when the KKT conditions hold to a relative
+//! tolerance. Finally the free variables are polished by the exact minimum-norm least-squares
+//! solution of `A_F x_F = b - A_B x_B` (SVD), accepted when it stays in the box and does not
+//! increase the residual, so that a problem that can be solved exactly is solved to round-off,
+//! not to `λ²`.
+//!
+//! Requirements. Finite `A`, `b`, `u >= 0`; an error (never a panic) when the iteration does
+//! not finish within `10 N + 20` steps.
+//!
+//! Reference. C. L. Lawson & R. J. Hanson, *Solving Least Squares Problems*, 1974, ch. 23;
+//! P. B. Stark & R. L. Parker, *Bounded-variable least-squares: an algorithm and
+//! applications*, Computational Statistics 10 (1995) 129-141.
+
+use nalgebra::{DMatrix, DVector};
+
+/// The state of one variable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Bound {
+    /// At `0`.
+    Lower,
+    /// At `u_j`.
+    Upper,
+    /// Strictly inside (or free at a bound after polishing).
+    Free,
+}
+
+/// A solution.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Solution {
+    /// The minimiser.
+    pub x: DVector<f64>,
+    /// The state of each variable.
+    pub state: Vec<Bound>,
+    /// `‖A x - b‖`.
+    pub residual_norm: f64,
+    /// Active-set iterations.
+    pub iterations: usize,
+    /// `true` when the exact polishing step was accepted.
+    pub polished: bool,
+}
+
+/// A box-constrained least-squares problem with `A` fixed (its normal matrix computed once).
+#[derive(Clone, Debug)]
+pub struct Solver {
+    a: DMatrix<f64>,
+    h: DMatrix<f64>,
+    ridge: f64,
+}
+
+/// The relative ridge: `λ² = RIDGE · mean diag(AᵀA)`.
+pub const RIDGE: f64 = 1e-10;
+
+impl Solver {
+    /// Precomputes `H = AᵀA + λ² I`.
+    pub fn new(a: DMatrix<f64>) -> Result<Self, String> {
+        if a.iter().any(|x| !x.is_finite()) {
+            return Err("the matrix of the least-squares problem is not finite".into());
+        }
+        let mut h = a.transpose() * &a;
+        let n = h.nrows();
+        let mean = if n == 0 { 0.0 } else { h.trace() / n as f64 };
+        let ridge = if mean > 0.0 { RIDGE * mean } else { RIDGE };
+        for j in 0..n {
+            h[(j, j)] += ridge;
+        }
+        Ok(Solver { a, h, ridge })
+    }
+
+    /// The number of variables.
+    pub fn len(&self) -> usize {
+        self.a.ncols()
+    }
+
+    /// `true` for no variables.
+    pub fn is_empty(&self) -> bool {
+        self.a.ncols() == 0
+    }
+
+    /// `λ²`.
+    pub fn ridge(&self) -> f64 {
+        self.ridge
+    }
+
+    /// Solves for a right-hand side and upper bounds.
+    pub fn solve(&self, b: &DVector<f64>, upper: &[f64]) -> Result<Solution, String> {
+        let n = self.len();
+        if b.len() != self.a.nrows() || upper.len() != n {
+            return Err("dimensions of the least-squares problem do not match".into());
+        }
+        if b.iter().any(|x| !x.is_finite()) || upper.iter().any(|u| u.is_nan() || *u < 0.0) {
+            return Err("the right-hand side must be finite and the bounds >= 0".into());
+        }
+        let g = self.a.transpose() * b;
+        let gmax = g.amax().max(self.h.diagonal().amax() * finite_bound(upper));
+        let tol = 1e-13 * gmax.max(f64::MIN_POSITIVE);
+        let mut x = DVector::<f64>::zeros(n);
+        let mut state = vec![Bound::Lower; n];
+        for (j, u) in upper.iter().enumerate() {
+            if *u == 0.0 {
+                state[j] = Bound::Upper; // 0 = u: fixed
+            }
+        }
+        let max_iter = 10 * n + 20;
+        let mut iterations = 0;
+        loop {
+            iterations += 1;
+            if iterations > max_iter {
+                return Err(format!("BVLS did not converge in {max_iter} iterations"));
+            }
+            let w = &g - &self.h * &x;
+            let mut best: Option<(usize, f64)> = None;
+            for j in 0..n {
+                let wants = match state[j] {
+                    Bound::Lower => w[j] > tol && upper[j] > 0.0,
+                    Bound::Upper => w[j] < -tol && upper[j] > 0.0,
+                    Bound::Free => false,
+                };
+                if wants && best.is_none_or(|(_, v)| w[j].abs() > v) {
+                    best = Some((j, w[j].abs()));
+                }
+            }
+            let Some((j, _)) = best else { break };
+            state[j] = Bound::Free;
+            // inner loop: move towards the subproblem's solution, stopping at bounds
+            let mut inner = 0;
+            loop {
+                inner += 1;
+                if inner > n + 2 {
+                    return Err("BVLS inner loop did not finish".into());
+                }
+                let z = self.subproblem(&g, &x, &state)?;
+                let mut alpha = 1.0_f64;
+                let mut hit: Vec<(usize, Bound)> = Vec::new();
+                for k in 0..n {
+                    if state[k] != Bound::Free {
+                        continue;
+                    }
+                    if z[k] <= 0.0 {
+                        let a = if x[k] - z[k] > 0.0 { x[k] / (x[k] - z[k]) } else { 0.0 };
+                        if a < alpha {
+                            alpha = a;
+                        }
+                        hit.push((k, Bound::Lower));
+                    } else if z[k] >= upper[k] {
+                        let a = if z[k] - x[k] > 0.0 { (upper[k] - x[k]) / (z[k] - x[k]) } else { 0.0 };
+                        if a < alpha {
+                            alpha = a;
+                        }
+                        hit.push((k, Bound::Upper));
+                    }
+                }
+                if hit.is_empty() {
+                    for k in 0..n {
+                        if state[k] == Bound::Free {
+                            x[k] = z[k];
+                        }
+                    }
+                    break;
+                }
+                let alpha = alpha.clamp(0.0, 1.0);
+                for k in 0..n {
+                    if state[k] == Bound::Free {
+                        x[k] += alpha * (z[k] - x[k]);
+                    }
+                }
+                // fix every free variable now at (or beyond) a bound
+                let mut fixed = false;
+                for k in 0..n {
+                    if state[k] != Bound::Free {
+                        continue;
+                    }
+                    let eps = 1e-14 * (x[k].abs() + z[k].abs()).max(f64::MIN_POSITIVE);
+                    if x[k] <= eps {
+                        x[k] = 0.0;
+                        state[k] = Bound::Lower;
+                        fixed = true;
+                    } else if x[k] >= upper[k] - eps {
+                        x[k] = upper[k];
+                        state[k] = Bound::Upper;
+                        fixed = true;
+                    }
+                }
+                if !fixed {
+                    // the step limit came from a variable that is numerically at its bound
+                    let (k, s) = hit[0];
+                    x[k] = if s == Bound::Lower { 0.0 } else { upper[k] };
+                    state[k] = s;
+                }
+            }
+        }
+        let residual = |x: &DVector<f64>| (&self.a * x - b).norm();
+        let mut polished = false;
+        let r0 = residual(&x);
+        if let Some(xp) = self.polish(b, &x, &state, upper) {
+            let r1 = residual(&xp);
+            if r1 <= r0 {
+                x = xp;
+                polished = true;
+            }
+        }
+        Ok(Solution {
+            residual_norm: residual(&x),
+            x,
+            state,
+            iterations,
+            polished,
+        })
+    }
+
+    /// `z_F = H_FF⁻¹ (g_F - H_FB x_B)`, the bound variables kept at their values.
+    fn subproblem(
+        &self,
+        g: &DVector<f64>,
+        x: &DVector<f64>,
+        state: &[Bound],
+    ) -> Result<DVector<f64>, String> {
+        let free: Vec<usize> = (0..state.len()).filter(|&k| state[k] == Bound::Free).collect();
+        let nf = free.len();
+        let mut hf = DMatrix::<f64>::zeros(nf, nf);
+        let mut rhs = DVector::<f64>::zeros(nf);
+        for (i, &fi) in free.iter().enumerate() {
+            for (j, &fj) in free.iter().enumerate() {
+                hf[(i, j)] = self.h[(fi, fj)];
+            }
+            let mut s = g[fi];
+            for k in 0..state.len() {
+                if state[k] != Bound::Free && x[k] != 0.0 {
+                    s -= self.h[(fi, k)] * x[k];
+                }
+            }
+            rhs[i] = s;
+        }
+        let chol = hf
+            .cholesky()
+            .ok_or_else(|| "BVLS: the normal matrix is not positive definite".to_string())?;
+        let zf = chol.solve(&rhs);
+        let mut z = x.clone();
+        for (i, &fi) in free.iter().enumerate() {
+            z[fi] = zf[i];
+        }
+        Ok(z)
+    }
+
+    /// The exact minimum-norm least-squares values of the free variables, if inside the box.
+    fn polish(
+        &self,
+        b: &DVector<f64>,
+        x: &DVector<f64>,
+        state: &[Bound],
+        upper: &[f64],
+    ) -> Option<DVector<f64>> {
+        let free: Vec<usize> = (0..state.len()).filter(|&k| state[k] == Bound::Free).collect();
+        if free.is_empty() {
+            return None;
+        }
+        let m = self.a.nrows();
+        let mut af = DMatrix::<f64>::zeros(m, free.len());
+        for (j, &fj) in free.iter().enumerate() {
+            af.set_column(j, &self.a.column(fj));
+        }
+        let mut rhs = b.clone();
+        for k in 0..state.len() {
+            if state[k] != Bound::Free && x[k] != 0.0 {
+                rhs -= self.a.column(k) * x[k];
+            }
+        }
+        let svd = af.svd(true, true);
+        let smax = svd.singular_values.amax();
+        let zf = svd.solve(&rhs, 1e-12 * smax).ok()?;
+        let mut out = x.clone();
+        let scale = zf.amax().max(f64::MIN_POSITIVE);
+        for (i, &fi) in free.iter().enumerate() {
+            let v = zf[i];
+            if v < -1e-9 * scale || v > upper[fi] + 1e-9 * scale {
+                return None;
+            }
+            out[fi] = v.clamp(0.0, upper[fi]);
+        }
+        Some(out)
+    }
+}
+
+/// The largest finite bound (0 when all are infinite): a scale for the gradient tolerance.
+fn finite_bound(upper: &[f64]) -> f64 {
+    upper
+        .iter()
+        .filter(|u| u.is_finite())
+        .fold(0.0_f64, |m, u| m.max(*u))
+}
+
+/// Solves `min ‖A x - b‖² + λ² ‖x‖²`, `0 <= x <= u`, once.
+pub fn bvls(a: &DMatrix<f64>, b: &DVector<f64>, upper: &[f64]) -> Result<Solution, String> {
+    Solver::new(a.clone())?.solve(b, upper)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use hrg_model::montecarlo::SplitMix64;
+
+    /// The optimum by enumeration of every assignment of the variables to {0, u, free}: the
+    /// minimiser of a convex quadratic over a box is the feasible face solution of least value.
+    fn brute_force(a: &DMatrix<f64>, b: &DVector<f64>, u: &[f64], ridge: f64) -> (DVector<f64>, f64) {
+        let n = a.ncols();
+        let obj = |x: &DVector<f64>| (a * x - b).norm_squared() + ridge * x.norm_squared();
+        let mut best: Option<(DVector<f64>, f64)> = None;
+        for code in 0..3usize.pow(n as u32) {
+            let mut c = code;
+            let mut x = DVector::zeros(n);
+            let mut free = Vec::new();
+            for j in 0..n {
+                match c % 3 {
+                    0 => x[j] = 0.0,
+                    1 => x[j] = u[j],
+                    _ => free.push(j),
+                }
+                c /= 3;
+            }
+            if !free.is_empty() {
+                let h = a.transpose() * a + DMatrix::identity(n, n) * ridge;
+                let g = a.transpose() * b - &h * &x;
+                let hf = DMatrix::from_fn(free.len(), free.len(), |i, j| h[(free[i], free[j])]);
+                let gf = DVector::from_fn(free.len(), |i, _| g[free[i]]);
+                let z = hf.lu().solve(&gf).unwrap();
+                for (i, &j) in free.iter().enumerate() {
+                    x[j] = z[i];
+                }
+            }
+            if x.iter().zip(u).all(|(v, uu)| *v >= -1e-12 && *v <= uu + 1e-12) {
+                let f = obj(&x);
+                if best.as_ref().is_none_or(|(_, bf)| f < *bf) {
+                    best = Some((x, f));
+                }
+            }
+        }
+        best.unwrap()
+    }
+
+    #[test]
+    fn agrees_with_enumeration_on_random_problems() {
+        let mut rng = SplitMix64::new(7);
+        for case in 0..60 {
+            let m = 2 + case % 4;
+            let n = 3 + case % 4;
+            let a = DMatrix::from_fn(m, n, |_, _| rng.uniform() * 2.0 - 1.0);
+            let b = DVector::from_fn(m, |_, _| rng.uniform() * 4.0 - 2.0);
+            let u: Vec<f64> = (0..n)
+                .map(|j| if j % 3 == 2 { f64::INFINITY } else { 0.2 + rng.uniform() })
+                .collect();
+            let s = bvls(&a, &b, &u).unwrap();
+            let solver = Solver::new(a.clone()).unwrap();
+            let ub: Vec<f64> = u.iter().map(|x| if x.is_finite() { *x } else { 1e6 }).collect();
+            let (xb, fb) = brute_force(&a, &b, &ub, solver.ridge());
+            let f = (&a * &s.x - &b).norm_squared() + solver.ridge() * s.x.norm_squared();
+            assert!(f <= fb * (1.0 + 1e-9) + 1e-12, "case {case}: {f} > {fb}");
+            // the minimiser is unique (strictly convex): the same point, up to the polish
+            assert!((&s.x - &xb).amax() < 1e-4 * (1.0 + xb.amax()), "case {case}");
+            for (x, uu) in s.x.iter().zip(&u) {
+                assert!(*x >= 0.0 && x <= uu);
+            }
+        }
+    }
+
+    #[test]
+    fn consistent_problems_are_solved_to_round_off() {
+        // b = A x* with x* inside the box: the residual is round-off, not λ².
+        let a = DMatrix::from_row_slice(2, 5, &[1.0, 0.3, -0.5, 0.0, -1.0, 0.0, 1.0, 0.8, -1.0, 0.2]);
+        let xs = DVector::from_row_slice(&[0.1, 0.2, 0.05, 0.3, 0.0]);
+        let b = &a * &xs;
+        let s = bvls(&a, &b, &[1.0; 5]).unwrap();
+        assert!(s.residual_norm < 1e-15 * b.norm() * 10.0, "{}", s.residual_norm);
+        assert!(s.polished);
+    }
+
+    #[test]
+    fn classic_nnls_example() {
+        // Lawson & Hanson style: A = I, b with negative entries → x = max(b, 0).
+        let a = DMatrix::<f64>::identity(3, 3);
+        let b = DVector::from_row_slice(&[1.0, -2.0, 0.5]);
+        let s = bvls(&a, &b, &[f64::INFINITY; 3]).unwrap();
+        assert!((s.x[0] - 1.0).abs() < 1e-9 && s.x[1] == 0.0 && (s.x[2] - 0.5).abs() < 1e-9);
+        // with an upper bound the first variable stops at it and the residual is what is left
+        let s = bvls(&a, &b, &[0.25, 1.0, 1.0]).unwrap();
+        assert_eq!(s.x[0], 0.25);
+        assert_eq!(s.state[0], Bound::Upper);
+        assert!((s.residual_norm - (0.75f64.powi(2) + 4.0).sqrt()).abs() < 1e-9);
+    }
+
+    #[test]
+    fn bad_input_is_an_error() {
+        let a = DMatrix::from_element(1, 1, f64::NAN);
+        assert!(Solver::new(a).is_err());
+        let a = DMatrix::from_element(1, 1, 1.0);
+        assert!(bvls(&a, &DVector::from_element(1, 1.0), &[-1.0]).is_err());
+    }
+}
