@@ -62,15 +62,25 @@ pub struct Solver {
 pub const RIDGE: f64 = 1e-10;
 
 impl Solver {
-    /// Precomputes `H = AᵀA + λ² I`.
+    /// Precomputes `H = AᵀA + λ² I` with `λ² = RIDGE · mean diag(AᵀA)`.
     pub fn new(a: DMatrix<f64>) -> Result<Self, String> {
+        let n = a.ncols();
+        let trace: f64 = a.iter().map(|x| x * x).sum();
+        let mean = if n == 0 { 0.0 } else { trace / n as f64 };
+        let ridge = if mean > 0.0 && mean.is_finite() { RIDGE * mean } else { RIDGE };
+        Self::with_ridge(a, ridge)
+    }
+
+    /// Precomputes `H = AᵀA + λ² I` for a given `λ² > 0`.
+    pub fn with_ridge(a: DMatrix<f64>, ridge: f64) -> Result<Self, String> {
         if a.iter().any(|x| !x.is_finite()) {
             return Err("the matrix of the least-squares problem is not finite".into());
         }
+        if !(ridge.is_finite() && ridge > 0.0) {
+            return Err("the ridge must be positive".into());
+        }
         let mut h = a.transpose() * &a;
         let n = h.nrows();
-        let mean = if n == 0 { 0.0 } else { h.trace() / n as f64 };
-        let ridge = if mean > 0.0 { RIDGE * mean } else { RIDGE };
         for j in 0..n {
             h[(j, j)] += ridge;
         }

@@ -22,4 +22,7 @@
 //! J. Sound Vib. 142 (1990); Stark & Parker, Comput. Stat. 10 (1995) (BVLS).
 
 pub mod bvls;
+pub mod identify;
+pub mod plan;
+pub mod removal;
 pub mod unbalance;
