@@ -91,6 +91,18 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Mass balancing: plan the removals that cancel the split (and the unbalance), or simulate trimming.
+    Trim {
+        /// Resonator.
+        #[command(flatten)]
+        resonator: ResonatorArgs,
+        /// Imperfections.
+        #[command(flatten)]
+        imperfections: ImperfectionArgs,
+        /// Trimming.
+        #[command(flatten)]
+        trim: crate::trim::TrimArgs,
+    },
     /// The ideal resonator's results: f₀, K and the coefficients.
     Frequency {
         /// Resonator.
@@ -412,6 +424,14 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
                 threads: *threads,
             };
             crate::split::montecarlo(&r, &cfg, csv.as_deref(), *json)
+        }
+        Some(Command::Trim {
+            resonator,
+            imperfections,
+            trim,
+        }) => {
+            let merged = merge(&cli.resonator, resonator);
+            crate::trim::trim(&merged.resolve()?, imperfections, trim)
         }
         Some(Command::Frequency { resonator, json }) => {
             let merged = merge(&cli.resonator, resonator);

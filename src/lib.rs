@@ -7,3 +7,4 @@
 pub mod cli;
 pub mod output;
 pub mod split;
+pub mod trim;

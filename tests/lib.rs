@@ -11,3 +11,4 @@ mod scaling;
 mod snapshots;
 mod split;
 mod time_domain;
+mod trim;

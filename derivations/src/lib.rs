@@ -11,6 +11,7 @@
 //! Reference. Huo, Ren, Yi & Wang, *Motion equations of hemispherical resonator and analysis of
 //! frequency split caused by slight mass non-uniformity*, Chinese Journal of Aeronautics, 2020.
 
+pub mod balancing;
 pub mod factor;
 pub mod render;
 pub mod section3;

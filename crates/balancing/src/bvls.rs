@@ -67,7 +67,11 @@ impl Solver {
         let n = a.ncols();
         let trace: f64 = a.iter().map(|x| x * x).sum();
         let mean = if n == 0 { 0.0 } else { trace / n as f64 };
-        let ridge = if mean > 0.0 && mean.is_finite() { RIDGE * mean } else { RIDGE };
+        let ridge = if mean > 0.0 && mean.is_finite() {
+            RIDGE * mean
+        } else {
+            RIDGE
+        };
         Self::with_ridge(a, ridge)
     }
 
@@ -157,13 +161,21 @@ impl Solver {
                         continue;
                     }
                     if z[k] <= 0.0 {
-                        let a = if x[k] - z[k] > 0.0 { x[k] / (x[k] - z[k]) } else { 0.0 };
+                        let a = if x[k] - z[k] > 0.0 {
+                            x[k] / (x[k] - z[k])
+                        } else {
+                            0.0
+                        };
                         if a < alpha {
                             alpha = a;
                         }
                         hit.push((k, Bound::Lower));
                     } else if z[k] >= upper[k] {
-                        let a = if z[k] - x[k] > 0.0 { (upper[k] - x[k]) / (z[k] - x[k]) } else { 0.0 };
+                        let a = if z[k] - x[k] > 0.0 {
+                            (upper[k] - x[k]) / (z[k] - x[k])
+                        } else {
+                            0.0
+                        };
                         if a < alpha {
                             alpha = a;
                         }
@@ -235,7 +247,9 @@ impl Solver {
         x: &DVector<f64>,
         state: &[Bound],
     ) -> Result<DVector<f64>, String> {
-        let free: Vec<usize> = (0..state.len()).filter(|&k| state[k] == Bound::Free).collect();
+        let free: Vec<usize> = (0..state.len())
+            .filter(|&k| state[k] == Bound::Free)
+            .collect();
         let nf = free.len();
         let mut hf = DMatrix::<f64>::zeros(nf, nf);
         let mut rhs = DVector::<f64>::zeros(nf);
@@ -270,7 +284,9 @@ impl Solver {
         state: &[Bound],
         upper: &[f64],
     ) -> Option<DVector<f64>> {
-        let free: Vec<usize> = (0..state.len()).filter(|&k| state[k] == Bound::Free).collect();
+        let free: Vec<usize> = (0..state.len())
+            .filter(|&k| state[k] == Bound::Free)
+            .collect();
         if free.is_empty() {
             return None;
         }
@@ -321,7 +337,12 @@ mod tests {
 
     /// The optimum by enumeration of every assignment of the variables to {0, u, free}: the
     /// minimiser of a convex quadratic over a box is the feasible face solution of least value.
-    fn brute_force(a: &DMatrix<f64>, b: &DVector<f64>, u: &[f64], ridge: f64) -> (DVector<f64>, f64) {
+    fn brute_force(
+        a: &DMatrix<f64>,
+        b: &DVector<f64>,
+        u: &[f64],
+        ridge: f64,
+    ) -> (DVector<f64>, f64) {
         let n = a.ncols();
         let obj = |x: &DVector<f64>| (a * x - b).norm_squared() + ridge * x.norm_squared();
         let mut best: Option<(DVector<f64>, f64)> = None;
@@ -347,7 +368,10 @@ mod tests {
                     x[j] = z[i];
                 }
             }
-            if x.iter().zip(u).all(|(v, uu)| *v >= -1e-12 && *v <= uu + 1e-12) {
+            if x.iter()
+                .zip(u)
+                .all(|(v, uu)| *v >= -1e-12 && *v <= uu + 1e-12)
+            {
                 let f = obj(&x);
                 if best.as_ref().is_none_or(|(_, bf)| f < *bf) {
                     best = Some((x, f));
@@ -366,16 +390,28 @@ mod tests {
             let a = DMatrix::from_fn(m, n, |_, _| rng.uniform() * 2.0 - 1.0);
             let b = DVector::from_fn(m, |_, _| rng.uniform() * 4.0 - 2.0);
             let u: Vec<f64> = (0..n)
-                .map(|j| if j % 3 == 2 { f64::INFINITY } else { 0.2 + rng.uniform() })
+                .map(|j| {
+                    if j % 3 == 2 {
+                        f64::INFINITY
+                    } else {
+                        0.2 + rng.uniform()
+                    }
+                })
                 .collect();
             let s = bvls(&a, &b, &u).unwrap();
             let solver = Solver::new(a.clone()).unwrap();
-            let ub: Vec<f64> = u.iter().map(|x| if x.is_finite() { *x } else { 1e6 }).collect();
+            let ub: Vec<f64> = u
+                .iter()
+                .map(|x| if x.is_finite() { *x } else { 1e6 })
+                .collect();
             let (xb, fb) = brute_force(&a, &b, &ub, solver.ridge());
             let f = (&a * &s.x - &b).norm_squared() + solver.ridge() * s.x.norm_squared();
             assert!(f <= fb * (1.0 + 1e-9) + 1e-12, "case {case}: {f} > {fb}");
             // the minimiser is unique (strictly convex): the same point, up to the polish
-            assert!((&s.x - &xb).amax() < 1e-4 * (1.0 + xb.amax()), "case {case}");
+            assert!(
+                (&s.x - &xb).amax() < 1e-4 * (1.0 + xb.amax()),
+                "case {case}"
+            );
             for (x, uu) in s.x.iter().zip(&u) {
                 assert!(*x >= 0.0 && x <= uu);
             }
@@ -385,11 +421,16 @@ mod tests {
     #[test]
     fn consistent_problems_are_solved_to_round_off() {
         // b = A x* with x* inside the box: the residual is round-off, not λ².
-        let a = DMatrix::from_row_slice(2, 5, &[1.0, 0.3, -0.5, 0.0, -1.0, 0.0, 1.0, 0.8, -1.0, 0.2]);
+        let a =
+            DMatrix::from_row_slice(2, 5, &[1.0, 0.3, -0.5, 0.0, -1.0, 0.0, 1.0, 0.8, -1.0, 0.2]);
         let xs = DVector::from_row_slice(&[0.1, 0.2, 0.05, 0.3, 0.0]);
         let b = &a * &xs;
         let s = bvls(&a, &b, &[1.0; 5]).unwrap();
-        assert!(s.residual_norm < 1e-15 * b.norm() * 10.0, "{}", s.residual_norm);
+        assert!(
+            s.residual_norm < 1e-15 * b.norm() * 10.0,
+            "{}",
+            s.residual_norm
+        );
         assert!(s.polished);
     }
 

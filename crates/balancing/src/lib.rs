@@ -24,5 +24,6 @@
 pub mod bvls;
 pub mod identify;
 pub mod plan;
+pub mod process;
 pub mod removal;
 pub mod unbalance;

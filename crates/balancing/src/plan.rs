@@ -239,9 +239,8 @@ impl Balancer {
                 "max_removal",
                 hrg_model::resonator::show(max),
                 format!(
-                    "0 < max_removal <= {} kg (more than a site allows: its share of the shell, {} kg / {count} sites)",
-                    hrg_model::resonator::show(cap),
-                    hrg_model::resonator::show(self.shell_mass())
+                    "0 < max_removal <= {cap:.4e} kg (more than a site allows: its share of the shell, {:.4e} kg / {count} sites)",
+                    self.shell_mass()
                 ),
             ));
         }
@@ -307,7 +306,11 @@ impl Balancer {
         let block_max = |r: std::ops::Range<usize>| r.map(|i| c.row(i).amax()).fold(0.0, f64::max);
         let scales = [block_max(0..2), block_max(2..rows)];
         for i in 0..rows {
-            let (scale, w) = if i < 2 { (scales[0], SPLIT_WEIGHT) } else { (scales[1], 1.0) };
+            let (scale, w) = if i < 2 {
+                (scales[0], SPLIT_WEIGHT)
+            } else {
+                (scales[1], 1.0)
+            };
             if scale > 0.0 {
                 c.row_mut(i).scale_mut(w / scale);
                 b[i] *= w / scale;
@@ -339,7 +342,14 @@ impl Balancer {
         let unweighted: f64 = c
             .row_iter()
             .enumerate()
-            .map(|(i, r)| r.norm_squared() / if i < 2 { SPLIT_WEIGHT * SPLIT_WEIGHT } else { 1.0 })
+            .map(|(i, r)| {
+                r.norm_squared()
+                    / if i < 2 {
+                        SPLIT_WEIGHT * SPLIT_WEIGHT
+                    } else {
+                        1.0
+                    }
+            })
             .sum();
         let ridge = crate::bvls::RIDGE * (unweighted / c.ncols() as f64).max(f64::MIN_POSITIVE);
         let sol = Solver::with_ridge(c, ridge)

@@ -58,10 +58,8 @@ pub fn removal_forms(n: u32, pf: &PointMassForms) -> Result<RemovalForms, ModelE
     let d = only(&aniso, Harmonic::Cos(2 * n))?;
     let c2n = Expr::term(d.clone(), Harmonic::Cos(2 * n), Monomial::one());
     let s2n = Expr::term(d.clone(), Harmonic::Sin(2 * n), Monomial::one());
-    let form_checked = iso == Expr::theta(s.clone())
-        && aniso == c2n
-        && m[0][1] == s2n
-        && m[1][0] == s2n;
+    let form_checked =
+        iso == Expr::theta(s.clone()) && aniso == c2n && m[0][1] == s2n && m[1][0] == s2n;
     Ok(RemovalForms {
         n,
         isotropic: s,

@@ -123,7 +123,10 @@ fn cross(a: &Cartesian, b: &Cartesian) -> Cartesian {
     ]
 }
 
-fn map3(a: &Cartesian, f: impl Fn(&Expr) -> Result<Expr, ModelError>) -> Result<Cartesian, ModelError> {
+fn map3(
+    a: &Cartesian,
+    f: impl Fn(&Expr) -> Result<Expr, ModelError>,
+) -> Result<Cartesian, ModelError> {
     Ok([f(&a[0])?, f(&a[1])?, f(&a[2])?])
 }
 
@@ -152,9 +155,8 @@ pub fn derive(n: u32, pole: PoleAngle) -> Result<UnbalanceDerivation, ModelError
     let kmax = 2 * n;
     let g = geometry::sphere();
     let disp = Profiles::rayleigh(n).displacement(n);
-    let s: Cartesian = [0, 1, 2].map(|i| {
-        &(&(&disp.u * &g.e1[i]) + &(&disp.v * &g.e2[i])) + &(&disp.w * &g.m[i])
-    });
+    let s: Cartesian =
+        [0, 1, 2].map(|i| &(&(&disp.u * &g.e1[i]) + &(&disp.v * &g.e2[i])) + &(&disp.w * &g.m[i]));
     let acceleration = s
         .clone()
         .map(|c| c.derivative(Var::Time).derivative(Var::Time));
@@ -181,13 +183,18 @@ pub fn derive(n: u32, pole: PoleAngle) -> Result<UnbalanceDerivation, ModelError
         transverse_moment: BTreeSet::new(),
         axial_moment: BTreeSet::new(),
     };
-    for (quantity, comps) in [(Quantity::Force, &force_phi), (Quantity::Moment, &moment_phi)] {
+    for (quantity, comps) in [
+        (Quantity::Force, &force_phi),
+        (Quantity::Moment, &moment_phi),
+    ] {
         for (axis, e) in comps.iter().enumerate() {
             for (key, rest) in e.collect(selects) {
                 let coord = coords
                     .iter()
                     .position(|c| key.exponent(c) == 1)
-                    .ok_or_else(|| ModelError::Structure("a stem load not linear in p̈, q̈".into()))?;
+                    .ok_or_else(|| {
+                        ModelError::Structure("a stem load not linear in p̈, q̈".into())
+                    })?;
                 let harm: Vec<(&Symbol, i32)> = key
                     .factors()
                     .filter(|(x, _)| density::is_harmonic_symbol(x))
@@ -224,7 +231,11 @@ pub fn derive(n: u32, pole: PoleAngle) -> Result<UnbalanceDerivation, ModelError
                 // the φ-integration gave π·(…); the coefficient of π is the θ-integrand.
                 let label = format!(
                     "{}{}[{}, {}_{k}]",
-                    if quantity == Quantity::Force { "F" } else { "M" },
+                    if quantity == Quantity::Force {
+                        "F"
+                    } else {
+                        "M"
+                    },
                     ["x", "y", "z"][axis],
                     ["p̈", "q̈"][coord],
                     if part == DensityPart::Cos { "a" } else { "b" }
@@ -299,11 +310,10 @@ pub struct HarmonicUnbalance {
     pub axial_moment_kg_m: f64,
 }
 
-/// The largest singular value of the 2×2 matrix `[[a, b], [c, d]]`.
+/// The largest singular value of the 2×2 matrix `[[a, b], [c, d]]`:
+/// `(√((a + d)² + (c - b)²) + √((a - d)² + (b + c)²)) / 2` (no cancellation).
 fn sigma_max(a: f64, b: f64, c: f64, d: f64) -> f64 {
-    let s = a * a + b * b + c * c + d * d;
-    let det = a * d - b * c;
-    (0.5 * (s + (s * s - 4.0 * det * det).max(0.0).sqrt())).sqrt()
+    0.5 * ((a + d).hypot(c - b) + (a - d).hypot(b + c))
 }
 
 impl Unbalance {
@@ -371,7 +381,8 @@ impl UnbalanceModel {
         for t in &d.terms {
             let e = coefficients.entry(t.k).or_insert([[0.0; 2]; COMPONENTS]);
             let j = usize::from(t.part == DensityPart::Sin);
-            e[component(t.quantity, t.coord, t.axis)][j] += std::f64::consts::PI * t.integral.value();
+            e[component(t.quantity, t.coord, t.axis)][j] +=
+                std::f64::consts::PI * t.integral.value();
         }
         UnbalanceModel {
             n: d.n,
