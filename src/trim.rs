@@ -64,6 +64,9 @@ pub struct TrimArgs {
     /// Threads of the yield study (0: all cores).
     #[arg(long, value_name = "T", default_value_t = 0)]
     pub threads: usize,
+    /// Print the derivation steps of mass balancing (B.1-B.5) for the resonator instead.
+    #[arg(long)]
+    pub steps: bool,
     /// Print one JSON object.
     #[arg(long)]
     pub json: bool,
@@ -172,6 +175,10 @@ fn json<T: Serialize>(doc: &T) -> Result<String, CliError> {
 /// Runs `hrg trim`.
 pub fn trim(r: &Resonator, imp_args: &ImperfectionArgs, t: &TrimArgs) -> Result<String, CliError> {
     let n = r.mode;
+    if t.steps {
+        let d = hrg_derivations::balancing::balancing(r, 2000)?;
+        return Ok(render::derivation(&d, hrg_derivations::Format::Text));
+    }
     if imp_args.rate.is_some() {
         return Err(input_error(
             "hrg trim plans at rest: --rate is not used (remove it)".into(),
@@ -239,14 +246,13 @@ pub fn trim(r: &Resonator, imp_args: &ImperfectionArgs, t: &TrimArgs) -> Result<
             equally_spaced(count as usize, t.site_theta_deg.unwrap_or(90.0), phase)
         }
     };
-    let b = Balancer::new(r)?;
     let req = PlanRequest {
         sites: sites.clone(),
         max_removal_kg: t.max_removal,
         harmonics,
     };
-    b.validate(&req)?;
-    let process = |cycles: i64| -> Result<ProcessConfig, CliError> {
+    hrg_balancing::plan::validate(r, &req)?;
+    let process_config = |cycles: i64| -> Result<ProcessConfig, CliError> {
         let c = ProcessConfig {
             cycles: usize::try_from(cycles).unwrap_or(0),
             noise_hz: t.measurement_noise_hz.unwrap_or(0.0),
@@ -270,13 +276,15 @@ pub fn trim(r: &Resonator, imp_args: &ImperfectionArgs, t: &TrimArgs) -> Result<
             ));
         }
         let cfg = YieldConfig {
-            process: process(t.iterate.unwrap_or(3))?,
+            process: process_config(t.iterate.unwrap_or(3))?,
             samples: usize::try_from(samples)
                 .map_err(|_| param("samples", samples.to_string(), "1 <= samples <= 1e8".into()))?,
             max_amplitude: t.max_amplitude.unwrap_or(1e-4),
             target_split_hz: t.target_split_hz.unwrap_or(0.01),
             threads: t.threads,
         };
+        cfg.validate()?;
+        let b = Balancer::new(r)?;
         let res = hrg_balancing::process::yield_study(&b, &cfg)?;
         return yield_output(r, &b, &cfg, &res, t.json);
     }
@@ -293,6 +301,11 @@ pub fn trim(r: &Resonator, imp_args: &ImperfectionArgs, t: &TrimArgs) -> Result<
             )));
         }
     }
+    let cfg = match t.iterate {
+        Some(k) => Some(process_config(k)?),
+        None => None,
+    };
+    let b = Balancer::new(r)?;
     let (hs, points, identified) = match &measured {
         Some(m) => {
             let h = b.identify(m)?;
@@ -305,7 +318,7 @@ pub fn trim(r: &Resonator, imp_args: &ImperfectionArgs, t: &TrimArgs) -> Result<
         point_masses: points.clone(),
         measurement: measured,
     };
-    if let Some(k) = t.iterate {
+    if let Some(cfg) = cfg {
         if t.target_split_hz.is_some() || t.max_amplitude.is_some() {
             return Err(input_error(
                 "--target-split-hz and --max-amplitude belong to the yield study: add --samples M"
@@ -317,7 +330,6 @@ pub fn trim(r: &Resonator, imp_args: &ImperfectionArgs, t: &TrimArgs) -> Result<
                 "--iterate simulates the split only: remove --harmonics".into(),
             ));
         }
-        let cfg = process(k)?;
         let res = hrg_balancing::process::iterate(&b, &hs, &points, &cfg)?;
         if t.json {
             #[derive(Serialize)]

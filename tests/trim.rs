@@ -17,6 +17,13 @@ fn balancer() -> &'static Balancer {
     B.get_or_init(|| Balancer::new(&Resonator::default()).unwrap())
 }
 
+fn n3_stem_load() -> &'static hrg_balancing::unbalance::UnbalanceDerivation {
+    static D: OnceLock<hrg_balancing::unbalance::UnbalanceDerivation> = OnceLock::new();
+    D.get_or_init(|| {
+        hrg_balancing::unbalance::derive(3, PoleAngle::new(20f64.to_radians()).unwrap()).unwrap()
+    })
+}
+
 fn h(order: u32, amplitude: f64, phase_deg: f64) -> DensityHarmonic {
     DensityHarmonic {
         order,
@@ -116,8 +123,7 @@ fn stem_load_closed_form_matches_direct_quadrature() {
         pole_angle_deg: 20.0,
         ..Resonator::default()
     };
-    let d = hrg_balancing::unbalance::derive(3, PoleAngle::new(r3.pole_angle()).unwrap()).unwrap();
-    let m = hrg_balancing::unbalance::UnbalanceModel::new(&d);
+    let m = hrg_balancing::unbalance::UnbalanceModel::new(n3_stem_load());
     let hs: Vec<_> = (1..=6).map(|k| h(k, 0.01, 7.0 * k as f64)).collect();
     let closed = m.unbalance(&r3, &hs, &[]).unwrap().total();
     let direct = direct_quadrature(&r3, 3, &hs);
@@ -132,7 +138,7 @@ fn stem_load_closed_form_matches_direct_quadrature() {
 
 #[test]
 fn uniform_resonator_transmits_nothing_and_the_harmonics_are_the_derived_ones() {
-    let d = hrg_balancing::unbalance::derive(2, PoleAngle::CLOSED).unwrap();
+    let d = &balancer().stem_load;
     assert!(d.uniform_transmits_nothing);
     use std::collections::BTreeSet;
     assert_eq!(d.survival.transverse_force, BTreeSet::from([1, 3]));
@@ -159,8 +165,10 @@ fn uniform_resonator_transmits_nothing_and_the_harmonics_are_the_derived_ones() 
         .unbalance(&r, &[h(4, 0.1, 3.0), h(5, 0.1, 3.0)], &[])
         .unwrap();
     assert!(u.total().iter().all(|x| *x == 0.0));
-    // n = 3: the harmonics 1 and 5 transmit nothing, 2 and 4 transversely, 3 axially
-    let d3 = hrg_balancing::unbalance::derive(3, PoleAngle::CLOSED).unwrap();
+    // n = 3 (with a 20° stem): the harmonics 1 and 5 transmit nothing, 2 and 4 transversely,
+    // 3 axially
+    let d3 = n3_stem_load();
+    assert!(d3.uniform_transmits_nothing);
     assert_eq!(d3.survival.transverse_force, BTreeSet::from([2, 4]));
     assert_eq!(d3.survival.axial_force, BTreeSet::from([3]));
 }
@@ -433,12 +441,118 @@ fn invalid_plans_are_parameter_errors() {
 
 #[test]
 fn balancing_steps_snapshots() {
-    let r = Resonator::default();
-    let d = hrg_derivations::balancing::balancing(&r, 2000).unwrap();
+    let d = hrg_derivations::balancing::balancing_with(balancer(), 2000).unwrap();
     for (i, s) in d.steps.iter().enumerate() {
         insta::assert_snapshot!(
             format!("trim_{:02}_{}", i + 1, s.id),
             hrg_derivations::render::step_text(s, i + 1)
         );
     }
+}
+
+fn hrg(args: &[&str]) -> (i32, String, String) {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_hrg"))
+        .args(args)
+        .output()
+        .expect("run hrg");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8(out.stdout).unwrap(),
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+#[test]
+fn trim_invalid_plans_exit_2_with_one_line() {
+    let dir = std::env::temp_dir().join(format!("hrg-trim-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let off = dir.join("off.csv");
+    std::fs::write(&off, "# theta,phi\n90,0\n90,90\n95,180\n90,270\n").unwrap();
+    let bad_file = dir.join("bad.csv");
+    std::fs::write(&bad_file, "90,0\nninety,90\n").unwrap();
+    let off = off.to_str().unwrap().to_string();
+    let bad_file = bad_file.to_str().unwrap().to_string();
+    for (args, needle) in [
+        (vec!["trim", "--sites", "3"], "--sites"),
+        (vec!["trim", "--mode", "3", "--sites", "5"], "2n = 6"),
+        (vec!["trim", "--site-theta-deg", "95"], "--site-theta-deg"),
+        (
+            vec!["trim", "--pole-angle-deg", "20", "--site-theta-deg", "10"],
+            "20 <= θ <= 90",
+        ),
+        (vec!["trim", "--sites-file", &off], "site 3"),
+        (vec!["trim", "--sites-file", &bad_file], "line 2"),
+        (
+            vec!["trim", "--max-removal", "1"],
+            "more than a site allows",
+        ),
+        (vec!["trim", "--max-removal", "-0.000001"], "--max-removal"),
+        (vec!["trim", "--harmonics", "4"], "--harmonics"),
+        (vec!["trim", "--harmonics", "x"], "--harmonics"),
+        (vec!["trim", "--measured-split-hz", "1"], "go together"),
+        (
+            vec![
+                "trim",
+                "--measured-split-hz",
+                "1",
+                "--measured-axis-deg",
+                "0",
+                "--mass-harmonic",
+                "4,1e-3",
+            ],
+            "not both",
+        ),
+        (vec!["trim", "--iterate", "0"], "--iterate"),
+        (
+            vec!["trim", "--iterate", "2", "--removal-error", "2"],
+            "--removal-error",
+        ),
+        (vec!["trim", "--removal-error", "0.1"], "--iterate"),
+        (vec!["trim", "--samples", "0"], "--samples"),
+        (
+            vec!["trim", "--samples", "10", "--mass-harmonic", "4,1e-3"],
+            "--samples",
+        ),
+        (vec!["trim", "--rate", "1"], "--rate"),
+    ] {
+        let (code, out, err) = hrg(&args);
+        assert_eq!(code, 2, "{args:?}: {err}");
+        assert!(out.is_empty(), "{args:?}");
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: {err}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn trim_json_has_the_documented_keys_and_cancels_the_split() {
+    let (code, out, err) = hrg(&["trim", "--mass-harmonic", "4,1e-3,10", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    for key in [
+        "removals",
+        "split_before_hz",
+        "split_after_hz",
+        "unbalance_before",
+        "unbalance_after",
+        "total_removed_kg",
+    ] {
+        assert!(v.get(key).is_some(), "missing {key}");
+    }
+    let r0 = &v["removals"][0];
+    for key in ["site", "theta_deg", "phi_deg", "mass_kg"] {
+        assert!(r0.get(key).is_some(), "removal lacks {key}");
+    }
+    let before = v["split_before_hz"].as_f64().unwrap();
+    let after = v["split_after_hz"].as_f64().unwrap();
+    assert!((before - 2.111487020).abs() < 1e-8 && after < 1e-9 * before);
+    let total: f64 = v["removals"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["mass_kg"].as_f64().unwrap())
+        .sum();
+    assert!((total - v["total_removed_kg"].as_f64().unwrap()).abs() < 1e-20);
+    assert_eq!(v["unbalance_before"].as_array().unwrap().len(), 3);
+    assert!(v["unbalance_after"][0]["transverse_force_kg"].is_f64());
 }

@@ -4,11 +4,11 @@
 
 use crate::render::{grid, input};
 use crate::step::{Derivation, Grouping, Step};
-use hrg_algebra::{Expr, PoleAngle, Symbol};
+use hrg_algebra::{Expr, Symbol};
 use hrg_balancing::identify::Measurement;
 use hrg_balancing::plan::{Balancer, PlanRequest, equally_spaced};
 use hrg_balancing::process::{ProcessConfig, YieldConfig};
-use hrg_balancing::unbalance::{self, UnbalanceDerivation};
+use hrg_balancing::unbalance::UnbalanceDerivation;
 use hrg_model::density::{self, DensityHarmonic};
 use hrg_model::{ModelError, Resonator};
 use std::collections::BTreeSet;
@@ -569,14 +569,18 @@ fn yield_step(b: &Balancer, samples: usize) -> Result<Step, ModelError> {
 /// The balancing steps for a validated resonator; `samples` resonators in the yield step.
 pub fn balancing(r: &Resonator, samples: usize) -> Result<Derivation, ModelError> {
     r.validate()?;
-    let b = Balancer::new(r)?;
-    let d = unbalance::derive(r.mode, PoleAngle::new(r.pole_angle())?)?;
+    balancing_with(&Balancer::new(r)?, samples)
+}
+
+/// The balancing steps from the derived models of a resonator.
+pub fn balancing_with(b: &Balancer, samples: usize) -> Result<Derivation, ModelError> {
+    let r = &b.resonator;
     let steps = vec![
-        stem_load_step(&d, &b, r),
-        removal_step(&b, r)?,
-        plan_step(&b)?,
-        identification_step(&b, r)?,
-        yield_step(&b, samples)?,
+        stem_load_step(&b.stem_load, b, r),
+        removal_step(b, r)?,
+        plan_step(b)?,
+        identification_step(b, r)?,
+        yield_step(b, samples)?,
     ];
     Ok(Derivation {
         title: format!(

@@ -65,6 +65,8 @@ pub struct Balancer {
     pub resonator: Resonator,
     /// The split evaluator of `hrg-model`.
     pub split: SplitModel,
+    /// The stem-load derivation (step B.1).
+    pub stem_load: unbalance::UnbalanceDerivation,
     /// The stem-load evaluator.
     pub unbalance: UnbalanceModel,
     /// The removal forms (step B.2).
@@ -154,6 +156,7 @@ impl Balancer {
             resonator: r.clone(),
             split: d.split_model(&ideal),
             unbalance: UnbalanceModel::new(&ub),
+            stem_load: ub,
             removal,
             base: PI * r.density * r.thickness * r.radius * r.radius,
         })
@@ -166,7 +169,7 @@ impl Balancer {
 
     /// The shell's mass `2π ρ h R² cos θ0`, kg.
     pub fn shell_mass(&self) -> f64 {
-        2.0 * self.base * self.resonator.pole_angle().cos()
+        shell_mass(&self.resonator)
     }
 
     /// The largest removal a site may have: its share of the shell, `shell mass / sites`.
@@ -199,61 +202,9 @@ impl Balancer {
         Ok([0.5 * (d[(0, 0)] - d[(1, 1)]), 0.5 * (d[(0, 1)] + d[(1, 0)])])
     }
 
-    /// Checks a request: at least `2n` sites (at most 10 000), each on the shell, a positive
-    /// maximum removal no larger than a site's share of the shell, harmonics in `1 .. 2n - 1`.
+    /// Checks a request ([`validate`]); returns the maximum removal per site.
     pub fn validate(&self, req: &PlanRequest) -> Result<f64, ModelError> {
-        let n = self.n() as usize;
-        let count = req.sites.len();
-        if count < 2 * n || count > MAX_SITES {
-            return Err(bad(
-                "sites",
-                count.to_string(),
-                format!(
-                    "2n = {} <= sites <= {MAX_SITES} (fewer than 2n sites cannot cancel the {}th harmonic)",
-                    2 * n,
-                    2 * n
-                ),
-            ));
-        }
-        let t0 = self.resonator.pole_angle_deg;
-        for (i, s) in req.sites.iter().enumerate() {
-            if !(s.theta_deg.is_finite() && s.theta_deg >= t0 && s.theta_deg <= 90.0) {
-                return Err(bad(
-                    "site_theta_deg",
-                    format!("{} (site {})", s.theta_deg, i + 1),
-                    format!("a site on the shell: {t0} <= θ <= 90 degrees"),
-                ));
-            }
-            if !s.phi_deg.is_finite() {
-                return Err(bad(
-                    "site_phi_deg",
-                    format!("{} (site {})", s.phi_deg, i + 1),
-                    "a finite azimuth in degrees".into(),
-                ));
-            }
-        }
-        let cap = self.site_capacity(count);
-        let max = req.max_removal_kg.unwrap_or(cap);
-        if !(max.is_finite() && max > 0.0 && max <= cap) {
-            return Err(bad(
-                "max_removal",
-                hrg_model::resonator::show(max),
-                format!(
-                    "0 < max_removal <= {cap:.4e} kg (more than a site allows: its share of the shell, {:.4e} kg / {count} sites)",
-                    self.shell_mass()
-                ),
-            ));
-        }
-        for &k in &req.harmonics {
-            if k == 0 || k >= 2 * self.n() {
-                return Err(bad(
-                    "harmonics",
-                    k.to_string(),
-                    format!("harmonic orders 1 <= k <= 2n - 1 = {}", 2 * self.n() - 1),
-                ));
-            }
-        }
-        Ok(max)
+        validate(&self.resonator, req)
     }
 
     /// The column of a unit removal at each site and the current values: `(C, b)`.
@@ -381,6 +332,68 @@ impl Balancer {
             iterations: sol.iterations,
         })
     }
+}
+
+/// Checks a request: at least `2n` sites (at most 10 000), each on the shell, a positive
+/// maximum removal no larger than a site's share of the shell, harmonics in `1 .. 2n - 1`.
+pub fn validate(r: &Resonator, req: &PlanRequest) -> Result<f64, ModelError> {
+    let n = r.mode as usize;
+    let count = req.sites.len();
+    if count < 2 * n || count > MAX_SITES {
+        return Err(bad(
+            "sites",
+            count.to_string(),
+            format!(
+                "2n = {} <= sites <= {MAX_SITES} (fewer than 2n sites cannot cancel the {}th harmonic)",
+                2 * n,
+                2 * n
+            ),
+        ));
+    }
+    let t0 = r.pole_angle_deg;
+    for (i, s) in req.sites.iter().enumerate() {
+        if !(s.theta_deg.is_finite() && s.theta_deg >= t0 && s.theta_deg <= 90.0) {
+            return Err(bad(
+                "site_theta_deg",
+                format!("{} (site {})", s.theta_deg, i + 1),
+                format!("a site on the shell: {t0} <= θ <= 90 degrees"),
+            ));
+        }
+        if !s.phi_deg.is_finite() {
+            return Err(bad(
+                "site_phi_deg",
+                format!("{} (site {})", s.phi_deg, i + 1),
+                "a finite azimuth in degrees".into(),
+            ));
+        }
+    }
+    let cap = shell_mass(r) / count as f64;
+    let max = req.max_removal_kg.unwrap_or(cap);
+    if !(max.is_finite() && max > 0.0 && max <= cap) {
+        return Err(bad(
+            "max_removal",
+            hrg_model::resonator::show(max),
+            format!(
+                "0 < max_removal <= {cap:.4e} kg (more than a site allows: its share of the shell, {:.4e} kg / {count} sites)",
+                shell_mass(r)
+            ),
+        ));
+    }
+    for &k in &req.harmonics {
+        if k == 0 || k >= 2 * r.mode {
+            return Err(bad(
+                "harmonics",
+                k.to_string(),
+                format!("harmonic orders 1 <= k <= 2n - 1 = {}", 2 * r.mode - 1),
+            ));
+        }
+    }
+    Ok(max)
+}
+
+/// The shell's mass `2π ρ h R² cos θ0`, kg.
+pub fn shell_mass(r: &Resonator) -> f64 {
+    2.0 * PI * r.density * r.thickness * r.radius * r.radius * r.pole_angle().cos()
 }
 
 /// The point masses with the removals appended as negative masses.

@@ -322,6 +322,43 @@ pub struct YieldConfig {
     pub threads: usize,
 }
 
+impl YieldConfig {
+    /// Checks the ranges: the process, `1 <= samples <= 1e8`, `0 <= A < 0.5`, target `> 0`.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        self.process.validate()?;
+        let bad = |field: &str, v: String, allowed: &str| ModelError::Parameter {
+            field: field.into(),
+            value: v,
+            allowed: allowed.into(),
+        };
+        if !(1..=100_000_000).contains(&self.samples) {
+            return Err(bad(
+                "samples",
+                self.samples.to_string(),
+                "1 <= samples <= 1e8",
+            ));
+        }
+        if !(self.max_amplitude.is_finite()
+            && self.max_amplitude >= 0.0
+            && self.max_amplitude < 0.5)
+        {
+            return Err(bad(
+                "max_amplitude",
+                self.max_amplitude.to_string(),
+                "0 <= max_amplitude < 0.5",
+            ));
+        }
+        if !(self.target_split_hz.is_finite() && self.target_split_hz > 0.0) {
+            return Err(bad(
+                "target_split_hz",
+                self.target_split_hz.to_string(),
+                "a finite target > 0 Hz",
+            ));
+        }
+        Ok(())
+    }
+}
+
 /// One row of the yield table.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct YieldRow {
@@ -408,34 +445,8 @@ fn quantile(sorted: &[f64], q: f64) -> f64 {
 
 /// The Monte Carlo yield study.
 pub fn yield_study(b: &Balancer, cfg: &YieldConfig) -> Result<YieldResult, ModelError> {
+    cfg.validate()?;
     let p = &cfg.process;
-    p.validate()?;
-    let bad = |field: &str, v: String, allowed: &str| ModelError::Parameter {
-        field: field.into(),
-        value: v,
-        allowed: allowed.into(),
-    };
-    if !(1..=100_000_000).contains(&cfg.samples) {
-        return Err(bad(
-            "samples",
-            cfg.samples.to_string(),
-            "1 <= samples <= 1e8",
-        ));
-    }
-    if !(cfg.max_amplitude.is_finite() && cfg.max_amplitude >= 0.0 && cfg.max_amplitude < 0.5) {
-        return Err(bad(
-            "max_amplitude",
-            cfg.max_amplitude.to_string(),
-            "0 <= max_amplitude < 0.5",
-        ));
-    }
-    if !(cfg.target_split_hz.is_finite() && cfg.target_split_hz > 0.0) {
-        return Err(bad(
-            "target_split_hz",
-            cfg.target_split_hz.to_string(),
-            "a finite target > 0 Hz",
-        ));
-    }
     let req = PlanRequest {
         sites: p.sites.clone(),
         max_removal_kg: p.max_removal_kg,
