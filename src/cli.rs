@@ -101,7 +101,7 @@ pub enum Command {
         imperfections: ImperfectionArgs,
         /// Trimming.
         #[command(flatten)]
-        trim: crate::trim::TrimArgs,
+        trim: Box<crate::trim::TrimArgs>,
     },
     /// The ideal resonator's results: f₀, K and the coefficients.
     Frequency {

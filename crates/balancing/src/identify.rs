@@ -61,7 +61,7 @@ impl Balancer {
         }
         let d = self.anisotropic_mass_of_split(m.split_hz)?;
         let eps = 2.0 * d / (self.base * self.split.j);
-        if !(eps.abs() < 1.0) {
+        if eps.is_nan() || eps.abs() >= 1.0 {
             return Err(ModelError::Parameter {
                 field: "measured_split_hz".into(),
                 value: m.split_hz.to_string(),

@@ -29,7 +29,7 @@ use hrg_model::ModelError;
 use hrg_model::density::DensityHarmonic;
 use hrg_model::montecarlo::SplitMix64;
 use hrg_model::point_mass::PointMass;
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DMatrix;
 use serde::Serialize;
 use std::f64::consts::PI;
 
@@ -114,7 +114,7 @@ pub fn noisy(
     let x = split_hz * ang.cos() + noise * g1;
     let y = split_hz * ang.sin() + noise * g2;
     Measurement {
-        split_hz: x.hypot(y),
+        split_hz: (x * x + y * y).sqrt(),
         low_axis_deg: (y.atan2(x) / nn).to_degrees().rem_euclid(180.0 / n as f64),
     }
 }
@@ -225,7 +225,10 @@ pub struct FastPlanner {
     n: u32,
     /// `(isotropic, anisotropic[2])` mass of a unit mass at each site, kg/kg.
     sites: Vec<(f64, [f64; 2])>,
-    solver: Solver,
+    /// The site columns scaled to a largest entry of 1, and that scale.
+    columns: Vec<[f64; 2]>,
+    scale: f64,
+    ridge: f64,
     /// `π ρ0 h R² J / 2`: anisotropic mass per unit `ε_2n`.
     per_eps: f64,
     mean: f64,
@@ -266,13 +269,19 @@ impl Balancer {
             .map(|(_, a)| a[0].abs().max(a[1].abs()))
             .fold(0.0, f64::max)
             .max(f64::MIN_POSITIVE);
-        let c = DMatrix::from_fn(2, sites.len(), |i, j| unit[j].1[i] / scale);
-        let solver = Solver::new(c).map_err(ModelError::Structure)?;
+        let columns: Vec<[f64; 2]> = unit
+            .iter()
+            .map(|(_, a)| [a[0] / scale, a[1] / scale])
+            .collect();
+        let c = DMatrix::from_fn(2, sites.len(), |i, j| columns[j][i]);
+        let ridge = Solver::new(c).map_err(ModelError::Structure)?.ridge();
         let sys = self.split.system(&self.resonator, &[], &[])?;
         Ok(FastPlanner {
             n: self.n(),
             sites: unit,
-            solver,
+            columns,
+            scale,
+            ridge,
             per_eps: 0.5 * self.base * self.split.j,
             mean: sys.mass_isotropic,
             stiffness: sys.stiffness,
@@ -283,23 +292,14 @@ impl Balancer {
 impl FastPlanner {
     /// The removals (kg per site) that cancel an anisotropy `a` (kg) within the limits.
     pub fn plan(&self, a: [f64; 2], limits: &[f64]) -> Result<Vec<f64>, ModelError> {
-        let scale = self
-            .sites
-            .iter()
-            .map(|(_, s)| s[0].abs().max(s[1].abs()))
-            .fold(0.0, f64::max)
-            .max(f64::MIN_POSITIVE);
-        let b = DVector::from_row_slice(&[a[0] / scale, a[1] / scale]);
-        let s = self
-            .solver
-            .solve(&b, limits)
-            .map_err(ModelError::Structure)?;
-        Ok(s.x.iter().copied().collect())
+        let b = [a[0] / self.scale, a[1] / self.scale];
+        crate::bvls::solve_two_rows(&self.columns, b, limits, self.ridge)
+            .map_err(ModelError::Structure)
     }
 
     /// Split (Hz) and lower axis (deg) of a mean mass and an anisotropy, as `SplitModel::split`.
     pub fn split(&self, mean: f64, a: [f64; 2]) -> (f64, f64) {
-        let rad = a[0].hypot(a[1]);
+        let rad = (a[0] * a[0] + a[1] * a[1]).sqrt();
         let s = split_of(mean, self.stiffness, rad);
         let nn = self.n as f64;
         let low = (0.5 * a[1].atan2(a[0])).to_degrees() / nn;
