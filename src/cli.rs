@@ -124,6 +124,18 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Mass balancing: plan the removals that cancel the split (and the unbalance), or simulate trimming.
+    Trim {
+        /// Resonator.
+        #[command(flatten)]
+        resonator: ResonatorArgs,
+        /// Imperfections.
+        #[command(flatten)]
+        imperfections: ImperfectionArgs,
+        /// Trimming.
+        #[command(flatten)]
+        trim: Box<crate::trim::TrimArgs>,
+    },
     /// The ideal resonator's results: f₀, K and the coefficients.
     Frequency {
         /// Resonator.
@@ -474,6 +486,14 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
                 merged.resonator = Some(f.clone());
             }
             crate::fem::fem(&merged, stem, *tolerance, *json)
+        }
+        Some(Command::Trim {
+            resonator,
+            imperfections,
+            trim,
+        }) => {
+            let merged = merge(&cli.resonator, resonator);
+            crate::trim::trim(&merged.resolve()?, imperfections, trim)
         }
         Some(Command::Frequency {
             resonator,

@@ -9,3 +9,4 @@ pub mod fem;
 pub mod models;
 pub mod output;
 pub mod split;
+pub mod trim;

@@ -13,3 +13,4 @@ mod shells;
 mod snapshots;
 mod split;
 mod time_domain;
+mod trim;
