@@ -1,1 +1,9 @@
-//! # hrg-gyro: the gyroscope error model and its simulation (issue 10; under construction).
+//! # hrg-gyro: the gyroscope error model and its simulation (issue 10).
+pub mod averaged;
+pub mod control;
+pub mod equations;
+pub mod gyroscope;
+pub mod imperfections;
+pub mod rate;
+pub mod simulation;
+pub mod thickness;
