@@ -91,6 +91,18 @@ pub enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// The gyroscope in time (Lynch's model): whole-angle or force-to-rebalance, simulated next to the averaged equations.
+    Gyro {
+        /// Resonator.
+        #[command(flatten)]
+        resonator: ResonatorArgs,
+        /// Imperfections.
+        #[command(flatten)]
+        imperfections: ImperfectionArgs,
+        /// Gyroscope options.
+        #[command(flatten)]
+        gyro: crate::gyro::GyroArgs,
+    },
     /// The ideal resonator's results: f₀, K and the coefficients.
     Frequency {
         /// Resonator.
@@ -412,6 +424,14 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
                 threads: *threads,
             };
             crate::split::montecarlo(&r, &cfg, csv.as_deref(), *json)
+        }
+        Some(Command::Gyro {
+            resonator,
+            imperfections,
+            gyro,
+        }) => {
+            let merged = merge(&cli.resonator, resonator);
+            crate::gyro::gyro(&merged.resolve()?, imperfections, gyro)
         }
         Some(Command::Frequency { resonator, json }) => {
             let merged = merge(&cli.resonator, resonator);

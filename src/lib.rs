@@ -5,5 +5,6 @@
 //! Modal coordinates are normalised so that the rim meridional amplitude is 1 (`U(π/2) = 1`).
 
 pub mod cli;
+pub mod gyro;
 pub mod output;
 pub mod split;

@@ -4,7 +4,9 @@
 //!
 //! Definition. For whole-angle operation the drift is `d = ϑ̇ + K Ω` (simulated: from the
 //! demodulated pattern angle; averaged: from the averaged equations with the same loops; closed
-//! form: [`crate::averaged::drift_rate`] at the initial angle with `q = 0`). For
+//! form: [`crate::averaged::drift_rate`] at the initial angle with `q = 0`). In
+//! force-to-rebalance operation the drift is the one the rebalance force holds,
+//! `d = z/n + K Ω` (simulated: from the indicated rate over the last quarter of the run). For
 //! force-to-rebalance the indicated rate is `Ω̂ = -z/(n K_0)`; its bias is `Ω̂` at `Ω = 0`
 //! (closed form `-d(ϑ_0)/K_0`, `d(ϑ) = (Δ(1/τ)/(2n)) sin 2n(ϑ - θ_τ)`) and its scale factor
 //! `(Ω̂(Ω) - Ω̂(0))/Ω` (closed form `K/K_0`, exactly 1 to first order in the imperfections).
@@ -180,10 +182,19 @@ pub fn run(
         .max(1e-3);
     let steps = ((sc.duration_s * fastest * 10.0).ceil() as usize).max(100);
     let averaged_end = avg.integrate([amplitude, 0.0, psi0, 0.0, 0.0], sc.duration_s, steps);
-    let drift = sim.drift_rate(n, l.angular_gain, sc.duration_s);
-    let averaged_drift =
-        ((averaged_end[2] - psi0) / nf + l.angular_gain * sc.rate.integral(sc.duration_s))
-            / sc.duration_s;
+    let rate_end = sc.rate.at(sc.duration_s).0;
+    let (drift, averaged_drift) = match sc.operation {
+        Operation::WholeAngle => (
+            sim.drift_rate(n, l.angular_gain, sc.duration_s),
+            ((averaged_end[2] - psi0) / nf + l.angular_gain * sc.rate.integral(sc.duration_s))
+                / sc.duration_s,
+        ),
+        // the drift that the rebalance force holds: z = n (d - K Ω)
+        Operation::ForceToRebalance => (
+            l.angular_gain * rate_end - k0 * sim.indicated_rate_rad_s,
+            averaged_end[4] / nf + l.angular_gain * rate_end,
+        ),
+    };
     let closed = drift_rate(&l, n, sc.initial_angle_deg.to_radians(), 1.0, 0.0);
     let closed_sf = l.angular_gain / k0;
     let (bias, closed_bias, sf, indicated) = match sc.operation {

@@ -101,7 +101,7 @@ impl Imperfections {
             sk += v * (k as f64 * phi).sin();
         }
         let mf = m as f64;
-        let (c0, ck, sk) = (c0 / mf, 2.0 * ck / mf, 2.0 * sk / mf);
+        let (c0, ck, sk) = (c0 / mf, clean(2.0 * ck / mf), clean(2.0 * sk / mf));
         vec![
             DensityHarmonic {
                 order: 0,
@@ -119,6 +119,13 @@ impl Imperfections {
     /// `(d_0, d^c_2n, d^s_2n)`: the components of `D(φ)/D0 = [1 + η(φ)]³` that the stiffness
     /// matrix can see.
     pub fn bending_components(&self, n: u32) -> (f64, f64, f64) {
-        thickness::components(&self.thickness_harmonics, 3, 2 * n)
+        let (a, b, c) = thickness::components(&self.thickness_harmonics, 3, 2 * n);
+        (a, clean(b), clean(c))
     }
+}
+
+/// A sampled Fourier component at round-off (`|x| < 1e-14`, the components of products of
+/// harmonics of size `O(1)`) is zero.
+fn clean(x: f64) -> f64 {
+    if x.abs() < 1e-14 { 0.0 } else { x }
 }

@@ -1,5 +1,6 @@
 //! # hrg-gyro: the gyroscope error model and its simulation (issue 10).
 pub mod averaged;
+pub mod averaging;
 pub mod control;
 pub mod equations;
 pub mod gyroscope;

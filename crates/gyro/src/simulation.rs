@@ -6,6 +6,8 @@
 //! `1/N` of the period `2π/ω`. At the start of each step the wave is demodulated
 //! ([`crate::control::demodulate`]) and the loops compute `(u_s, v_c, v_s)`, held over the step
 //! (a digital controller); the carriers `sin φ`, `cos φ` advance with `ω` inside the step.
+//! The demodulation uses `ẏ + ½ Ω B_Ω y` (the velocity relative to the precessing wave) in
+//! place of `ẏ`, which removes the `O(nKΩ/ω)` fast ripple of the demodulated quadrature.
 //! The step-size study ([`step_study`]) runs `N`, `2N`, `4N` and reports the observed order.
 //!
 //! Requirements. The drift is measured as `(ϑ(T) - ϑ(0) + K ∫Ω dt)/T`, `ϑ = ψ/n`.
@@ -157,7 +159,7 @@ pub fn simulate(
     }
     for i in 0..steps {
         let t = i as f64 * h;
-        let w = demodulate(y, yd, omega, psi_hint);
+        let w = demodulate(y, momentum(y, yd, &bo, rate.at(t).0), omega, psi_hint);
         psi_hint = w.psi;
         if i == 0 {
             start = w;
@@ -206,8 +208,8 @@ pub fn simulate(
             progress(i as f64 / steps as f64);
         }
     }
-    let end = demodulate(y, yd, omega, psi_hint);
     let t_end = steps as f64 * h;
+    let end = demodulate(y, momentum(y, yd, &bo, rate.at(t_end).0), omega, psi_hint);
     let (us, vc, vs) = loops.forces(&end, z);
     if s.sample_every > 0 {
         samples.push(sample(t_end, &end, n, omega, (us, vc, vs), rate.at(t_end).0));
@@ -227,6 +229,17 @@ pub fn simulate(
         rate_integral: rate.integral(t_end),
         samples,
     }
+}
+
+/// `ẏ + ½ Ω B_Ω y`: the velocity relative to the precessing wave (for the perfect resonator
+/// `ẏ = -ω a sin φ e - n K Ω J y`); demodulating with it removes the `O(n K Ω/ω)` ripple that the
+/// Coriolis term puts into `ẏ`.
+#[inline]
+fn momentum(y: [f64; 2], yd: [f64; 2], bo: &[f64; 4], om: f64) -> [f64; 2] {
+    [
+        yd[0] + 0.5 * om * (bo[0] * y[0] + bo[1] * y[1]),
+        yd[1] + 0.5 * om * (bo[2] * y[0] + bo[3] * y[1]),
+    ]
 }
 
 fn sample(t: f64, w: &Wave, n: u32, omega: f64, f: (f64, f64, f64), rate: f64) -> Sample {
