@@ -5,6 +5,7 @@
 mod anchors;
 mod cli;
 mod docs;
+mod gyro;
 mod readme;
 mod reference;
 mod scaling;

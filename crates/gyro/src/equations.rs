@@ -44,6 +44,8 @@ pub struct GyroModel {
     pub split: SplitModel,
     /// `λ_n = L_k / I_k` (the 2n-th harmonic bending integral; derived).
     pub thickness_lambda: f64,
+    /// Step G.1 (the thickness harmonics in the stiffness).
+    pub thickness: crate::thickness::ThicknessStiffness,
 }
 
 impl GyroModel {
@@ -58,6 +60,7 @@ impl GyroModel {
             ideal: ideal.coefficients(),
             split: imperfect.split_model(&ideal),
             thickness_lambda: th.lambda_value,
+            thickness: th,
         })
     }
 
@@ -253,8 +256,9 @@ impl Equations {
 
 /// First-order closed forms of Lynch's parameters in the imperfections (`ε`, `η`, point masses
 /// neglected at second order): `ω = ω0 √(d_0/(1 + ε̃_0))`,
-/// `Δω = ω0 |c_n ε̃_2n - (λ_n/2) d_2n|` (complex amplitudes `a + j b`; `λ_n = 0` for the
-/// inextensional mode, derived), `θ_ω = arg(c_n ε̃_2n - (λ_n/2) d_2n)/(2n)`, `1/τ = ω0/(2Q)`,
+/// `Δω = ω0 |c_n ε̃_2n + μ_p - (λ_n/2) d_2n|` (complex amplitudes `a + j b`; `μ_p` the point
+/// masses' anisotropic mass per unit modal mass, `((ΔM_pp - ΔM_qq)/2 + j ΔM_pq)/m`; `λ_n = 0`
+/// for the inextensional mode, derived), `θ_ω = arg(c_n ε̃_2n - (λ_n/2) d_2n)/(2n)`, `1/τ = ω0/(2Q)`,
 /// `Δ(1/τ)` and `θ_τ` as given, `K` that of the ideal resonator.
 pub fn first_order(model: &GyroModel, r: &Resonator, imp: &Imperfections) -> Lynch {
     let n = model.n;
@@ -265,7 +269,15 @@ pub fn first_order(model: &GyroModel, r: &Resonator, imp: &Imperfections) -> Lyn
     let (d0, dc, ds) = (d0, dc, ds);
     let cn = model.c_n();
     let l = 0.5 * model.thickness_lambda;
-    let (zr, zi) = (cn * a - l * dc, cn * b - l * ds);
+    // point masses: their anisotropic mass per unit modal mass, (ΔM_pp - ΔM_qq)/(2m), ΔM_pq/m
+    let (pr, pi) = match model.split.system(r, &[], &imp.point_masses) {
+        Ok(s) if !imp.point_masses.is_empty() => (
+            0.5 * (s.mass_delta[(0, 0)] - s.mass_delta[(1, 1)]) / s.mean_mass,
+            0.5 * (s.mass_delta[(0, 1)] + s.mass_delta[(1, 0)]) / s.mean_mass,
+        ),
+        _ => (0.0, 0.0),
+    };
+    let (zr, zi) = (cn * a + pr - l * dc, cn * b + pi - l * ds);
     let period = 180.0 / n as f64;
     let (dit, tt) = match imp.damping_anisotropy {
         Some(d) if d.delta_inv_tau_per_s < 0.0 => (
