@@ -121,7 +121,7 @@ pub struct GyroJson {
     pub indicated_rate_rad_s: Option<f64>,
     /// Initial pattern angle on the body, degrees.
     pub initial_angle_deg: f64,
-    /// Simulated final pattern angle, degrees.
+    /// Simulated final pattern angle (mean over the last period), degrees.
     pub final_angle_deg: f64,
     /// Averaged final pattern angle, degrees.
     pub averaged_final_angle_deg: f64,
@@ -212,11 +212,13 @@ pub fn gyro(r: &Resonator, imp_args: &ImperfectionArgs, g: &GyroArgs) -> Result<
         quadrature_loop: true,
         amplitude_loop: true,
     };
+    // validate everything (with the cheap ideal derivation) before the model and the run
+    let ideal = hrg_model::derive(r.mode, r.pole_angle_deg)?;
+    let omega0 = ideal.coefficients().evaluate(r).angular_frequency_rad_s;
+    imp.validate(r.pole_angle_deg, r.quality_factor.map_or(0.0, |q| omega0 / q))?;
+    sc.validate(omega0)?;
     let model = GyroModel::new(r.mode, r.pole_angle_deg)?;
-    // validate everything before the (possibly long) run
-    let eqs = model.equations(r, &imp)?;
-    sc.validate(eqs.omega0)?;
-    let total_steps = g.duration * eqs.omega0 / (2.0 * std::f64::consts::PI) * steps_per_period as f64;
+    let total_steps = g.duration * omega0 / (2.0 * std::f64::consts::PI) * steps_per_period as f64;
     let show_progress = total_steps > 2e6 && std::io::stderr().is_terminal();
     let mut last = -1i64;
     let mut progress = |f: f64| {
@@ -275,7 +277,7 @@ fn json_doc(rep: &Report, sc: &Scenario, imp: &Imperfections, spp: usize) -> Gyr
         final_quadrature_ratio: rep.run.end.q / rep.run.end.a,
         averaged_final_quadrature_ratio: rep.averaged_end[1] / rep.averaged_end[0],
         final_amplitude_ratio: rep.run.end.a / rep.amplitude,
-        duration_s: sc.duration_s,
+        duration_s: rep.run.duration_s,
         integrator: "classical Runge-Kutta (RK4), fixed step",
         steps_per_period: spp,
         steps: rep.run.steps,

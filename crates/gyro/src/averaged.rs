@@ -83,6 +83,11 @@ impl Averaged<'_> {
 
     /// Integrates from `x0` over `[0, duration]` with `steps` RK4 steps; returns the end state.
     pub fn integrate(&self, x0: State, duration: f64, steps: usize) -> State {
+        self.integrate_from(0.0, x0, duration, steps)
+    }
+
+    /// Integrates from `x0` at `t0` over `[t0, t0 + duration]` with `steps` RK4 steps.
+    pub fn integrate_from(&self, t0: f64, x0: State, duration: f64, steps: usize) -> State {
         let h = duration / steps as f64;
         let mut x = x0;
         let add = |x: &State, k: &State, f: f64| -> State {
@@ -93,7 +98,7 @@ impl Averaged<'_> {
             o
         };
         for i in 0..steps {
-            let t = i as f64 * h;
+            let t = t0 + i as f64 * h;
             let k1 = self.rhs(t, &x);
             let k2 = self.rhs(t + 0.5 * h, &add(&x, &k1, 0.5 * h));
             let k3 = self.rhs(t + 0.5 * h, &add(&x, &k2, 0.5 * h));

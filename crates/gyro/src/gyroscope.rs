@@ -104,7 +104,9 @@ pub struct Report {
     pub frequency_split_hz: f64,
     /// The direct simulation.
     pub run: Run,
-    /// The averaged equations' end state `(a, q, ψ, δ, z)`.
+    /// The averaged equations' state `(a, q, ψ, δ, z)` at the centre of the first period.
+    pub averaged_start: [f64; 5],
+    /// The averaged equations' state at the centre of the last period (`run.t_end`).
     pub averaged_end: [f64; 5],
     /// Simulated drift beyond `-K Ω`, rad/s.
     pub drift_rate: f64,
@@ -180,14 +182,17 @@ pub fn run(
         .max(loops.rate_proportional * (sc.operation == Operation::ForceToRebalance) as u8 as f64)
         .max(1.0 / period.max(1e-300) * 0.0)
         .max(1e-3);
-    let steps = ((sc.duration_s * fastest * 10.0).ceil() as usize).max(100);
-    let averaged_end = avg.integrate([amplitude, 0.0, psi0, 0.0, 0.0], sc.duration_s, steps);
-    let rate_end = sc.rate.at(sc.duration_s).0;
+    let steps_for = |span: f64| ((span * fastest * 10.0).ceil() as usize).max(100);
+    let x0 = [amplitude, 0.0, psi0, 0.0, 0.0];
+    let averaged_start = avg.integrate(x0, sim.t_start, steps_for(sim.t_start));
+    let span = sim.t_end - sim.t_start;
+    let averaged_end = avg.integrate_from(sim.t_start, averaged_start, span, steps_for(span));
+    let rate_end = sc.rate.at(sim.t_end).0;
     let (drift, averaged_drift) = match sc.operation {
         Operation::WholeAngle => (
-            sim.drift_rate(n, l.angular_gain, sc.duration_s),
-            ((averaged_end[2] - psi0) / nf + l.angular_gain * sc.rate.integral(sc.duration_s))
-                / sc.duration_s,
+            sim.drift_rate(n, l.angular_gain),
+            ((averaged_end[2] - averaged_start[2]) / nf + l.angular_gain * sim.rate_integral)
+                / span,
         ),
         // the drift that the rebalance force holds: z = n (d - K Ω)
         Operation::ForceToRebalance => (
@@ -201,14 +206,14 @@ pub fn run(
         Operation::WholeAngle => (None, None, None, None),
         Operation::ForceToRebalance => {
             let ind = sim.indicated_rate_rad_s;
-            let rate_mean = sc.rate.integral(sc.duration_s) / sc.duration_s;
+            let rate_mean = sc.rate.integral(sim.duration_s) / sim.duration_s;
             let (b, s) = if rate_mean == 0.0 {
                 (ind, None)
             } else {
                 let zero = RateInput::Constant(0.0);
                 let run0 = simulate(&red, &loops, &zero, w0, k0, &Settings { sample_every: 0, ..settings }, &mut |_| {});
                 let b = run0.indicated_rate_rad_s;
-                let last_rate = sc.rate.at(sc.duration_s).0;
+                let last_rate = sc.rate.at(sim.duration_s).0;
                 (b, (last_rate != 0.0).then(|| (ind - b) / last_rate))
             };
             (Some(b), Some(-closed / k0), s, Some(ind))
@@ -221,6 +226,7 @@ pub fn run(
         precession_factor: k0,
         frequency_split_hz: eqs.frequency_split_hz(),
         run: sim,
+        averaged_start,
         averaged_end,
         drift_rate: drift,
         averaged_drift_rate: averaged_drift,

@@ -10,7 +10,9 @@
 //! place of `ẏ`, which removes the `O(nKΩ/ω)` fast ripple of the demodulated quadrature.
 //! The step-size study ([`step_study`]) runs `N`, `2N`, `4N` and reports the observed order.
 //!
-//! Requirements. The drift is measured as `(ϑ(T) - ϑ(0) + K ∫Ω dt)/T`, `ϑ = ψ/n`.
+//! Requirements. The wave is reported as its mean over the first and the last period
+//! (centred at `t_0` and `t_1`); the drift is `(ϑ̄(t_1) - ϑ̄(t_0) + K ∫_{t_0}^{t_1} Ω dt)/(t_1 - t_0)`,
+//! `ϑ = ψ/n`.
 //!
 //! Reference. Hairer, Nørsett & Wanner, *Solving ODEs I*, §II.1 (RK4).
 
@@ -56,10 +58,16 @@ pub struct Settings {
 /// What a run gives.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Run {
-    /// The wave at the start.
+    /// The wave averaged over the first period (phase: the instantaneous one at the start).
     pub start: Wave,
-    /// The wave at the end.
+    /// The wave averaged over the last period (phase: the instantaneous one at the end).
     pub end: Wave,
+    /// The centre of the first period, s.
+    pub t_start: f64,
+    /// The centre of the last period, s.
+    pub t_end: f64,
+    /// The run's duration (a whole number of steps), s.
+    pub duration_s: f64,
     /// The rate-loop integrator at the end.
     pub integrator: f64,
     /// The mean of the indicated rate `-z/(n K_0)` over the last quarter (force-to-rebalance).
@@ -68,16 +76,17 @@ pub struct Run {
     pub steps: usize,
     /// Step, s.
     pub step_s: f64,
-    /// `∫Ω dt`.
+    /// `∫Ω dt` over `[t_start, t_end]`.
     pub rate_integral: f64,
     /// Samples.
     pub samples: Vec<Sample>,
 }
 
 impl Run {
-    /// `(ϑ(T) - ϑ(0) + K ∫Ω dt)/T`, rad/s, with the angular gain `k`.
-    pub fn drift_rate(&self, n: u32, k: f64, duration: f64) -> f64 {
-        ((self.end.psi - self.start.psi) / n as f64 + k * self.rate_integral) / duration
+    /// `(ϑ̄(t_1) - ϑ̄(t_0) + K ∫Ω dt)/(t_1 - t_0)`, rad/s, with the angular gain `k`.
+    pub fn drift_rate(&self, n: u32, k: f64) -> f64 {
+        ((self.end.psi - self.start.psi) / n as f64 + k * self.rate_integral)
+            / (self.t_end - self.t_start)
     }
 }
 
@@ -112,8 +121,9 @@ pub fn simulate(
     let n = r.n;
     let omega = r.lynch.omega_rad_s;
     let period = 2.0 * PI / omega;
-    let steps = ((s.duration_s / period) * s.steps_per_period as f64).ceil().max(1.0) as usize;
-    let h = s.duration_s / steps as f64;
+    let nper = s.steps_per_period.max(1);
+    let h = period / nper as f64;
+    let steps = ((s.duration_s / h) * (1.0 - 1e-12)).ceil().max(nper as f64) as usize;
     let (y0, yd0) = initial(&w0, omega);
     let mut y = y0;
     let mut yd = yd0;
@@ -143,7 +153,10 @@ pub fn simulate(
     let mut psi_hint = w0.psi;
     let mut samples = Vec::new();
     let report = (steps / 100).max(1);
-    let mut start = w0;
+    // boxcar over the last period: running sums of a, q, ψ
+    let mut ring = vec![[0.0f64; 3]; nper];
+    let mut sums = [0.0f64; 3];
+    let mut first = [0.0f64; 3];
     let mut indicated = 0.0;
     let mut indicated_count = 0usize;
     #[inline(always)]
@@ -161,10 +174,23 @@ pub fn simulate(
         let t = i as f64 * h;
         let w = demodulate(y, momentum(y, yd, &bo, rate.at(t).0), omega, psi_hint);
         psi_hint = w.psi;
-        if i == 0 {
-            start = w;
+        let slot = i % nper;
+        let x = [w.a, w.q, w.psi];
+        for j in 0..3 {
+            sums[j] += x[j] - ring[slot][j];
         }
-        let (us, vc, vs) = loops.forces(&w, z);
+        ring[slot] = x;
+        let count = (i + 1).min(nper) as f64;
+        if i + 1 == nper {
+            first = sums;
+        }
+        let filtered = Wave {
+            a: sums[0] / count,
+            q: sums[1] / count,
+            psi: sums[2] / count,
+            phase: w.phase,
+        };
+        let (us, vc, vs) = loops.forces(&filtered, z);
         if loops.operation == Operation::ForceToRebalance && 4 * i >= 3 * steps {
             indicated += -z / (n as f64 * nominal_gain);
             indicated_count += 1;
@@ -172,7 +198,7 @@ pub fn simulate(
         if s.sample_every > 0 && i % s.sample_every == 0 {
             samples.push(sample(t, &w, n, omega, (us, vc, vs), rate.at(t).0));
         }
-        z += h * loops.integrator_rate(&w);
+        z += h * loops.integrator_rate(&filtered);
         let (c, sn) = (w.psi.cos(), w.psi.sin());
         let e = [2.0 * omega * c, 2.0 * omega * sn];
         let p = [-2.0 * omega * sn, 2.0 * omega * c];
@@ -208,16 +234,36 @@ pub fn simulate(
             progress(i as f64 / steps as f64);
         }
     }
-    let t_end = steps as f64 * h;
-    let end = demodulate(y, momentum(y, yd, &bo, rate.at(t_end).0), omega, psi_hint);
-    let (us, vc, vs) = loops.forces(&end, z);
+    let t_final = steps as f64 * h;
+    let last = demodulate(y, momentum(y, yd, &bo, rate.at(t_final).0), omega, psi_hint);
+    let nf = nper as f64;
+    let start = Wave {
+        a: first[0] / nf,
+        q: first[1] / nf,
+        psi: first[2] / nf,
+        phase: w0.phase,
+    };
+    let end = Wave {
+        a: sums[0] / nf,
+        q: sums[1] / nf,
+        psi: sums[2] / nf,
+        phase: last.phase,
+    };
+    // the samples at t_i = i h, i = 0 .. N-1 and steps-N .. steps-1
+    let t_start = 0.5 * (nf - 1.0) * h;
+    let t_end = (steps as f64 - 0.5 * (nf + 1.0)) * h;
+    let t_end_sample = t_final;
+    let (us, vc, vs) = loops.forces(&last, z);
     if s.sample_every > 0 {
-        samples.push(sample(t_end, &end, n, omega, (us, vc, vs), rate.at(t_end).0));
+        samples.push(sample(t_end_sample, &last, n, omega, (us, vc, vs), rate.at(t_final).0));
     }
     progress(1.0);
     Run {
         start,
         end,
+        t_start,
+        t_end,
+        duration_s: t_final,
         integrator: z,
         indicated_rate_rad_s: if indicated_count > 0 {
             indicated / indicated_count as f64
@@ -226,7 +272,7 @@ pub fn simulate(
         },
         steps,
         step_s: h,
-        rate_integral: rate.integral(t_end),
+        rate_integral: rate.integral(t_end) - rate.integral(t_start),
         samples,
     }
 }
@@ -274,7 +320,7 @@ pub fn step_study(
             sample_every: 0,
         };
         let run = simulate(r, loops, rate, w0, nominal_gain, &s, &mut |_| {});
-        d[i] = run.drift_rate(r.n, r.lynch.angular_gain, duration);
+        d[i] = run.drift_rate(r.n, r.lynch.angular_gain);
     }
     let (e1, e2) = ((d[0] - d[1]).abs(), (d[1] - d[2]).abs());
     let order = (e2 > 0.0 && e1 > 0.0 && e1 > 1e3 * f64::EPSILON * d[2].abs())
