@@ -1,7 +1,7 @@
 //! `hrg gyro`: the gyroscope simulated in time next to the averaged equations.
 
 use crate::cli::{CliError, ImperfectionArgs, input_error};
-use hrg_derivations::render::{input, num};
+use hrg_derivations::render::{float, input, num};
 use hrg_gyro::control::Operation;
 use hrg_gyro::equations::{GyroModel, Lynch};
 use hrg_gyro::gyroscope::{DEG_PER_H, Report, Scenario, run};
@@ -33,19 +33,38 @@ pub struct GyroArgs {
     )]
     pub damping_anisotropy: Option<String>,
     /// Input rate profile: CSV rows time_s,rate_rad_s (linear between rows); instead of --rate.
-    #[arg(long = "rate-profile", value_name = "FILE.csv", conflicts_with = "rate")]
+    #[arg(
+        long = "rate-profile",
+        value_name = "FILE.csv",
+        conflicts_with = "rate"
+    )]
     pub rate_profile: Option<PathBuf>,
     /// Mode of operation.
     #[arg(long, value_enum, default_value_t = OperationArg::WholeAngle)]
     pub operation: OperationArg,
     /// Initial (whole-angle) or held (force-to-rebalance) pattern angle on the body, degrees.
-    #[arg(long, value_name = "DEG", default_value_t = 0.0, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "DEG",
+        default_value_t = 0.0,
+        allow_negative_numbers = true
+    )]
     pub initial_angle_deg: f64,
     /// Simulated time, s, 0 < S <= 3600.
-    #[arg(long, value_name = "S", default_value_t = 1.0, allow_negative_numbers = true)]
+    #[arg(
+        long,
+        value_name = "S",
+        default_value_t = 1.0,
+        allow_negative_numbers = true
+    )]
     pub duration: f64,
-    /// RK4 steps per period of the resonance, 8 <= N <= 4096.
-    #[arg(long, value_name = "N", default_value_t = 64, allow_negative_numbers = true)]
+    /// RK4 steps per period of the resonance, 8 <= N <= 4096 (rounded down to a multiple of 4).
+    #[arg(
+        long,
+        value_name = "N",
+        default_value_t = 64,
+        allow_negative_numbers = true
+    )]
     pub steps_per_period: i64,
     /// Print one JSON object.
     #[arg(long)]
@@ -65,10 +84,18 @@ pub enum OperationArg {
     ForceToRebalance,
 }
 
-fn numbers(option: &str, text: &str, min: usize, max: usize, form: &str) -> Result<Vec<f64>, CliError> {
+fn numbers(
+    option: &str,
+    text: &str,
+    min: usize,
+    max: usize,
+    form: &str,
+) -> Result<Vec<f64>, CliError> {
     let parts: Vec<&str> = text.split(',').map(str::trim).collect();
     if parts.len() < min || parts.len() > max {
-        return Err(input_error(format!("invalid {option} {text}: expected {form}")));
+        return Err(input_error(format!(
+            "invalid {option} {text}: expected {form}"
+        )));
     }
     parts
         .iter()
@@ -167,7 +194,13 @@ pub fn gyro(r: &Resonator, imp_args: &ImperfectionArgs, g: &GyroArgs) -> Result<
     }
     let damping = match &g.damping_anisotropy {
         Some(text) => {
-            let v = numbers("--damping-anisotropy", text, 2, 2, "DELTA_INV_TAU_PER_S,AXIS_DEG")?;
+            let v = numbers(
+                "--damping-anisotropy",
+                text,
+                2,
+                2,
+                "DELTA_INV_TAU_PER_S,AXIS_DEG",
+            )?;
             Some(DampingAnisotropy {
                 delta_inv_tau_per_s: v[0],
                 axis_deg: v[1],
@@ -178,7 +211,10 @@ pub fn gyro(r: &Resonator, imp_args: &ImperfectionArgs, g: &GyroArgs) -> Result<
     let rate = match &g.rate_profile {
         Some(path) => {
             let text = std::fs::read_to_string(path).map_err(|e| {
-                input_error(format!("cannot read --rate-profile {}: {e}", path.display()))
+                input_error(format!(
+                    "cannot read --rate-profile {}: {e}",
+                    path.display()
+                ))
             })?;
             RateInput::parse_profile(&text)?
         }
@@ -215,7 +251,10 @@ pub fn gyro(r: &Resonator, imp_args: &ImperfectionArgs, g: &GyroArgs) -> Result<
     // validate everything (with the cheap ideal derivation) before the model and the run
     let ideal = hrg_model::derive(r.mode, r.pole_angle_deg)?;
     let omega0 = ideal.coefficients().evaluate(r).angular_frequency_rad_s;
-    imp.validate(r.pole_angle_deg, r.quality_factor.map_or(0.0, |q| omega0 / q))?;
+    imp.validate(
+        r.pole_angle_deg,
+        r.quality_factor.map_or(0.0, |q| omega0 / q),
+    )?;
     sc.validate(omega0)?;
     let model = GyroModel::new(r.mode, r.pole_angle_deg)?;
     let total_steps = g.duration * omega0 / (2.0 * std::f64::consts::PI) * steps_per_period as f64;
@@ -250,7 +289,7 @@ pub fn gyro(r: &Resonator, imp_args: &ImperfectionArgs, g: &GyroArgs) -> Result<
         s.push('\n');
         return Ok(s);
     }
-    Ok(text(&rep, &doc, r, g.csv.as_deref()))
+    Ok(text(&rep, &doc, r, g.duration, g.csv.as_deref()))
 }
 
 fn json_doc(rep: &Report, sc: &Scenario, imp: &Imperfections, spp: usize) -> GyroJson {
@@ -307,7 +346,7 @@ fn csv(rep: &Report) -> String {
     s
 }
 
-fn text(rep: &Report, d: &GyroJson, r: &Resonator, csv: Option<&Path>) -> String {
+fn text(rep: &Report, d: &GyroJson, r: &Resonator, duration: f64, csv: Option<&Path>) -> String {
     let mut s = format!(
         "Gyroscope, mode n = {}, pole angle {}°, {} for {} s\n",
         r.mode,
@@ -316,30 +355,103 @@ fn text(rep: &Report, d: &GyroJson, r: &Resonator, csv: Option<&Path>) -> String
             Operation::WholeAngle => "whole-angle",
             Operation::ForceToRebalance => "force-to-rebalance",
         },
-        input(d.duration_s)
+        input(duration)
     );
     let line = |s: &mut String, name: &str, v: String| s.push_str(&format!("  {name:<38} {v}\n"));
     let l = &rep.lynch;
     line(&mut s, "ω (Lynch)", format!("{} rad/s", num(l.omega_rad_s)));
-    line(&mut s, "Δω, θ_ω (lower-frequency axis)", format!("{} rad/s, {}°", num(l.delta_omega_rad_s), num(l.theta_omega_deg)));
+    line(
+        &mut s,
+        "Δω, θ_ω (lower-frequency axis)",
+        format!(
+            "{} rad/s, {}°",
+            num(l.delta_omega_rad_s),
+            num(l.theta_omega_deg)
+        ),
+    );
     line(&mut s, "1/τ", format!("{} 1/s", num(l.inv_tau_per_s)));
-    line(&mut s, "Δ(1/τ), θ_τ (most damped axis)", format!("{} 1/s, {}°", num(l.delta_inv_tau_per_s), num(l.theta_tau_deg)));
+    line(
+        &mut s,
+        "Δ(1/τ), θ_τ (most damped axis)",
+        format!(
+            "{} 1/s, {}°",
+            num(l.delta_inv_tau_per_s),
+            num(l.theta_tau_deg)
+        ),
+    );
     line(&mut s, "angular gain K", num(l.angular_gain));
-    line(&mut s, "precession factor K₀ (ideal)", num(d.precession_factor));
-    line(&mut s, "frequency split Δf", format!("{} Hz", num(d.frequency_split_hz)));
-    line(&mut s, "pattern angle: initial", format!("{}°", input(d.initial_angle_deg)));
-    line(&mut s, "pattern angle: simulated, averaged", format!("{}°, {}°", num(d.final_angle_deg), num(d.averaged_final_angle_deg)));
-    line(&mut s, "drift beyond -KΩ: simulated", format!("{} deg/h", num(d.drift_rate_deg_per_h)));
-    line(&mut s, "drift beyond -KΩ: averaged", format!("{} deg/h", num(d.averaged_drift_rate_deg_per_h)));
-    line(&mut s, "drift at ϑ₀, closed form (q = 0)", format!("{} deg/h", num(d.closed_form_drift_rate_deg_per_h)));
-    line(&mut s, "q/a at the end: simulated, averaged", format!("{}, {}", num(d.final_quadrature_ratio), num(d.averaged_final_quadrature_ratio)));
+    line(
+        &mut s,
+        "precession factor K₀ (ideal)",
+        num(d.precession_factor),
+    );
+    line(
+        &mut s,
+        "frequency split Δf",
+        format!("{} Hz", num(d.frequency_split_hz)),
+    );
+    line(
+        &mut s,
+        "pattern angle: initial",
+        format!("{}°", input(d.initial_angle_deg)),
+    );
+    line(
+        &mut s,
+        "pattern angle: simulated, averaged",
+        format!(
+            "{}°, {}°",
+            num(d.final_angle_deg),
+            num(d.averaged_final_angle_deg)
+        ),
+    );
+    line(
+        &mut s,
+        "drift beyond -KΩ: simulated",
+        format!("{} deg/h", num(d.drift_rate_deg_per_h)),
+    );
+    line(
+        &mut s,
+        "drift beyond -KΩ: averaged",
+        format!("{} deg/h", num(d.averaged_drift_rate_deg_per_h)),
+    );
+    line(
+        &mut s,
+        "drift at ϑ₀, closed form (q = 0)",
+        format!("{} deg/h", num(d.closed_form_drift_rate_deg_per_h)),
+    );
+    line(
+        &mut s,
+        "q/a at the end: simulated, averaged",
+        format!(
+            "{}, {}",
+            num(d.final_quadrature_ratio),
+            num(d.averaged_final_quadrature_ratio)
+        ),
+    );
     if let (Some(b), Some(cb)) = (d.bias_deg_per_h, d.closed_form_bias_deg_per_h) {
-        line(&mut s, "bias: simulated, closed form", format!("{} deg/h, {} deg/h", num(b), num(cb)));
+        line(
+            &mut s,
+            "bias: simulated, closed form",
+            format!("{} deg/h, {} deg/h", num(b), num(cb)),
+        );
         if let (Some(sf), Some(csf)) = (d.scale_factor, d.closed_form_scale_factor) {
-            line(&mut s, "scale factor: simulated, closed form", format!("{}, {}", num(sf), num(csf)));
+            line(
+                &mut s,
+                "scale factor: simulated, closed form",
+                format!("{}, {}", num(sf), num(csf)),
+            );
         }
     }
-    line(&mut s, "integrator", format!("RK4, {} steps per period, {} steps", d.steps_per_period, d.steps));
+    line(
+        &mut s,
+        "integrator",
+        format!(
+            "RK4, {} steps per period, {} steps ({} s)",
+            d.steps_per_period,
+            d.steps,
+            float(d.duration_s, 6)
+        ),
+    );
     if let Some(p) = csv {
         line(&mut s, "time series", p.display().to_string());
     }

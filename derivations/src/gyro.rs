@@ -58,12 +58,29 @@ fn m2(m: &Matrix2<f64>) -> String {
     )
 }
 
+/// Prose inside LaTeX `\text{...}`: the characters that are special there escaped.
+fn latex_text(t: &str) -> String {
+    let esc = t
+        .replace('\\', "\\textbackslash ")
+        .replace('_', "\\_")
+        .replace('#', "\\#")
+        .replace('%', "\\%")
+        .replace('&', "\\&")
+        .replace('{', "\\{")
+        .replace('}', "\\}");
+    format!("\\text{{{esc}}}")
+}
+
 fn rel(s: &mut Step, lhs: &str, latex: &str, text: String) {
-    s.relation((lhs, latex), "=", (text.clone(), format!("\\text{{{text}}}")));
+    s.relation((lhs, latex), "=", (text.clone(), latex_text(&text)));
 }
 
 fn checked(ok: bool) -> &'static str {
-    if ok { "(checked exactly)" } else { "(the check FAILS)" }
+    if ok {
+        "(checked exactly)"
+    } else {
+        "(the check FAILS)"
+    }
 }
 
 /// The steps for a resonator, its imperfections and a rate.
@@ -91,7 +108,11 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
             num(th.lambda_value)
         ),
     );
-    s.equation("h(φ)/h₀", "h(\\varphi)/h_0", hrg_gyro::thickness::symbolic_thickness(k2n));
+    s.equation(
+        "h(φ)/h₀",
+        "h(\\varphi)/h_0",
+        hrg_gyro::thickness::symbolic_thickness(k2n),
+    );
     let labels = [("p", "p"), ("q", "q")];
     for (i, (a, al)) in labels.iter().enumerate() {
         for (j, (b, bl)) in labels.iter().enumerate() {
@@ -106,18 +127,36 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
             );
         }
     }
-    s.equation("I_k = ∫ f dθ, f", "I_k = \\int f\\,d\\theta,\\ f", Expr::theta(th.i_k.integrand.clone()))
-        .eq_integrated("I_k", "I_k", th.i_k.exact.clone())
-        .equation("L_k = ∫ f dθ, f", "L_k = \\int f\\,d\\theta,\\ f", Expr::theta(th.l_k.integrand.clone()))
-        .eq_integrated("L_k", "L_k", th.l_k.exact.clone())
-        .eq_grouped("d₀ = ⟨[1 + η]³⟩", "d_0", th.d0.clone(), Grouping::Symbols(vec![hrg_gyro::thickness::eta0()]))
-        .eq_grouped(
-            &format!("dc_{k2n} (cos {k2n}φ part of [1 + η]³)"),
-            &format!("d^c_{{{k2n}}}"),
-            th.d2n.0.clone(),
-            Grouping::Symbols(vec![hrg_gyro::thickness::eta0()]),
-        );
-    rel(&mut s, "orders of D(φ) in S", "\\text{orders in } S", hrg_derivations_set(&th.survival));
+    s.equation(
+        "I_k = ∫ f dθ, f",
+        "I_k = \\int f\\,d\\theta,\\ f",
+        Expr::theta(th.i_k.integrand.clone()),
+    )
+    .eq_integrated("I_k", "I_k", th.i_k.exact.clone())
+    .equation(
+        "L_k = ∫ f dθ, f",
+        "L_k = \\int f\\,d\\theta,\\ f",
+        Expr::theta(th.l_k.integrand.clone()),
+    )
+    .eq_integrated("L_k", "L_k", th.l_k.exact.clone())
+    .eq_grouped(
+        "d₀ = ⟨[1 + η]³⟩",
+        "d_0",
+        th.d0.clone(),
+        Grouping::Symbols(vec![hrg_gyro::thickness::eta0()]),
+    )
+    .eq_grouped(
+        &format!("dc_{k2n} (cos {k2n}φ part of [1 + η]³)"),
+        &format!("d^c_{{{k2n}}}"),
+        th.d2n.0.clone(),
+        Grouping::Symbols(vec![hrg_gyro::thickness::eta0()]),
+    );
+    rel(
+        &mut s,
+        "orders of D(φ) in S",
+        "\\text{orders in } S",
+        hrg_derivations_set(&th.survival),
+    );
     let only_thickness = Imperfections {
         thickness_harmonics: imp.thickness_harmonics.clone(),
         ..Imperfections::default()
@@ -128,14 +167,50 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
     };
     let te = model.equations(&r_undamped, &only_thickness)?;
     let tf = hrg_gyro::equations::first_order(&model, &r_undamped, &only_thickness);
-    s.number("λ_n = L_k/I_k", "\\lambda_n", th.lambda_value, "", "derived: the stiffness sees no 2n-th harmonic")
-        .number(&format!("c_{n}"), &format!("c_{{{n}}}"), model.c_n(), "", "split per unit η_2n (the mass part)");
+    s.number(
+        "λ_n = L_k/I_k",
+        "\\lambda_n",
+        th.lambda_value,
+        "",
+        "derived: the stiffness sees no 2n-th harmonic",
+    )
+    .number(
+        &format!("c_{n}"),
+        &format!("c_{{{n}}}"),
+        model.c_n(),
+        "",
+        "split per unit η_2n (the mass part)",
+    );
     for h in &imp.thickness_harmonics {
-        s.number(&format!("η_{}", h.order), &format!("\\eta_{{{}}}", h.order), h.amplitude, "", &format!("at ψ = {}°", input(h.phase_deg)));
+        s.number(
+            &format!("η_{}", h.order),
+            &format!("\\eta_{{{}}}", h.order),
+            h.amplitude,
+            "",
+            &format!("at ψ = {}°", input(h.phase_deg)),
+        );
     }
-    s.number("Δf (thickness alone)", "\\Delta f", te.frequency_split_hz(), "Hz", "exact reduction")
-        .number("Δf first order", "\\Delta f^{(1)}", tf.delta_omega_rad_s / (2.0 * std::f64::consts::PI), "Hz", "f₀ |c_n η_2n|")
-        .number("θ_ω (thickness alone)", "\\theta_\\omega", te.reduce().lynch.theta_omega_deg, "deg", "lower-frequency axis: on the thickness maxima");
+    s.number(
+        "Δf (thickness alone)",
+        "\\Delta f",
+        te.frequency_split_hz(),
+        "Hz",
+        "exact reduction",
+    )
+    .number(
+        "Δf first order",
+        "\\Delta f^{(1)}",
+        tf.delta_omega_rad_s / (2.0 * std::f64::consts::PI),
+        "Hz",
+        "f₀ |c_n η_2n|",
+    )
+    .number(
+        "θ_ω (thickness alone)",
+        "\\theta_\\omega",
+        te.reduce().lynch.theta_omega_deg,
+        "deg",
+        "lower-frequency axis: on the thickness maxima",
+    );
     steps.push(s);
 
     // G.2 damping anisotropy
@@ -148,12 +223,29 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
             "The dissipation is taken proportional to the local kinetic energy of the relative motion, F = ½ ∫ β(φ) ρ₀ h₀ |ṡ|² dA, β(φ) = β₀ + β_{k2n} cos {k2n}(φ - θ_τ) (1/s). Its forms are those of the mass matrix (step 4.1) with the density harmonics replaced by β, so only β₀ and β_{k2n} enter: D = m [β₀ 1 + c_{n} β_{k2n} R({k2n}θ_τ)], R(χ) = [[cos χ, sin χ], [sin χ, -cos χ]], m the modal mass. Lynch's parameters: 2/τ = β₀ = ω₀/Q, Δ(1/τ) = 1/τ₁ - 1/τ₂ = c_{n} β_{k2n}, and θ_τ, the body axis of the more damped mode τ₁. Both decay rates must be non-negative, |Δ(1/τ)| ≤ 2/τ."
         ),
     );
-    rel(&mut s, "D / m", "D/m", format!("β₀ 1 + c_{n} β_{k2n} R({k2n}θ_τ)"));
+    rel(
+        &mut s,
+        "D / m",
+        "D/m",
+        format!("β₀ 1 + c_{n} β_{k2n} R({k2n}θ_τ)"),
+    );
     s.number("2/τ = ω₀/Q", "2/\\tau", 2.0 * l.inv_tau_per_s, "1/s", "");
     if let Some(d) = imp.damping_anisotropy {
-        s.number("Δ(1/τ)", "\\Delta(1/\\tau)", d.delta_inv_tau_per_s, "1/s", "given")
-            .number(&format!("β_{k2n}"), &format!("\\beta_{{{k2n}}}"), d.delta_inv_tau_per_s / cn, "1/s", "Δ(1/τ)/c_n")
-            .number("θ_τ", "\\theta_\\tau", d.axis_deg, "deg", "given (body)");
+        s.number(
+            "Δ(1/τ)",
+            "\\Delta(1/\\tau)",
+            d.delta_inv_tau_per_s,
+            "1/s",
+            "given",
+        )
+        .number(
+            &format!("β_{k2n}"),
+            &format!("\\beta_{{{k2n}}}"),
+            d.delta_inv_tau_per_s / cn,
+            "1/s",
+            "Δ(1/τ)/c_n",
+        )
+        .number("θ_τ", "\\theta_\\tau", d.axis_deg, "deg", "given (body)");
     }
     steps.push(s);
 
@@ -173,17 +265,59 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
     rel(&mut s, "C", "C", format!("{} kg", m2(&eqs.centrifugal)));
     let rows = [
         ("ω", "\\omega", l.omega_rad_s, first.omega_rad_s, "rad/s"),
-        ("Δω", "\\Delta\\omega", l.delta_omega_rad_s, first.delta_omega_rad_s, "rad/s"),
-        ("θ_ω", "\\theta_\\omega", l.theta_omega_deg, first.theta_omega_deg, "deg"),
-        ("1/τ", "1/\\tau", l.inv_tau_per_s, first.inv_tau_per_s, "1/s"),
-        ("Δ(1/τ)", "\\Delta(1/\\tau)", l.delta_inv_tau_per_s, first.delta_inv_tau_per_s, "1/s"),
-        ("θ_τ", "\\theta_\\tau", l.theta_tau_deg, first.theta_tau_deg, "deg"),
+        (
+            "Δω",
+            "\\Delta\\omega",
+            l.delta_omega_rad_s,
+            first.delta_omega_rad_s,
+            "rad/s",
+        ),
+        (
+            "θ_ω",
+            "\\theta_\\omega",
+            l.theta_omega_deg,
+            first.theta_omega_deg,
+            "deg",
+        ),
+        (
+            "1/τ",
+            "1/\\tau",
+            l.inv_tau_per_s,
+            first.inv_tau_per_s,
+            "1/s",
+        ),
+        (
+            "Δ(1/τ)",
+            "\\Delta(1/\\tau)",
+            l.delta_inv_tau_per_s,
+            first.delta_inv_tau_per_s,
+            "1/s",
+        ),
+        (
+            "θ_τ",
+            "\\theta_\\tau",
+            l.theta_tau_deg,
+            first.theta_tau_deg,
+            "deg",
+        ),
         ("K", "K", l.angular_gain, first.angular_gain, ""),
     ];
     for (t, la, v, f1, unit) in rows {
-        s.number(t, la, v, unit, &format!("exact reduction; first order {}", num(f1)));
+        s.number(
+            t,
+            la,
+            v,
+            unit,
+            &format!("exact reduction; first order {}", num(f1)),
+        );
     }
-    s.number("Δf", "\\Delta f", eqs.frequency_split_hz(), "Hz", "f_h - f_l, exact");
+    s.number(
+        "Δf",
+        "\\Delta f",
+        eqs.frequency_split_hz(),
+        "Hz",
+        "f_h - f_l, exact",
+    );
     steps.push(s);
 
     // G.4 averaging
@@ -198,17 +332,27 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
             checked(av.lynch_forms_hold)
         ),
     );
-    let names = [("ȧ", "\\dot a"), ("q̇", "\\dot q"), ("(a² - q²) ψ̇", "(a^2 - q^2)\\dot\\psi"), ("(a² - q²) δ̇", "(a^2 - q^2)\\dot\\delta")];
+    let names = [
+        ("ȧ", "\\dot a"),
+        ("q̇", "\\dot q"),
+        ("(a² - q²) ψ̇", "(a^2 - q^2)\\dot\\psi"),
+        ("(a² - q²) δ̇", "(a^2 - q^2)\\dot\\delta"),
+    ];
     let fix = |(t, l): (String, String)| {
         (
             t.replace("ψ_τ", "θ_τ").replace("ψ_ω", "θ_ω"),
-            l.replace("\\psi_\\tau", "\\theta_\\tau").replace("\\psi_\\omega", "\\theta_\\omega"),
+            l.replace("\\psi_\\tau", "\\theta_\\tau")
+                .replace("\\psi_\\omega", "\\theta_\\omega"),
         )
     };
-    let (fe_t, fe_l) = fix(hrg_gyro::averaging::render(&av.projections[0]));
+    let (fe_t, fe_l) = fix(render_averaging(&av.projections[0]));
     s.relation(("F_e = e·F", "F_e"), "=", (fe_t, fe_l));
     for ((t, la), e) in names.iter().zip(&av.averaged) {
-        s.relation((&format!("⟨{t}⟩ (general B, P, f)"), la), "=", fix(hrg_gyro::averaging::render(e)));
+        s.relation(
+            (&format!("⟨{t}⟩ (general B, P, f)"), la),
+            "=",
+            fix(render_averaging(e)),
+        );
     }
     let lynch_forms = [
         "ȧ = -a/τ - (a/2) Δ(1/τ) cos 2n(ϑ - θ_τ) + (q Δω/2) sin 2n(ϑ - θ_ω) - n K Ω̇ q/(2ω)",
@@ -218,16 +362,46 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
     ];
     for (i, f) in lynch_forms.iter().enumerate() {
         s.relation(
-            (&format!("Lynch form {}", i + 1), &format!("\\text{{Lynch form {}}}", i + 1)),
+            (
+                &format!("Lynch form {}", i + 1),
+                &format!("\\text{{Lynch form {}}}", i + 1),
+            ),
             ":",
-            (format!("{f}  {}", checked(av.lynch_forms_hold)), format!("\\text{{{f}}}")),
+            (
+                format!("{f}  {}", checked(av.lynch_forms_hold)),
+                latex_text(f),
+            ),
         );
     }
     let theta0 = 0.0f64;
-    s.number("K Ω", "K\\Omega", l.angular_gain * rate, "rad/s", &format!("precession for Ω = {} rad/s", input(rate)))
-        .number("drift at ϑ = 0", "d(0)", drift_rate(&l, n, theta0, 1.0, 0.0) * DEG_PER_H, "deg/h", "q = 0")
-        .number("max drift Δ(1/τ)/(2n)", "\\Delta(1/\\tau)/2n", l.delta_inv_tau_per_s / (2.0 * n as f64) * DEG_PER_H, "deg/h", "")
-        .number("q̇/a at ϑ = 0", "\\dot q/a", quadrature_growth(&l, n, theta0, 1.0), "1/s", "open quadrature loop");
+    s.number(
+        "K Ω",
+        "K\\Omega",
+        l.angular_gain * rate,
+        "rad/s",
+        &format!("precession for Ω = {} rad/s", input(rate)),
+    )
+    .number(
+        "drift at ϑ = 0",
+        "d(0)",
+        drift_rate(&l, n, theta0, 1.0, 0.0) * DEG_PER_H,
+        "deg/h",
+        "q = 0",
+    )
+    .number(
+        "max drift Δ(1/τ)/(2n)",
+        "\\Delta(1/\\tau)/2n",
+        l.delta_inv_tau_per_s / (2.0 * n as f64) * DEG_PER_H,
+        "deg/h",
+        "",
+    )
+    .number(
+        "q̇/a at ϑ = 0",
+        "\\dot q/a",
+        quadrature_growth(&l, n, theta0, 1.0),
+        "1/s",
+        "open quadrature loop",
+    );
     steps.push(s);
 
     // G.5 operation modes
@@ -240,9 +414,21 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
         ),
     );
     for ang in [0.0, 22.5 / (n as f64 / 2.0)] {
-        s.number(&format!("FTR bias at ϑ₀ = {}°", input(ang)), "b", -drift_rate(&l, n, ang.to_radians(), 1.0, 0.0) / model.nominal_gain() * DEG_PER_H, "deg/h", "closed form");
+        s.number(
+            &format!("FTR bias at ϑ₀ = {}°", input(ang)),
+            "b",
+            -drift_rate(&l, n, ang.to_radians(), 1.0, 0.0) / model.nominal_gain() * DEG_PER_H,
+            "deg/h",
+            "closed form",
+        );
     }
-    s.number("FTR scale factor K/K₀", "K/K_0", l.angular_gain / model.nominal_gain(), "", "closed form");
+    s.number(
+        "FTR scale factor K/K₀",
+        "K/K_0",
+        l.angular_gain / model.nominal_gain(),
+        "",
+        "closed form",
+    );
     steps.push(s);
 
     // G.6 simulation
@@ -252,7 +438,7 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
         "The gyroscope in time: direct simulation next to the averaged equations",
         "classical Runge-Kutta (Hairer, Nørsett & Wanner, Solving ODEs I, §II.1)",
         &format!(
-            "The reduced equations are integrated directly with RK4 at a fixed step of 1/N of the period, the loops closed on the wave demodulated at the start of each step (held over the step), for {} s (about {} periods) with Ω = {} rad/s from ϑ₀ = 0; the averaged equations with the same loops are integrated alongside (RK4, a step of a tenth of the loop time constant). Whole-angle drift beyond -KΩ; the step-size study runs N = 16, 32, 64 and gives the observed order. Simulated numbers are shown to 6 digits.",
+            "The reduced equations are integrated directly with RK4 at a fixed step of 1/N of the period, the loops closed on the wave demodulated at the start of each step and averaged over the last period (held over the step), for {} s (about {} periods) with Ω = {} rad/s from ϑ₀ = 0; the averaged equations with the same loops are integrated alongside (RK4, a step of a tenth of the loop time constant). Whole-angle drift beyond -KΩ, between the means of the first and the last period; the step-size study runs N = 16, 32, 64 and gives the observed order. Simulated numbers are shown to 6 digits.",
             input(duration),
             (duration * l.omega_rad_s / (2.0 * std::f64::consts::PI)).round(),
             input(rate)
@@ -269,9 +455,24 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
         amplitude_loop: true,
     };
     let rep = run(&model, r, imp, &sc, &mut |_| {})?;
-    rel(&mut s, "drift: simulated", "d_\\text{sim}", format!("{} deg/h", float(rep.drift_rate * DEG_PER_H, 6)));
-    rel(&mut s, "drift: averaged", "d_\\text{avg}", format!("{} deg/h", float(rep.averaged_drift_rate * DEG_PER_H, 6)));
-    rel(&mut s, "drift: closed form at ϑ₀ (q = 0)", "d(\\vartheta_0)", format!("{} deg/h", float(rep.closed_form_drift_rate * DEG_PER_H, 6)));
+    rel(
+        &mut s,
+        "drift: simulated",
+        "d_\\text{sim}",
+        format!("{} deg/h", float(rep.drift_rate * DEG_PER_H, 6)),
+    );
+    rel(
+        &mut s,
+        "drift: averaged",
+        "d_\\text{avg}",
+        format!("{} deg/h", float(rep.averaged_drift_rate * DEG_PER_H, 6)),
+    );
+    rel(
+        &mut s,
+        "drift: closed form at ϑ₀ (q = 0)",
+        "d(\\vartheta_0)",
+        format!("{} deg/h", float(rep.closed_form_drift_rate * DEG_PER_H, 6)),
+    );
     let (d, order) = hrg_gyro::simulation::step_study(
         &red,
         &hrg_gyro::control::Loops::new(Operation::WholeAngle, rep.amplitude, 0.0, l.inv_tau_per_s),
@@ -296,7 +497,9 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
     steps.push(s);
     let _ = Symbol::rate();
     Ok(Derivation {
-        title: format!("From the imperfect resonator to the gyroscope (Lynch's model), mode n = {n}"),
+        title: format!(
+            "From the imperfect resonator to the gyroscope (Lynch's model), mode n = {n}"
+        ),
         summary: format!(
             "Q = {}; {} density, {} thickness harmonic(s), {} point mass(es){}; Ω = {} rad/s.",
             r.quality_factor.map_or("none".into(), input),
@@ -314,7 +517,19 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
     })
 }
 
+/// The text and LaTeX of an expression of the averaging step, where the algebra's `θ` stands for
+/// the electrical pattern angle `ψ` (and its `φ` for the fast phase).
+fn render_averaging(e: &Expr) -> (String, String) {
+    let t = hrg_algebra::render::expr(e, hrg_algebra::Style::Text).replace('θ', "ψ");
+    let l = hrg_algebra::render::expr(e, hrg_algebra::Style::Latex).replace("\\theta", "\\psi");
+    (t, l)
+}
+
 fn hrg_derivations_set(s: &std::collections::BTreeSet<u32>) -> String {
-    let list = s.iter().map(|k| k.to_string()).collect::<Vec<_>>().join(", ");
+    let list = s
+        .iter()
+        .map(|k| k.to_string())
+        .collect::<Vec<_>>()
+        .join(", ");
     format!("k ∈ {{{list}}}")
 }

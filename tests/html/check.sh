@@ -38,7 +38,7 @@ case "$result" in
   *) exit 1 ;;
 esac
 
-for page in index ideal-resonator mass-nonuniformity conventions; do
+for page in index ideal-resonator mass-nonuniformity gyroscope conventions; do
   timeout 120 chromium "${flags[@]}" --window-size=1200,3000 \
     --screenshot="$out/$page.png" "file://$PWD/docs/html/$page.html" >/dev/null 2>&1
 done

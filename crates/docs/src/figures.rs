@@ -402,5 +402,141 @@ pub fn precession() -> Result<Figure, ModelError> {
 
 /// All figures.
 pub fn all() -> Result<Vec<Figure>, ModelError> {
-    Ok(vec![fig7()?, fig8()?, precession()?])
+    Ok(vec![fig7()?, fig8()?, precession()?, gyro_drift()?])
+}
+
+/// Issue 10: the drift rate of a whole-angle gyroscope against the pattern angle for the
+/// default resonator (`Q = 10⁶`) with a damping anisotropy (`Δ(1/τ) = 0.01 1/s` at 15°) and a
+/// 4th density harmonic (`ε₄ = 10⁻⁵` at 10°): the averaged equations (slow manifold, a curve)
+/// and the direct RK4 simulation (points, 0.02 s each, N = 32 steps per period, plotted at the
+/// mean pattern angle of the run).
+pub fn gyro_drift() -> Result<Figure, ModelError> {
+    use hrg_gyro::averaged::Averaged;
+    use hrg_gyro::control::{Loops, Operation, Wave};
+    use hrg_gyro::gyroscope::DEG_PER_H;
+    use hrg_gyro::rate::RateInput;
+    use hrg_gyro::simulation::{Settings, simulate};
+    let (r, _, _) = hrg_derivations::gyro::example();
+    let imp = hrg_gyro::imperfections::Imperfections {
+        mass_harmonics: vec![DensityHarmonic {
+            order: 4,
+            amplitude: 1e-5,
+            phase_deg: 10.0,
+        }],
+        damping_anisotropy: Some(hrg_gyro::imperfections::DampingAnisotropy {
+            delta_inv_tau_per_s: 0.01,
+            axis_deg: 15.0,
+        }),
+        ..Default::default()
+    };
+    let model = hrg_gyro::equations::GyroModel::new(r.mode, r.pole_angle_deg)?;
+    let eqs = model.equations(&r, &imp)?;
+    let red = eqs.reduce();
+    let a = eqs.mean_mass.sqrt() * 1e-6;
+    let n = r.mode as f64;
+    let rate = RateInput::Constant(0.0);
+    let loops = Loops::new(Operation::WholeAngle, a, 0.0, red.lynch.inv_tau_per_s);
+    let avg = Averaged {
+        reduced: &red,
+        loops,
+        rate: &rate,
+    };
+    let mut rows = Vec::new();
+    let curve: Vec<(f64, f64)> = lin(0.0, 90.0, 181)
+        .into_iter()
+        .map(|deg| {
+            let d = avg.pattern_rate(0.0, n * deg.to_radians()) / n * DEG_PER_H;
+            rows.push(vec!["averaged".into(), num(deg), num(d)]);
+            (deg, d)
+        })
+        .collect();
+    let mut points = Vec::new();
+    for i in 0..12 {
+        let deg = 3.75 + 7.5 * i as f64;
+        let psi = n * deg.to_radians();
+        let l = Loops::new(Operation::WholeAngle, a, psi, red.lynch.inv_tau_per_s);
+        let s = Settings {
+            duration_s: 0.02,
+            steps_per_period: 32,
+            sample_every: 0,
+        };
+        let w0 = Wave {
+            a,
+            q: 0.0,
+            psi,
+            phase: 0.0,
+        };
+        let run = simulate(&red, &l, &rate, w0, model.nominal_gain(), &s, &mut |_| {});
+        let mid = (0.5 * (run.start.psi + run.end.psi) / n).to_degrees();
+        let d = run.drift_rate(r.mode, red.lynch.angular_gain) * DEG_PER_H;
+        rows.push(vec!["simulated".into(), num(mid), num(d)]);
+        points.push((mid, d));
+    }
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (720, 420)).into_drawing_area();
+        let err = |e: &dyn std::fmt::Display| ModelError::Structure(e.to_string());
+        root.fill(&WHITE).map_err(|e| err(&e))?;
+        let (y0, y1) = range(
+            &[Curve {
+                width: 1,
+                label: String::new(),
+                color: BLUE_,
+                points: curve.iter().chain(points.iter()).copied().collect(),
+            }],
+            |p| p.1,
+            0.08,
+        );
+        let mut chart = ChartBuilder::on(&root)
+            .caption(
+                "Whole-angle drift against the pattern angle (Δ(1/τ) at 15°, ε₄ at 10°)",
+                ("sans-serif", 16),
+            )
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(64)
+            .build_cartesian_2d(0.0..90.0, y0..y1)
+            .map_err(|e| err(&e))?;
+        chart
+            .configure_mesh()
+            .x_desc("pattern angle ϑ (degrees, body)")
+            .y_desc("drift beyond -KΩ (deg/h)")
+            .x_labels(7)
+            .y_labels(6)
+            .x_label_formatter(&|v| short(*v))
+            .y_label_formatter(&|v| short(*v))
+            .draw()
+            .map_err(|e| err(&e))?;
+        chart
+            .draw_series(LineSeries::new(
+                curve.iter().copied(),
+                BLUE_.stroke_width(2),
+            ))
+            .map_err(|e| err(&e))?
+            .label("averaged equations")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLUE_.stroke_width(2)));
+        chart
+            .draw_series(
+                points
+                    .iter()
+                    .map(|&(x, y)| Circle::new((x, y), 4, RED_.filled())),
+            )
+            .map_err(|e| err(&e))?
+            .label("direct simulation (RK4)")
+            .legend(|(x, y)| Circle::new((x + 10, y), 4, RED_.filled()));
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperRight)
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(|e| err(&e))?;
+        root.present().map_err(|e| err(&e))?;
+    }
+    Ok(Figure {
+        name: "gyro_drift".into(),
+        caption: "Whole-angle drift rate against the pattern angle for the default resonator (Q = 10⁶) with a damping anisotropy Δ(1/τ) = 0.01 1/s at θ_τ = 15° and a 4th density harmonic ε₄ = 10⁻⁵ at 10°: the averaged equations (curve, (Δ(1/τ)/(2n)) sin 2n(ϑ - θ_τ) plus the split's quadrature term) and the direct RK4 simulation (points, 0.02 s each).".into(),
+        svg,
+        csv: csv(&["series", "pattern_angle_deg", "drift_deg_per_h"], &rows),
+    })
 }

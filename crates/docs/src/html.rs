@@ -205,13 +205,18 @@ pub fn pages(inp: &Inputs) -> Result<Vec<(String, String)>, String> {
     if let Some(f) = fig(inp.figures, "fig8") {
         split.push_str(&figure_html(f));
     }
+    let mut gyro = derivation_html(inp.gyro)?;
+    if let Some(f) = fig(inp.figures, "gyro_drift") {
+        gyro.push_str(&figure_html(f));
+    }
     Ok(vec![
         ("index.html".into(), page(PAGES[0].1, &index)),
         ("ideal-resonator.html".into(), page(PAGES[1].1, &ideal)),
         ("mass-nonuniformity.html".into(), page(PAGES[2].1, &split)),
+        ("gyroscope.html".into(), page(PAGES[3].1, &gyro)),
         (
             "conventions.html".into(),
-            page(PAGES[3].1, &conventions_html()),
+            page(PAGES[4].1, &conventions_html()),
         ),
     ])
 }

@@ -8,7 +8,7 @@ use hrg_derivations::render::{self, Format};
 pub const COMMAND: &str = "cargo run --release -- docs";
 
 /// The page names, in order: (file stem, title).
-pub const PAGES: [(&str, &str); 4] = [
+pub const PAGES: [(&str, &str); 5] = [
     ("index", "hrg documentation"),
     (
         "ideal-resonator",
@@ -17,6 +17,10 @@ pub const PAGES: [(&str, &str); 4] = [
     (
         "mass-nonuniformity",
         "Mass non-uniformity and the frequency split (paper §4)",
+    ),
+    (
+        "gyroscope",
+        "The gyroscope: imperfections, Lynch's model, averaging, simulation",
     ),
     (
         "conventions",
@@ -53,7 +57,10 @@ pub struct Inputs<'a> {
     pub ideal: &'a Derivation,
     /// §4 for the default resonator with the example imperfections.
     pub split: &'a Derivation,
-    /// The figures (fig7, fig8, precession).
+    /// The gyroscope steps (issue 10) for the default resonator with `Q = 10⁶` and one
+    /// imperfection of each kind.
+    pub gyro: &'a Derivation,
+    /// The figures (fig7, fig8, precession, gyro_drift).
     pub figures: &'a [Figure],
 }
 
@@ -83,6 +90,8 @@ pub fn index(inp: &Inputs) -> String {
     s.push_str(&step_index(inp.ideal, "ideal-resonator"));
     s.push_str(&format!("\n## {}\n\n", PAGES[2].1));
     s.push_str(&step_index(inp.split, "mass-nonuniformity"));
+    s.push_str(&format!("\n## {}\n\n", PAGES[3].1));
+    s.push_str(&step_index(inp.gyro, "gyroscope"));
     s.push_str("\n## Figures\n\n");
     for f in inp.figures {
         s.push_str(&format!(
@@ -90,7 +99,7 @@ pub fn index(inp: &Inputs) -> String {
             f.name, f.name, f.name, f.caption
         ));
     }
-    s.push_str(&format!("\nSee also [{}](conventions.md).\n", PAGES[3].1));
+    s.push_str(&format!("\nSee also [{}](conventions.md).\n", PAGES[4].1));
     s
 }
 
@@ -113,6 +122,17 @@ pub fn split(inp: &Inputs) -> String {
     s.push_str(&render::derivation(inp.split, Format::Markdown));
     s.push_str("## Figure\n\n");
     if let Some(f) = fig(inp.figures, "fig8") {
+        s.push_str(&figure_md(f));
+    }
+    s
+}
+
+/// `gyroscope.md`.
+pub fn gyro(inp: &Inputs) -> String {
+    let mut s = banner();
+    s.push_str(&render::derivation(inp.gyro, Format::Markdown));
+    s.push_str("## Figure\n\n");
+    if let Some(f) = fig(inp.figures, "gyro_drift") {
         s.push_str(&figure_md(f));
     }
     s
@@ -156,6 +176,19 @@ pub const CONVENTIONS: &str = r#"# Conventions, and what differs from the paper
   `p̈ + (ω₀/Q) ṗ − 2 n K Ω q̇ − n K Ω̇ q + (ω₀² − c Ω²) p = 0`, i.e. `K = −G/(n m)`. The standing
   wave then turns at `−K Ω` relative to the case (it lags; `(1 − K) Ω` in inertial space), which the
   time-domain test of the derived equations confirms.
+
+## The gyroscope (Lynch's model)
+- Lynch's parameters are read off the equations in the mass-normalised coordinates
+  `y = M^(1/2) x`: `S̃ = ω² 1 − ωΔω R(2nθ_ω)`, `B₀ = (2/τ) 1 + Δ(1/τ) R(2nθ_τ)`,
+  `R(χ) = [[cos χ, sin χ], [sin χ, −cos χ]]`, with `Δω ≥ 0` and `θ_ω` the body azimuth of the
+  **lower**-frequency axis (IEEE 1431 names the axis of `ω₁`), `Δ(1/τ) = 1/τ₁ − 1/τ₂ ≥ 0` and
+  `θ_τ` the axis of the more damped mode. `θ_ω`, `θ_τ` and the pattern angle `ϑ` are body
+  angles; `2nθ_ω`, `2nθ_τ`, `ψ = nϑ` are electrical angles in the `(p, q)` plane.
+- The angular gain is `K = −(G_pq − G_qp)/(2n √det M)`; the pattern turns at `−KΩ` on the body.
+- The standing wave is `y = a cos φ e + q sin φ e⊥`, `e = (cos ψ, sin ψ)`; in the averaging step
+  the algebra's `φ` is the fast phase and its `θ`-ring carries `ψ` (printed as `ψ`).
+- The pattern angle of the simulation is that of `y`; the pickoffs see `x = M^(−1/2) y`, whose
+  angle differs by a periodic error of the order of the mass anisotropy (no mean drift).
 
 ## Symbols that share a letter
 The derivation follows the paper's and the textbooks' letters, so a few stand for more than one

@@ -35,10 +35,13 @@ pub fn generate() -> Result<Vec<File>, String> {
     let imp = example_imperfections();
     let ideal = hrg_derivations::section3::ideal(&r).map_err(|e| e.to_string())?;
     let split = hrg_derivations::section4::imperfect(&r, &imp).map_err(|e| e.to_string())?;
+    let (gr, gimp, grate) = hrg_derivations::gyro::example();
+    let gyro = hrg_derivations::gyro::steps(&gr, &gimp, grate).map_err(|e| e.to_string())?;
     let figures = crate::figures::all().map_err(|e| e.to_string())?;
     let inp = Inputs {
         ideal: &ideal,
         split: &split,
+        gyro: &gyro,
         figures: &figures,
     };
     let mut files = vec![
@@ -53,6 +56,10 @@ pub fn generate() -> Result<Vec<File>, String> {
         File {
             path: "mass-nonuniformity.md".into(),
             bytes: pages::split(&inp).into_bytes(),
+        },
+        File {
+            path: "gyroscope.md".into(),
+            bytes: pages::gyro(&inp).into_bytes(),
         },
         File {
             path: "conventions.md".into(),

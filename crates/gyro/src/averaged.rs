@@ -111,6 +111,43 @@ impl Averaged<'_> {
     }
 }
 
+impl Averaged<'_> {
+    /// The pattern rate `ψ̇` on the slow manifold of whole-angle operation: the loops hold
+    /// `a = a_ref` and `q` at its quasi-steady value `q = a P_⊥e / (2ω (k_q + B_⊥⊥/2))` (from
+    /// `q̇ = 0`), valid when the loop time constants are short against the drift (Tikhonov's
+    /// reduction of the averaged equations).
+    pub fn pattern_rate(&self, t: f64, psi: f64) -> f64 {
+        let r = self.reduced;
+        let w = r.lynch.omega_rad_s;
+        let (om, omd) = self.rate.at(t);
+        let b = r.damping + r.coriolis * om;
+        let p = Matrix2::identity() * (w * w)
+            - (r.stiffness - r.centrifugal * (om * om) + r.rate_dot * omd);
+        let (c, s) = (psi.cos(), psi.sin());
+        let (_, bep, bpe, bpp) = project(&b, c, s);
+        let (pee, _, ppe, ppp) = project(&p, c, s);
+        let a = self.loops.amplitude;
+        let q = a * ppe / (2.0 * w * (self.loops.quadrature_gain + 0.5 * bpp));
+        let d = a * a - q * q;
+        (-0.5 * (q * q * bep + a * a * bpe) + a * q * (pee - ppp) / (2.0 * w)) / d
+    }
+
+    /// Integrates `ψ̇ = pattern_rate(t, ψ)` by RK4 over `[0, duration]` in `steps` steps.
+    pub fn integrate_pattern(&self, psi0: f64, duration: f64, steps: usize) -> f64 {
+        let h = duration / steps as f64;
+        let mut psi = psi0;
+        for i in 0..steps {
+            let t = i as f64 * h;
+            let k1 = self.pattern_rate(t, psi);
+            let k2 = self.pattern_rate(t + 0.5 * h, psi + 0.5 * h * k1);
+            let k3 = self.pattern_rate(t + 0.5 * h, psi + 0.5 * h * k2);
+            let k4 = self.pattern_rate(t + h, psi + h * k3);
+            psi += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+        }
+        psi
+    }
+}
+
 /// The closed-form drift rate of the pattern (rad/s, on the body, beyond `-K Ω`) from Lynch's
 /// parameters at the body angle `ϑ` with amplitude `a` and quadrature `q`:
 /// `(Δ(1/τ)/(2n)) ((a² + q²)/(a² - q²)) sin 2n(ϑ - θ_τ) + (a q Δω/(n (a² - q²))) cos 2n(ϑ - θ_ω)`.
@@ -125,6 +162,7 @@ pub fn drift_rate(l: &crate::equations::Lynch, n: u32, theta: f64, a: f64, q: f6
 
 /// The closed-form growth of the quadrature (open loop, `q = 0`): `q̇ = -(a Δω/2) sin 2n(ϑ - θ_ω)`.
 pub fn quadrature_growth(l: &crate::equations::Lynch, n: u32, theta: f64, a: f64) -> f64 {
-    -0.5 * a * l.delta_omega_rad_s
+    -0.5 * a
+        * l.delta_omega_rad_s
         * (2.0 * n as f64 * (theta - l.theta_omega_deg.to_radians())).sin()
 }

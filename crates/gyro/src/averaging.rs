@@ -67,8 +67,14 @@ impl Symbols {
     pub fn new() -> Self {
         let ij = |c: &str, l: &str| {
             [
-                [p(&format!("{c}₁₁"), &format!("{l}_{{11}}")), p(&format!("{c}₁₂"), &format!("{l}_{{12}}"))],
-                [p(&format!("{c}₂₁"), &format!("{l}_{{21}}")), p(&format!("{c}₂₂"), &format!("{l}_{{22}}"))],
+                [
+                    p(&format!("{c}₁₁"), &format!("{l}_{{11}}")),
+                    p(&format!("{c}₁₂"), &format!("{l}_{{12}}")),
+                ],
+                [
+                    p(&format!("{c}₂₁"), &format!("{l}_{{21}}")),
+                    p(&format!("{c}₂₂"), &format!("{l}_{{22}}")),
+                ],
             ]
         };
         Symbols {
@@ -77,7 +83,12 @@ impl Symbols {
             omega: p("ω", "\\omega"),
             b: ij("B", "B"),
             p: ij("P", "P"),
-            forces: [p("F_s", "F_s"), p("F_c", "F_c"), p("G_s", "G_s"), p("G_c", "G_c")],
+            forces: [
+                p("F_s", "F_s"),
+                p("F_c", "F_c"),
+                p("G_s", "G_s"),
+                p("G_c", "G_c"),
+            ],
             inv_tau: p("1/τ", "1/\\tau"),
             delta_inv_tau: p("Δ(1/τ)", "\\Delta(1/\\tau)"),
             delta_omega: p("Δω", "\\Delta\\omega"),
@@ -189,8 +200,18 @@ pub fn averaging(n: u32) -> Result<Averaging, ModelError> {
     // the projection forms
     let half = q(1, 2);
     let over_2w = |x: Expr| x.times_monomial(&inv_w).scale(&half);
-    let (bee, bep, bpe, bpp) = (form(&bm, &e, &e), form(&bm, &e, &ep), form(&bm, &ep, &e), form(&bm, &ep, &ep));
-    let (pee, pep, ppe, ppp) = (form(&pm, &e, &e), form(&pm, &e, &ep), form(&pm, &ep, &e), form(&pm, &ep, &ep));
+    let (bee, bep, bpe, bpp) = (
+        form(&bm, &e, &e),
+        form(&bm, &e, &ep),
+        form(&bm, &ep, &e),
+        form(&bm, &ep, &ep),
+    );
+    let (pee, pep, ppe, ppp) = (
+        form(&pm, &e, &e),
+        form(&pm, &e, &ep),
+        form(&pm, &ep, &e),
+        form(&pm, &ep, &ep),
+    );
     let expect = [
         &(&-(&a * &bee).scale(&half) - &over_2w(&qq * &pep)) - &over_2w(fs.clone()),
         &(&-(&qq * &bpp).scale(&half) + &over_2w(&a * &ppe)) + &over_2w(gc.clone()),
@@ -236,7 +257,9 @@ pub fn averaging(n: u32) -> Result<Averaging, ModelError> {
         .iter()
         .map(|x| x.substitute(&rule))
         .collect::<Result<Vec<_>, _>>()?;
-    let lynch: [Expr; 4] = lynch.try_into().map_err(|_| ModelError::Structure("four equations".into()))?;
+    let lynch: [Expr; 4] = lynch
+        .try_into()
+        .map_err(|_| ModelError::Structure("four equations".into()))?;
     // Lynch's forms: cos 2n(ϑ - θ) = cos 2ψ cos 2nθ + sin 2ψ sin 2nθ, sin likewise.
     let c2 = theta(&ThetaFn::cos().pow(2) - &ThetaFn::sin().pow(2));
     let s2 = theta((&ThetaFn::sin() * &ThetaFn::cos()).scale(&qi(2)));
@@ -248,10 +271,12 @@ pub fn averaging(n: u32) -> Result<Averaging, ModelError> {
     let aq = &a * &qq;
     let want = [
         // ȧ = -a/τ - (a/2) Δ(1/τ) cos 2n(ϑ-θτ) + (q Δω/2) sin 2n(ϑ-θω) - (n K Ω̇/(2ω)) q
-        &(&(&-(&a * &it) - &(&(&a * &dit) * &cos_t).scale(&half)) + &(&(&qq * &dw) * &sin_w).scale(&half))
+        &(&(&-(&a * &it) - &(&(&a * &dit) * &cos_t).scale(&half))
+            + &(&(&qq * &dw) * &sin_w).scale(&half))
             - &over_2w(&acc * &qq),
         // q̇ = -q/τ + (q/2) Δ(1/τ) cos 2n(ϑ-θτ) - (a Δω/2) sin 2n(ϑ-θω) - (n K Ω̇/(2ω)) a
-        &(&(&-(&qq * &it) + &(&(&qq * &dit) * &cos_t).scale(&half)) - &(&(&a * &dw) * &sin_w).scale(&half))
+        &(&(&-(&qq * &it) + &(&(&qq * &dit) * &cos_t).scale(&half))
+            - &(&(&a * &dw) * &sin_w).scale(&half))
             - &over_2w(&acc * &a),
         // (a²-q²) ψ̇ = -n K Ω (a² - q²) + ½ Δ(1/τ) (a² + q²) sin 2n(ϑ-θτ) + a q Δω cos 2n(ϑ-θω)
         &(&-(&cor.scale(&half) * &(&a2 - &q2)) + &(&(&dit * &(&a2 + &q2)) * &sin_t).scale(&half))
@@ -270,12 +295,4 @@ pub fn averaging(n: u32) -> Result<Averaging, ModelError> {
         lynch,
         lynch_forms_hold,
     })
-}
-
-/// The text and LaTeX of an expression of this step: the algebra's `θ` stands for the
-/// electrical pattern angle `ψ` and its `φ` for the fast phase.
-pub fn render(e: &Expr) -> (String, String) {
-    let t = hrg_algebra::render::expr(e, hrg_algebra::Style::Text).replace('θ', "ψ");
-    let l = hrg_algebra::render::expr(e, hrg_algebra::Style::Latex).replace("\\theta", "\\psi");
-    (t, l)
 }

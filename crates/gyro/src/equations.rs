@@ -85,7 +85,12 @@ impl GyroModel {
         let sys = self.split.system(r, &eq, &imp.point_masses)?;
         if sys.mass.cholesky().is_none() {
             return Err(ModelError::Parameter {
-                field: if imp.point_masses.is_empty() { "mass_harmonic" } else { "point_mass" }.into(),
+                field: if imp.point_masses.is_empty() {
+                    "mass_harmonic"
+                } else {
+                    "point_mass"
+                }
+                .into(),
                 value: "a mass matrix that is not positive definite".into(),
                 allowed: "imperfections that keep the mass matrix positive definite".into(),
             });
@@ -93,7 +98,8 @@ impl GyroModel {
         let (d0, dc, ds) = imp.bending_components(n);
         let k = sys.stiffness;
         let h = 0.5 * self.thickness_lambda * k;
-        let stiffness = Matrix2::identity() * (k * d0) + Matrix2::new(h * dc, h * ds, h * ds, -h * dc);
+        let stiffness =
+            Matrix2::identity() * (k * d0) + Matrix2::new(h * dc, h * ds, h * ds, -h * dc);
         let m = base.modal_mass_kg;
         let mut damping = Matrix2::identity() * (two_over_tau * m);
         if let Some(da) = imp.damping_anisotropy {

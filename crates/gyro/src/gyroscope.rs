@@ -82,7 +82,10 @@ impl Scenario {
             return Err(bad(
                 field,
                 hrg_model::resonator::show(m),
-                format!("|rate| <= ω₀/10 = {:.6e} rad/s (slow rotation)", omega0 / 10.0),
+                format!(
+                    "|rate| <= ω₀/10 = {:.6e} rad/s (slow rotation)",
+                    omega0 / 10.0
+                ),
             ));
         }
         Ok(())
@@ -211,7 +214,18 @@ pub fn run(
                 (ind, None)
             } else {
                 let zero = RateInput::Constant(0.0);
-                let run0 = simulate(&red, &loops, &zero, w0, k0, &Settings { sample_every: 0, ..settings }, &mut |_| {});
+                let run0 = simulate(
+                    &red,
+                    &loops,
+                    &zero,
+                    w0,
+                    k0,
+                    &Settings {
+                        sample_every: 0,
+                        ..settings
+                    },
+                    &mut |_| {},
+                );
                 let b = run0.indicated_rate_rad_s;
                 let last_rate = sc.rate.at(sim.duration_s).0;
                 (b, (last_rate != 0.0).then(|| (ind - b) / last_rate))

@@ -102,7 +102,10 @@ impl RateInput {
             }
         }
         if rows.is_empty() {
-            return Err(bad("no rows".into(), "at least one row 'time_s,rate_rad_s'"));
+            return Err(bad(
+                "no rows".into(),
+                "at least one row 'time_s,rate_rad_s'",
+            ));
         }
         Ok(RateInput::Profile(rows))
     }

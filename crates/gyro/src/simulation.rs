@@ -51,7 +51,7 @@ pub struct Settings {
     pub duration_s: f64,
     /// RK4 steps per period `2π/ω`.
     pub steps_per_period: usize,
-    /// Record a sample every this many steps (0: none).
+    /// Record a sample every this many steps, rounded to whole controller updates (0: none).
     pub sample_every: usize,
 }
 
@@ -121,9 +121,15 @@ pub fn simulate(
     let n = r.n;
     let omega = r.lynch.omega_rad_s;
     let period = 2.0 * PI / omega;
-    let nper = s.steps_per_period.max(1);
+    // the controller updates four times per period: the boxcar of the last four updates
+    // spans one period and cancels the 2ω ripple of the osculating variables
+    let nper = (s.steps_per_period / 4).max(1) * 4;
+    let every = nper / 4;
     let h = period / nper as f64;
-    let steps = ((s.duration_s / h) * (1.0 - 1e-12)).ceil().max(nper as f64) as usize;
+    let updates = ((s.duration_s / (h * every as f64)) * (1.0 - 1e-12))
+        .ceil()
+        .max(4.0) as usize;
+    let steps = updates * every;
     let (y0, yd0) = initial(&w0, omega);
     let mut y = y0;
     let mut yd = yd0;
@@ -152,13 +158,15 @@ pub fn simulate(
     let mut z = 0.0;
     let mut psi_hint = w0.psi;
     let mut samples = Vec::new();
-    let report = (steps / 100).max(1);
-    // boxcar over the last period: running sums of a, q, ψ
-    let mut ring = vec![[0.0f64; 3]; nper];
+    // boxcar over the last period (four updates): running sums of a, q, ψ
+    let mut ring = [[0.0f64; 3]; 4];
     let mut sums = [0.0f64; 3];
     let mut first = [0.0f64; 3];
     let mut indicated = 0.0;
     let mut indicated_count = 0usize;
+    let (mut us, mut vc, mut vs) = (0.0, 0.0, 0.0);
+    let (mut e, mut p) = ([0.0; 2], [0.0; 2]);
+    let (mut cc, mut ss) = (1.0, 0.0);
     #[inline(always)]
     fn acc(y: [f64; 2], yd: [f64; 2], f: [f64; 2], b: &[f64; 4], k: &[f64; 4]) -> [f64; 2] {
         [
@@ -172,40 +180,48 @@ pub fn simulate(
     }
     for i in 0..steps {
         let t = i as f64 * h;
-        let w = demodulate(y, momentum(y, yd, &bo, rate.at(t).0), omega, psi_hint);
-        psi_hint = w.psi;
-        let slot = i % nper;
-        let x = [w.a, w.q, w.psi];
-        for j in 0..3 {
-            sums[j] += x[j] - ring[slot][j];
+        if i % every == 0 {
+            let j = i / every;
+            let w = demodulate(y, momentum(y, yd, &bo, rate.at(t).0), omega, psi_hint);
+            psi_hint = w.psi;
+            let slot = j % 4;
+            let x = [w.a, w.q, w.psi];
+            for k in 0..3 {
+                sums[k] += x[k] - ring[slot][k];
+            }
+            ring[slot] = x;
+            let count = (j + 1).min(4) as f64;
+            if j == 3 {
+                first = sums;
+            }
+            let filtered = Wave {
+                a: sums[0] / count,
+                q: sums[1] / count,
+                psi: sums[2] / count,
+                phase: w.phase,
+            };
+            (us, vc, vs) = loops.forces(&filtered, z);
+            if loops.operation == Operation::ForceToRebalance && 4 * j >= 3 * updates {
+                indicated += -z / (n as f64 * nominal_gain);
+                indicated_count += 1;
+            }
+            if s.sample_every > 0 && j % (s.sample_every / every).max(1) == 0 {
+                samples.push(sample(t, &w, n, omega, (us, vc, vs), rate.at(t).0));
+            }
+            z += (every as f64 * h) * loops.integrator_rate(&filtered);
+            let (c, sn) = (w.psi.cos(), w.psi.sin());
+            e = [2.0 * omega * c, 2.0 * omega * sn];
+            p = [-2.0 * omega * sn, 2.0 * omega * c];
+            (cc, ss) = (w.phase.cos(), w.phase.sin());
+            if j % (updates / 100).max(1) == 0 {
+                progress(i as f64 / steps as f64);
+            }
         }
-        ring[slot] = x;
-        let count = (i + 1).min(nper) as f64;
-        if i + 1 == nper {
-            first = sums;
-        }
-        let filtered = Wave {
-            a: sums[0] / count,
-            q: sums[1] / count,
-            psi: sums[2] / count,
-            phase: w.phase,
-        };
-        let (us, vc, vs) = loops.forces(&filtered, z);
-        if loops.operation == Operation::ForceToRebalance && 4 * i >= 3 * steps {
-            indicated += -z / (n as f64 * nominal_gain);
-            indicated_count += 1;
-        }
-        if s.sample_every > 0 && i % s.sample_every == 0 {
-            samples.push(sample(t, &w, n, omega, (us, vc, vs), rate.at(t).0));
-        }
-        z += h * loops.integrator_rate(&filtered);
-        let (c, sn) = (w.psi.cos(), w.psi.sin());
-        let e = [2.0 * omega * c, 2.0 * omega * sn];
-        let p = [-2.0 * omega * sn, 2.0 * omega * c];
         // carriers at τ = 0, h/2, h
-        let (c0, s0) = (w.phase.cos(), w.phase.sin());
+        let (c0, s0) = (cc, ss);
         let (c1, s1) = (c0 * ch - s0 * sh, s0 * ch + c0 * sh);
         let (c2, s2) = (c1 * ch - s1 * sh, s1 * ch + c1 * sh);
+        (cc, ss) = (c2, s2);
         let force = |cc: f64, ss: f64| {
             let (x, yy) = (us * ss, vc * cc + vs * ss);
             [e[0] * x + p[0] * yy, e[1] * x + p[1] * yy]
@@ -215,7 +231,11 @@ pub fn simulate(
             (bm, km) = matrices(t);
         }
         let k1a = acc(y, yd, f0, &bm, &km);
-        let (bh, kh) = if constant { (bm, km) } else { matrices(t + 0.5 * h) };
+        let (bh, kh) = if constant {
+            (bm, km)
+        } else {
+            matrices(t + 0.5 * h)
+        };
         let y2 = axpy(y, 0.5 * h, yd);
         let v2 = axpy(yd, 0.5 * h, k1a);
         let k2a = acc(y2, v2, f1, &bh, &kh);
@@ -230,32 +250,36 @@ pub fn simulate(
             y[j] += h / 6.0 * (yd[j] + 2.0 * v2[j] + 2.0 * v3[j] + v4[j]);
             yd[j] += h / 6.0 * (k1a[j] + 2.0 * k2a[j] + 2.0 * k3a[j] + k4a[j]);
         }
-        if i % report == 0 {
-            progress(i as f64 / steps as f64);
-        }
     }
     let t_final = steps as f64 * h;
     let last = demodulate(y, momentum(y, yd, &bo, rate.at(t_final).0), omega, psi_hint);
-    let nf = nper as f64;
     let start = Wave {
-        a: first[0] / nf,
-        q: first[1] / nf,
-        psi: first[2] / nf,
+        a: first[0] / 4.0,
+        q: first[1] / 4.0,
+        psi: first[2] / 4.0,
         phase: w0.phase,
     };
     let end = Wave {
-        a: sums[0] / nf,
-        q: sums[1] / nf,
-        psi: sums[2] / nf,
+        a: sums[0] / 4.0,
+        q: sums[1] / 4.0,
+        psi: sums[2] / 4.0,
         phase: last.phase,
     };
-    // the samples at t_i = i h, i = 0 .. N-1 and steps-N .. steps-1
-    let t_start = 0.5 * (nf - 1.0) * h;
-    let t_end = (steps as f64 - 0.5 * (nf + 1.0)) * h;
+    // the updates at t_j = j (N/4) h: j = 0 .. 3 and M-4 .. M-1
+    let du = every as f64 * h;
+    let t_start = 1.5 * du;
+    let t_end = (updates as f64 - 2.5) * du;
     let t_end_sample = t_final;
     let (us, vc, vs) = loops.forces(&last, z);
     if s.sample_every > 0 {
-        samples.push(sample(t_end_sample, &last, n, omega, (us, vc, vs), rate.at(t_final).0));
+        samples.push(sample(
+            t_end_sample,
+            &last,
+            n,
+            omega,
+            (us, vc, vs),
+            rate.at(t_final).0,
+        ));
     }
     progress(1.0);
     Run {
@@ -323,7 +347,7 @@ pub fn step_study(
         d[i] = run.drift_rate(r.n, r.lynch.angular_gain);
     }
     let (e1, e2) = ((d[0] - d[1]).abs(), (d[1] - d[2]).abs());
-    let order = (e2 > 0.0 && e1 > 0.0 && e1 > 1e3 * f64::EPSILON * d[2].abs())
-        .then(|| (e1 / e2).log2());
+    let order =
+        (e2 > 0.0 && e1 > 0.0 && e1 > 1e3 * f64::EPSILON * d[2].abs()).then(|| (e1 / e2).log2());
     (d, order)
 }

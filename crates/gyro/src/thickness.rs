@@ -68,7 +68,10 @@ pub fn validate(hs: &[ThicknessHarmonic]) -> Result<(), ModelError> {
             ));
         }
         if !h.phase_deg.is_finite() {
-            return Err(bad(format!("phase {}", h.phase_deg), "a finite phase in degrees"));
+            return Err(bad(
+                format!("phase {}", h.phase_deg),
+                "a finite phase in degrees",
+            ));
         }
     }
     let total: f64 = hs.iter().map(|h| h.amplitude.abs()).sum();
@@ -145,7 +148,10 @@ pub fn general_bending_factor(kmax: u32) -> Expr {
 pub fn fourier_component(e: &Expr, k: u32) -> (Expr, Expr) {
     let pi_inv = Monomial::power(Symbol::pi(), -1);
     if k == 0 {
-        let c = e.integrate_phi().times_monomial(&pi_inv).scale(&hrg_algebra::q(1, 2));
+        let c = e
+            .integrate_phi()
+            .times_monomial(&pi_inv)
+            .scale(&hrg_algebra::q(1, 2));
         return (c, Expr::zero());
     }
     let c = (e * &Expr::harmonic(Harmonic::Cos(k)))
@@ -237,9 +243,11 @@ pub fn thickness_stiffness(
         .flatten()
         .flat_map(|e| e.symbols())
         .filter_map(|s| {
-            (0..=kmax).find(|&k| s == d_symbol('0', 0) && k == 0
-                || s == d_symbol('c', k) && k > 0
-                || s == d_symbol('s', k) && k > 0)
+            (0..=kmax).find(|&k| {
+                s == d_symbol('0', 0) && k == 0
+                    || s == d_symbol('c', k) && k > 0
+                    || s == d_symbol('s', k) && k > 0
+            })
         })
         .collect();
     // S = π D R⁻² (1-ν) [d0 f_k 1 + (f_l/2) [[dc, ds], [ds, -dc]]]
@@ -260,7 +268,9 @@ pub fn thickness_stiffness(
         (Symbol::param("R"), -2),
     ]));
     let one_minus_nu = &Expr::int(1) - &Expr::sym(hrg_model::deformation_energy::nu());
-    let th = |f: &ThetaFn, m: &Monomial| &(&pre * &one_minus_nu) * &Expr::term(f.clone(), Harmonic::ONE, m.clone());
+    let th = |f: &ThetaFn, m: &Monomial| {
+        &(&pre * &one_minus_nu) * &Expr::term(f.clone(), Harmonic::ONE, m.clone())
+    };
     let half_l = f_l.scale(&hrg_algebra::q(1, 2));
     let expect = [
         [&th(&f_k, &d0) + &th(&half_l, &dc), th(&half_l, &ds)],

@@ -32,7 +32,10 @@ fn damped() -> Resonator {
 }
 
 fn scenario(rate: f64, angle: f64, periods: f64, n_steps: usize) -> Scenario {
-    let f0 = model().ideal.evaluate(&Resonator::default()).natural_frequency_hz;
+    let f0 = model()
+        .ideal
+        .evaluate(&Resonator::default())
+        .natural_frequency_hz;
     Scenario {
         rate: RateInput::Constant(rate),
         operation: Operation::WholeAngle,
@@ -61,9 +64,20 @@ fn perfect_resonator_turns_at_exactly_minus_k_omega() {
         "turned {turned} rad, -K Ω t = {expected} rad"
     );
     // the wave is demodulated with ω; in the turning case the frequency differs by O(Ω²/ω²)
-    assert!((rep.run.end.q / rep.run.end.a).abs() < 1e-7, "q/a = {}", rep.run.end.q / rep.run.end.a);
+    assert!(
+        (rep.run.end.q / rep.run.end.a).abs() < 1e-7,
+        "q/a = {}",
+        rep.run.end.q / rep.run.end.a
+    );
     // and at rest: no drift, no quadrature
-    let rep0 = run(model(), &r, &imp, &scenario(0.0, 17.0, 1000.0, 64), &mut |_| {}).unwrap();
+    let rep0 = run(
+        model(),
+        &r,
+        &imp,
+        &scenario(0.0, 17.0, 1000.0, 64),
+        &mut |_| {},
+    )
+    .unwrap();
     assert!(rep0.drift_rate.abs() < 1e-12, "{}", rep0.drift_rate);
     assert!((rep0.run.end.q / rep0.run.end.a).abs() < 1e-12);
 }
@@ -75,13 +89,27 @@ fn step_study_shows_fourth_order() {
     let red = eqs.reduce();
     let a = eqs.mean_mass.sqrt() * 1e-6;
     let loops = Loops::new(Operation::WholeAngle, a, 0.4, 0.0);
-    let w0 = Wave { a, q: 0.0, psi: 0.4, phase: 0.0 };
+    let w0 = Wave {
+        a,
+        q: 0.0,
+        psi: 0.4,
+        phase: 0.0,
+    };
     let period = 2.0 * PI / red.lynch.omega_rad_s;
     let (d, order) = hrg_gyro::simulation::step_study(
-        &red, &loops, &RateInput::Constant(10.0), w0, model().nominal_gain(), 200.0 * period, 16,
+        &red,
+        &loops,
+        &RateInput::Constant(10.0),
+        w0,
+        model().nominal_gain(),
+        200.0 * period,
+        16,
     );
     let order = order.unwrap();
-    assert!((3.7..4.3).contains(&order), "observed order {order}, drifts {d:?}");
+    assert!(
+        (3.7..4.3).contains(&order),
+        "observed order {order}, drifts {d:?}"
+    );
 }
 
 #[test]
@@ -89,7 +117,10 @@ fn damping_anisotropy_drift_follows_the_averaged_equations_and_the_sin_shape() {
     let r = damped();
     let (dit, axis) = (0.01, 12.0);
     let imp = Imperfections {
-        damping_anisotropy: Some(DampingAnisotropy { delta_inv_tau_per_s: dit, axis_deg: axis }),
+        damping_anisotropy: Some(DampingAnisotropy {
+            delta_inv_tau_per_s: dit,
+            axis_deg: axis,
+        }),
         ..Imperfections::default()
     };
     let amp = dit / 4.0;
@@ -97,9 +128,21 @@ fn damping_anisotropy_drift_follows_the_averaged_equations_and_the_sin_shape() {
     let (mut ss, mut sc_, mut cc, mut ys, mut yc) = (0.0, 0.0, 0.0, 0.0, 0.0);
     for i in 0..8 {
         let ang = i as f64 * 45.0 / 8.0 + 1.0;
-        let rep = run(model(), &r, &imp, &scenario(0.0, ang, 200.0, 32), &mut |_| {}).unwrap();
+        let rep = run(
+            model(),
+            &r,
+            &imp,
+            &scenario(0.0, ang, 200.0, 32),
+            &mut |_| {},
+        )
+        .unwrap();
         let dev = (rep.drift_rate - rep.averaged_drift_rate).abs();
-        assert!(dev < 0.01 * amp, "ϑ = {ang}°: simulated {} averaged {}", rep.drift_rate, rep.averaged_drift_rate);
+        assert!(
+            dev < 0.01 * amp,
+            "ϑ = {ang}°: simulated {} averaged {}",
+            rep.drift_rate,
+            rep.averaged_drift_rate
+        );
         if rep.averaged_drift_rate.abs() > 0.2 * amp {
             assert!(dev < 0.01 * rep.averaged_drift_rate.abs());
         }
@@ -119,8 +162,14 @@ fn damping_anisotropy_drift_follows_the_averaged_equations_and_the_sin_shape() {
     let b = (yc * ss - ys * sc_) / det;
     let fitted_amp = a.hypot(b);
     let fitted_axis = (-b).atan2(a).to_degrees() / 4.0;
-    assert!((fitted_amp - amp).abs() < 0.01 * amp, "amplitude {fitted_amp} vs Δ(1/τ)/(2n) = {amp}");
-    assert!((fitted_axis - axis).abs() < 0.1, "axis {fitted_axis}° vs θ_τ = {axis}°");
+    assert!(
+        (fitted_amp - amp).abs() < 0.01 * amp,
+        "amplitude {fitted_amp} vs Δ(1/τ)/(2n) = {amp}"
+    );
+    assert!(
+        (fitted_axis - axis).abs() < 0.1,
+        "axis {fitted_axis}° vs θ_τ = {axis}°"
+    );
 }
 
 fn open_quadrature(imp: &Imperfections, angles: &[f64]) {
@@ -129,21 +178,35 @@ fn open_quadrature(imp: &Imperfections, angles: &[f64]) {
         let mut sc = scenario(0.0, ang, 300.0, 32);
         sc.quadrature_loop = false;
         let rep = run(model(), &r, imp, &sc, &mut |_| {}).unwrap();
-        let growth = quadrature_growth(&rep.lynch, 2, ang.to_radians(), rep.amplitude) * sc.duration_s;
+        let growth =
+            quadrature_growth(&rep.lynch, 2, ang.to_radians(), rep.amplitude) * sc.duration_s;
         let max = 0.5 * rep.amplitude * rep.lynch.delta_omega_rad_s * sc.duration_s;
         let (qs, qa) = (rep.run.end.q, rep.averaged_end[1]);
-        assert!((qs - qa).abs() < 0.01 * max, "ϑ = {ang}°: q simulated {qs}, averaged {qa}");
+        assert!(
+            (qs - qa).abs() < 0.01 * max,
+            "ϑ = {ang}°: q simulated {qs}, averaged {qa}"
+        );
         if qa.abs() > 0.2 * max {
-            assert!((qs - qa).abs() < 0.01 * qa.abs(), "ϑ = {ang}°: q simulated {qs}, averaged {qa}");
+            assert!(
+                (qs - qa).abs() < 0.01 * qa.abs(),
+                "ϑ = {ang}°: q simulated {qs}, averaged {qa}"
+            );
         }
-        assert!((qa - growth).abs() < 0.02 * max, "ϑ = {ang}°: averaged {qa}, closed form {growth}");
+        assert!(
+            (qa - growth).abs() < 0.02 * max,
+            "ϑ = {ang}°: averaged {qa}, closed form {growth}"
+        );
     }
 }
 
 #[test]
 fn split_quadrature_growth_follows_the_averaged_equations() {
     let imp = Imperfections {
-        mass_harmonics: vec![DensityHarmonic { order: 4, amplitude: 1e-5, phase_deg: 7.0 }],
+        mass_harmonics: vec![DensityHarmonic {
+            order: 4,
+            amplitude: 1e-5,
+            phase_deg: 7.0,
+        }],
         ..Imperfections::default()
     };
     let angles: Vec<f64> = (0..8).map(|i| i as f64 * 45.0 / 8.0 + 2.0).collect();
@@ -153,12 +216,20 @@ fn split_quadrature_growth_follows_the_averaged_equations() {
 #[test]
 fn thickness_and_point_mass_quadrature_growth_follow_the_averaged_equations() {
     let imp = Imperfections {
-        thickness_harmonics: vec![ThicknessHarmonic { order: 4, amplitude: 1e-5, phase_deg: -20.0 }],
+        thickness_harmonics: vec![ThicknessHarmonic {
+            order: 4,
+            amplitude: 1e-5,
+            phase_deg: -20.0,
+        }],
         ..Imperfections::default()
     };
     open_quadrature(&imp, &[3.0, 30.0]);
     let imp = Imperfections {
-        point_masses: vec![PointMass { mass_kg: 1e-8, theta_deg: 90.0, phi_deg: 33.0 }],
+        point_masses: vec![PointMass {
+            mass_kg: 1e-8,
+            theta_deg: 90.0,
+            phi_deg: 33.0,
+        }],
         ..Imperfections::default()
     };
     open_quadrature(&imp, &[5.0, 50.0]);
@@ -168,17 +239,29 @@ fn thickness_and_point_mass_quadrature_growth_follow_the_averaged_equations() {
 fn a_pattern_on_a_frequency_axis_stays_there() {
     let r = Resonator::default();
     let imp = Imperfections {
-        mass_harmonics: vec![DensityHarmonic { order: 4, amplitude: 1e-5, phase_deg: 7.0 }],
+        mass_harmonics: vec![DensityHarmonic {
+            order: 4,
+            amplitude: 1e-5,
+            phase_deg: 7.0,
+        }],
         ..Imperfections::default()
     };
     let l = model().equations(&r, &imp).unwrap().reduce().lynch;
-    assert!((l.theta_omega_deg - 7.0).abs() < 1e-9, "θ_ω = {}", l.theta_omega_deg);
+    assert!(
+        (l.theta_omega_deg - 7.0).abs() < 1e-9,
+        "θ_ω = {}",
+        l.theta_omega_deg
+    );
     for axis in [l.theta_omega_deg, l.theta_omega_deg + 45.0] {
         let mut sc = scenario(0.0, axis, 300.0, 32);
         sc.quadrature_loop = false;
         let rep = run(model(), &r, &imp, &sc, &mut |_| {}).unwrap();
         // off the axis the quadrature would reach a Δω t / 2 ~ 5e-3 a
-        assert!((rep.run.end.q / rep.run.end.a).abs() < 1e-9, "q/a = {}", rep.run.end.q / rep.run.end.a);
+        assert!(
+            (rep.run.end.q / rep.run.end.a).abs() < 1e-9,
+            "q/a = {}",
+            rep.run.end.q / rep.run.end.a
+        );
         assert!(rep.drift_rate.abs() < 1e-9, "drift {}", rep.drift_rate);
     }
 }
@@ -188,11 +271,18 @@ fn only_the_2n_th_thickness_harmonic_splits() {
     let r = Resonator::default();
     let m = model();
     // the stiffness sees only the mean of D(φ) (derived exactly)
-    assert_eq!(m.thickness.survival.iter().copied().collect::<Vec<_>>(), vec![0]);
+    assert_eq!(
+        m.thickness.survival.iter().copied().collect::<Vec<_>>(),
+        vec![0]
+    );
     assert!(m.thickness.l_k.exact.is_zero());
     for k in [1, 2, 3, 5, 6, 8] {
         let imp = Imperfections {
-            thickness_harmonics: vec![ThicknessHarmonic { order: k, amplitude: 0.05, phase_deg: 10.0 }],
+            thickness_harmonics: vec![ThicknessHarmonic {
+                order: k,
+                amplitude: 0.05,
+                phase_deg: 10.0,
+            }],
             ..Imperfections::default()
         };
         let split = m.equations(&r, &imp).unwrap().frequency_split_hz();
@@ -200,25 +290,48 @@ fn only_the_2n_th_thickness_harmonic_splits() {
     }
     // several harmonics together: products in [1 + η]³ do not reach the stiffness, the mass is linear
     let imp = Imperfections {
-        thickness_harmonics: [1, 2, 3].iter().map(|&k| ThicknessHarmonic { order: k, amplitude: 0.05, phase_deg: 5.0 * k as f64 }).collect(),
+        thickness_harmonics: [1, 2, 3]
+            .iter()
+            .map(|&k| ThicknessHarmonic {
+                order: k,
+                amplitude: 0.05,
+                phase_deg: 5.0 * k as f64,
+            })
+            .collect(),
         ..Imperfections::default()
     };
     assert!(m.equations(&r, &imp).unwrap().frequency_split_hz().abs() < 1e-9);
     // the 4th splits, like a density harmonic of the same amplitude (c_n η_4 to first order)
     let eta = 1e-4;
     let imp = Imperfections {
-        thickness_harmonics: vec![ThicknessHarmonic { order: 4, amplitude: eta, phase_deg: 0.0 }],
+        thickness_harmonics: vec![ThicknessHarmonic {
+            order: 4,
+            amplitude: eta,
+            phase_deg: 0.0,
+        }],
         ..Imperfections::default()
     };
     let split = m.equations(&r, &imp).unwrap().frequency_split_hz();
     let dens = m
         .split
-        .split(&r, &[DensityHarmonic { order: 4, amplitude: eta, phase_deg: 0.0 }], &[])
+        .split(
+            &r,
+            &[DensityHarmonic {
+                order: 4,
+                amplitude: eta,
+                phase_deg: 0.0,
+            }],
+            &[],
+        )
         .unwrap();
     // the same mass matrix; the stiffness is k d₀ with d₀ = 1 + (3/2) η_4² (step G.1), so the
     // frequencies, and the split, carry √d₀
     let d0 = 1.0 + 1.5 * eta * eta;
-    assert!((split - dens.frequency_split_hz * d0.sqrt()).abs() < 1e-10 * split, "{split} vs {}", dens.frequency_split_hz);
+    assert!(
+        (split - dens.frequency_split_hz * d0.sqrt()).abs() < 1e-10 * split,
+        "{split} vs {}",
+        dens.frequency_split_hz
+    );
     let f0 = m.ideal.evaluate(&r).natural_frequency_hz;
     let c_n = (12.0 * 2f64.ln() - 5.0) / (2.0 * (60.0 * 2f64.ln() - 37.0));
     assert!((split / (f0 * eta) - c_n).abs() < 1e-3 * c_n);
@@ -230,17 +343,36 @@ fn bending_factor_components_are_exact() {
     use hrg_gyro::thickness::{alpha, beta, eta0};
     let t = &model().thickness;
     let lin = |e: &Expr, s: hrg_algebra::Symbol| {
-        e.coefficient(&Monomial::power(s, 1), |x| matches!(x, hrg_algebra::Symbol::Param(_)))
-            .as_rational()
+        e.coefficient(&Monomial::power(s, 1), |x| {
+            matches!(x, hrg_algebra::Symbol::Param(_))
+        })
+        .as_rational()
     };
     // d₀ = 1 + 3 η₀ + ..., d^c_4 = 3 α_4 + ..., and the pairs η_1 η_3, η_2² at second order
     assert_eq!(lin(&t.d0, eta0()), Some(hrg_algebra::qi(3)));
     assert_eq!(lin(&t.d2n.0, alpha(4)), Some(hrg_algebra::qi(3)));
     assert_eq!(lin(&t.d2n.1, beta(4)), Some(hrg_algebra::qi(3)));
     let pair = Monomial::from_pairs([(alpha(1), 1), (alpha(3), 1)]);
-    assert_eq!(t.d2n.0.coefficient(&pair, |x| matches!(x, hrg_algebra::Symbol::Param(_))).as_rational(), Some(hrg_algebra::qi(3)));
+    assert_eq!(
+        t.d2n
+            .0
+            .coefficient(&pair, |x| matches!(x, hrg_algebra::Symbol::Param(_)))
+            .as_rational(),
+        Some(hrg_algebra::qi(3))
+    );
     // numbers: the sampled components agree with the exact polynomial
-    let hs = [ThicknessHarmonic { order: 1, amplitude: 0.1, phase_deg: 0.0 }, ThicknessHarmonic { order: 3, amplitude: 0.2, phase_deg: 0.0 }];
+    let hs = [
+        ThicknessHarmonic {
+            order: 1,
+            amplitude: 0.1,
+            phase_deg: 0.0,
+        },
+        ThicknessHarmonic {
+            order: 3,
+            amplitude: 0.2,
+            phase_deg: 0.0,
+        },
+    ];
     let (_, c4, _) = hrg_gyro::thickness::components(&hs, 3, 4);
     // α_1 = 0.1, α_3 = 0.2: d^c_4 = 3 α_1 α_3 + 3/2 α_1 β_1 β_2 ... = 0.06 exactly here
     assert!((c4 - 0.06).abs() < 1e-15, "{c4}");
@@ -249,8 +381,15 @@ fn bending_factor_components_are_exact() {
 #[test]
 fn split_and_axes_agree_with_the_paper_model() {
     let r = Resonator::default();
-    let h = [DensityHarmonic { order: 4, amplitude: 1e-3, phase_deg: 10.0 }];
-    let imp = Imperfections { mass_harmonics: h.to_vec(), ..Imperfections::default() };
+    let h = [DensityHarmonic {
+        order: 4,
+        amplitude: 1e-3,
+        phase_deg: 10.0,
+    }];
+    let imp = Imperfections {
+        mass_harmonics: h.to_vec(),
+        ..Imperfections::default()
+    };
     let eqs = model().equations(&r, &imp).unwrap();
     let s = model().split.split(&r, &h, &[]).unwrap();
     assert!((eqs.frequency_split_hz() - s.frequency_split_hz).abs() < 1e-9 * s.frequency_split_hz);
@@ -262,7 +401,10 @@ fn split_and_axes_agree_with_the_paper_model() {
 
 #[test]
 fn energy_decays_as_exp_minus_2t_over_tau() {
-    let r = Resonator { quality_factor: Some(1e4), ..Resonator::default() };
+    let r = Resonator {
+        quality_factor: Some(1e4),
+        ..Resonator::default()
+    };
     // RK4 loses (ωh)⁶/72 of the energy per step: 256 steps per period keep that below 1e-6
     let mut sc = scenario(0.0, 0.0, 500.0, 256);
     sc.amplitude_loop = false;
@@ -272,16 +414,25 @@ fn energy_decays_as_exp_minus_2t_over_tau() {
     let span = rep.run.t_end - rep.run.t_start;
     let expect = (-2.0 * rep.lynch.inv_tau_per_s * span).exp();
     // the period means of a carry the decay across the period: relative (T/τ)²/24 ~ 1e-7
-    assert!((ratio - expect).abs() < 1e-5 * expect, "{ratio} vs {expect}");
+    assert!(
+        (ratio - expect).abs() < 1e-5 * expect,
+        "{ratio} vs {expect}"
+    );
     let avg = rep.averaged_end[0] / rep.amplitude;
-    assert!((avg - (-rep.lynch.inv_tau_per_s * rep.run.t_end).exp()).abs() < 1e-9, "{avg}");
+    assert!(
+        (avg - (-rep.lynch.inv_tau_per_s * rep.run.t_end).exp()).abs() < 1e-9,
+        "{avg}"
+    );
 }
 
 #[test]
 fn force_to_rebalance_bias_and_scale_factor_match_the_closed_forms() {
     let r = damped();
     let imp = Imperfections {
-        damping_anisotropy: Some(DampingAnisotropy { delta_inv_tau_per_s: 0.01, axis_deg: 0.0 }),
+        damping_anisotropy: Some(DampingAnisotropy {
+            delta_inv_tau_per_s: 0.01,
+            axis_deg: 0.0,
+        }),
         ..Imperfections::default()
     };
     for ang in [10.0, 30.0] {
@@ -289,10 +440,19 @@ fn force_to_rebalance_bias_and_scale_factor_match_the_closed_forms() {
         sc.operation = Operation::ForceToRebalance;
         let rep = run(model(), &r, &imp, &sc, &mut |_| {}).unwrap();
         let (b, cb) = (rep.bias.unwrap(), rep.closed_form_bias.unwrap());
-        assert!((b - cb).abs() < 0.01 * cb.abs(), "ϑ₀ = {ang}°: bias {b} vs {cb}");
+        assert!(
+            (b - cb).abs() < 0.01 * cb.abs(),
+            "ϑ₀ = {ang}°: bias {b} vs {cb}"
+        );
         let sf = rep.scale_factor.unwrap();
-        assert!((sf - rep.closed_form_scale_factor).abs() < 1e-3, "scale factor {sf}");
-        assert!((rep.run.end.psi / 2.0 - ang.to_radians()).abs() < 1e-5, "the pattern is held");
+        assert!(
+            (sf - rep.closed_form_scale_factor).abs() < 1e-3,
+            "scale factor {sf}"
+        );
+        assert!(
+            (rep.run.end.psi / 2.0 - ang.to_radians()).abs() < 1e-5,
+            "the pattern is held"
+        );
     }
 }
 
@@ -306,12 +466,32 @@ fn a_rate_ramp_is_integrated() {
     let loops = Loops::new(Operation::WholeAngle, a, 0.0, 0.0);
     let t = 300.0 * 2.0 * PI / red.lynch.omega_rad_s;
     let rate = RateInput::parse_profile(&format!("time_s,rate_rad_s\n0,0\n{t},20\n")).unwrap();
-    let w0 = Wave { a, q: 0.0, psi: 0.0, phase: 0.0 };
-    let s = Settings { duration_s: t, steps_per_period: 64, sample_every: 0 };
-    let run = simulate(&red, &loops, &rate, w0, model().nominal_gain(), &s, &mut |_| {});
+    let w0 = Wave {
+        a,
+        q: 0.0,
+        psi: 0.0,
+        phase: 0.0,
+    };
+    let s = Settings {
+        duration_s: t,
+        steps_per_period: 64,
+        sample_every: 0,
+    };
+    let run = simulate(
+        &red,
+        &loops,
+        &rate,
+        w0,
+        model().nominal_gain(),
+        &s,
+        &mut |_| {},
+    );
     let expected = -red.lynch.angular_gain * run.rate_integral;
     let turned = (run.end.psi - run.start.psi) / 2.0;
-    assert!(((turned - expected) / expected).abs() < 1e-4, "{turned} vs {expected}");
+    assert!(
+        ((turned - expected) / expected).abs() < 1e-4,
+        "{turned} vs {expected}"
+    );
 }
 
 #[test]
@@ -326,18 +506,74 @@ fn exact_averaging_holds_for_n_2_and_3() {
 fn bad_inputs_are_errors_naming_the_field() {
     let r = Resonator::default();
     let imp = Imperfections {
-        damping_anisotropy: Some(DampingAnisotropy { delta_inv_tau_per_s: 0.01, axis_deg: 0.0 }),
+        damping_anisotropy: Some(DampingAnisotropy {
+            delta_inv_tau_per_s: 0.01,
+            axis_deg: 0.0,
+        }),
         ..Imperfections::default()
     };
     let e = model().equations(&r, &imp).unwrap_err().to_string();
     assert!(e.contains("damping_anisotropy"), "{e}");
     let imp = Imperfections {
-        thickness_harmonics: vec![ThicknessHarmonic { order: 4, amplitude: 1.5, phase_deg: 0.0 }],
+        thickness_harmonics: vec![ThicknessHarmonic {
+            order: 4,
+            amplitude: 1.5,
+            phase_deg: 0.0,
+        }],
         ..Imperfections::default()
     };
-    assert!(model().equations(&r, &imp).unwrap_err().to_string().contains("thickness_harmonic"));
+    assert!(
+        model()
+            .equations(&r, &imp)
+            .unwrap_err()
+            .to_string()
+            .contains("thickness_harmonic")
+    );
     let sc = scenario(1e9, 0.0, 10.0, 32);
-    assert!(run(model(), &r, &Imperfections::default(), &sc, &mut |_| {}).unwrap_err().to_string().contains("rate"));
+    assert!(
+        run(model(), &r, &Imperfections::default(), &sc, &mut |_| {})
+            .unwrap_err()
+            .to_string()
+            .contains("rate")
+    );
     assert!(RateInput::parse_profile("t,w\n0,1\n0,2\n").is_err());
     assert!(RateInput::parse_profile("").is_err());
+}
+
+#[test]
+fn the_slow_manifold_follows_the_full_averaged_equations() {
+    // whole-angle with a damping anisotropy and a split, 2 s: the pattern-only equation (loops
+    // at rest) against the full averaged equations with the loops
+    let r = damped();
+    let imp = Imperfections {
+        mass_harmonics: vec![DensityHarmonic {
+            order: 4,
+            amplitude: 1e-5,
+            phase_deg: 10.0,
+        }],
+        damping_anisotropy: Some(DampingAnisotropy {
+            delta_inv_tau_per_s: 0.01,
+            axis_deg: 15.0,
+        }),
+        ..Imperfections::default()
+    };
+    let eqs = model().equations(&r, &imp).unwrap();
+    let red = eqs.reduce();
+    let a = eqs.mean_mass.sqrt() * 1e-6;
+    let loops = Loops::new(Operation::WholeAngle, a, 0.3, red.lynch.inv_tau_per_s);
+    let rate = RateInput::Constant(1.0);
+    let avg = hrg_gyro::averaged::Averaged {
+        reduced: &red,
+        loops,
+        rate: &rate,
+    };
+    let t = 2.0;
+    let full = avg.integrate([a, 0.0, 0.3, 0.0, 0.0], t, 20_000);
+    let slow = avg.integrate_pattern(0.3, t, 20);
+    let turned = full[2] - 0.3;
+    assert!(
+        (slow - full[2]).abs() < 1e-4 * turned.abs(),
+        "slow {slow}, full {}",
+        full[2]
+    );
 }
