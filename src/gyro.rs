@@ -7,6 +7,7 @@ use hrg_gyro::equations::{GyroModel, Lynch};
 use hrg_gyro::gyroscope::{DEG_PER_H, Report, Scenario, run};
 use hrg_gyro::imperfections::{DampingAnisotropy, Imperfections};
 use hrg_gyro::rate::RateInput;
+use hrg_gyro::simulation::Integrator;
 use hrg_gyro::thickness::ThicknessHarmonic;
 use hrg_model::Resonator;
 use serde::Serialize;
@@ -66,12 +67,26 @@ pub struct GyroArgs {
         allow_negative_numbers = true
     )]
     pub steps_per_period: i64,
+    /// Time integrator: the exact propagator between controller updates (constant rate; a
+    /// rate profile uses RK4) or RK4 with N steps per period.
+    #[arg(long, value_enum, default_value_t = IntegratorArg::Exponential)]
+    pub integrator: IntegratorArg,
     /// Print one JSON object.
     #[arg(long)]
     pub json: bool,
     /// Write the time series (one row per period) as CSV to this file (atomically).
     #[arg(long, value_name = "FILE")]
     pub csv: Option<PathBuf>,
+}
+
+/// `--integrator`.
+#[derive(Clone, Copy, Debug, clap::ValueEnum, PartialEq, Eq, Default)]
+pub enum IntegratorArg {
+    /// The exact propagator over each controller update (constant rate only).
+    #[default]
+    Exponential,
+    /// Classical Runge-Kutta, N steps per period.
+    Rk4,
 }
 
 /// `--operation`.
@@ -160,8 +175,8 @@ pub struct GyroJson {
     pub final_amplitude_ratio: f64,
     /// Duration, s.
     pub duration_s: f64,
-    /// The integrator.
-    pub integrator: &'static str,
+    /// The integrator: `exponential` (the exact propagator between controller updates) or `rk4`.
+    pub integrator: Integrator,
     /// Steps per period.
     pub steps_per_period: usize,
     /// Steps taken.
@@ -229,6 +244,7 @@ pub fn gyro(r: &Resonator, imp_args: &ImperfectionArgs, g: &GyroArgs) -> Result<
         )));
     }
     let steps_per_period = usize::try_from(g.steps_per_period).unwrap_or(0);
+    let rate_is_profile = matches!(rate, RateInput::Profile(_));
     let imp = Imperfections {
         mass_harmonics: base.harmonics,
         point_masses: base.point_masses,
@@ -244,6 +260,10 @@ pub fn gyro(r: &Resonator, imp_args: &ImperfectionArgs, g: &GyroArgs) -> Result<
         initial_angle_deg: g.initial_angle_deg,
         duration_s: g.duration,
         steps_per_period,
+        integrator: match (g.integrator, &rate_is_profile) {
+            (IntegratorArg::Exponential, false) => Integrator::Exponential,
+            _ => Integrator::Rk4,
+        },
         samples_per_period: if g.csv.is_some() { 1 } else { 0 },
         quadrature_loop: true,
         amplitude_loop: true,
@@ -257,8 +277,13 @@ pub fn gyro(r: &Resonator, imp_args: &ImperfectionArgs, g: &GyroArgs) -> Result<
     )?;
     sc.validate(omega0)?;
     let model = GyroModel::new(r.mode, r.pole_angle_deg)?;
-    let total_steps = g.duration * omega0 / (2.0 * std::f64::consts::PI) * steps_per_period as f64;
-    let show_progress = total_steps > 2e6 && std::io::stderr().is_terminal();
+    // a progress bar on a terminal for runs of more than a second or two
+    let periods = g.duration * omega0 / (2.0 * std::f64::consts::PI);
+    let work = match sc.integrator {
+        Integrator::Rk4 => periods * steps_per_period as f64,
+        Integrator::Exponential => periods * 4.0 * 4.0,
+    };
+    let show_progress = work > 2e7 && std::io::stderr().is_terminal();
     let mut last = -1i64;
     let mut progress = |f: f64| {
         if !show_progress {
@@ -317,7 +342,7 @@ fn json_doc(rep: &Report, sc: &Scenario, imp: &Imperfections, spp: usize) -> Gyr
         averaged_final_quadrature_ratio: rep.averaged_end[1] / rep.averaged_end[0],
         final_amplitude_ratio: rep.run.end.a / rep.amplitude,
         duration_s: rep.run.duration_s,
-        integrator: "classical Runge-Kutta (RK4), fixed step",
+        integrator: sc.integrator,
         steps_per_period: spp,
         steps: rep.run.steps,
         step_s: rep.run.step_s,
@@ -445,12 +470,18 @@ fn text(rep: &Report, d: &GyroJson, r: &Resonator, duration: f64, csv: Option<&P
     line(
         &mut s,
         "integrator",
-        format!(
-            "RK4, {} steps per period, {} steps ({} s)",
-            d.steps_per_period,
-            d.steps,
-            float(d.duration_s, 6)
-        ),
+        match d.integrator {
+            Integrator::Rk4 => format!(
+                "RK4, {} steps per period, {} steps ({} s)",
+                d.steps_per_period,
+                d.steps,
+                float(d.duration_s, 6)
+            ),
+            Integrator::Exponential => format!(
+                "exact propagator, 4 controller updates per period ({} s)",
+                float(d.duration_s, 6)
+            ),
+        },
     );
     if let Some(p) = csv {
         line(&mut s, "time series", p.display().to_string());

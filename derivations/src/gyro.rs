@@ -410,7 +410,7 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
         "Whole-angle and force-to-rebalance operation: bias and scale factor",
         "Lynch (1995); IEEE Std 1431-2004",
         &format!(
-            "The control force f = 2ω[u_s sin φ e + (v_c cos φ + v_s sin φ) e⊥] adds -u_s to ȧ, v_c to q̇ and -a v_s/(a² - q²) to ψ̇ (the averaged equations above with F_s = 2ωu_s, G_c = 2ωv_c, G_s = 2ωv_s). Whole-angle: the amplitude loop u_s = k_a(a - a_ref) - a/τ and the quadrature loop v_c = -k_q q hold a and q = 0; the pattern is free and ϑ̇ = -KΩ + d(ϑ), d(ϑ) = (Δ(1/τ)/(2n)) sin {k2n}(ϑ - θ_τ) (the split causes no drift while q = 0, only the quadrature the loop removes, v_c = (aΔω/2) sin {k2n}(ϑ - θ_ω)). Force-to-rebalance: v_s = a(k_p(ψ - ψ_ref) + z), ż = k_i(ψ - ψ_ref) holds the pattern at ϑ₀; at rest z = n(d(ϑ₀) - KΩ), and the rate indicated with the ideal K₀, Ω̂ = -z/(nK₀) = (K/K₀) Ω - d(ϑ₀)/K₀: bias -d(ϑ₀)/K₀ = -(Δ(1/τ)/(2nK₀)) sin {k2n}(ϑ₀ - θ_τ), scale factor K/K₀ (1 to first order; the density shift and the point masses change it at second order through det M). Loop gains: k_a = k_q = 2π·50 Hz, rate loop of natural frequency 2π·50 Hz, damping ratio 1."
+            "The control force f = 2ω[u_s sin φ e + (v_c cos φ + v_s sin φ) e⊥] adds -u_s to ȧ, v_c to q̇ and -a v_s/(a² - q²) to ψ̇ (the averaged equations above with F_s = 2ωu_s, G_c = 2ωv_c, G_s = 2ωv_s). Whole-angle: the amplitude loop u_s = k_a(a - a_ref) - a/τ and the quadrature loop v_c = -k_q q hold a and q = 0; the pattern is free and ϑ̇ = -KΩ + d(ϑ), d(ϑ) = (Δ(1/τ)/(2n)) sin {k2n}(ϑ - θ_τ) (the split causes no drift while q = 0, only the quadrature the loop removes, v_c = (aΔω/2) sin {k2n}(ϑ - θ_ω)). Force-to-rebalance: v_s = a(k_p(ψ - ψ_ref) + z), ż = k_i(ψ - ψ_ref) holds the pattern at ϑ₀; at rest z = n(d(ϑ₀) - KΩ), and the rate indicated with the ideal K₀, Ω̂ = -z/(nK₀) = (K/K₀) Ω - d(ϑ₀)/K₀: bias -d(ϑ₀)/K₀ = -(Δ(1/τ)/(2nK₀)) sin {k2n}(ϑ₀ - θ_τ), scale factor K/K₀ = -(G_pq - G_qp)/(2nK₀ √det M): a density or thickness shift leaves it at 1 (G and √det M scale alike), the 2n-th harmonics change it at second order (det M = m̄²((1 + ε̃₀)² - c_n²|ε̃_2n|²)), a point mass m_i at first order in m_i/m̄ (its own Coriolis and mass terms). Loop gains: k_a = k_q = 2π·50 Hz, rate loop of natural frequency 2π·50 Hz, damping ratio 1."
         ),
     );
     for ang in [0.0, 22.5 / (n as f64 / 2.0)] {
@@ -436,9 +436,9 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
     let mut s = Step::new(
         "g.6-simulation",
         "The gyroscope in time: direct simulation next to the averaged equations",
-        "classical Runge-Kutta (Hairer, Nørsett & Wanner, Solving ODEs I, §II.1)",
+        "classical Runge-Kutta (Hairer, Nørsett & Wanner, Solving ODEs I, §II.1); the matrix exponential (Moler & Van Loan, SIAM Review 45 (2003))",
         &format!(
-            "The reduced equations are integrated directly with RK4 at a fixed step of 1/N of the period, the loops closed on the wave demodulated at the start of each step and averaged over the last period (held over the step), for {} s (about {} periods) with Ω = {} rad/s from ϑ₀ = 0; the averaged equations with the same loops are integrated alongside (RK4, a step of a tenth of the loop time constant). Whole-angle drift beyond -KΩ, between the means of the first and the last period; the step-size study runs N = 16, 32, 64 and gives the observed order. Simulated numbers are shown to 6 digits.",
+            "The reduced equations are integrated directly, by two routes: RK4 at a fixed step of 1/N of the period, and the exact propagator exp(MΔ) over each controller update Δ = T/4 of the equations augmented with the carrier oscillator (constant rate). The controller updates four times per period: it demodulates the wave, averages a, q, ψ over the last four updates (one period, which cancels the 2ω ripple of the osculating variables) and holds its forces until the next update. The run lasts {} s (about {} periods) with Ω = {} rad/s from ϑ₀ = 0; the averaged equations with the same loops are integrated alongside (RK4, a step of a tenth of the loop time constant). Whole-angle drift beyond -KΩ, between the means of the first and the last period; the step-size study of RK4 runs N = 16, 32, 64 and gives the observed order. Simulated numbers are shown to 6 digits.",
             input(duration),
             (duration * l.omega_rad_s / (2.0 * std::f64::consts::PI)).round(),
             input(rate)
@@ -450,6 +450,7 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
         initial_angle_deg: 0.0,
         duration_s: duration,
         steps_per_period: 64,
+        integrator: hrg_gyro::simulation::Integrator::Rk4,
         samples_per_period: 0,
         quadrature_loop: true,
         amplitude_loop: true,
@@ -457,9 +458,20 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
     let rep = run(&model, r, imp, &sc, &mut |_| {})?;
     rel(
         &mut s,
-        "drift: simulated",
+        "drift: simulated (RK4, N = 64)",
         "d_\\text{sim}",
         format!("{} deg/h", float(rep.drift_rate * DEG_PER_H, 6)),
+    );
+    let exact = Scenario {
+        integrator: hrg_gyro::simulation::Integrator::Exponential,
+        ..sc.clone()
+    };
+    let rex = run(&model, r, imp, &exact, &mut |_| {})?;
+    rel(
+        &mut s,
+        "drift: simulated (exact propagator)",
+        "d_\\text{exp}",
+        format!("{} deg/h", float(rex.drift_rate * DEG_PER_H, 6)),
     );
     rel(
         &mut s,

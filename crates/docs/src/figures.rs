@@ -408,8 +408,8 @@ pub fn all() -> Result<Vec<Figure>, ModelError> {
 /// Issue 10: the drift rate of a whole-angle gyroscope against the pattern angle for the
 /// default resonator (`Q = 10⁶`) with a damping anisotropy (`Δ(1/τ) = 0.01 1/s` at 15°) and a
 /// 4th density harmonic (`ε₄ = 10⁻⁵` at 10°): the averaged equations (slow manifold, a curve)
-/// and the direct RK4 simulation (points, 0.02 s each, N = 32 steps per period, plotted at the
-/// mean pattern angle of the run).
+/// and the direct simulation (points, 0.02 s each, the exponential integrator with four
+/// controller updates per period, plotted at the mean pattern angle of the run).
 pub fn gyro_drift() -> Result<Figure, ModelError> {
     use hrg_gyro::averaged::Averaged;
     use hrg_gyro::control::{Loops, Operation, Wave};
@@ -458,6 +458,7 @@ pub fn gyro_drift() -> Result<Figure, ModelError> {
         let s = Settings {
             duration_s: 0.02,
             steps_per_period: 32,
+            integrator: hrg_gyro::simulation::Integrator::Exponential,
             sample_every: 0,
         };
         let w0 = Wave {
@@ -522,7 +523,7 @@ pub fn gyro_drift() -> Result<Figure, ModelError> {
                     .map(|&(x, y)| Circle::new((x, y), 4, RED_.filled())),
             )
             .map_err(|e| err(&e))?
-            .label("direct simulation (RK4)")
+            .label("direct simulation")
             .legend(|(x, y)| Circle::new((x + 10, y), 4, RED_.filled()));
         chart
             .configure_series_labels()
@@ -535,7 +536,7 @@ pub fn gyro_drift() -> Result<Figure, ModelError> {
     }
     Ok(Figure {
         name: "gyro_drift".into(),
-        caption: "Whole-angle drift rate against the pattern angle for the default resonator (Q = 10⁶) with a damping anisotropy Δ(1/τ) = 0.01 1/s at θ_τ = 15° and a 4th density harmonic ε₄ = 10⁻⁵ at 10°: the averaged equations (curve, (Δ(1/τ)/(2n)) sin 2n(ϑ - θ_τ) plus the split's quadrature term) and the direct RK4 simulation (points, 0.02 s each).".into(),
+        caption: "Whole-angle drift rate against the pattern angle for the default resonator (Q = 10⁶) with a damping anisotropy Δ(1/τ) = 0.01 1/s at θ_τ = 15° and a 4th density harmonic ε₄ = 10⁻⁵ at 10°: the averaged equations (curve, (Δ(1/τ)/(2n)) sin 2n(ϑ - θ_τ) plus the split's quadrature term) and the direct simulation (points, 0.02 s each, exact propagator between controller updates).".into(),
         svg,
         csv: csv(&["series", "pattern_angle_deg", "drift_deg_per_h"], &rows),
     })

@@ -72,6 +72,8 @@ fn greek(name: &str) -> Option<&'static str> {
         "beta" => "β",
         "gamma" => "γ",
         "delta" => "δ",
+        "eta" => "η",
+        "psi" => "ψ",
         "varepsilon" | "epsilon" => "ε",
         "theta" => "θ",
         "vartheta" => "ϑ",
@@ -270,6 +272,11 @@ impl Parser {
                 Tok::Cmd(c) => {
                     if c == " " {
                         s.push(' ');
+                    } else if ["_", "#", "%", "&", "{", "}", "$"].contains(&c.as_str()) {
+                        // the characters escaped in text mode
+                        s.push_str(&c);
+                    } else if c == "textbackslash" {
+                        s.push('\\');
                     } else {
                         s.push('\\');
                         s.push_str(&c);

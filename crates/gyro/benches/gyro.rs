@@ -12,7 +12,7 @@ use hrg_gyro::control::{Loops, Operation, Wave};
 use hrg_gyro::equations::GyroModel;
 use hrg_gyro::imperfections::{DampingAnisotropy, Imperfections};
 use hrg_gyro::rate::RateInput;
-use hrg_gyro::simulation::{Settings, simulate, step_study};
+use hrg_gyro::simulation::{Integrator, Settings, simulate, step_study};
 use hrg_model::Resonator;
 use hrg_model::density::DensityHarmonic;
 use std::hint::black_box;
@@ -70,26 +70,40 @@ fn main() {
         psi: 0.3,
         phase: 0.0,
     };
-    for n in [32, 64] {
+    for (n, integrator) in [
+        (32, Integrator::Rk4),
+        (64, Integrator::Rk4),
+        (64, Integrator::Exponential),
+    ] {
         let s = Settings {
             duration_s: 1.0,
             steps_per_period: n,
+            integrator,
             sample_every: 0,
         };
-        measure(
-            &format!("1 s of gyroscope time directly, RK4, N = {n} per period"),
-            9,
-            || {
-                black_box(simulate(
-                    &red,
-                    &loops,
-                    &rate,
-                    w0,
-                    model.nominal_gain(),
-                    &s,
-                    &mut |_| {},
-                ));
-            },
+        let name = match integrator {
+            Integrator::Rk4 => format!("1 s of gyroscope time directly, RK4, N = {n} per period"),
+            Integrator::Exponential => {
+                "1 s of gyroscope time directly, exact propagator, 4 updates/period".to_string()
+            }
+        };
+        let mut drift = 0.0;
+        measure(&name, 9, || {
+            let run = simulate(
+                &red,
+                &loops,
+                &rate,
+                w0,
+                model.nominal_gain(),
+                &s,
+                &mut |_| {},
+            );
+            drift = run.drift_rate(2, red.lynch.angular_gain);
+            black_box(&run);
+        });
+        println!(
+            "  drift over the second: {:.9} deg/h",
+            drift * hrg_gyro::gyroscope::DEG_PER_H
         );
     }
     let avg = Averaged {

@@ -10,11 +10,12 @@
 //! - `(a² - q²) δ̇ = a q (B_⊥e + B_e⊥)/2 + (q² P_⊥⊥ - a² P_ee)/(2ω) + q v_s`,
 //!
 //! with `φ = ω t + δ`. For Lynch's matrices these are the forms of [`crate::averaging`]:
-//! `ϑ̇ = -K Ω + (Δ(1/τ)/(2n)) ((a² + q²)/(a² - q²)) sin 2n(ϑ - θ_τ)
-//! + (a q Δω / (n (a² - q²))) cos 2n(ϑ - θ_ω)`, `q̇ = -q/τ + (q/2) Δ(1/τ) cos 2n(ϑ - θ_τ)
-//! - (a Δω/2) sin 2n(ϑ - θ_ω)`, `ȧ = -a/τ - (a/2) Δ(1/τ) cos 2n(ϑ - θ_τ)
-//! + (q Δω/2) sin 2n(ϑ - θ_ω)`. They are integrated by the classical fourth-order Runge-Kutta
-//! method with a fixed step.
+//!
+//! - `ϑ̇ = -K Ω + (Δ(1/τ)/(2n)) ((a² + q²)/(a² - q²)) sin 2n(ϑ - θ_τ) + (a q Δω / (n (a² - q²))) cos 2n(ϑ - θ_ω)`,
+//! - `q̇ = -q/τ + (q/2) Δ(1/τ) cos 2n(ϑ - θ_τ) - (a Δω/2) sin 2n(ϑ - θ_ω)`,
+//! - `ȧ = -a/τ - (a/2) Δ(1/τ) cos 2n(ϑ - θ_τ) + (q Δω/2) sin 2n(ϑ - θ_ω)`.
+//!
+//! They are integrated by the classical fourth-order Runge-Kutta method with a fixed step.
 //!
 //! Reference. Bogoliubov & Mitropolsky, *Asymptotic methods in the theory of non-linear
 //! oscillations* (first-order averaging); Lynch (1995).

@@ -215,7 +215,7 @@ pub fn averaging(n: u32) -> Result<Averaging, ModelError> {
     let expect = [
         &(&-(&a * &bee).scale(&half) - &over_2w(&qq * &pep)) - &over_2w(fs.clone()),
         &(&-(&qq * &bpp).scale(&half) + &over_2w(&a * &ppe)) + &over_2w(gc.clone()),
-        &(&-(&(&(&qq * &qq) * &bep) + &(&(&a * &a) * &bpe))).scale(&half)
+        (-(&(&(&qq * &qq) * &bep) + &(&(&a * &a) * &bpe))).scale(&half)
             + &over_2w(&(&(&a * &qq) * &(&pee - &ppp)) + &(&(&qq * &fc) - &(&a * &gs))),
         &(&(&(&a * &qq) * &(&bpe + &bep)).scale(&half)
             + &over_2w(&(&(&qq * &qq) * &ppp) - &(&(&a * &a) * &pee)))

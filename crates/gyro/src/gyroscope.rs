@@ -34,8 +34,10 @@ pub struct Scenario {
     pub initial_angle_deg: f64,
     /// Duration, s.
     pub duration_s: f64,
-    /// RK4 steps per period.
+    /// RK4 steps per period (the controller updates every `N/4` steps).
     pub steps_per_period: usize,
+    /// The integrator.
+    pub integrator: crate::simulation::Integrator,
     /// Samples per period recorded for the time series (0: none).
     pub samples_per_period: usize,
     /// `false`: the quadrature loop is open (to watch the quadrature grow).
@@ -166,11 +168,11 @@ pub fn run(
     let settings = Settings {
         duration_s: sc.duration_s,
         steps_per_period: sc.steps_per_period,
-        sample_every: if sc.samples_per_period == 0 {
-            0
-        } else {
-            (sc.steps_per_period / sc.samples_per_period).max(1)
-        },
+        integrator: sc.integrator,
+        sample_every: sc
+            .steps_per_period
+            .checked_div(sc.samples_per_period)
+            .map_or(0, |k| k.max(1)),
     };
     let sim = simulate(&red, &loops, &sc.rate, w0, k0, &settings, progress);
     let avg = Averaged {

@@ -19,7 +19,7 @@
 use crate::control::{Loops, Operation, Wave, demodulate};
 use crate::equations::Reduced;
 use crate::rate::RateInput;
-use nalgebra::Matrix2;
+use nalgebra::{Matrix2, SMatrix, SVector};
 use serde::Serialize;
 use std::f64::consts::PI;
 
@@ -44,13 +44,29 @@ pub struct Sample {
     pub rate_rad_s: f64,
 }
 
+/// The time integrator.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Integrator {
+    /// Classical fourth-order Runge-Kutta, `N` steps per period.
+    Rk4,
+    /// The exact propagator `exp(M Δ)` over one controller update `Δ = T/4` of the equations
+    /// augmented with the carrier oscillator (`ḟ = ω f_q`, `ḟ_q = -ω f`), computed once by
+    /// nalgebra's matrix exponential (Padé with scaling and squaring); for a constant rate only
+    /// (a rate profile falls back to RK4). Exact up to round-off for the held control force.
+    Exponential,
+}
+
 /// Settings of a run.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Settings {
     /// Duration, s.
     pub duration_s: f64,
-    /// RK4 steps per period `2π/ω`.
+    /// RK4 steps per period `2π/ω` (also fixes the update interval `N/4` steps; with the
+    /// exponential integrator the result does not depend on it beyond that).
     pub steps_per_period: usize,
+    /// The integrator.
+    pub integrator: Integrator,
     /// Record a sample every this many steps, rounded to whole controller updates (0: none).
     pub sample_every: usize,
 }
@@ -164,9 +180,6 @@ pub fn simulate(
     let mut first = [0.0f64; 3];
     let mut indicated = 0.0;
     let mut indicated_count = 0usize;
-    let (mut us, mut vc, mut vs) = (0.0, 0.0, 0.0);
-    let (mut e, mut p) = ([0.0; 2], [0.0; 2]);
-    let (mut cc, mut ss) = (1.0, 0.0);
     #[inline(always)]
     fn acc(y: [f64; 2], yd: [f64; 2], f: [f64; 2], b: &[f64; 4], k: &[f64; 4]) -> [f64; 2] {
         [
@@ -178,77 +191,115 @@ pub fn simulate(
     fn axpy(x: [f64; 2], a: f64, v: [f64; 2]) -> [f64; 2] {
         [x[0] + a * v[0], x[1] + a * v[1]]
     }
-    for i in 0..steps {
-        let t = i as f64 * h;
-        if i % every == 0 {
-            let j = i / every;
-            let w = demodulate(y, momentum(y, yd, &bo, rate.at(t).0), omega, psi_hint);
-            psi_hint = w.psi;
-            let slot = j % 4;
-            let x = [w.a, w.q, w.psi];
-            for k in 0..3 {
-                sums[k] += x[k] - ring[slot][k];
+    // the exponential integrator: the exact propagator over one update of the linear system
+    // augmented with the carrier oscillator (constant rate only)
+    let exact = (s.integrator == Integrator::Exponential && constant).then(|| {
+        let du = every as f64 * h;
+        let mut m = SMatrix::<f64, 8, 8>::zeros();
+        m[(0, 2)] = 1.0;
+        m[(1, 3)] = 1.0;
+        for r_ in 0..2 {
+            for c_ in 0..2 {
+                m[(2 + r_, c_)] = -km[2 * r_ + c_];
+                m[(2 + r_, 2 + c_)] = -bm[2 * r_ + c_];
             }
-            ring[slot] = x;
-            let count = (j + 1).min(4) as f64;
-            if j == 3 {
-                first = sums;
-            }
-            let filtered = Wave {
-                a: sums[0] / count,
-                q: sums[1] / count,
-                psi: sums[2] / count,
-                phase: w.phase,
+            m[(2 + r_, 4 + r_)] = 1.0;
+            m[(4 + r_, 6 + r_)] = omega;
+            m[(6 + r_, 4 + r_)] = -omega;
+        }
+        (m * du).exp()
+    });
+    for j in 0..updates {
+        let i0 = j * every;
+        let t = i0 as f64 * h;
+        let w = demodulate(y, momentum(y, yd, &bo, rate.at(t).0), omega, psi_hint);
+        psi_hint = w.psi;
+        let slot = j % 4;
+        let x = [w.a, w.q, w.psi];
+        for k in 0..3 {
+            sums[k] += x[k] - ring[slot][k];
+        }
+        ring[slot] = x;
+        let count = (j + 1).min(4) as f64;
+        if j == 3 {
+            first = sums;
+        }
+        let filtered = Wave {
+            a: sums[0] / count,
+            q: sums[1] / count,
+            psi: sums[2] / count,
+            phase: w.phase,
+        };
+        let (us, vc, vs) = loops.forces(&filtered, z);
+        if loops.operation == Operation::ForceToRebalance && 4 * j >= 3 * updates {
+            indicated += -z / (n as f64 * nominal_gain);
+            indicated_count += 1;
+        }
+        if s.sample_every > 0 && j % (s.sample_every / every).max(1) == 0 {
+            samples.push(sample(t, &w, n, omega, (us, vc, vs), rate.at(t).0));
+        }
+        z += (every as f64 * h) * loops.integrator_rate(&filtered);
+        let (c, sn) = (w.psi.cos(), w.psi.sin());
+        let e = [2.0 * omega * c, 2.0 * omega * sn];
+        let p = [-2.0 * omega * sn, 2.0 * omega * c];
+        let (mut cc, mut ss) = (w.phase.cos(), w.phase.sin());
+        if j % (updates / 100).max(1) == 0 {
+            progress(j as f64 / updates as f64);
+        }
+        if let Some(phi) = &exact {
+            // f(τ) = P cos ωτ + Q sin ωτ
+            let (a1, b1) = (us * ss, vc * cc + vs * ss); // cos ωτ coefficients on e, p
+            let (a2, b2) = (us * cc, vs * cc - vc * ss); // sin ωτ coefficients
+            let zv = SVector::<f64, 8>::from_column_slice(&[
+                y[0],
+                y[1],
+                yd[0],
+                yd[1],
+                e[0] * a1 + p[0] * b1,
+                e[1] * a1 + p[1] * b1,
+                e[0] * a2 + p[0] * b2,
+                e[1] * a2 + p[1] * b2,
+            ]);
+            let zn = phi * zv;
+            y = [zn[0], zn[1]];
+            yd = [zn[2], zn[3]];
+            continue;
+        }
+        for i in i0..i0 + every {
+            let t = i as f64 * h;
+            // carriers at τ = 0, h/2, h
+            let (c0, s0) = (cc, ss);
+            let (c1, s1) = (c0 * ch - s0 * sh, s0 * ch + c0 * sh);
+            let (c2, s2) = (c1 * ch - s1 * sh, s1 * ch + c1 * sh);
+            (cc, ss) = (c2, s2);
+            let force = |cc: f64, ss: f64| {
+                let (x, yy) = (us * ss, vc * cc + vs * ss);
+                [e[0] * x + p[0] * yy, e[1] * x + p[1] * yy]
             };
-            (us, vc, vs) = loops.forces(&filtered, z);
-            if loops.operation == Operation::ForceToRebalance && 4 * j >= 3 * updates {
-                indicated += -z / (n as f64 * nominal_gain);
-                indicated_count += 1;
+            let (f0, f1, f2) = (force(c0, s0), force(c1, s1), force(c2, s2));
+            if !constant {
+                (bm, km) = matrices(t);
             }
-            if s.sample_every > 0 && j % (s.sample_every / every).max(1) == 0 {
-                samples.push(sample(t, &w, n, omega, (us, vc, vs), rate.at(t).0));
+            let k1a = acc(y, yd, f0, &bm, &km);
+            let (bh, kh) = if constant {
+                (bm, km)
+            } else {
+                matrices(t + 0.5 * h)
+            };
+            let y2 = axpy(y, 0.5 * h, yd);
+            let v2 = axpy(yd, 0.5 * h, k1a);
+            let k2a = acc(y2, v2, f1, &bh, &kh);
+            let y3 = axpy(y, 0.5 * h, v2);
+            let v3 = axpy(yd, 0.5 * h, k2a);
+            let k3a = acc(y3, v3, f1, &bh, &kh);
+            let (be, ke) = if constant { (bm, km) } else { matrices(t + h) };
+            let y4 = axpy(y, h, v3);
+            let v4 = axpy(yd, h, k3a);
+            let k4a = acc(y4, v4, f2, &be, &ke);
+            for k in 0..2 {
+                y[k] += h / 6.0 * (yd[k] + 2.0 * v2[k] + 2.0 * v3[k] + v4[k]);
+                yd[k] += h / 6.0 * (k1a[k] + 2.0 * k2a[k] + 2.0 * k3a[k] + k4a[k]);
             }
-            z += (every as f64 * h) * loops.integrator_rate(&filtered);
-            let (c, sn) = (w.psi.cos(), w.psi.sin());
-            e = [2.0 * omega * c, 2.0 * omega * sn];
-            p = [-2.0 * omega * sn, 2.0 * omega * c];
-            (cc, ss) = (w.phase.cos(), w.phase.sin());
-            if j % (updates / 100).max(1) == 0 {
-                progress(i as f64 / steps as f64);
-            }
-        }
-        // carriers at τ = 0, h/2, h
-        let (c0, s0) = (cc, ss);
-        let (c1, s1) = (c0 * ch - s0 * sh, s0 * ch + c0 * sh);
-        let (c2, s2) = (c1 * ch - s1 * sh, s1 * ch + c1 * sh);
-        (cc, ss) = (c2, s2);
-        let force = |cc: f64, ss: f64| {
-            let (x, yy) = (us * ss, vc * cc + vs * ss);
-            [e[0] * x + p[0] * yy, e[1] * x + p[1] * yy]
-        };
-        let (f0, f1, f2) = (force(c0, s0), force(c1, s1), force(c2, s2));
-        if !constant {
-            (bm, km) = matrices(t);
-        }
-        let k1a = acc(y, yd, f0, &bm, &km);
-        let (bh, kh) = if constant {
-            (bm, km)
-        } else {
-            matrices(t + 0.5 * h)
-        };
-        let y2 = axpy(y, 0.5 * h, yd);
-        let v2 = axpy(yd, 0.5 * h, k1a);
-        let k2a = acc(y2, v2, f1, &bh, &kh);
-        let y3 = axpy(y, 0.5 * h, v2);
-        let v3 = axpy(yd, 0.5 * h, k2a);
-        let k3a = acc(y3, v3, f1, &bh, &kh);
-        let (be, ke) = if constant { (bm, km) } else { matrices(t + h) };
-        let y4 = axpy(y, h, v3);
-        let v4 = axpy(yd, h, k3a);
-        let k4a = acc(y4, v4, f2, &be, &ke);
-        for j in 0..2 {
-            y[j] += h / 6.0 * (yd[j] + 2.0 * v2[j] + 2.0 * v3[j] + v4[j]);
-            yd[j] += h / 6.0 * (k1a[j] + 2.0 * k2a[j] + 2.0 * k3a[j] + k4a[j]);
         }
     }
     let t_final = steps as f64 * h;
@@ -341,6 +392,7 @@ pub fn step_study(
         let s = Settings {
             duration_s: duration,
             steps_per_period: n0 * m,
+            integrator: Integrator::Rk4,
             sample_every: 0,
         };
         let run = simulate(r, loops, rate, w0, nominal_gain, &s, &mut |_| {});

@@ -11,7 +11,7 @@ use hrg_gyro::equations::GyroModel;
 use hrg_gyro::gyroscope::{Scenario, run};
 use hrg_gyro::imperfections::{DampingAnisotropy, Imperfections};
 use hrg_gyro::rate::RateInput;
-use hrg_gyro::simulation::{Settings, simulate};
+use hrg_gyro::simulation::{Integrator, Settings, simulate};
 use hrg_gyro::thickness::ThicknessHarmonic;
 use hrg_model::Resonator;
 use hrg_model::density::DensityHarmonic;
@@ -42,6 +42,7 @@ fn scenario(rate: f64, angle: f64, periods: f64, n_steps: usize) -> Scenario {
         initial_angle_deg: angle,
         duration_s: periods / f0,
         steps_per_period: n_steps,
+        integrator: Integrator::Rk4,
         samples_per_period: 0,
         quadrature_loop: true,
         amplitude_loop: true,
@@ -475,6 +476,7 @@ fn a_rate_ramp_is_integrated() {
     let s = Settings {
         duration_s: t,
         steps_per_period: 64,
+        integrator: Integrator::Rk4,
         sample_every: 0,
     };
     let run = simulate(
@@ -575,5 +577,56 @@ fn the_slow_manifold_follows_the_full_averaged_equations() {
         (slow - full[2]).abs() < 1e-4 * turned.abs(),
         "slow {slow}, full {}",
         full[2]
+    );
+}
+
+#[test]
+fn the_exact_propagator_agrees_with_rk4_and_turns_at_minus_k_omega() {
+    let r = damped();
+    // perfect resonator: -K Ω to round-off over 1000 periods
+    for loops in [false, true] {
+        let mut sc = scenario(10.0, 17.0, 1000.0, 64);
+        sc.integrator = Integrator::Exponential;
+        sc.amplitude_loop = loops;
+        sc.quadrature_loop = loops;
+        let rep = run(model(), &r, &Imperfections::default(), &sc, &mut |_| {}).unwrap();
+        let turned = (rep.run.end.psi - rep.run.start.psi) / 2.0;
+        let expected = -model().nominal_gain() * 10.0 * (rep.run.t_end - rep.run.t_start);
+        let err = ((turned - expected) / expected).abs();
+        println!("loops {loops}: relative error {err:e}");
+        // open: the propagator is exact; closed: the held forces of the digital loops
+        assert!(
+            err < if loops { 1e-6 } else { 1e-9 },
+            "loops {loops}: {turned} vs {expected}"
+        );
+    }
+    // damping anisotropy and a split: against RK4 with 256 steps per period
+    let imp = Imperfections {
+        mass_harmonics: vec![DensityHarmonic {
+            order: 4,
+            amplitude: 1e-5,
+            phase_deg: 10.0,
+        }],
+        damping_anisotropy: Some(DampingAnisotropy {
+            delta_inv_tau_per_s: 0.01,
+            axis_deg: 15.0,
+        }),
+        ..Imperfections::default()
+    };
+    let mut sc = scenario(1.0, 5.0, 200.0, 256);
+    let rk = run(model(), &r, &imp, &sc, &mut |_| {}).unwrap();
+    sc.integrator = Integrator::Exponential;
+    let ex = run(model(), &r, &imp, &sc, &mut |_| {}).unwrap();
+    assert!(
+        (rk.drift_rate - ex.drift_rate).abs() < 1e-4 * ex.drift_rate.abs(),
+        "{} vs {}",
+        rk.drift_rate,
+        ex.drift_rate
+    );
+    assert!(
+        (rk.run.end.q - ex.run.end.q).abs() < 1e-3 * ex.run.end.q.abs(),
+        "{} vs {}",
+        rk.run.end.q,
+        ex.run.end.q
     );
 }
