@@ -136,6 +136,18 @@ pub enum Command {
         #[command(flatten)]
         trim: Box<crate::trim::TrimArgs>,
     },
+    /// The gyroscope in time (Lynch's model): whole-angle or force-to-rebalance, simulated next to the averaged equations.
+    Gyro {
+        /// Resonator.
+        #[command(flatten)]
+        resonator: ResonatorArgs,
+        /// Imperfections.
+        #[command(flatten)]
+        imperfections: ImperfectionArgs,
+        /// Gyroscope options.
+        #[command(flatten)]
+        gyro: crate::gyro::GyroArgs,
+    },
     /// The ideal resonator's results: f₀, K and the coefficients.
     Frequency {
         /// Resonator.
@@ -486,6 +498,14 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
                 merged.resonator = Some(f.clone());
             }
             crate::fem::fem(&merged, stem, *tolerance, *json)
+        }
+        Some(Command::Gyro {
+            resonator,
+            imperfections,
+            gyro,
+        }) => {
+            let merged = merge(&cli.resonator, resonator);
+            crate::gyro::gyro(&merged.resolve()?, imperfections, gyro)
         }
         Some(Command::Trim {
             resonator,

@@ -6,6 +6,7 @@
 
 pub mod cli;
 pub mod fem;
+pub mod gyro;
 pub mod models;
 pub mod output;
 pub mod split;

@@ -6,6 +6,7 @@ mod anchors;
 mod cli;
 mod docs;
 mod fem;
+mod gyro;
 mod readme;
 mod reference;
 mod scaling;

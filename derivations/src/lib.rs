@@ -13,6 +13,7 @@
 
 pub mod balancing;
 pub mod factor;
+pub mod gyro;
 pub mod render;
 pub mod section3;
 pub mod section4;
