@@ -23,7 +23,7 @@ pub struct Cli {
     /// What to do (default: derive).
     #[command(subcommand)]
     pub command: Option<Command>,
-    /// Resonator (used when no command is given).
+    /// Resonator (used when no command is given, or given before the command).
     #[command(flatten)]
     pub resonator: ResonatorArgs,
 }
@@ -39,7 +39,7 @@ pub enum Command {
         /// Imperfections (when given, the steps of paper §4 follow those of §3).
         #[command(flatten)]
         imperfections: ImperfectionArgs,
-        /// Output format.
+        /// Output format
         #[arg(long, value_enum, default_value_t = FormatArg::Text)]
         format: FormatArg,
     },
@@ -51,14 +51,14 @@ pub enum Command {
         /// Imperfections.
         #[command(flatten)]
         imperfections: ImperfectionArgs,
-        /// Print one JSON object.
+        /// Print one JSON object
         #[arg(long)]
         json: bool,
     },
     /// Regenerates the documentation (Markdown, SVG figures with CSV, offline HTML) from the steps.
     Docs {
-        /// Output directory.
-        #[arg(long, default_value = "docs")]
+        /// Output directory DIR (checked first, then written as a complete tree or not at all)
+        #[arg(long, value_name = "DIR", default_value = "docs")]
         out: PathBuf,
     },
     /// Monte Carlo study of the split over random density harmonics.
@@ -66,28 +66,30 @@ pub enum Command {
         /// Resonator.
         #[command(flatten)]
         resonator: ResonatorArgs,
-        /// Number of resonators.
-        #[arg(long, default_value_t = 1_000_000)]
+        /// Number of resonators drawn; allowed range 1 <= COUNT <= 20000000
+        #[arg(long, value_name = "COUNT", default_value_t = 1_000_000)]
         samples: usize,
-        /// Harmonic amplitudes are uniform in [0, MAX_AMPLITUDE].
-        #[arg(long, default_value_t = 1e-3)]
+        /// Largest relative amplitude ε of a density harmonic (each uniform in [0,
+        /// REL_AMPLITUDE]); allowed range 0 < REL_AMPLITUDE <= 0.1 and < 1/(K_MAX + 1)
+        #[arg(long, value_name = "REL_AMPLITUDE", default_value_t = 1e-3)]
         max_amplitude: f64,
-        /// Highest harmonic order drawn (default 2n + 2).
-        #[arg(long)]
+        /// Highest harmonic order drawn; allowed range 0 <= K_MAX <= 64; default 2n + 2
+        #[arg(long, value_name = "K_MAX")]
         harmonics: Option<u32>,
-        /// Seed of the random generator.
-        #[arg(long, default_value_t = 1)]
+        /// Seed of the random generator; allowed range 0 <= SEED <= 18446744073709551615
+        #[arg(long, value_name = "SEED", default_value_t = 1)]
         seed: u64,
-        /// Histogram bins.
-        #[arg(long, default_value_t = 30)]
+        /// Number of histogram bins; allowed range 1 <= COUNT <= 10000
+        #[arg(long, value_name = "COUNT", default_value_t = 30)]
         bins: usize,
-        /// Threads (0: all cores).
-        #[arg(long, default_value_t = 0)]
+        /// Number of threads; allowed range 0 <= COUNT <= 256 (0: all cores)
+        #[arg(long, value_name = "COUNT", default_value_t = 0)]
         threads: usize,
-        /// Also write the histogram as CSV to this file.
+        /// Also write the histogram as CSV to FILE (a regular file is replaced atomically; a
+        /// device or FIFO such as /dev/stdout is written through)
         #[arg(long, value_name = "FILE")]
         csv: Option<PathBuf>,
-        /// Print one JSON object instead of the histogram.
+        /// Print one JSON object instead of the histogram
         #[arg(long)]
         json: bool,
     },
@@ -96,7 +98,7 @@ pub enum Command {
         /// Resonator.
         #[command(flatten)]
         resonator: ResonatorArgs,
-        /// Print one JSON object.
+        /// Print one JSON object
         #[arg(long)]
         json: bool,
     },
@@ -114,65 +116,72 @@ pub enum FormatArg {
 }
 
 /// The resonator options; each overrides the default (or the file).
+///
+/// Help texts of numeric options follow one layout, `MEANING [SYMBOL] in UNIT; allowed range
+/// RANGE[; default VALUE]`: a value that does not parse is reported with that range (see
+/// [`crate::arguments`]). The options are not `global`: each command that takes a resonator
+/// flattens these, so that `hrg docs --help` shows only what `docs` accepts.
 #[derive(Args, Debug, Clone, Default)]
 pub struct ResonatorArgs {
-    /// Resonator file (TOML, keys as the options with underscores: radius = 0.015).
-    #[arg(long, value_name = "FILE.toml", global = true)]
+    /// Resonator file: TOML with the options' names as keys (underscores: radius = 0.015) plus
+    /// optional name and description strings; a regular file of at most 1 MiB
+    #[arg(long, value_name = "FILE.toml")]
     pub resonator: Option<PathBuf>,
-    /// Mid-surface radius R, m, 1e-4 <= R <= 10 (default 0.015).
-    #[arg(long, value_name = "M", global = true, allow_negative_numbers = true)]
+    /// Mid-surface radius R in m; allowed range 1e-4 <= R <= 10; default 0.015
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub radius: Option<f64>,
-    /// Wall thickness h, m, 0 < h <= R/5 (default 0.001).
-    #[arg(long, value_name = "M", global = true, allow_negative_numbers = true)]
+    /// Wall thickness h in m; allowed range R/10000 <= h <= R/5 (a thin shell); default 0.001
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub thickness: Option<f64>,
-    /// Young's modulus E, Pa, 1e6 <= E <= 1e13 (default 76.7e9).
-    #[arg(long, value_name = "PA", global = true, allow_negative_numbers = true)]
+    /// Young's modulus E in Pa; allowed range 1e6 <= E <= 1e13; default 76.7e9
+    #[arg(long, value_name = "PA", allow_negative_numbers = true)]
     pub youngs_modulus: Option<f64>,
-    /// Poisson's ratio ν, -1 < ν < 0.5 (default 0.17).
-    #[arg(long, value_name = "X", global = true, allow_negative_numbers = true)]
+    /// Poisson's ratio ν (no unit); allowed range -1 < ν < 0.5; default 0.17
+    #[arg(long, value_name = "X", allow_negative_numbers = true)]
     pub poisson_ratio: Option<f64>,
-    /// Density ρ, kg/m³, 1 <= ρ <= 1e5 (default 2200).
-    #[arg(
-        long,
-        value_name = "KG_PER_M3",
-        global = true,
-        allow_negative_numbers = true
-    )]
+    /// Density ρ in kg/m³; allowed range 1 <= ρ <= 1e5; default 2200
+    #[arg(long, value_name = "KG_PER_M3", allow_negative_numbers = true)]
     pub density: Option<f64>,
-    /// Pole (stem) angle θ₀, degrees, 0 <= θ₀ <= 80 (default 0).
-    #[arg(long, value_name = "DEG", global = true, allow_negative_numbers = true)]
+    /// Pole (stem) angle θ₀ in degrees; allowed range 0 <= θ₀ <= 80; default 0
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
     pub pole_angle_deg: Option<f64>,
-    /// Mode number n, 2 <= n <= 12 (default 2).
-    #[arg(long, value_name = "N", global = true, allow_negative_numbers = true)]
+    /// Mode number n (no unit); allowed range an integer 2 <= n <= 12; default 2
+    #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub mode: Option<i64>,
-    /// Quality factor Q, 1 <= Q <= 1e12 (default: no damping).
-    #[arg(long, value_name = "Q", global = true, allow_negative_numbers = true)]
+    /// Quality factor Q (no unit); allowed range 1 <= Q <= 1e12; default none (no damping)
+    #[arg(long, value_name = "Q", allow_negative_numbers = true)]
     pub quality_factor: Option<f64>,
 }
 
 /// Imperfections of the resonator (repeatable options).
 #[derive(Args, Debug, Clone, Default)]
 pub struct ImperfectionArgs {
-    /// A density harmonic ε_k cos k(φ - φ_k): order k >= 0, relative amplitude |ε_k| < 1,
-    /// phase φ_k in degrees (default 0). Repeatable.
+    /// Density harmonic ε_k cos k(φ - φ_k), repeatable; allowed range an integer
+    /// 0 <= K <= 1000, relative amplitude |AMP| <= 0.1 keeping the density positive, any
+    /// finite PHASE_DEG (reduced modulo 360); default phase 0
     #[arg(
         long = "mass-harmonic",
         value_name = "K,AMP[,PHASE_DEG]",
         allow_hyphen_values = true
     )]
     pub mass_harmonic: Vec<String>,
-    /// A point mass added (KG > 0) or removed (KG < 0) at (θ, φ) in degrees. Repeatable.
+    /// Point mass added (KG > 0) or removed (KG < 0) at (θ, φ) in degrees, repeatable;
+    /// allowed range KG != 0 with Σ|KG| <= 0.1 · shell mass, θ₀ <= THETA_DEG <= 90, any finite
+    /// PHI_DEG (reduced modulo 360)
     #[arg(
         long = "point-mass",
         value_name = "KG,THETA_DEG,PHI_DEG",
         allow_hyphen_values = true
     )]
     pub point_mass: Vec<String>,
-    /// Case rate Ω, rad/s (for the eigenvalues with rotation).
+    /// Case rate Ω in rad/s (for the eigenvalues with rotation); allowed range |Ω| <= ω₀/10;
+    /// default 0
     #[arg(long, value_name = "RAD_PER_S", allow_negative_numbers = true)]
     pub rate: Option<f64>,
 }
 
+/// The comma-separated numbers of a repeatable option; the error states the expected form and
+/// the allowed range.
 fn numbers(
     option: &str,
     text: &str,
@@ -198,12 +207,28 @@ fn numbers(
         .collect()
 }
 
+/// An angle in degrees reduced to `[0, 360)` (exactly: `rem_euclid` is exact in floating
+/// point); `-0` becomes `0`. Non-finite values are kept for the validation to refuse.
+pub fn reduce_degrees(x: f64) -> f64 {
+    if x.is_finite() {
+        let r = x.rem_euclid(360.0) + 0.0;
+        if r >= 360.0 { 0.0 } else { r }
+    } else {
+        x
+    }
+}
+
+const HARMONIC_FORM: &str =
+    "K,AMP[,PHASE_DEG] with an integer 0 <= K <= 1000, |AMP| <= 0.1 and a finite PHASE_DEG";
+const POINT_MASS_FORM: &str =
+    "KG,THETA_DEG,PHI_DEG with KG != 0, θ₀ <= THETA_DEG <= 90 and a finite PHI_DEG";
+
 impl ImperfectionArgs {
-    /// Parses and validates the imperfections for a resonator.
+    /// Parses and validates the imperfections for a resonator. Angles are reduced modulo 360°.
     pub fn resolve(&self, r: &Resonator) -> Result<Imperfections, CliError> {
         let mut harmonics = Vec::new();
         for h in &self.mass_harmonic {
-            let v = numbers("--mass-harmonic", h, 2, 3, "K,AMP[,PHASE_DEG]")?;
+            let v = numbers("--mass-harmonic", h, 2, 3, HARMONIC_FORM)?;
             let k = v[0];
             if !(k.is_finite() && k >= 0.0 && k.fract() == 0.0 && k <= 1000.0) {
                 return Err(input_error(format!(
@@ -213,16 +238,16 @@ impl ImperfectionArgs {
             harmonics.push(DensityHarmonic {
                 order: k as u32,
                 amplitude: v[1],
-                phase_deg: v.get(2).copied().unwrap_or(0.0),
+                phase_deg: reduce_degrees(v.get(2).copied().unwrap_or(0.0)),
             });
         }
         let mut point_masses = Vec::new();
         for p in &self.point_mass {
-            let v = numbers("--point-mass", p, 3, 3, "KG,THETA_DEG,PHI_DEG")?;
+            let v = numbers("--point-mass", p, 3, 3, POINT_MASS_FORM)?;
             point_masses.push(PointMass {
                 mass_kg: v[0],
                 theta_deg: v[1],
-                phi_deg: v[2],
+                phi_deg: reduce_degrees(v[2]),
             });
         }
         let imp = Imperfections {
@@ -282,6 +307,87 @@ pub fn input_error(message: String) -> CliError {
     CliError { message, status: 2 }
 }
 
+/// Where a resonator value came from, so that an error blames what the user gave.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum Source {
+    /// The built-in default.
+    Default,
+    /// A key of this resonator file.
+    File(PathBuf),
+    /// The command-line option.
+    Option,
+}
+
+/// A resonator with the `name` and `description` of its file (if any).
+#[derive(Clone, Debug, PartialEq)]
+pub struct LabelledResonator {
+    /// The validated resonator.
+    pub resonator: Resonator,
+    /// `name` from the resonator file.
+    pub name: Option<String>,
+    /// `description` from the resonator file.
+    pub description: Option<String>,
+}
+
+impl LabelledResonator {
+    /// `Resonator: NAME — DESCRIPTION` (one line) when the file names or describes it.
+    pub fn label(&self) -> Option<String> {
+        match (&self.name, &self.description) {
+            (Some(n), Some(d)) => Some(format!("Resonator: {n} — {d}")),
+            (Some(n), None) => Some(format!("Resonator: {n}")),
+            (None, Some(d)) => Some(format!("Resonator: {d}")),
+            (None, None) => None,
+        }
+    }
+}
+
+/// A range error of the resonator, blaming where the value came from: the option
+/// (`invalid --radius (radius) = ...`), the file and key (`resonator file F, key radius: ...`),
+/// or the default (naming the option to give).
+pub fn blame(e: ModelError, source: &Source, sources: &dyn Fn(&str) -> Source) -> CliError {
+    let ModelError::Parameter {
+        field,
+        value,
+        allowed,
+    } = e
+    else {
+        return CliError::from(e);
+    };
+    match source {
+        Source::Option => CliError::from(ModelError::Parameter {
+            field,
+            value,
+            allowed,
+        }),
+        Source::File(path) => crate::resonator_file::file_error(
+            path,
+            Some(&field),
+            format!("invalid {field} = {value}: allowed range is {allowed}"),
+        ),
+        Source::Default => {
+            // the default is out of range only against another value that was given
+            let given: Vec<String> = ["radius", "pole_angle_deg"]
+                .iter()
+                .filter(|f| **f != field)
+                .filter_map(|f| match sources(f) {
+                    Source::Option => Some(option_name(f)),
+                    Source::File(p) => Some(format!("{f} in {}", p.display())),
+                    Source::Default => None,
+                })
+                .collect();
+            let with = if given.is_empty() {
+                String::new()
+            } else {
+                format!(", out of range with the {} given", given.join(" and "))
+            };
+            input_error(format!(
+                "invalid {field} = {value} (the default{with}; give {}): allowed range is {allowed}",
+                option_name(&field)
+            ))
+        }
+    }
+}
+
 impl ResonatorArgs {
     /// `true` when any option is given.
     pub fn is_set(&self) -> bool {
@@ -298,17 +404,46 @@ impl ResonatorArgs {
 
     /// The resonator: the default, then the file, then each option; validated.
     pub fn resolve(&self) -> Result<Resonator, CliError> {
-        let mut r = match &self.resonator {
-            Some(path) => {
-                let text = std::fs::read_to_string(path).map_err(|e| {
-                    input_error(format!("cannot read --resonator {}: {e}", path.display()))
-                })?;
-                Resonator::from_toml(&text).map_err(|e| {
-                    input_error(format!("invalid resonator file {}: {e}", path.display()))
-                })?
-            }
-            None => Resonator::default(),
+        self.resolve_labelled().map(|l| l.resonator)
+    }
+
+    /// `true` when the option for `field` (a [`Resonator`] field name) is given.
+    fn given(&self, field: &str) -> bool {
+        match field {
+            "radius" => self.radius.is_some(),
+            "thickness" => self.thickness.is_some(),
+            "youngs_modulus" => self.youngs_modulus.is_some(),
+            "poisson_ratio" => self.poisson_ratio.is_some(),
+            "density" => self.density.is_some(),
+            "pole_angle_deg" => self.pole_angle_deg.is_some(),
+            "mode" => self.mode.is_some(),
+            "quality_factor" => self.quality_factor.is_some(),
+            _ => false,
+        }
+    }
+
+    /// As [`ResonatorArgs::resolve`], with the file's `name` and `description`. The file is
+    /// read by [`crate::resonator_file::read`]; a range error names the option, or the file and
+    /// key, the value came from.
+    pub fn resolve_labelled(&self) -> Result<LabelledResonator, CliError> {
+        let (file, path) = match &self.resonator {
+            Some(path) => (Some(crate::resonator_file::read(path)?), Some(path.clone())),
+            None => (None, None),
         };
+        let sources = |field: &str| -> Source {
+            if self.given(field) {
+                Source::Option
+            } else if let (Some(f), Some(p)) = (&file, &path)
+                && f.keys.contains(&field)
+            {
+                Source::File(p.clone())
+            } else {
+                Source::Default
+            }
+        };
+        let mut r = file
+            .as_ref()
+            .map_or_else(Resonator::default, |f| f.resonator.clone());
         let set = |dst: &mut f64, v: Option<f64>| {
             if let Some(x) = v {
                 *dst = x;
@@ -321,20 +456,92 @@ impl ResonatorArgs {
         set(&mut r.density, self.density);
         set(&mut r.pole_angle_deg, self.pole_angle_deg);
         if let Some(n) = self.mode {
-            r.mode = u32::try_from(n).map_err(|_| {
-                CliError::from(ModelError::Parameter {
-                    field: "mode".into(),
-                    value: n.to_string(),
-                    allowed: format!("an integer 2 <= mode <= {}", hrg_model::resonator::MAX_MODE),
-                })
-            })?;
+            r.mode = u32::try_from(n)
+                .ok()
+                .filter(|m| (2..=hrg_model::resonator::MAX_MODE).contains(m))
+                .ok_or_else(|| {
+                    CliError::from(ModelError::Parameter {
+                        field: "mode".into(),
+                        value: n.to_string(),
+                        allowed: format!(
+                            "an integer 2 <= mode <= {}",
+                            hrg_model::resonator::MAX_MODE
+                        ),
+                    })
+                })?;
         }
         if self.quality_factor.is_some() {
             r.quality_factor = self.quality_factor;
         }
-        r.validate()?;
-        Ok(r)
+        if let Err(e) = r.validate() {
+            let source = match &e {
+                ModelError::Parameter { field, .. } => sources(field),
+                _ => Source::Option,
+            };
+            return Err(blame(e, &source, &sources));
+        }
+        let (name, description) = file.map_or((None, None), |f| (f.name, f.description));
+        Ok(LabelledResonator {
+            resonator: r,
+            name,
+            description,
+        })
     }
+}
+
+/// Puts a label line under the title of a rendered derivation (after the first title banner in
+/// text, the first `# ` heading in Markdown, the first `\section*` in LaTeX), or first.
+fn with_label(out: String, label: Option<String>, format: FormatArg) -> String {
+    let Some(label) = label else {
+        return out;
+    };
+    let line = match format {
+        FormatArg::Text | FormatArg::Markdown => label,
+        FormatArg::Latex => {
+            let escaped: String = label
+                .chars()
+                .map(|c| match c {
+                    '\\' => "\\textbackslash{}".to_string(),
+                    '{' | '}' | '#' | '$' | '%' | '&' | '_' => format!("\\{c}"),
+                    '~' => "\\textasciitilde{}".to_string(),
+                    '^' => "\\textasciicircum{}".to_string(),
+                    c => c.to_string(),
+                })
+                .collect();
+            format!("\\noindent {escaped}\\par")
+        }
+    };
+    let lines: Vec<&str> = out.split_inclusive('\n').collect();
+    let after = match format {
+        FormatArg::Text => lines
+            .iter()
+            .enumerate()
+            .filter(|(_, l)| l.starts_with("===="))
+            .nth(1)
+            .map(|(i, _)| i + 1),
+        FormatArg::Markdown => lines
+            .iter()
+            .position(|l| l.starts_with("# "))
+            .map(|i| i + 1),
+        FormatArg::Latex => lines
+            .iter()
+            .position(|l| l.starts_with("\\section*"))
+            .map(|i| i + 1),
+    }
+    .unwrap_or(0);
+    let mut s = String::with_capacity(out.len() + line.len() + 2);
+    for l in &lines[..after] {
+        s.push_str(l);
+    }
+    s.push_str(&line);
+    s.push('\n');
+    if format == FormatArg::Markdown {
+        s.push('\n');
+    }
+    for l in &lines[after..] {
+        s.push_str(l);
+    }
+    s
 }
 
 fn format_of(f: FormatArg) -> Format {
@@ -368,7 +575,7 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
             json,
         }) => {
             let merged = merge(&cli.resonator, resonator);
-            crate::split::split(&merged.resolve()?, imperfections, *json)
+            crate::split::split_labelled(&merged.resolve_labelled()?, imperfections, *json)
         }
         Some(Command::Docs { out }) => {
             if cli.resonator.is_set() {
@@ -376,17 +583,18 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
                     "hrg docs documents the built-in default resonator; remove the resonator options".into(),
                 ));
             }
+            // check --out before the (slow) generation, then write a complete tree or nothing
+            crate::output_file::write_tree("--out", out, &[])?;
             let files = hrg_docs::site::generate().map_err(|e| CliError {
                 message: e,
                 status: 1,
             })?;
-            hrg_docs::site::write(out, &files).map_err(|e| CliError {
-                message: e,
-                status: 1,
-            })?;
+            let tree: Vec<(String, Vec<u8>)> =
+                files.into_iter().map(|f| (f.path, f.bytes)).collect();
+            crate::output_file::write_tree("--out", out, &tree)?;
             Ok(format!(
                 "wrote {} files under {}\n",
-                files.len(),
+                tree.len(),
                 out.display()
             ))
         }
@@ -402,16 +610,16 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
             json,
         }) => {
             let merged = merge(&cli.resonator, resonator);
-            let r = merged.resolve()?;
+            let l = merged.resolve_labelled()?;
             let cfg = hrg_model::montecarlo::Config {
                 samples: *samples,
                 max_amplitude: *max_amplitude,
-                kmax: harmonics.unwrap_or(2 * r.mode + 2),
+                kmax: harmonics.unwrap_or(2 * l.resonator.mode + 2),
                 seed: *seed,
                 bins: *bins,
                 threads: *threads,
             };
-            crate::split::montecarlo(&r, &cfg, csv.as_deref(), *json)
+            crate::split::montecarlo_labelled(&l, &cfg, csv.as_deref(), *json)
         }
         Some(Command::Frequency { resonator, json }) => {
             let merged = merge(&cli.resonator, resonator);
@@ -439,24 +647,28 @@ fn derive(
     imp: &ImperfectionArgs,
     format: FormatArg,
 ) -> Result<String, CliError> {
-    let r = args.resolve()?;
-    let imp = imp.resolve(&r)?;
-    let d = hrg_derivations::section3::ideal(&r)?;
+    let l = args.resolve_labelled()?;
+    let r = &l.resonator;
+    let imp = imp.resolve(r)?;
+    let d = hrg_derivations::section3::ideal(r)?;
     let mut out = render::derivation(&d, format_of(format));
     if !imp.is_empty() {
-        let d4 = hrg_derivations::section4::imperfect(&r, &imp)?;
+        let d4 = hrg_derivations::section4::imperfect(r, &imp)?;
         out.push('\n');
         out.push_str(&render::derivation(&d4, format_of(format)));
     }
-    Ok(out)
+    Ok(with_label(out, l.label(), format))
 }
 
 fn frequency(args: &ResonatorArgs, json: bool) -> Result<String, CliError> {
-    let r = args.resolve()?;
+    let l = args.resolve_labelled()?;
+    let r = l.resonator.clone();
     let d = hrg_model::derive(r.mode, r.pole_angle_deg)?;
     let res = d.coefficients().evaluate(&r);
     if json {
-        let doc = crate::output::frequency(&d, &r, &res);
+        let mut doc = crate::output::frequency(&d, &r, &res);
+        doc.name = l.name.clone();
+        doc.description = l.description.clone();
         let mut s = serde_json::to_string_pretty(&doc).map_err(|e| CliError {
             message: e.to_string(),
             status: 1,
@@ -466,6 +678,10 @@ fn frequency(args: &ResonatorArgs, json: bool) -> Result<String, CliError> {
     }
     let doc = crate::output::frequency(&d, &r, &res);
     let mut s = String::new();
+    if let Some(label) = l.label() {
+        s.push_str(&label);
+        s.push('\n');
+    }
     s.push_str(&format!(
         "Ideal resonator, mode n = {}, pole angle {}°\n",
         r.mode,

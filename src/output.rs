@@ -42,6 +42,12 @@ impl IntegralJson {
 /// `hrg frequency --json`.
 #[derive(Serialize)]
 pub struct FrequencyJson {
+    /// `name` of the resonator file.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    /// `description` of the resonator file.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub description: Option<String>,
     /// Mode number.
     pub mode: u32,
     /// Pole angle, degrees.
@@ -99,6 +105,8 @@ pub fn frequency(d: &IdealDerivation, r: &Resonator, res: &Results) -> Frequency
     let ring_k = d.ring.precession_factor_value();
     let ring_f = d.ring.frequency_hz(r);
     FrequencyJson {
+        name: None,
+        description: None,
         mode: r.mode,
         pole_angle_deg: r.pole_angle_deg,
         natural_frequency_hz: res.natural_frequency_hz,

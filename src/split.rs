@@ -1,6 +1,6 @@
 //! `hrg split` and `hrg montecarlo`.
 
-use crate::cli::{CliError, ImperfectionArgs, input_error};
+use crate::cli::{CliError, ImperfectionArgs, LabelledResonator};
 use hrg_derivations::render::{self, num};
 use hrg_model::Resonator;
 use hrg_model::montecarlo::{Config, Summary};
@@ -35,6 +35,12 @@ fn labelled(ev: &[(f64, f64)]) -> Vec<Eigenvalue> {
 /// `hrg split --json`.
 #[derive(Serialize)]
 pub struct SplitJson {
+    /// `name` of the resonator file.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    /// `description` of the resonator file.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub description: Option<String>,
     /// Mode number.
     pub mode: u32,
     /// `(f_low, f_high)`, Hz.
@@ -71,6 +77,24 @@ pub struct SplitJson {
 
 /// Runs `hrg split`.
 pub fn split(r: &Resonator, args: &ImperfectionArgs, json: bool) -> Result<String, CliError> {
+    split_labelled(
+        &LabelledResonator {
+            resonator: r.clone(),
+            name: None,
+            description: None,
+        },
+        args,
+        json,
+    )
+}
+
+/// Runs `hrg split` for a resonator with the name and description of its file.
+pub fn split_labelled(
+    l: &LabelledResonator,
+    args: &ImperfectionArgs,
+    json: bool,
+) -> Result<String, CliError> {
+    let r = &l.resonator;
     let imp = args.resolve(r)?;
     let ideal = hrg_model::derive(r.mode, r.pole_angle_deg)?;
     let d = hrg_model::derive_imperfect(r.mode, r.pole_angle_deg)?;
@@ -90,6 +114,8 @@ pub fn split(r: &Resonator, args: &ImperfectionArgs, json: bool) -> Result<Strin
     );
     if json {
         let doc = SplitJson {
+            name: l.name.clone(),
+            description: l.description.clone(),
             mode: r.mode,
             frequencies_hz: res.frequencies_hz,
             frequency_split_hz: res.frequency_split_hz,
@@ -113,7 +139,8 @@ pub fn split(r: &Resonator, args: &ImperfectionArgs, json: bool) -> Result<Strin
         s.push('\n');
         return Ok(s);
     }
-    let mut s = format!(
+    let mut s = l.label().map(|x| x + "\n").unwrap_or_default();
+    s += &format!(
         "Imperfect resonator, mode n = {}, pole angle {}°\n",
         r.mode,
         render::input(r.pole_angle_deg)
@@ -195,27 +222,10 @@ fn histogram_text(s: &Summary) -> String {
     out
 }
 
-/// Writes `text` to `path` atomically (a temporary file renamed into place), so that an
-/// error leaves no partial file.
+/// Writes `text` to the `--csv` file `path` by the rules of [`crate::output_file::write`]
+/// (kept for callers of the earlier name).
 pub fn write_atomic(path: &Path, text: &str) -> Result<(), CliError> {
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let name = path
-        .file_name()
-        .ok_or_else(|| input_error(format!("invalid --csv {}", path.display())))?;
-    let tmp = dir.join(format!(
-        ".{}.tmp-{}",
-        name.to_string_lossy(),
-        std::process::id()
-    ));
-    std::fs::write(&tmp, text)
-        .map_err(|e| input_error(format!("cannot write --csv {}: {e}", path.display())))?;
-    std::fs::rename(&tmp, path).map_err(|e| {
-        let _ = std::fs::remove_file(&tmp);
-        input_error(format!("cannot write --csv {}: {e}", path.display()))
-    })
+    crate::output_file::write("--csv", path, text.as_bytes())
 }
 
 /// Runs `hrg montecarlo`.
@@ -225,35 +235,74 @@ pub fn montecarlo(
     csv: Option<&Path>,
     json: bool,
 ) -> Result<String, CliError> {
+    montecarlo_labelled(
+        &LabelledResonator {
+            resonator: r.clone(),
+            name: None,
+            description: None,
+        },
+        c,
+        csv,
+        json,
+    )
+}
+
+/// Runs `hrg montecarlo` for a resonator with the name and description of its file; the CSV
+/// file is written last, after everything else succeeded.
+pub fn montecarlo_labelled(
+    l: &LabelledResonator,
+    c: &Config,
+    csv: Option<&Path>,
+    json: bool,
+) -> Result<String, CliError> {
+    let r = &l.resonator;
     c.validate()?;
     let ideal = hrg_model::derive(r.mode, r.pole_angle_deg)?;
     let d = hrg_model::derive_imperfect(r.mode, r.pole_angle_deg)?;
     let model = d.split_model(&ideal);
     let summary = hrg_model::montecarlo::run(&model, r, c)?;
+    let out = montecarlo_text(l, c, &summary, json)?;
     if let Some(path) = csv {
         let mut text = String::from("bin_low_hz,bin_high_hz,count\n");
         for (lo, hi, n) in &summary.histogram {
             text.push_str(&format!("{lo:e},{hi:e},{n}\n"));
         }
-        write_atomic(path, &text)?;
+        crate::output_file::write("--csv", path, text.as_bytes())?;
     }
+    Ok(out)
+}
+
+fn montecarlo_text(
+    l: &LabelledResonator,
+    c: &Config,
+    summary: &Summary,
+    json: bool,
+) -> Result<String, CliError> {
+    let r = &l.resonator;
     if json {
         #[derive(Serialize)]
         struct Doc<'a> {
+            #[serde(skip_serializing_if = "Option::is_none")]
+            name: &'a Option<String>,
+            #[serde(skip_serializing_if = "Option::is_none")]
+            description: &'a Option<String>,
             resonator: &'a Resonator,
             config: &'a Config,
             summary: &'a Summary,
         }
         let mut s = serde_json::to_string_pretty(&Doc {
+            name: &l.name,
+            description: &l.description,
             resonator: r,
             config: c,
-            summary: &summary,
+            summary,
         })
         .map_err(internal)?;
         s.push('\n');
         return Ok(s);
     }
-    let mut s = format!(
+    let mut s = l.label().map(|x| x + "\n").unwrap_or_default();
+    s += &format!(
         "Monte Carlo: {} resonators, mode n = {}, harmonics k = 0..{} with amplitudes uniform in [0, {}] and phases uniform in [0°, 360°/k), seed {}\n",
         summary.samples,
         r.mode,
@@ -285,6 +334,6 @@ pub fn montecarlo(
             r.mode
         ));
     }
-    s.push_str(&histogram_text(&summary));
+    s.push_str(&histogram_text(summary));
     Ok(s)
 }

@@ -186,10 +186,7 @@ fn split_bad_values_exit_2() {
             ],
             "point-mass",
         ),
-        (
-            vec!["split", "--point-mass", "-1,90,0"],
-            "positive definite",
-        ),
+        (vec!["split", "--point-mass", "-1,90,0"], "--point-mass"),
         (vec!["split", "--density", "-5"], "--density"),
         (
             vec!["montecarlo", "--max-amplitude", "0.5"],

@@ -35,10 +35,11 @@ impl Imperfections {
 
     /// Validates against a resonator.
     pub fn validate(&self, r: &Resonator) -> Result<(), ModelError> {
-        density::check_positive(&self.harmonics)?;
+        density::check_slight(&self.harmonics)?;
         for p in &self.point_masses {
             p.validate(r.pole_angle_deg)?;
         }
+        hrg_model::point_mass::check_small(&self.point_masses, r)?;
         if !self.rate.is_finite() {
             return Err(ModelError::Parameter {
                 field: "rate".into(),

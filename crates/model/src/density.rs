@@ -107,6 +107,28 @@ impl DensityHarmonic {
     }
 }
 
+/// The largest relative amplitude `|ε_k|` accepted: the model keeps the ideal mode shapes, a
+/// perturbation that holds for a slight non-uniformity (the paper's §4), here up to 10 %.
+pub const MAX_RELATIVE_AMPLITUDE: f64 = 0.1;
+
+/// Checks `|ε_k| <= MAX_RELATIVE_AMPLITUDE` for every harmonic, then that the density stays
+/// positive ([`check_positive`]).
+pub fn check_slight(hs: &[DensityHarmonic]) -> Result<(), ModelError> {
+    for h in hs {
+        h.validate()?;
+        if h.amplitude.abs() > MAX_RELATIVE_AMPLITUDE {
+            return Err(ModelError::Parameter {
+                field: "mass_harmonic".into(),
+                value: format!("{},{}", h.order, crate::resonator::show(h.amplitude)),
+                allowed:
+                    "a slight non-uniformity, |ε_k| <= 0.1 (the model keeps the ideal mode shapes)"
+                        .into(),
+            });
+        }
+    }
+    check_positive(hs)
+}
+
 /// Checks that `1 + Σ ε_k cos k(φ - φ_k) > 0` for every `φ` (on a fine grid, plus the bound
 /// `Σ|ε_k| < 1` that makes it certain).
 pub fn check_positive(hs: &[DensityHarmonic]) -> Result<(), ModelError> {

@@ -138,6 +138,40 @@ impl SplitModel {
         })
     }
 
+    /// Checks that the point masses perturb the modal mass slightly: the sum of the spectral
+    /// norms of their mass matrices, `Σ_i |m_i| max|V(θ_i, φ_i)|²`, at most
+    /// [`crate::point_mass::MAX_MASS_FRACTION`] times the modal mass `m = π ρ h R² I_m`. The
+    /// model keeps the ideal mode shapes, which holds only while the point masses change the
+    /// modal mass little (near the rim a point mass counts up to `(1 + n²)` times).
+    pub fn check_points_small(
+        &self,
+        r: &Resonator,
+        points: &[PointMass],
+        modal_mass: f64,
+    ) -> Result<(), ModelError> {
+        if points.is_empty() {
+            return Ok(());
+        }
+        let mut total = 0.0;
+        for pm in points {
+            let [m, _, _] = self.point.matrices(pm, r.radius)?;
+            let half_diff = 0.5 * (m[(0, 0)] - m[(1, 1)]);
+            let off = 0.5 * (m[(0, 1)] + m[(1, 0)]);
+            total += (0.5 * (m[(0, 0)] + m[(1, 1)])).abs() + half_diff.hypot(off);
+        }
+        let limit = crate::point_mass::MAX_MASS_FRACTION * modal_mass;
+        if total.is_finite() && total <= limit {
+            return Ok(());
+        }
+        Err(ModelError::Parameter {
+            field: "point_mass".into(),
+            value: format!("a change of the modal mass of {total:.4e} kg"),
+            allowed: format!(
+                "point masses small against the modal mass: a change <= 0.1 m = {limit:.4e} kg (the model keeps the ideal mode shapes)"
+            ),
+        })
+    }
+
     /// Split, frequencies and axes (no rotation, no damping). An error when `M` is not
     /// positive definite (too much mass removed, or harmonics beyond the model).
     pub fn split(
@@ -147,6 +181,7 @@ impl SplitModel {
         points: &[PointMass],
     ) -> Result<SplitResult, ModelError> {
         let s = self.system(r, hs, points)?;
+        self.check_points_small(r, points, s.mass_isotropic)?;
         let m = s.mass;
         let dm = s.mass_delta;
         // The discriminant from the anisotropic part alone (no cancellation).
@@ -158,7 +193,13 @@ impl SplitModel {
         let mu_minus = mean - rad;
         if !(mu_minus > 0.0 && mu_plus.is_finite()) {
             return Err(ModelError::Parameter {
-                field: if points.is_empty() { "mass_harmonic" } else { "point_mass" }.into(),
+                // blame what was given: point masses when there are any, else the harmonics
+                field: if points.is_empty() && !hs.is_empty() {
+                    "mass_harmonic"
+                } else {
+                    "point_mass"
+                }
+                .into(),
                 value: format!(
                     "smallest eigenvalue of the mass matrix μ₋ = {} kg",
                     crate::resonator::show(mu_minus)
@@ -194,6 +235,15 @@ impl SplitModel {
             && result.frequency_split_hz.is_finite())
         {
             return Err(ModelError::Structure("the split is not finite".into()));
+        }
+        // The split (from the discriminant) and the two frequencies (from μ±) are computed
+        // independently; they must agree to round-off of the frequencies.
+        let [f_low, f_high] = result.frequencies_hz;
+        if ((f_high - f_low) - result.frequency_split_hz).abs() > 1e-9 * f_high {
+            return Err(ModelError::Structure(format!(
+                "the split {} Hz does not match the frequencies {f_low} Hz, {f_high} Hz",
+                result.frequency_split_hz
+            )));
         }
         Ok(result)
     }

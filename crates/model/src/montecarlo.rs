@@ -129,15 +129,18 @@ impl Config {
             return bad("bins", self.bins.to_string(), "1 <= bins <= 10000".into());
         }
         let limit = 1.0 / (self.kmax as f64 + 1.0);
+        let slight = crate::density::MAX_RELATIVE_AMPLITUDE;
         if !(self.max_amplitude.is_finite()
             && self.max_amplitude > 0.0
-            && self.max_amplitude < limit)
+            && self.max_amplitude < limit
+            && self.max_amplitude <= slight)
         {
             return bad(
                 "max_amplitude",
-                self.max_amplitude.to_string(),
+                crate::resonator::show(self.max_amplitude),
                 format!(
-                    "0 < max-amplitude < 1/(harmonics + 1) = {limit} (the density must stay positive)"
+                    "0 < max_amplitude < 1/(harmonics + 1) = {} (the density must stay positive) and max_amplitude <= {slight} (a slight non-uniformity)",
+                    crate::resonator::show(limit)
                 ),
             );
         }

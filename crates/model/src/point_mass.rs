@@ -8,6 +8,7 @@
 use crate::error::ModelError;
 use crate::geometry::Geometry;
 use crate::mass_nonuniformity::KineticForms;
+use crate::resonator::Resonator;
 use crate::strains::Displacement;
 use hrg_algebra::{Expr, Monomial, Symbol};
 use nalgebra::Matrix2;
@@ -55,6 +56,38 @@ impl PointMass {
         }
         Ok(())
     }
+}
+
+/// The largest total point mass accepted, `Σ |m_i| <= 0.1 M_shell`: the model keeps the ideal
+/// mode shapes (Rayleigh's functions) and adds the point masses' kinetic energy, a perturbation
+/// that holds while they are small against the shell's mass.
+pub const MAX_MASS_FRACTION: f64 = 0.1;
+
+/// The mass of the shell, `M = ρ h ∫∫ R² sin θ dθ dφ = 2π ρ h R² cos θ0` (θ from θ0 to π/2), kg.
+pub fn shell_mass(r: &Resonator) -> f64 {
+    2.0 * std::f64::consts::PI
+        * r.density
+        * r.thickness
+        * r.radius
+        * r.radius
+        * r.pole_angle().cos()
+}
+
+/// Checks that the point masses together are small against the shell,
+/// `Σ |m_i| <= MAX_MASS_FRACTION · M_shell` (see [`MAX_MASS_FRACTION`]).
+pub fn check_small(points: &[PointMass], r: &Resonator) -> Result<(), ModelError> {
+    let total: f64 = points.iter().map(|p| p.mass_kg.abs()).sum();
+    let limit = MAX_MASS_FRACTION * shell_mass(r);
+    if total <= limit {
+        return Ok(());
+    }
+    Err(ModelError::Parameter {
+        field: "point_mass".into(),
+        value: format!("Σ|kg| = {}", crate::resonator::show(total)),
+        allowed: format!(
+            "point masses small against the shell: Σ|kg| <= 0.1 · 2π ρ h R² cos θ0 = {limit:.4e} kg"
+        ),
+    })
 }
 
 /// The kinetic-energy forms of a unit point mass, as functions of `(θ, φ)`.

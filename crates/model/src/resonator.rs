@@ -90,12 +90,17 @@ fn within(field: &str, x: f64, lo: f64, hi: f64, allowed: &str) -> Result<(), Mo
     }
 }
 
+/// The largest ratio `R/h` accepted: thinner than `R/h = 10⁴` a shell is a membrane (its bending
+/// stiffness, `∝ h³`, no longer dominates prestress and gravity sag), and the products of the
+/// model (`π ρ h R²`, `E h³`) stay far from under- and overflow.
+pub const MAX_RADIUS_TO_THICKNESS: f64 = 1e4;
+
 /// The largest pole angle accepted, degrees.
 pub const MAX_POLE_ANGLE_DEG: f64 = 80.0;
 
 impl Resonator {
     /// Checks every parameter against its allowed range; the error names the field. The ranges
-    /// are those of a thin shell in double precision: `1e-4 <= R <= 10` m, `R/h >= 5`,
+    /// are those of a thin shell in double precision: `1e-4 <= R <= 10` m, `5 <= R/h <= 10⁴`,
     /// `1e6 <= E <= 1e13` Pa, `-1 < ν < 0.5`, `1 <= ρ <= 1e5` kg/m³, `0 <= θ0 <= 80°`
     /// (beyond, the cap leaves a narrow band whose closed forms lose their digits),
     /// `2 <= n <= 12`, `1 <= Q <= 1e12`.
@@ -107,16 +112,17 @@ impl Resonator {
             10.0,
             "1e-4 <= radius <= 10 (m)",
         )?;
-        if !(self.thickness.is_finite()
-            && self.thickness > 0.0
-            && self.thickness <= self.radius / 5.0)
-        {
+        let (h_min, h_max) = (self.radius / MAX_RADIUS_TO_THICKNESS, self.radius / 5.0);
+        if !(self.thickness.is_finite() && self.thickness >= h_min && self.thickness <= h_max) {
             return Err(bad(
                 "thickness",
                 self.thickness,
                 &format!(
-                    "0 < thickness <= radius/5 = {} m (a thin shell)",
-                    self.radius / 5.0
+                    "radius/{} = {} m <= thickness <= radius/5 = {} m (a thin shell, 5 <= R/h <= {})",
+                    show(MAX_RADIUS_TO_THICKNESS),
+                    show(h_min),
+                    show(h_max),
+                    show(MAX_RADIUS_TO_THICKNESS),
                 ),
             ));
         }
@@ -177,37 +183,177 @@ impl Resonator {
 
     /// Parses a TOML resonator file over the default (unknown keys are errors).
     pub fn from_toml(text: &str) -> Result<Resonator, String> {
-        #[derive(Deserialize)]
-        #[serde(deny_unknown_fields)]
-        struct Partial {
-            radius: Option<f64>,
-            thickness: Option<f64>,
-            youngs_modulus: Option<f64>,
-            poisson_ratio: Option<f64>,
-            density: Option<f64>,
-            pole_angle_deg: Option<f64>,
-            mode: Option<u32>,
-            quality_factor: Option<f64>,
-            // `name` and `description` document the file; they are accepted and ignored.
-            #[serde(default)]
-            #[allow(dead_code)]
-            name: Option<String>,
-            #[serde(default)]
-            #[allow(dead_code)]
-            description: Option<String>,
+        Resonator::parse_file(text)
+            .map(|f| f.resonator)
+            .map_err(|e| e.to_string())
+    }
+
+    /// Parses a TOML resonator file over the default, keeping which keys it sets and its
+    /// optional `name` and `description`. The error names the key to blame (an unknown key, a
+    /// value of the wrong type, a `mode` that is not an integer) or the line and column of a
+    /// syntax error. Ranges are not checked here: [`Resonator::validate`] does that after the
+    /// command-line options are applied, so that the error can name where each value came from.
+    pub fn parse_file(text: &str) -> Result<ResonatorFile, FileError> {
+        let table: toml::Table =
+            toml_parse(text).map_err(|message| FileError { key: None, message })?;
+        let mut out = ResonatorFile {
+            resonator: Resonator::default(),
+            keys: Vec::new(),
+            name: None,
+            description: None,
+        };
+        for (key, value) in &table {
+            let err = |message: String| FileError {
+                key: Some(key.clone()),
+                message,
+            };
+            let number = || match value {
+                toml::Value::Float(x) => Ok(*x),
+                toml::Value::Integer(i) => Ok(*i as f64),
+                other => Err(err(format!(
+                    "expected a number, found {}",
+                    other.type_str()
+                ))),
+            };
+            let r = &mut out.resonator;
+            let known: &'static str = match key.as_str() {
+                "radius" => {
+                    r.radius = number()?;
+                    "radius"
+                }
+                "thickness" => {
+                    r.thickness = number()?;
+                    "thickness"
+                }
+                "youngs_modulus" => {
+                    r.youngs_modulus = number()?;
+                    "youngs_modulus"
+                }
+                "poisson_ratio" => {
+                    r.poisson_ratio = number()?;
+                    "poisson_ratio"
+                }
+                "density" => {
+                    r.density = number()?;
+                    "density"
+                }
+                "pole_angle_deg" => {
+                    r.pole_angle_deg = number()?;
+                    "pole_angle_deg"
+                }
+                "quality_factor" => {
+                    r.quality_factor = Some(number()?);
+                    "quality_factor"
+                }
+                "mode" => {
+                    let allowed = format!("allowed range is an integer 2 <= mode <= {MAX_MODE}");
+                    r.mode = match value {
+                        toml::Value::Integer(i) => u32::try_from(*i)
+                            .ok()
+                            .filter(|m| (2..=MAX_MODE).contains(m))
+                            .ok_or_else(|| err(format!("invalid mode = {i}: {allowed}")))?,
+                        toml::Value::Float(x) => {
+                            return Err(err(format!(
+                                "invalid mode = {}: not an integer (write it without a decimal point); {allowed}",
+                                show_toml_float(*x)
+                            )));
+                        }
+                        other => {
+                            return Err(err(format!(
+                                "expected an integer, found {}; {allowed}",
+                                other.type_str()
+                            )));
+                        }
+                    };
+                    "mode"
+                }
+                "name" | "description" => {
+                    let toml::Value::String(s) = value else {
+                        return Err(err(format!(
+                            "expected a string, found {}",
+                            value.type_str()
+                        )));
+                    };
+                    // one line, printable
+                    let clean: String = s
+                        .chars()
+                        .map(|c| if c.is_control() { ' ' } else { c })
+                        .collect::<String>()
+                        .split_whitespace()
+                        .collect::<Vec<_>>()
+                        .join(" ");
+                    if key == "name" {
+                        out.name = Some(clean);
+                        "name"
+                    } else {
+                        out.description = Some(clean);
+                        "description"
+                    }
+                }
+                _ => {
+                    return Err(err(format!(
+                        "unknown key (allowed keys: {})",
+                        FILE_KEYS.join(", ")
+                    )));
+                }
+            };
+            out.keys.push(known);
         }
-        let p: Partial = toml_parse(text)?;
-        let d = Resonator::default();
-        Ok(Resonator {
-            radius: p.radius.unwrap_or(d.radius),
-            thickness: p.thickness.unwrap_or(d.thickness),
-            youngs_modulus: p.youngs_modulus.unwrap_or(d.youngs_modulus),
-            poisson_ratio: p.poisson_ratio.unwrap_or(d.poisson_ratio),
-            density: p.density.unwrap_or(d.density),
-            pole_angle_deg: p.pole_angle_deg.unwrap_or(d.pole_angle_deg),
-            mode: p.mode.unwrap_or(d.mode),
-            quality_factor: p.quality_factor.or(d.quality_factor),
-        })
+        Ok(out)
+    }
+}
+
+/// The keys of a resonator file.
+pub const FILE_KEYS: [&str; 10] = [
+    "name",
+    "description",
+    "radius",
+    "thickness",
+    "youngs_modulus",
+    "poisson_ratio",
+    "density",
+    "pole_angle_deg",
+    "mode",
+    "quality_factor",
+];
+
+fn show_toml_float(x: f64) -> String {
+    if x.is_finite() && x.fract() == 0.0 && x.abs() < 1e15 {
+        format!("{x:.1}")
+    } else {
+        show(x)
+    }
+}
+
+/// A resonator file, parsed: the resonator (the default where a key is absent), the keys it
+/// sets, and its optional `name` and `description` (one line each).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ResonatorFile {
+    /// The resonator, not yet validated.
+    pub resonator: Resonator,
+    /// The keys the file sets, in the file's order.
+    pub keys: Vec<&'static str>,
+    /// `name = "..."`.
+    pub name: Option<String>,
+    /// `description = "..."`.
+    pub description: Option<String>,
+}
+
+/// What is wrong with a resonator file.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FileError {
+    /// The key to blame (none for a syntax error).
+    pub key: Option<String>,
+    /// What is wrong (with the line and column of a syntax error).
+    pub message: String,
+}
+
+impl std::fmt::Display for FileError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match &self.key {
+            Some(k) => write!(f, "key {k}: {}", self.message),
+            None => f.write_str(&self.message),
+        }
     }
 }
 
