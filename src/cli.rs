@@ -253,7 +253,7 @@ impl ImperfectionArgs {
         let imp = Imperfections {
             harmonics,
             point_masses,
-            rate: self.rate.unwrap_or(0.0),
+            rate: self.rate.unwrap_or(0.0) + 0.0,
         };
         imp.validate(r).map_err(CliError::from)?;
         Ok(imp)
@@ -473,6 +473,17 @@ impl ResonatorArgs {
         if self.quality_factor.is_some() {
             r.quality_factor = self.quality_factor;
         }
+        // -0 is 0 (so that no output shows "-0")
+        for x in [
+            &mut r.radius,
+            &mut r.thickness,
+            &mut r.youngs_modulus,
+            &mut r.poisson_ratio,
+            &mut r.density,
+            &mut r.pole_angle_deg,
+        ] {
+            *x += 0.0;
+        }
         if let Err(e) = r.validate() {
             let source = match &e {
                 ModelError::Parameter { field, .. } => sources(field),
@@ -584,7 +595,7 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
                 ));
             }
             // check --out before the (slow) generation, then write a complete tree or nothing
-            crate::output_file::write_tree("--out", out, &[])?;
+            crate::output_file::check_directories("--out", out, &hrg_docs::site::DIRECTORIES)?;
             let files = hrg_docs::site::generate().map_err(|e| CliError {
                 message: e,
                 status: 1,
@@ -663,7 +674,7 @@ fn derive(
 fn frequency(args: &ResonatorArgs, json: bool) -> Result<String, CliError> {
     let l = args.resolve_labelled()?;
     let r = l.resonator.clone();
-    let d = hrg_model::derive(r.mode, r.pole_angle_deg)?;
+    let d = crate::derivation_cache::ideal(r.mode, r.pole_angle_deg)?;
     let res = d.coefficients().evaluate(&r);
     if json {
         let mut doc = crate::output::frequency(&d, &r, &res);

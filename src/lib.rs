@@ -10,6 +10,7 @@
 
 pub mod arguments;
 pub mod cli;
+pub mod derivation_cache;
 pub mod invocation;
 pub mod output;
 pub mod output_file;

@@ -130,6 +130,43 @@ pub fn write(option: &str, path: &Path, bytes: &[u8]) -> Result<(), CliError> {
     }
 }
 
+/// Checks, before anything is generated or written, that `dir` (given with `option`) and its
+/// subdirectories `subdirs` (relative, `/`-separated) are directories or absent: the cheap
+/// first half of [`write_tree`]'s checks, for a command whose files take long to generate.
+pub fn check_directories(option: &str, dir: &Path, subdirs: &[&str]) -> Result<(), CliError> {
+    let mut paths = vec![dir.to_path_buf()];
+    paths.extend(subdirs.iter().map(|s| dir.join(s)));
+    for p in &paths {
+        match fs::metadata(p) {
+            Ok(m) if !m.is_dir() => {
+                return Err(refuse(
+                    option,
+                    dir,
+                    format!("{} exists and is not a directory", p.display()),
+                ));
+            }
+            _ => {}
+        }
+    }
+    // the ancestors of dir: absent or directories
+    for p in dir
+        .ancestors()
+        .skip(1)
+        .filter(|p| !p.as_os_str().is_empty())
+    {
+        if let Ok(m) = fs::metadata(p)
+            && !m.is_dir()
+        {
+            return Err(refuse(
+                option,
+                dir,
+                format!("{} exists and is not a directory", p.display()),
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// Writes a tree of files (paths relative to `dir`, `/`-separated) given with `option` (e.g.
 /// `"--out"`): a complete tree or nothing.
 ///

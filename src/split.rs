@@ -96,8 +96,8 @@ pub fn split_labelled(
 ) -> Result<String, CliError> {
     let r = &l.resonator;
     let imp = args.resolve(r)?;
-    let ideal = hrg_model::derive(r.mode, r.pole_angle_deg)?;
-    let d = hrg_model::derive_imperfect(r.mode, r.pole_angle_deg)?;
+    let ideal = crate::derivation_cache::ideal(r.mode, r.pole_angle_deg)?;
+    let d = crate::derivation_cache::imperfect(r.mode, r.pole_angle_deg)?;
     let model = d.split_model(&ideal);
     let res = model.split(r, &imp.harmonics, &imp.point_masses)?;
     let sys = model.system(r, &imp.harmonics, &imp.point_masses)?;
@@ -257,8 +257,8 @@ pub fn montecarlo_labelled(
 ) -> Result<String, CliError> {
     let r = &l.resonator;
     c.validate()?;
-    let ideal = hrg_model::derive(r.mode, r.pole_angle_deg)?;
-    let d = hrg_model::derive_imperfect(r.mode, r.pole_angle_deg)?;
+    let ideal = crate::derivation_cache::ideal(r.mode, r.pole_angle_deg)?;
+    let d = crate::derivation_cache::imperfect(r.mode, r.pole_angle_deg)?;
     let model = d.split_model(&ideal);
     let summary = hrg_model::montecarlo::run(&model, r, c)?;
     let out = montecarlo_text(l, c, &summary, json)?;

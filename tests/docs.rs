@@ -29,6 +29,15 @@ fn docs_are_current() {
 fn generation_is_deterministic_and_complete() {
     let a = hrg_docs::site::generate().unwrap();
     let b = hrg_docs::site::generate().unwrap();
+    for f in &a {
+        // `hrg docs --out` checks these directories before generating
+        let dir = f.path.rsplit_once('/').map_or("", |(d, _)| d);
+        assert!(
+            dir.is_empty() || hrg_docs::site::DIRECTORIES.contains(&dir),
+            "{}: add its directory to hrg_docs::site::DIRECTORIES",
+            f.path
+        );
+    }
     assert_eq!(a, b);
     let paths: Vec<&str> = a.iter().map(|f| f.path.as_str()).collect();
     for p in [

@@ -7,6 +7,7 @@ mod cli;
 mod docs;
 mod readme;
 mod reference;
+mod robustness;
 mod scaling;
 mod snapshots;
 mod split;

@@ -29,6 +29,11 @@ pub fn example_imperfections() -> Imperfections {
     }
 }
 
+/// The subdirectories of `docs/` that [`generate`] writes into (every generated path is a file
+/// at the top or in one of these; the test `generation_is_deterministic_and_complete` checks
+/// it), so that `hrg docs --out DIR` can check `DIR` before the generation.
+pub const DIRECTORIES: [&str; 2] = ["figures", "html"];
+
 /// Generates every file of `docs/`.
 pub fn generate() -> Result<Vec<File>, String> {
     let r = Resonator::default();
