@@ -83,21 +83,6 @@ pub fn generate() -> Result<Vec<File>, String> {
     Ok(files)
 }
 
-/// Writes the files under `dir` (each through a temporary file renamed into place; nothing is
-/// written unless everything was generated).
-pub fn write(dir: &Path, files: &[File]) -> Result<(), String> {
-    for f in files {
-        let path = dir.join(&f.path);
-        if let Some(parent) = path.parent() {
-            std::fs::create_dir_all(parent).map_err(|e| format!("{}: {e}", parent.display()))?;
-        }
-        let tmp = path.with_extension("tmp-hrg");
-        std::fs::write(&tmp, &f.bytes).map_err(|e| format!("{}: {e}", tmp.display()))?;
-        std::fs::rename(&tmp, &path).map_err(|e| format!("{}: {e}", path.display()))?;
-    }
-    Ok(())
-}
-
 /// The files under `dir` that differ from (or are missing against) the generated ones, and the
 /// files there that the generator does not produce.
 pub fn stale(dir: &Path, files: &[File]) -> (Vec<String>, Vec<String>) {
