@@ -702,7 +702,12 @@ fn output_files_are_replaced_atomically_or_written_through() {
         let fifo = fifo.clone();
         std::thread::spawn(move || std::fs::read_to_string(fifo).unwrap())
     };
-    assert_eq!(run(&mc(&fifo)).status, 0);
+    let o = run(&mc(&fifo));
+    if o.status != 0 {
+        // unblock the reader before failing
+        let _ = std::fs::OpenOptions::new().write(true).open(&fifo);
+    }
+    assert_eq!(o.status, 0, "{}", o.stderr);
     assert!(reader.join().unwrap().starts_with("bin_low_hz"));
     assert!(
         std::fs::symlink_metadata(&fifo)

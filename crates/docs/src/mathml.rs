@@ -6,6 +6,15 @@
 //! \ln \det`; `\partial \int \approx \times \pm \mp \in \ldots \Rightarrow`; `\left( ... \right)`;
 //! `\begin{pmatrix} a & b \\ c & d \end{pmatrix}`; spacing `\, \; \quad \ `. Anything else is an
 //! error naming the command, so an unsupported construct cannot slip into the docs.
+//!
+//! Why not the `pulldown-latex` crate (checked with 0.8.0): it parses every display equation of
+//! the docs (163 of 163), but its MathML would regress what this converter was written for:
+//! `\mu` becomes U+00B5 MICRO SIGN instead of U+03BC GREEK SMALL LETTER MU; accents are
+//! `<mover>` with a spacing character (`\bar` as `‾`), which browsers without an OpenType MATH
+//! font draw badly or not at all, where this converter uses combining characters; matrices
+//! need the crate's stylesheet (class `menv-arraylike`); and an unsupported command becomes an
+//! inline error in the page rather than an error of the generator unless every event is
+//! checked. Revisit when those are configurable.
 
 #[derive(Clone, Debug, PartialEq)]
 enum Tok {
