@@ -190,9 +190,14 @@ fn numbers(
     form: &str,
 ) -> Result<Vec<f64>, CliError> {
     let parts: Vec<&str> = text.split(',').map(str::trim).collect();
+    if text.trim().is_empty() {
+        return Err(input_error(format!(
+            "invalid {option} = '': empty value (expected {form})"
+        )));
+    }
     if parts.len() < min || parts.len() > max {
         return Err(input_error(format!(
-            "invalid {option} {text}: expected {form}"
+            "invalid {option} = '{text}': expected {form}"
         )));
     }
     parts
@@ -200,7 +205,7 @@ fn numbers(
         .map(|p| {
             p.parse::<f64>().map_err(|_| {
                 input_error(format!(
-                    "invalid {option} {text}: '{p}' is not a number (expected {form})"
+                    "invalid {option} = '{text}': '{p}' is not a number (expected {form})"
                 ))
             })
         })
@@ -232,7 +237,7 @@ impl ImperfectionArgs {
             let k = v[0];
             if !(k.is_finite() && k >= 0.0 && k.fract() == 0.0 && k <= 1000.0) {
                 return Err(input_error(format!(
-                    "invalid --mass-harmonic {h}: allowed range is an integer harmonic index 0 <= k <= 1000"
+                    "invalid --mass-harmonic = '{h}': allowed range is an integer harmonic index 0 <= k <= 1000"
                 )));
             }
             harmonics.push(DensityHarmonic {
