@@ -375,6 +375,12 @@ fn resonator_file(rng: &mut SplitMix64, mode_and_pole: bool) -> (String, Vec<Str
         3 => text.push_str("\u{0}\u{1}binary"),
         _ => {}
     }
+    if rng.uniform() < 0.02 {
+        // huge: one byte over the 1 MiB limit
+        let pad = (1usize << 20) + 1 - text.len().min(1 << 20);
+        text.push('#');
+        text.push_str(&"x".repeat(pad));
+    }
     (text, keys)
 }
 
