@@ -9,6 +9,7 @@ mod fem;
 mod gyro;
 mod readme;
 mod reference;
+mod robustness;
 mod scaling;
 mod shells;
 mod snapshots;
