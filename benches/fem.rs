@@ -15,6 +15,31 @@ use hrg_model::Resonator;
 use std::process::Command;
 use std::time::{Duration, Instant};
 
+/// CPU time of this thread so far (Linux `/proc/thread-self/schedstat`, ns), if available:
+/// on a shared machine the wall time includes waiting for a core.
+fn cpu() -> Option<Duration> {
+    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    let ns: u64 = s.split_whitespace().next()?.parse().ok()?;
+    Some(Duration::from_nanos(ns))
+}
+
+/// CPU time (user + system) of a child process, through `/usr/bin/time` when it exists.
+fn child_cpu(exe: &std::path::Path, args: &[&str]) -> Option<Duration> {
+    let out = Command::new("/usr/bin/time")
+        .args(["-f", "%U %S"])
+        .arg(exe)
+        .args(args)
+        .output()
+        .ok()?;
+    let err = String::from_utf8(out.stderr).ok()?;
+    let last = err.lines().last()?;
+    let v: Vec<f64> = last
+        .split_whitespace()
+        .filter_map(|x| x.parse().ok())
+        .collect();
+    (v.len() == 2).then(|| Duration::from_secs_f64(v[0] + v[1]))
+}
+
 fn median(mut v: Vec<Duration>) -> Duration {
     v.sort();
     v[v.len() / 2]
@@ -56,12 +81,16 @@ fn main() {
     for tol in [1e-5, 1e-7] {
         let rounds = 11;
         let mut fe = Vec::new();
+        let mut fe_cpu = Vec::new();
         let mut whole = Vec::new();
         let mut res = None;
         for _ in 0..rounds {
-            let t = Instant::now();
+            let (t, c) = (Instant::now(), cpu());
             let out = refine(&sh, &mat, 2, tol).expect("analysis");
             fe.push(t.elapsed());
+            if let (Some(c0), Some(c1)) = (c, cpu()) {
+                fe_cpu.push(c1 - c0);
+            }
             res = Some(out);
             let t = Instant::now();
             let a = analyse(&r, &st, tol).expect("analysis");
@@ -85,8 +114,13 @@ fn main() {
             err(ex[2].value, c_ref.value),
         );
         println!(
-            "  in-process: FE only median {:?}, with the inextensional model median {:?}",
+            "  in-process: FE only median wall {:?} (CPU {:?}), with the inextensional model median wall {:?}",
             median(fe),
+            if fe_cpu.is_empty() {
+                None
+            } else {
+                Some(median(fe_cpu))
+            },
             median(whole)
         );
         let mut wall = Vec::new();
@@ -99,10 +133,18 @@ fn main() {
             wall.push(t.elapsed());
             assert!(out.status.success());
         }
+        let tol_s = format!("{tol:e}");
+        let args = ["fem", "--json", "--tolerance", tol_s.as_str()];
+        let cpus: Vec<Duration> = (0..rounds).filter_map(|_| child_cpu(&exe, &args)).collect();
         println!(
-            "  process `{} fem --json --tolerance {tol:e}`: median wall {:?}",
+            "  process `{} fem --json --tolerance {tol:e}`: median wall {:?}, median CPU {:?}",
             exe.display(),
-            median(wall)
+            median(wall),
+            if cpus.is_empty() {
+                None
+            } else {
+                Some(median(cpus))
+            }
         );
     }
 }

@@ -7,7 +7,8 @@
 //! beta_j q_{j+1} e_j^T`; the Ritz pairs `(theta_i, Q_j s_i)` of the tridiagonal `T_j` have the
 //! residual `||A y_i - theta_i y_i||_M = beta_j |e_j^T s_i|`, which bounds
 //! `|theta_i - theta_true|` (Kahan-Parlett). Iteration stops when this bound is below
-//! `1e-12 theta_i` for the wanted count (checked every third step). `K - sigma M` is factorised once
+//! `1e-12 theta_1` (the largest) for the wanted count, checked every third step: the lowest
+//! eigenvalue to about `1e-12` relative, the `i`-th to `1e-12 theta_1 / (theta_i^2 lambda_i)`. `K - sigma M` is factorised once
 //! ([`crate::skyline::Skyline::factor`]); every step costs one solve.
 //!
 //! Requirements. `sigma < 0`, so `K - sigma M` is positive definite even for a free body
@@ -85,10 +86,10 @@ pub fn lowest(k: &Skyline, m: &Skyline, count: usize, sigma: f64) -> Result<Eige
             let eig = SymmetricEigen::new(t);
             let mut idx: Vec<usize> = (0..j).collect();
             idx.sort_by(|&x, &y| eig.eigenvalues[y].total_cmp(&eig.eigenvalues[x]));
-            let converged = idx[..count].iter().all(|&i| {
-                let th = eig.eigenvalues[i];
-                b * eig.eigenvectors[(j - 1, i)].abs() <= 1e-12 * th.abs()
-            });
+            let th_max = eig.eigenvalues[idx[0]].abs();
+            let converged = idx[..count]
+                .iter()
+                .all(|&i| b * eig.eigenvectors[(j - 1, i)].abs() <= 1e-12 * th_max);
             if converged || step + 1 == max_steps || b < 1e-300 {
                 result = Some((eig, idx));
                 break;

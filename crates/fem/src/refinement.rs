@@ -104,5 +104,6 @@ pub fn estimate(levels: &[usize], values: &[f64]) -> Extrapolated {
     }
 }
 
-/// The levels of the refinement sequence: `h` shrinks by about `sqrt 2` per step.
-pub const LEVELS: [usize; 12] = [1, 2, 3, 4, 6, 8, 11, 16, 22, 32, 45, 64];
+/// The levels of the refinement sequence: consecutive integers up to 8 (each extrapolation
+/// then estimates the next one's error closely), then steps of about 1.2.
+pub const LEVELS: [usize; 15] = [1, 2, 3, 4, 5, 6, 7, 8, 10, 12, 14, 17, 20, 24, 28];
