@@ -173,9 +173,20 @@ fn text(a: &Analysis, r: &hrg_model::Resonator, st: &Stem) -> String {
     let fin = a.finest();
     let mut s = String::new();
     let stem_text = if st.is_present() {
+        let corner = |rf: f64| {
+            if rf > 0.0 {
+                format!("fillet {rf} m")
+            } else {
+                "sharp".to_string()
+            }
+        };
         format!(
-            "stem r_s = {} m, inside {} m, outside {} m, sharp corners",
-            st.radius, st.inner_length, st.outer_length
+            "stem r_s = {} m, inside {} m ({}), outside {} m ({})",
+            st.radius,
+            st.inner_length,
+            corner(st.inner_fillet_radius),
+            st.outer_length,
+            corner(st.outer_fillet_radius)
         )
     } else if r.pole_angle_deg > 0.0 {
         format!("clamped cut at θ₀ = {}°", r.pole_angle_deg)
