@@ -132,7 +132,7 @@ pub fn validate(r: &Resonator, stem: &Stem, tolerance: f64) -> Result<(), ModelE
         } else {
             ("stem_outer_length", stem.outer_length)
         };
-        return Err(bad(field, v, format!("0 unless stem_radius > 0 (m)")));
+        return Err(bad(field, v, "0 unless stem_radius > 0 (m)".to_string()));
     }
     if stem.is_present() && r.pole_angle_deg != 0.0 {
         return Err(bad(
@@ -155,7 +155,7 @@ pub fn validate(r: &Resonator, stem: &Stem, tolerance: f64) -> Result<(), ModelE
             format!("0 <= stem_outer_length <= 10 (R + h/2) = {} m", 10.0 * b),
         ));
     }
-    let _ = crate::mesh::fillet_limits(r.radius, r.thickness, stem)?;
+    crate::mesh::fillet_limits(r.radius, r.thickness, stem)?;
     if !(tolerance.is_finite() && (MIN_TOLERANCE..=MAX_TOLERANCE).contains(&tolerance)) {
         return Err(bad(
             "tolerance",

@@ -73,7 +73,7 @@ pub fn lowest(k: &Skyline, m: &Skyline, count: usize, sigma: f64) -> Result<Eige
         m.mul(&w, &mut mw);
         let b = dot(&w, &mw).max(0.0).sqrt();
         let j = alpha.len();
-        let check = j >= count && (j % 3 == 0 || j == max_steps || b < 1e-300);
+        let check = j >= count && (j.is_multiple_of(3) || j == max_steps || b < 1e-300);
         if check || step + 1 == max_steps {
             let mut t = DMatrix::zeros(j, j);
             for i in 0..j {

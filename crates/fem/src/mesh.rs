@@ -382,7 +382,7 @@ impl Fillet {
     pub fn new(rs: f64, sphere: f64, rf: f64, outer: bool) -> Option<Fillet> {
         let dist = if outer { sphere + rf } else { sphere - rf };
         let rc = rs + rf;
-        if !(dist > rc) {
+        if dist.partial_cmp(&rc) != Some(std::cmp::Ordering::Greater) {
             return None;
         }
         let zc = (dist * dist - rc * rc).sqrt();

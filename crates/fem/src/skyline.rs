@@ -138,11 +138,12 @@ impl Skyline {
                 }
             }
             let mut d = self.values[sj + (j - fj)];
-            for i in fj..j {
-                let g = self.values[sj + (i - fj)];
-                let l = g / diag[i];
+            let col = &mut self.values[sj..sj + (j - fj)];
+            for (v, di) in col.iter_mut().zip(&diag[fj..j]) {
+                let g = *v;
+                let l = g / di;
                 d -= l * g;
-                self.values[sj + (i - fj)] = l;
+                *v = l;
             }
             if !(d > 0.0 && d.is_finite()) {
                 return Err(j);

@@ -212,8 +212,10 @@ fn rigid_body_modes_of_a_free_hollow_cylinder_are_zero() {
 fn rigid_body_modes_of_a_free_hemisphere_vanish_under_refinement() {
     // With exact (non-polynomial) arc geometry the rotations are not exactly in the element
     // space: their frequencies are not zero but vanish with the mesh, far below the wineglass.
-    let mut r = Resonator::default();
-    r.thickness = 0.002;
+    let r = Resonator {
+        thickness: 0.002,
+        ..Resonator::default()
+    };
     let mut sh = shape(&r, &Stem::default());
     sh.clamped = false;
     let mat = material(&r);
@@ -327,8 +329,10 @@ fn thin_limit_approaches_the_inextensional_model() {
     assert!((c_quad - c_exact).abs() < 1e-13, "{c_quad} vs {c_exact}");
     let mut dev = Vec::new();
     for rh in [20.0, 40.0, 80.0] {
-        let mut r = Resonator::default();
-        r.thickness = r.radius / rh;
+        let r = Resonator {
+            thickness: 0.015 / rh,
+            ..Resonator::default()
+        };
         let inx = inextensional(&r, &Stem::default()).expect("model");
         assert!((inx.precession_factor - k_exact).abs() < 1e-12);
         let s = solve(&shape(&r, &Stem::default()), &material(&r), 2, 2, 3).expect("solution");
