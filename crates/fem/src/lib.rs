@@ -14,7 +14,7 @@
 //! 7. [`wineglass`]: the wineglass mode and its MAC with Rayleigh's shape;
 //! 8. [`modal`], [`gyroscopic`], [`split`]: modal mass, precession factor, split coefficient;
 //! 9. [`solution`]: one mesh; [`refinement`]: observed order and Richardson; [`analysis`]:
-//!    the tolerance-driven sequence.
+//!    the tolerance-driven sequence; [`studies`]: Table 2 and the fillet sweeps (docs data).
 //!
 //! Requirements. Inputs validated by [`analysis::validate`]; every discretised result carries
 //! an error estimate and an observed order.
@@ -34,6 +34,7 @@ pub mod refinement;
 pub mod skyline;
 pub mod solution;
 pub mod split;
+pub mod studies;
 pub mod wineglass;
 
 pub use analysis::{Analysis, analyse};

@@ -174,7 +174,11 @@ pub fn blocks(shape: &Shape, d: &Density) -> Vec<Block> {
             left: line([a * t0.sin(), a * t0.cos()], [b * t0.sin(), b * t0.cos()]),
             right: line([a, 0.0], [b, 0.0]),
             s_breaks: breaks(ns, if cut { g } else { 1.0 }, rim),
-            t_breaks: breaks(nt, rim, rim),
+            t_breaks: if cut {
+                breaks(nt, g, g)
+            } else {
+                breaks(nt, rim, rim)
+            },
             edges: [Edge::Free, Edge::Free, clamp(cut), Edge::Free],
         }];
     }

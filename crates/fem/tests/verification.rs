@@ -463,3 +463,27 @@ fn the_mesh_geometry_is_exact_and_not_inverted() {
         prev = vf;
     }
 }
+
+#[test]
+fn fillets_raise_the_frequency_and_the_inner_one_more() {
+    // The paper's Fig. 7(g)-(h) claims, on level-2 meshes of the study stem.
+    let r = Resonator::default();
+    let mat = material(&r);
+    let st = hrg_fem::studies::study_stem();
+    let f = |fi: f64, fo: f64| {
+        let s = Stem {
+            inner_fillet_radius: fi,
+            outer_fillet_radius: fo,
+            ..st
+        };
+        solve(&shape(&r, &s), &mat, 2, 2, 3)
+            .expect("solution")
+            .frequency_hz
+    };
+    let (sharp, inner, outer) = (f(0.0, 0.0), f(0.001, 0.0), f(0.0, 0.001));
+    println!(
+        "sharp {sharp:.2} Hz, inner fillet 1 mm {inner:.2} Hz, outer fillet 1 mm {outer:.2} Hz"
+    );
+    assert!(inner > sharp && outer > sharp);
+    assert!(inner - sharp > 2.0 * (outer - sharp));
+}
