@@ -212,8 +212,10 @@ fn rigid_body_modes_of_a_free_hollow_cylinder_are_zero() {
 fn rigid_body_modes_of_a_free_hemisphere_vanish_under_refinement() {
     // With exact (non-polynomial) arc geometry the rotations are not exactly in the element
     // space: their frequencies are not zero but vanish with the mesh, far below the wineglass.
-    let mut r = Resonator::default();
-    r.thickness = 0.002;
+    let r = Resonator {
+        thickness: 0.002,
+        ..Resonator::default()
+    };
     let mut sh = shape(&r, &Stem::default());
     sh.clamped = false;
     let mat = material(&r);
@@ -327,8 +329,10 @@ fn thin_limit_approaches_the_inextensional_model() {
     assert!((c_quad - c_exact).abs() < 1e-13, "{c_quad} vs {c_exact}");
     let mut dev = Vec::new();
     for rh in [20.0, 40.0, 80.0] {
-        let mut r = Resonator::default();
-        r.thickness = r.radius / rh;
+        let r = Resonator {
+            thickness: 0.015 / rh,
+            ..Resonator::default()
+        };
         let inx = inextensional(&r, &Stem::default()).expect("model");
         assert!((inx.precession_factor - k_exact).abs() < 1e-12);
         let s = solve(&shape(&r, &Stem::default()), &material(&r), 2, 2, 3).expect("solution");
@@ -458,4 +462,28 @@ fn the_mesh_geometry_is_exact_and_not_inverted() {
         assert!(vf - v < 1.5 * bound && vf - v > 0.3 * bound);
         prev = vf;
     }
+}
+
+#[test]
+fn fillets_raise_the_frequency_and_the_inner_one_more() {
+    // The paper's Fig. 7(g)-(h) claims, on level-2 meshes of the study stem.
+    let r = Resonator::default();
+    let mat = material(&r);
+    let st = hrg_fem::studies::study_stem();
+    let f = |fi: f64, fo: f64| {
+        let s = Stem {
+            inner_fillet_radius: fi,
+            outer_fillet_radius: fo,
+            ..st
+        };
+        solve(&shape(&r, &s), &mat, 2, 2, 3)
+            .expect("solution")
+            .frequency_hz
+    };
+    let (sharp, inner, outer) = (f(0.0, 0.0), f(0.001, 0.0), f(0.0, 0.001));
+    println!(
+        "sharp {sharp:.2} Hz, inner fillet 1 mm {inner:.2} Hz, outer fillet 1 mm {outer:.2} Hz"
+    );
+    assert!(inner > sharp && outer > sharp);
+    assert!(inner - sharp > 2.0 * (outer - sharp));
 }
