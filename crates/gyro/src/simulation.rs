@@ -7,7 +7,10 @@
 //! ([`crate::control::demodulate`]) and the loops compute `(u_s, v_c, v_s)`, held over the step
 //! (a digital controller); the carriers `sin φ`, `cos φ` advance with `ω` inside the step.
 //! The demodulation uses `ẏ + ½ Ω B_Ω y` (the velocity relative to the precessing wave) in
-//! place of `ẏ`, which removes the `O(nKΩ/ω)` fast ripple of the demodulated quadrature.
+//! place of `ẏ`, which removes the `O(nKΩ/ω)` fast ripple of the demodulated quadrature. (The
+//! averaged equations use `ẏ`; their `-nKΩ̇ a/(2ω)` term in `q̇` is the rate of change of the
+//! `O(nKΩ/ω)` offset between the two definitions, so with a changing rate the two quadratures
+//! differ by that offset while the pattern angles agree.)
 //! The step-size study ([`step_study`]) runs `N`, `2N`, `4N` and reports the observed order.
 //!
 //! Requirements. The wave is reported as its mean over the first and the last period
