@@ -179,7 +179,7 @@ pub struct GyroJson {
     pub integrator: Integrator,
     /// Steps per period.
     pub steps_per_period: usize,
-    /// Steps taken.
+    /// Steps taken (RK4 steps, or controller updates for the exact propagator).
     pub steps: usize,
     /// Step, s.
     pub step_s: f64,

@@ -91,9 +91,9 @@ pub struct Run {
     pub integrator: f64,
     /// The mean of the indicated rate `-z/(n K_0)` over the last quarter (force-to-rebalance).
     pub indicated_rate_rad_s: f64,
-    /// Steps taken.
+    /// Steps taken (RK4 steps, or controller updates for the exact propagator).
     pub steps: usize,
-    /// Step, s.
+    /// Step, s (RK4 step, or the update interval for the exact propagator).
     pub step_s: f64,
     /// `∫Ω dt` over `[t_start, t_end]`.
     pub rate_integral: f64,
@@ -348,8 +348,8 @@ pub fn simulate(
         } else {
             0.0
         },
-        steps,
-        step_s: h,
+        steps: if exact.is_some() { updates } else { steps },
+        step_s: if exact.is_some() { every as f64 * h } else { h },
         rate_integral: rate.integral(t_end) - rate.integral(t_start),
         samples,
     }
