@@ -7,7 +7,10 @@
 //! ([`crate::control::demodulate`]) and the loops compute `(u_s, v_c, v_s)`, held over the step
 //! (a digital controller); the carriers `sin φ`, `cos φ` advance with `ω` inside the step.
 //! The demodulation uses `ẏ + ½ Ω B_Ω y` (the velocity relative to the precessing wave) in
-//! place of `ẏ`, which removes the `O(nKΩ/ω)` fast ripple of the demodulated quadrature.
+//! place of `ẏ`, which removes the `O(nKΩ/ω)` fast ripple of the demodulated quadrature. (The
+//! averaged equations use `ẏ`; their `-nKΩ̇ a/(2ω)` term in `q̇` is the rate of change of the
+//! `O(nKΩ/ω)` offset between the two definitions, so with a changing rate the two quadratures
+//! differ by that offset while the pattern angles agree.)
 //! The step-size study ([`step_study`]) runs `N`, `2N`, `4N` and reports the observed order.
 //!
 //! Requirements. The wave is reported as its mean over the first and the last period
@@ -88,9 +91,9 @@ pub struct Run {
     pub integrator: f64,
     /// The mean of the indicated rate `-z/(n K_0)` over the last quarter (force-to-rebalance).
     pub indicated_rate_rad_s: f64,
-    /// Steps taken.
+    /// Steps taken (RK4 steps, or controller updates for the exact propagator).
     pub steps: usize,
-    /// Step, s.
+    /// Step, s (RK4 step, or the update interval for the exact propagator).
     pub step_s: f64,
     /// `∫Ω dt` over `[t_start, t_end]`.
     pub rate_integral: f64,
@@ -345,8 +348,8 @@ pub fn simulate(
         } else {
             0.0
         },
-        steps,
-        step_s: h,
+        steps: if exact.is_some() { updates } else { steps },
+        step_s: if exact.is_some() { every as f64 * h } else { h },
         rate_integral: rate.integral(t_end) - rate.integral(t_start),
         samples,
     }
