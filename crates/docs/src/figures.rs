@@ -6,7 +6,8 @@
 //! - `fig8`: frequency split against the relative amplitude of the `2n`-th harmonic, exact and
 //!   first order (paper Fig. 8);
 //! - `precession`: the precession factor against the pole angle (n = 2, 3, 4) and against the
-//!   mode number (shell and ring).
+//!   mode number (shell and ring);
+//! - `trim_yield`: the yield of the simulated trimming process (issue 11).
 
 use hrg_derivations::render::num;
 use hrg_model::density::DensityHarmonic;
@@ -400,7 +401,69 @@ pub fn precession() -> Result<Figure, ModelError> {
     })
 }
 
+/// The yield of trimming (issue 11): the fraction of resonators below 0.01 Hz after each
+/// measure-plan-remove cycle, for three removal errors.
+pub fn trim_yield() -> Result<Figure, ModelError> {
+    use hrg_balancing::plan::{Balancer, equally_spaced};
+    use hrg_balancing::process::{ProcessConfig, YieldConfig, yield_study};
+    let r = Resonator::default();
+    let b = Balancer::new(&r)?;
+    let mut rows = Vec::new();
+    let mut curves = Vec::new();
+    for (rel, color) in [(0.02, BLUE_), (0.05, RED_), (0.1, GREEN_)] {
+        let cfg = YieldConfig {
+            process: ProcessConfig {
+                cycles: 4,
+                noise_hz: 0.002,
+                removal_error: rel,
+                seed: 1,
+                sites: equally_spaced(16, 90.0, 0.0),
+                max_removal_kg: None,
+            },
+            samples: 2000,
+            max_amplitude: 1e-3,
+            target_split_hz: 0.01,
+            threads: 1,
+        };
+        let res = yield_study(&b, &cfg)?;
+        let mut pts = Vec::new();
+        for row in &res.rows {
+            pts.push((row.cycle as f64, row.yield_fraction));
+            rows.push(vec![
+                num(rel),
+                row.cycle.to_string(),
+                num(row.yield_fraction),
+                num(row.median_split_hz),
+                num(row.p90_split_hz),
+            ]);
+        }
+        curves.push(Curve {
+            width: 2,
+            label: format!("removal error {}", hrg_derivations::render::input(rel)),
+            color,
+            points: pts,
+        });
+    }
+    let panels = [Panel {
+        legend: SeriesLabelPosition::LowerRight,
+        title: "Trimming yield: fraction with Δf < 0.01 Hz".into(),
+        x_label: "measure-plan-remove cycles".into(),
+        y_label: "yield".into(),
+        curves,
+    }];
+    let svg = draw(&panels, 1, (640, 420)).map_err(ModelError::Structure)?;
+    Ok(Figure {
+        name: "trim_yield".into(),
+        caption: "Trimming as a process (hrg trim --samples): 2000 default resonators with ε₄ uniform in [0, 10⁻³], 16 rim sites, measurement noise 0.002 Hz per anisotropy component; the fraction below 0.01 Hz after each cycle for three relative removal errors.".into(),
+        svg,
+        csv: csv(
+            &["removal_error", "cycle", "yield", "median_split_hz", "p90_split_hz"],
+            &rows,
+        ),
+    })
+}
+
 /// All figures.
 pub fn all() -> Result<Vec<Figure>, ModelError> {
-    Ok(vec![fig7()?, fig8()?, precession()?])
+    Ok(vec![fig7()?, fig8()?, precession()?, trim_yield()?])
 }

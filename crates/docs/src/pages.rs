@@ -53,7 +53,7 @@ pub struct Inputs<'a> {
     pub ideal: &'a Derivation,
     /// §4 for the default resonator with the example imperfections.
     pub split: &'a Derivation,
-    /// The figures (fig7, fig8, precession).
+    /// The figures (fig7, fig8, precession, trim_yield).
     pub figures: &'a [Figure],
 }
 
