@@ -60,7 +60,7 @@ pub struct Inputs<'a> {
     /// The gyroscope steps (issue 10) for the default resonator with `Q = 10⁶` and one
     /// imperfection of each kind.
     pub gyro: &'a Derivation,
-    /// The figures (fig7, fig8, precession, gyro_drift).
+    /// The figures (fig7, fig8, precession, gyro_drift, trim_yield).
     pub figures: &'a [Figure],
 }
 
