@@ -69,6 +69,15 @@ pub fn num(x: f64) -> String {
     float(x, SIGNIFICANT)
 }
 
+/// A step number with its own precision ([`crate::step::Number::digits`]) or the default.
+pub fn number_value(n: &crate::step::Number) -> String {
+    if n.digits == 0 {
+        num(n.value)
+    } else {
+        float(n.value, n.digits)
+    }
+}
+
 fn opts(integrated: bool) -> Options {
     if integrated {
         Options::integrated()
@@ -86,11 +95,68 @@ fn expr_terms(
     let o = opts(integrated);
     match grouping {
         Grouping::Plain => arender::terms_with(e, style, &o),
+        Grouping::Factored(_) => vec![(false, factored(e, grouping, style, integrated))],
         g => {
             // One "term" per group, already signed inside.
             let s = arender::collected(e, |x| g.selects(x), style, &o);
             split_top_level(&s)
         }
+    }
+}
+
+/// `(c, e / c)` for the monomial `c` of constants and parameters common to every term of `e`
+/// (their smallest positive powers), when `e` has more than one term and `c ≠ 1`.
+pub fn common_factor(e: &Expr) -> Option<(Expr, Expr)> {
+    use hrg_algebra::{Monomial, Symbol};
+    if e.len() < 2 {
+        return None;
+    }
+    let mut common: Option<std::collections::BTreeMap<Symbol, i32>> = None;
+    for (m, _, _) in e.terms() {
+        let here: std::collections::BTreeMap<Symbol, i32> = m
+            .factors()
+            .filter(|(s, k)| *k > 0 && matches!(s, Symbol::Param(_) | Symbol::Const(_)))
+            .map(|(s, k)| (s.clone(), k))
+            .collect();
+        common = Some(match common {
+            None => here,
+            Some(c) => c
+                .into_iter()
+                .filter_map(|(s, k)| here.get(&s).map(|h| (s, k.min(*h))))
+                .collect(),
+        });
+    }
+    let common = common?;
+    // ln 2 and the θ₀ logarithms stay inside: they are numbers, not factors of the physics
+    let common: Vec<(Symbol, i32)> = common
+        .into_iter()
+        .filter(|(s, _)| !matches!(s, Symbol::Const(n) if n.text.starts_with("ln")))
+        .collect();
+    if common.is_empty() {
+        return None;
+    }
+    let m = Monomial::from_pairs(common.iter().cloned());
+    let inv = Monomial::from_pairs(common.into_iter().map(|(s, k)| (s, -k)));
+    Some((Expr::monomial(m), e.times_monomial(&inv)))
+}
+
+/// `c [rest]` with the rest collected on the grouping's symbols (one line).
+fn factored(e: &Expr, grouping: &Grouping, style: Style, integrated: bool) -> String {
+    let inner = match grouping {
+        Grouping::Factored(v) => Grouping::Symbols(v.clone()),
+        g => g.clone(),
+    };
+    let o = opts(integrated);
+    let body = |x: &Expr| arender::collected(x, |s| inner.selects(s), style, &o);
+    match common_factor(e) {
+        Some((c, rest)) => {
+            let c = arender::expr(&c, style);
+            match style {
+                Style::Text => format!("{c} [{}]", body(&rest)),
+                Style::Latex => format!("{c}\\left[{}\\right]", body(&rest)),
+            }
+        }
+        None => body(e),
     }
 }
 
@@ -162,6 +228,30 @@ fn rhs_text(rhs: &Rhs, lead: &str) -> String {
     match rhs {
         Rhs::Expr {
             expr,
+            grouping: Grouping::Factored(inner),
+            integrated,
+        } => match common_factor(expr) {
+            Some((common, rest)) => {
+                let g = Grouping::Symbols(inner.clone());
+                let c = arender::expr(&common, Style::Text);
+                let body = wrap(
+                    &format!("{lead}{c} ["),
+                    &expr_terms(&rest, &g, Style::Text, *integrated),
+                );
+                format!("{body}]")
+            }
+            None => wrap(
+                lead,
+                &expr_terms(
+                    expr,
+                    &Grouping::Symbols(inner.clone()),
+                    Style::Text,
+                    *integrated,
+                ),
+            ),
+        },
+        Rhs::Expr {
+            expr,
             grouping,
             integrated,
         } => wrap(lead, &expr_terms(expr, grouping, Style::Text, *integrated)),
@@ -221,7 +311,46 @@ fn rhs_text(rhs: &Rhs, lead: &str) -> String {
                 .join("\n")
         }
         Rhs::Text(l) => format!("{lead}{}", l.text),
+        Rhs::Stated { text, source } => {
+            let indent = " ".repeat(lead.chars().count());
+            format!("{lead}{}\n{indent}[stated: {source}]", text.text)
+        }
+        Rhs::List {
+            prefix,
+            items,
+            brackets,
+        } => format!("{lead}{}", list(prefix, items, *brackets, Style::Text)),
     }
+}
+
+/// `prefix (a, b, c)`, or `none` for an empty list.
+fn list(
+    prefix: &crate::step::Label,
+    items: &[Expr],
+    brackets: (&str, &str),
+    style: Style,
+) -> String {
+    let none = match style {
+        Style::Text => "none",
+        Style::Latex => "\\text{none}",
+    };
+    if items.is_empty() {
+        return none.into();
+    }
+    let body = items
+        .iter()
+        .map(|e| arender::expr(e, style))
+        .collect::<Vec<_>>()
+        .join(", ");
+    let (open, close) = match (style, brackets) {
+        (Style::Latex, ("{", "}")) => ("\\{", "\\}"),
+        (_, b) => b,
+    };
+    let pre = match style {
+        Style::Text => &prefix.text,
+        Style::Latex => &prefix.latex,
+    };
+    format!("{pre}{open}{body}{close}")
 }
 
 /// The signed terms `c₁ e₁ + c₂ e₂ + ...` of a vector on a basis (zero components dropped; a
@@ -301,6 +430,7 @@ pub fn rhs_latex(rhs: &Rhs) -> String {
             let o = opts(*integrated);
             match grouping {
                 Grouping::Plain => arender::expr_with(expr, Style::Latex, &o),
+                Grouping::Factored(_) => factored(expr, grouping, Style::Latex, *integrated),
                 g => arender::collected(expr, |x| g.selects(x), Style::Latex, &o),
             }
         }
@@ -325,12 +455,89 @@ pub fn rhs_latex(rhs: &Rhs) -> String {
             )
         }
         Rhs::Text(l) => l.latex.clone(),
+        Rhs::Stated { text, .. } => text.latex.clone(),
+        Rhs::List {
+            prefix,
+            items,
+            brackets,
+        } => list(prefix, items, *brackets, Style::Latex),
     }
 }
 
-fn equation_text(e: &Equation) -> String {
-    let lead = format!("    {} {} ", e.lhs.text, e.relation);
+/// The note printed under an equation: `stated: source` for a stated relation.
+pub fn equation_note(e: &Equation) -> Option<String> {
+    match &e.rhs {
+        Rhs::Stated { source, .. } => Some(format!("stated: {source}")),
+        _ => None,
+    }
+}
+
+/// The number `(S.k)` of equation `k` (from 1) of step `S`.
+pub fn equation_number(step_index: usize, k: usize) -> String {
+    format!("({step_index}.{k})")
+}
+
+fn equation_text(e: &Equation, number: &str) -> String {
+    let lead = format!("  {number:<7} {} {} ", e.lhs.text, e.relation);
     rhs_text(&e.rhs, &lead)
+}
+
+/// Folds every line longer than [`WIDTH`] columns: at the last top-level ` + `, ` - `, `, `
+/// or `; ` before the limit (else the last space), the continuation aligned four columns
+/// right of the line's indentation. Applies to any step, so no terminal line exceeds
+/// [`WIDTH`] columns.
+pub fn fold(text: &str) -> String {
+    let mut out = Vec::new();
+    for line in text.split('\n') {
+        let mut rest: String = line.to_string();
+        let indent = line.chars().take_while(|c| *c == ' ').count() + 4;
+        let pad = " ".repeat(indent);
+        let mut first = true;
+        loop {
+            let chars: Vec<char> = rest.chars().collect();
+            if chars.len() <= WIDTH {
+                out.push(rest);
+                break;
+            }
+            let start = if first { 0 } else { indent };
+            let mut depth = 0i32;
+            let (mut best_op, mut best_div, mut best_space) = (None, None, None);
+            for i in start..WIDTH.min(chars.len()) {
+                match chars[i] {
+                    '(' | '[' | '{' => depth += 1,
+                    ')' | ']' | '}' => depth -= 1,
+                    ' ' if i > start + 8 => {
+                        best_space = Some(i);
+                        let next = chars.get(i + 1).copied();
+                        let after = chars.get(i + 2).copied();
+                        if depth == 0
+                            && matches!(next, Some('+') | Some('-') | Some('='))
+                            && after == Some(' ')
+                        {
+                            best_op = Some(i);
+                        }
+                        if depth == 0 && i > 0 && matches!(chars[i - 1], ',' | ';') {
+                            best_op = Some(i);
+                        }
+                        if matches!(next, Some('/') | Some('+') | Some('-')) && after == Some(' ') {
+                            best_div = Some(i);
+                        }
+                    }
+                    _ => {}
+                }
+            }
+            let Some(cut) = best_op.or(best_div).or(best_space) else {
+                out.push(rest);
+                break;
+            };
+            let head: String = chars[..cut].iter().collect();
+            let tail: String = chars[cut..].iter().collect();
+            out.push(head.trim_end().to_string());
+            rest = format!("{pad}{}", tail.trim_start());
+            first = false;
+        }
+    }
+    out.join("\n")
 }
 
 fn latex_relation(r: &str) -> &str {
@@ -384,7 +591,17 @@ fn number_line(n: &crate::step::Number) -> String {
     } else {
         format!("    ({})", n.note)
     };
-    format!("    {} = {}{unit}{note}", n.label.text, num(n.value))
+    let line = format!("    {} = {}{unit}{note}", n.label.text, number_value(n));
+    if line.chars().count() <= WIDTH || note.is_empty() {
+        return line;
+    }
+    // a long note goes on its own line(s)
+    format!(
+        "    {} = {}{unit}\n{}",
+        n.label.text,
+        number_value(n),
+        paragraph(&format!("({})", n.note), "        ")
+    )
 }
 
 /// A table cell: input columns on the [`grid`] format, the others with fixed precision.
@@ -465,12 +682,12 @@ pub fn step_text(s: &Step, index: usize) -> String {
     let mut out = String::new();
     out.push_str(&format!("Step {index}. {}  [{}]\n", s.title, s.id));
     out.push_str(&format!("  Source: {}\n", s.source));
-    out.push_str(&paragraph(&s.explanation, "  "));
+    out.push_str(&paragraph(&s.explanation_numbered(index), "  "));
     out.push('\n');
     if !s.equations.is_empty() {
         out.push('\n');
-        for e in &s.equations {
-            out.push_str(&equation_text(e));
+        for (k, e) in s.equations.iter().enumerate() {
+            out.push_str(&equation_text(e, &equation_number(index, k + 1)));
             out.push('\n');
         }
     }
@@ -485,7 +702,36 @@ pub fn step_text(s: &Step, index: usize) -> String {
         out.push('\n');
         out.push_str(&table_text(t));
     }
-    out
+    if !s.checks.is_empty() {
+        out.push_str("\n  Checks:\n");
+        for c in &s.checks {
+            let one = format!("    {} {}", check_mark(c), check_body(c));
+            if one.chars().count() <= WIDTH {
+                out.push_str(&one);
+            } else {
+                let body = paragraph(&check_body(c), "           ");
+                out.push_str(&format!("    {} {}", check_mark(c), body.trim_start()));
+            }
+            out.push('\n');
+        }
+    }
+    let mut folded = fold(&s.resolve(index, &out));
+    folded.push('\n');
+    folded
+}
+
+/// `[pass]` or `[FAIL]`.
+pub fn check_mark(c: &crate::step::Check) -> &'static str {
+    if c.passed { "[pass]" } else { "[FAIL]" }
+}
+
+/// `label (tolerance)`.
+pub fn check_body(c: &crate::step::Check) -> String {
+    if c.tolerance.is_empty() {
+        c.label.clone()
+    } else {
+        format!("{} ({})", c.label, c.tolerance)
+    }
 }
 
 /// One step as Markdown (GitHub math).
@@ -496,10 +742,17 @@ pub fn step_markdown(s: &Step, index: usize) -> String {
         "<a id=\"{}\"></a>*Source: {}*\n\n",
         s.id, s.source
     ));
-    out.push_str(&s.explanation);
+    out.push_str(&s.explanation_numbered(index));
     out.push_str("\n\n");
-    for e in &s.equations {
-        out.push_str(&format!("$$\n{}\n$$\n\n", equation_latex(e)));
+    for (k, e) in s.equations.iter().enumerate() {
+        out.push_str(&format!(
+            "$$\n{} \\qquad {}\n$$\n\n",
+            equation_latex(e),
+            equation_number(index, k + 1)
+        ));
+        if let Some(note) = equation_note(e) {
+            out.push_str(&format!("*[{}]*\n\n", note));
+        }
     }
     if !s.numbers.is_empty() {
         out.push_str("| quantity | value | unit | note |\n|---|---|---|---|\n");
@@ -507,7 +760,7 @@ pub fn step_markdown(s: &Step, index: usize) -> String {
             out.push_str(&format!(
                 "| ${}$ | {} | {} | {} |\n",
                 n.label.latex,
-                num(n.value),
+                number_value(n),
                 md_cell(&n.unit),
                 md_cell(&n.note)
             ));
@@ -517,7 +770,14 @@ pub fn step_markdown(s: &Step, index: usize) -> String {
     for t in &s.tables {
         out.push_str(&table_markdown(t));
     }
-    out
+    if !s.checks.is_empty() {
+        out.push_str("Checks:\n\n");
+        for c in &s.checks {
+            out.push_str(&format!("- {} {}\n", check_mark(c), check_body(c)));
+        }
+        out.push('\n');
+    }
+    s.resolve(index, &out)
 }
 
 /// Escapes prose for LaTeX text mode (the Unicode letters stay; a Unicode engine sets them).
@@ -549,12 +809,16 @@ pub fn step_latex(s: &Step, index: usize) -> String {
     out.push_str(&format!(
         "\\emph{{Source: {}}}\n\n{}\n\n",
         tex_text(&s.source),
-        tex_text(&s.explanation)
+        tex_text(&s.explanation_numbered(index))
     ));
-    for e in &s.equations {
+    for (k, e) in s.equations.iter().enumerate() {
+        let note = equation_note(e)
+            .map(|n| format!("\\quad\\text{{[{}]}}", tex_text(&n)))
+            .unwrap_or_default();
         out.push_str(&format!(
-            "\\begin{{equation*}}\n{}\n\\end{{equation*}}\n",
-            equation_latex(e)
+            "\\begin{{equation*}}\n{}{note}\\tag{{{index}.{}}}\n\\end{{equation*}}\n",
+            equation_latex(e),
+            k + 1
         ));
     }
     if !s.numbers.is_empty() {
@@ -568,7 +832,7 @@ pub fn step_latex(s: &Step, index: usize) -> String {
             out.push_str(&format!(
                 "\\item ${}$ = {} {}{note}\n",
                 n.label.latex,
-                num(n.value),
+                number_value(n),
                 tex_text(&n.unit)
             ));
         }
@@ -591,6 +855,17 @@ pub fn step_latex(s: &Step, index: usize) -> String {
             out.push_str(&format!("{} \\\\\n", cells.join(" & ")));
         }
         out.push_str("\\end{tabular}\n");
+    }
+    if !s.checks.is_empty() {
+        out.push_str("\\begin{itemize}\n");
+        for c in &s.checks {
+            out.push_str(&format!(
+                "\\item {} {}\n",
+                check_mark(c),
+                tex_text(&check_body(c))
+            ));
+        }
+        out.push_str("\\end{itemize}\n");
     }
     out
 }

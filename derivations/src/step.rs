@@ -37,6 +37,9 @@ pub enum Grouping {
     Fields,
     /// Grouped by the given symbols.
     Symbols(Vec<Symbol>),
+    /// The constants and parameters common to every term factored out (`π R² h ρ₀ [...]`),
+    /// the rest grouped by the given symbols.
+    Factored(Vec<Symbol>),
 }
 
 impl Grouping {
@@ -46,7 +49,7 @@ impl Grouping {
             Grouping::Plain => false,
             Grouping::Coordinates => matches!(s, Symbol::Coord { .. } | Symbol::Rate { .. }),
             Grouping::Fields => matches!(s, Symbol::Field { .. } | Symbol::Profile { .. }),
-            Grouping::Symbols(v) => v.contains(s),
+            Grouping::Symbols(v) | Grouping::Factored(v) => v.contains(s),
         }
     }
 }
@@ -77,8 +80,47 @@ pub enum Rhs {
     },
     /// A 2×2 (or larger) matrix.
     Matrix(Vec<Vec<Expr>>),
-    /// A relation with no expression form (its parts are computed by the caller).
+    /// A relation with no expression form (its parts are computed by the caller). Prefer
+    /// [`Rhs::List`] for computed values and [`Rhs::Stated`] for a relation taken from a
+    /// source: `tests/provenance.rs` rejects `Text` in the steps it checks.
     Text(Label),
+    /// A relation stated rather than derived by the algebra, with its source (a textbook, the
+    /// paper, or the computed equations it is read from); rendered with `[stated: source]`.
+    Stated {
+        /// The relation.
+        text: Label,
+        /// Where it comes from.
+        source: String,
+    },
+    /// A list of computed expressions, e.g. `(1, 1, -2)` or `k ∈ {0, 4}`; `none` when empty.
+    List {
+        /// Written before the list (e.g. `k ∈ `).
+        prefix: Label,
+        /// The items.
+        items: Vec<Expr>,
+        /// Opening and closing brackets: `("(", ")")` or `("{", "}")`.
+        brackets: (&'static str, &'static str),
+    },
+}
+
+impl Rhs {
+    /// `true` when the right-hand side is a value of the algebra (an expression, fraction,
+    /// product, vector, matrix or list of expressions), `false` for text.
+    pub fn is_computed(&self) -> bool {
+        !matches!(self, Rhs::Text(_) | Rhs::Stated { .. })
+    }
+}
+
+/// A check performed while the step was built: pass/fail with its tolerance, so that no
+/// round-off-level figure is printed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Check {
+    /// What is checked.
+    pub label: String,
+    /// The outcome.
+    pub passed: bool,
+    /// The tolerance or the method (e.g. `relative difference < 1e-13`, `exact`).
+    pub tolerance: String,
 }
 
 /// One equation `lhs = rhs`.
@@ -103,6 +145,9 @@ pub struct Number {
     pub unit: String,
     /// What it is or how it was obtained.
     pub note: String,
+    /// Significant digits to print (`0`: the renderer's default), fewer where the value is a
+    /// difference of nearly equal numbers and only these digits are platform-stable.
+    pub digits: usize,
 }
 
 /// A table of numbers (e.g. the data of a figure).
@@ -135,6 +180,11 @@ pub struct Step {
     pub numbers: Vec<Number>,
     /// Tables of numbers.
     pub tables: Vec<Table>,
+    /// Checks (pass/fail with tolerance).
+    pub checks: Vec<Check>,
+    /// Names of equations for references from the prose: `(index into equations, name)`;
+    /// the explanation writes `(#name)` and the renderer replaces it by the equation number.
+    pub tags: Vec<(usize, String)>,
 }
 
 impl Step {
@@ -148,7 +198,95 @@ impl Step {
             equations: Vec::new(),
             numbers: Vec::new(),
             tables: Vec::new(),
+            checks: Vec::new(),
+            tags: Vec::new(),
         }
+    }
+
+    /// Names the last equation added, so that the explanation can cite it as `(#name)`.
+    pub fn tag(&mut self, name: &str) -> &mut Self {
+        if let Some(i) = self.equations.len().checked_sub(1) {
+            self.tags.push((i, name.into()));
+        }
+        self
+    }
+
+    /// The number `(S.k)` of a tagged equation in step `S`, if the tag exists.
+    pub fn equation_number(&self, index: usize, name: &str) -> Option<String> {
+        self.tags
+            .iter()
+            .find(|(_, n)| n == name)
+            .map(|(i, _)| format!("({index}.{})", i + 1))
+    }
+
+    /// The explanation with every `(#name)` replaced by the equation number `(S.k)`.
+    pub fn explanation_numbered(&self, index: usize) -> String {
+        self.resolve(index, &self.explanation)
+    }
+
+    /// `text` with every `(#name)` of this step replaced by the equation number `(S.k)`
+    /// (labels, sources and checks may cite equations too).
+    pub fn resolve(&self, index: usize, text: &str) -> String {
+        let mut out = text.to_string();
+        for (_, name) in &self.tags {
+            if let Some(num) = self.equation_number(index, name) {
+                out = out.replace(&format!("(#{name})"), &num);
+            }
+        }
+        out
+    }
+
+    /// Adds a relation that is stated, not derived here, with its source.
+    pub fn stated(
+        &mut self,
+        lhs: (&str, &str),
+        relation: &'static str,
+        rhs: (String, String),
+        source: &str,
+    ) -> &mut Self {
+        self.equations.push(Equation {
+            lhs: Label::new(lhs.0, lhs.1),
+            relation,
+            rhs: Rhs::Stated {
+                text: Label {
+                    text: rhs.0,
+                    latex: rhs.1,
+                },
+                source: source.into(),
+            },
+        });
+        self
+    }
+
+    /// Adds `lhs = prefix (items)` for a list of computed expressions.
+    pub fn eq_list(
+        &mut self,
+        lhs: (&str, &str),
+        relation: &'static str,
+        prefix: (&str, &str),
+        items: Vec<Expr>,
+        brackets: (&'static str, &'static str),
+    ) -> &mut Self {
+        self.equations.push(Equation {
+            lhs: Label::new(lhs.0, lhs.1),
+            relation,
+            rhs: Rhs::List {
+                prefix: Label::new(prefix.0, prefix.1),
+                items,
+                brackets,
+            },
+        });
+        self
+    }
+
+    /// Records a check with its tolerance.
+    pub fn check(&mut self, label: &str, passed: bool, tolerance: &str) -> &mut Self {
+        self.checks.push(Check {
+            label: label.into(),
+            passed,
+            tolerance: tolerance.into(),
+        });
+        self
     }
 
     /// Adds `lhs = expr`.
@@ -178,12 +316,23 @@ impl Step {
 
     /// Adds `lhs = value of a definite integral` (rendered in `θ₀`).
     pub fn eq_integrated(&mut self, text: &str, latex: &str, expr: Expr) -> &mut Self {
+        self.eq_integrated_grouped(text, latex, expr, Grouping::Plain)
+    }
+
+    /// Adds `lhs = value of a definite integral` (rendered in `θ₀`) with a grouping.
+    pub fn eq_integrated_grouped(
+        &mut self,
+        text: &str,
+        latex: &str,
+        expr: Expr,
+        grouping: Grouping,
+    ) -> &mut Self {
         self.equations.push(Equation {
             lhs: Label::new(text, latex),
             relation: "=",
             rhs: Rhs::Expr {
                 expr,
-                grouping: Grouping::Plain,
+                grouping,
                 integrated: true,
             },
         });
@@ -303,7 +452,33 @@ impl Step {
             value,
             unit: unit.into(),
             note: note.into(),
+            digits: 0,
         });
+        self
+    }
+
+    /// Adds a number known to an absolute accuracy `resolution` (e.g. a difference of two
+    /// eigenvalues, good to round-off of their size): printed with the significant digits
+    /// above that resolution (at least 3, at most the default).
+    pub fn number_resolved(
+        &mut self,
+        text: &str,
+        latex: &str,
+        value: f64,
+        resolution: f64,
+        unit: &str,
+        note: &str,
+    ) -> &mut Self {
+        self.number(text, latex, value, unit, note);
+        let digits = if value == 0.0 || resolution <= 0.0 {
+            0
+        } else {
+            let d = value.abs().log10().floor() - resolution.log10().floor();
+            (d.max(2.0) as usize + 1).min(crate::render::SIGNIFICANT)
+        };
+        if let Some(n) = self.numbers.last_mut() {
+            n.digits = digits;
+        }
         self
     }
 }

@@ -288,7 +288,14 @@ pub fn collected(e: &Expr, pred: impl Fn(&Symbol) -> bool, style: Style, opts: &
             .max()
             .unwrap_or(-1)
     };
-    groups.sort_by(|a, b| order(&b.0).cmp(&order(&a.0)).then_with(|| a.0.cmp(&b.0)));
+    // Then descending total degree (w² before w, p² before p q before ... before 1).
+    let degree = |m: &Monomial| -> i32 { m.factors().map(|(_, e)| e).sum() };
+    groups.sort_by(|a, b| {
+        order(&b.0)
+            .cmp(&order(&a.0))
+            .then_with(|| degree(&b.0).cmp(&degree(&a.0)))
+            .then_with(|| a.0.cmp(&b.0))
+    });
     let mut terms = Vec::new();
     for (key, rest) in &groups {
         let key_s = monomial(key, style);
@@ -302,12 +309,27 @@ pub fn collected(e: &Expr, pred: impl Fn(&Symbol) -> bool, style: Style, opts: &
             let (m, h, c) = rest.terms().next().expect("one term");
             terms.push(term(&m.mul(key), h, c, style, opts));
         } else {
+            // a bracket opens with a positive term where there is one: (ω₀² - c Ω²); when
+            // every term is negative the sign goes outside: -(a + b) key
+            let mut rest_terms = rest_terms;
+            let all_negative = rest_terms.iter().all(|(neg, _)| *neg);
+            if all_negative {
+                for t in rest_terms.iter_mut() {
+                    t.0 = false;
+                }
+            } else if let Some(i) = rest_terms.iter().position(|(neg, _)| !neg) {
+                let t = rest_terms.remove(i);
+                rest_terms.insert(0, t);
+            }
             let inner = join_terms(&rest_terms);
             let paren = match style {
                 Style::Text => format!("({inner})"),
                 Style::Latex => format!("\\left({inner}\\right)"),
             };
-            terms.push((false, format!("{paren}{}{key_s}", style.product_sep())));
+            terms.push((
+                all_negative,
+                format!("{paren}{}{key_s}", style.product_sep()),
+            ));
         }
     }
     join_terms(&terms)

@@ -4,7 +4,9 @@
 use crate::figures::Figure;
 use crate::mathml::to_mathml;
 use crate::pages::{CONVENTIONS, Inputs, PAGES};
-use hrg_derivations::render::{equation_latex, num};
+use hrg_derivations::render::{
+    check_body, check_mark, equation_latex, equation_note, equation_number, num, number_value,
+};
 use hrg_derivations::{Derivation, Step};
 
 /// Escapes text for HTML.
@@ -18,7 +20,7 @@ pub fn esc(s: &str) -> String {
 const STYLE: &str = "body{font-family:serif;max-width:60rem;margin:2rem auto;padding:0 1rem;line-height:1.45;color:#111}\
 nav{font-family:sans-serif;font-size:.9rem;margin-bottom:1.5rem}nav a{margin-right:1rem}\
 h1{font-size:1.6rem}h2{font-size:1.2rem;margin-top:2.2rem;border-bottom:1px solid #ccc}\
-.source{font-style:italic;color:#444}.eq{overflow-x:auto;margin:.4rem 0}math[display=block]{margin:.3rem 0}\
+.source{font-style:italic;color:#444}.eq{overflow-x:auto;max-width:100%;margin:.4rem 0;display:flex;align-items:baseline;gap:1rem}.eqno{font-family:sans-serif;font-size:.85rem;color:#555;flex:none;min-width:3.5rem}.eq math{flex:1 1 auto;min-width:0;overflow-x:auto}.note{font-size:.85rem;font-style:italic;color:#555;flex:none;max-width:18rem}math[display=block]{margin:.3rem 0}\
 table{border-collapse:collapse;margin:.8rem 0;font-size:.92rem}td,th{border:1px solid #bbb;padding:.2rem .5rem;text-align:left}\
 mtable.matrix{border-left:1.5px solid #222;border-right:1.5px solid #222;padding:0 .3em;background-image:linear-gradient(#222,#222),linear-gradient(#222,#222),linear-gradient(#222,#222),linear-gradient(#222,#222);background-size:.3em 1.5px;background-repeat:no-repeat;background-position:top left,bottom left,top right,bottom right}figure{margin:1.5rem 0}figure svg{max-width:100%;height:auto}figcaption{font-style:italic}code{font-family:monospace}";
 
@@ -43,11 +45,15 @@ fn step_html(s: &Step, index: usize) -> Result<String, String> {
         esc(&s.id),
         esc(&s.title),
         esc(&s.source),
-        esc(&s.explanation)
+        esc(&s.explanation_numbered(index))
     );
-    for e in &s.equations {
+    for (k, e) in s.equations.iter().enumerate() {
+        let note = equation_note(e)
+            .map(|n| format!("<span class=\"note\">[{}]</span>", esc(&n)))
+            .unwrap_or_default();
         out.push_str(&format!(
-            "<div class=\"eq\">{}</div>\n",
+            "<div class=\"eq\"><span class=\"eqno\">{}</span>{}{note}</div>\n",
+            equation_number(index, k + 1),
             math(&equation_latex(e), true)?
         ));
     }
@@ -57,7 +63,7 @@ fn step_html(s: &Step, index: usize) -> Result<String, String> {
             out.push_str(&format!(
                 "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
                 math(&n.label.latex, false)?,
-                esc(&num(n.value)),
+                esc(&number_value(n)),
                 esc(&n.unit),
                 esc(&n.note)
             ));
@@ -82,8 +88,19 @@ fn step_html(s: &Step, index: usize) -> Result<String, String> {
         }
         out.push_str("</table>\n");
     }
+    if !s.checks.is_empty() {
+        out.push_str("<ul class=\"checks\">\n");
+        for c in &s.checks {
+            out.push_str(&format!(
+                "<li>{} {}</li>\n",
+                check_mark(c),
+                esc(&check_body(c))
+            ));
+        }
+        out.push_str("</ul>\n");
+    }
     out.push_str("</section>\n");
-    Ok(out)
+    Ok(s.resolve(index, &out))
 }
 
 fn derivation_html(d: &Derivation) -> Result<String, String> {
