@@ -1,9 +1,12 @@
 //! Step 8. Natural frequency and precession factor (paper §3.7, Eqs. (35)-(46)).
 //!
-//! Neglecting `Ω²`, `Ω̇` and `ω₀/Q`, the equations per unit mass read
-//! `p̈ - 2υ Ω q̇ + ω₀² p = 0`, `q̈ + 2υ Ω ṗ + ω₀² q = 0` with `υ = n K`. With `Z = p + j q`:
-//! `Z̈ + 2 j υ Ω Ż + ω₀² Z = 0`, whose solution for constant `Ω` is
-//! `Z = e^(-j υ Ω t) [D1 e^(j ω t) + D2 e^(-j ω t)]`, `ω = √(ω₀² + υ² Ω²)`.
+//! For constant `Ω` and without damping the equations per unit mass read
+//! `p̈ - 2υ Ω q̇ + (ω₀² - c Ω²) p = 0`, `q̈ + 2υ Ω ṗ + (ω₀² - c Ω²) q = 0` with `υ = n K`.
+//! With `Z = p + j q`: `Z̈ + 2 j υ Ω Ż + (ω₀² - c Ω²) Z = 0` (derived here from the two real
+//! equations, its real and imaginary parts checked). `Z = e^(j w t)` gives the characteristic
+//! polynomial `P(w) = -w² - 2 υ Ω w + ω₀² - c Ω² = -(w + υ Ω)² + ω²` with
+//! `ω² = ω₀² + (υ² - c) Ω²` (both `Ω²` terms kept; the paper's `ω = √(ω₀² + υ² Ω²)` drops the
+//! centrifugal one), so `Z = e^(-j υ Ω t) [D1 e^(j ω t) + D2 e^(-j ω t)]`.
 //! `Z` turns at `-υ Ω` in the complex plane, so the standing wave turns at `-υ Ω / n = -K Ω`
 //! on the body (it lags; `(1 - K) Ω` in inertial space) and its azimuth is
 //! `ϑ = ϑ₀ - K ∫ Ω dt`. From the coefficients: `K = -G/(n m) = -I_g/(n I_m)`,
@@ -40,6 +43,106 @@ pub struct FrequencyAnalysis {
     pub centrifugal_identity: bool,
     /// `ω₀² = k/m` with `k = π D (1 - ν) I_k / R²` and `m = π ρ h R² I_m` (symbols).
     pub omega0_squared: Expr,
+    /// The equations for constant `Ω` without damping (`Ω̇` and `ω₀/Q` dropped, `Ω²` kept).
+    pub constant_rate: Vec<Expr>,
+    /// `Z̈ + 2 j υ Ω Ż + (ω₀² - c Ω²) Z`, built from the coefficients of [`Self::constant_rate`].
+    pub complex_equation: Expr,
+    /// The real and imaginary parts of `complex_equation` with `Z = p + j q` are the two real
+    /// equations (checked exactly, `j² = -1`).
+    pub complex_equation_checked: bool,
+    /// `P(w) = e^(-j w t) (complex equation at Z = e^(j w t))`, a real polynomial in `w`.
+    pub characteristic: Expr,
+    /// `ω² = (coefficient of w / 2)² + P(0)`: `ω₀² + (υ² - c) Ω²`.
+    pub omega_squared: Expr,
+    /// The roots `w₁,₂ = -υ Ω ± ω` of `P`.
+    pub roots: [Expr; 2],
+    /// `P(w₁) = P(w₂) = 0` with `ω²` from [`Self::omega_squared`] (checked exactly).
+    pub roots_checked: bool,
+    /// `dϑ/dt = -(υ/n) Ω`: the azimuth rate of the standing wave on the body.
+    pub azimuth_rate: Expr,
+    /// `ω₀² = Λ E h² / ((1 + ν) ρ R⁴)` as a quotient in `Λ, E, h, ν, ρ, R`.
+    pub omega0_squared_material: Fraction,
+    /// `k/m` with `D = E h³ / (12 (1 - ν²))` and `Λ = I_k / (12 I_m)` equals
+    /// [`Self::omega0_squared_material`] (checked exactly by cross-multiplication).
+    pub omega0_squared_material_checked: bool,
+}
+
+/// `j`, the imaginary unit of `Z = p + j q` (reduced with `j² = -1` by [`reduce_j`]).
+pub fn imaginary_unit() -> Symbol {
+    Symbol::constant("j", "j")
+}
+
+/// `Z = p + j q` and its time derivatives (`dt = 0, 1, 2`).
+pub fn complex_coordinate(dt: u8) -> Symbol {
+    Symbol::Coord {
+        name: "Z".into(),
+        dt,
+    }
+}
+
+/// `w`, the angular frequency of a trial solution `Z = e^(j w t)`.
+pub fn trial_frequency() -> Symbol {
+    Symbol::param("w")
+}
+
+/// `ω`, the angular frequency of the standing wave in the rotating frame.
+pub fn omega_symbol() -> Symbol {
+    Symbol::Param(hrg_algebra::Name::new("ω", "\\omega"))
+}
+
+/// `(real part, imaginary part)` of an expression polynomial in `j`, with `j² = -1`.
+pub fn reduce_j(e: &Expr) -> (Expr, Expr) {
+    let j = imaginary_unit();
+    let by = e.collect(|s| *s == j);
+    let (mut re, mut im) = (Expr::zero(), Expr::zero());
+    for (m, c) in by {
+        let k = m.exponent(&j).rem_euclid(4);
+        match k {
+            0 => re = &re + &c,
+            1 => im = &im + &c,
+            2 => re = &re - &c,
+            _ => im = &im - &c,
+        }
+    }
+    (re, im)
+}
+
+fn coord(name: &str, dt: u8) -> Symbol {
+    Symbol::Coord {
+        name: name.into(),
+        dt,
+    }
+}
+
+/// The complex equation from the two real ones: with `e_p = p̈ + a ṗ + b q̇ + c p + d q` and
+/// `e_q = q̈ + a q̇ - b ṗ + c q - d p`, `e_p + j e_q = Z̈ + (a - j b) Ż + (c - j d) Z`.
+/// Returns the equation and whether its real and imaginary parts give `e_p` and `e_q` back.
+fn complex_form(ep: &Expr, eq: &Expr) -> (Expr, bool) {
+    let coords = |s: &Symbol| matches!(s, Symbol::Coord { .. });
+    let co =
+        |e: &Expr, name: &str, dt: u8| e.coefficient(&Monomial::power(coord(name, dt), 1), coords);
+    let j = Expr::sym(imaginary_unit());
+    let a = co(ep, "p", 1);
+    let b = co(ep, "q", 1);
+    let c = co(ep, "p", 0);
+    let d = co(ep, "q", 0);
+    let z = |dt| Expr::sym(complex_coordinate(dt));
+    let ze = &(&z(2) * &co(ep, "p", 2))
+        + &(&(&(&a - &(&j * &b)) * &z(1)) + &(&(&c - &(&j * &d)) * &z(0)));
+    // Check: substitute Z = p + j q and split.
+    let sub = ze
+        .substitute(&|s| match s {
+            Symbol::Coord { name, dt } if name == "Z" => {
+                Some(&Expr::sym(coord("p", *dt)) + &(&j * &Expr::sym(coord("q", *dt))))
+            }
+            _ => None,
+        })
+        .ok();
+    let ok = sub.is_some_and(|e| {
+        let (re, im) = reduce_j(&e);
+        re == *ep && im == *eq
+    });
+    (ze, ok)
 }
 
 fn rate_order(m: &Monomial) -> (i32, bool) {
@@ -118,6 +221,126 @@ pub fn frequency_analysis(
     ]);
     let inv_mass = Monomial::from_pairs(mass.factors().map(|(s, e)| (s.clone(), -e)));
     let omega0_squared = crate::deformation_energy::stiffness_symbolic().times_monomial(&inv_mass);
+
+    // Constant Ω, no damping: drop Ω̇ and 1/Q, keep Ω².
+    let constant_rate: Vec<Expr> = eqs
+        .per_unit_mass
+        .iter()
+        .map(|e| {
+            e.filter(|m, _| {
+                let (_, dot) = rate_order(m);
+                !dot && m.exponent(&qsym) == 0
+            })
+        })
+        .collect();
+    let (complex_equation, complex_equation_checked) =
+        complex_form(&constant_rate[0], &constant_rate[1]);
+    // Z = e^(j w t): Z -> 1, Ż -> j w, Z̈ -> -w² (the common factor e^(j w t) divided out).
+    let w = Expr::sym(trial_frequency());
+    let j = Expr::sym(imaginary_unit());
+    let trial = complex_equation
+        .substitute(&|s| match s {
+            Symbol::Coord { name, dt } if name == "Z" => Some(match dt {
+                0 => Expr::int(1),
+                1 => &j * &w,
+                _ => -&(&w * &w),
+            }),
+            _ => None,
+        })
+        .map_err(|e| ModelError::Structure(e.to_string()))?;
+    let (characteristic, imaginary) = reduce_j(&trial);
+    if !imaginary.is_zero() {
+        return Err(ModelError::Structure(
+            "the characteristic polynomial of Z is not real".into(),
+        ));
+    }
+    let wsym = trial_frequency();
+    let by_w = characteristic.collect(|s| *s == wsym);
+    let wc = |k: i32| {
+        by_w.get(&if k == 0 {
+            Monomial::one()
+        } else {
+            Monomial::power(wsym.clone(), k)
+        })
+        .cloned()
+        .unwrap_or_default()
+    };
+    if wc(2) != Expr::int(-1) {
+        return Err(ModelError::Structure("P(w) is not monic in -w²".into()));
+    }
+    // -w² + b w + c0 = -(w - b/2)² + (b/2)² + c0
+    let half_b = wc(1).scale(&hrg_algebra::q(1, 2));
+    let omega_squared = &(&half_b * &half_b) + &wc(0);
+    let om = Expr::sym(omega_symbol());
+    let roots = [&half_b + &om, &half_b - &om];
+    let roots_checked = roots.iter().all(|r| {
+        characteristic.subs(&wsym, r).is_ok_and(|e| {
+            let by = e.collect(|s| *s == omega_symbol());
+            let get = |k: i32| {
+                by.get(&if k == 0 {
+                    Monomial::one()
+                } else {
+                    Monomial::power(omega_symbol(), k)
+                })
+                .cloned()
+                .unwrap_or_default()
+            };
+            by.len() <= 3 && get(1).is_zero() && (&(&get(2) * &omega_squared) + &get(0)).is_zero()
+        })
+    });
+    let azimuth_rate = (&upsilon * &Expr::sym(Symbol::rate())).scale(&hrg_algebra::q(-1, n as i64));
+    // ω₀² = Λ E h² / ((1 + ν) ρ R⁴), checked against k/m with D = E h³/(12 (1 - ν²)) and
+    // Λ = I_k/(12 I_m):  Λ E h² · 12 (1 - ν²) ρ h R⁴ I_m = I_k ... cross-multiplied.
+    let p = |name: &str, e: i32| Monomial::power(Symbol::param(name), e);
+    let nu = Expr::sym(Symbol::param("ν"));
+    let one = Expr::int(1);
+    let lam = Symbol::Param(hrg_algebra::Name::new("Λ", "\\Lambda"));
+    let omega0_squared_material = Fraction::new(
+        Expr::monomial(Monomial::from_pairs([
+            (lam.clone(), 1),
+            (Symbol::param("E"), 1),
+            (Symbol::param("h"), 2),
+        ])),
+        (&one + &nu).times_monomial(&p("ρ", 1).mul(&p("R", 4))),
+    );
+    // k/m = π D (1 - ν) I_k / R² / (π ρ h R² I_m) with D = E h³ / (12 (1 - ν²)):
+    // numerator E h³ (1 - ν) I_k, denominator 12 (1 - ν²) ρ h R⁴ I_m.
+    let km = Fraction::new(
+        (&one - &nu).times_monomial(&Monomial::from_pairs([
+            (Symbol::param("E"), 1),
+            (Symbol::param("h"), 3),
+            (Symbol::param("I_k"), 1),
+        ])),
+        (&(&one - &(&nu * &nu)) * &Expr::int(12)).times_monomial(&Monomial::from_pairs([
+            (Symbol::param("ρ"), 1),
+            (Symbol::param("h"), 1),
+            (Symbol::param("R"), 4),
+            (Symbol::param("I_m"), 1),
+        ])),
+    );
+    // with Λ = I_k / (12 I_m): Λ E h² / ((1 + ν) ρ R⁴) = I_k E h² / (12 I_m (1 + ν) ρ R⁴)
+    let material_in_integrals = Fraction::new(
+        omega0_squared_material
+            .num
+            .subs(&lam, &Expr::sym(Symbol::param("I_k")))
+            .unwrap_or_default(),
+        omega0_squared_material
+            .den
+            .times_monomial(&Monomial::from_pairs([(Symbol::param("I_m"), 1)]))
+            .scale(&qi(12)),
+    );
+    // and k/m as derived: ω₀² with D = E h³ X, X = 1 / (12 (1 - ν²)).
+    let derived = omega0_squared
+        .subs(
+            &Symbol::param("D"),
+            &Expr::monomial(Monomial::from_pairs([
+                (Symbol::param("E"), 1),
+                (Symbol::param("h"), 3),
+            ])),
+        )
+        .map_err(|e| ModelError::Structure(e.to_string()))?;
+    let derived = Fraction::new(derived, (&one - &(&nu * &nu)).scale(&qi(12)));
+    let omega0_squared_material_checked = material_in_integrals.equals(&km) && derived.equals(&km);
     Ok(FrequencyAnalysis {
         reduced,
         coriolis_coefficient: a,
@@ -130,5 +353,15 @@ pub fn frequency_analysis(
         centrifugal_value,
         centrifugal_identity,
         omega0_squared,
+        constant_rate,
+        complex_equation,
+        complex_equation_checked,
+        characteristic,
+        omega_squared,
+        roots,
+        roots_checked,
+        azimuth_rate,
+        omega0_squared_material,
+        omega0_squared_material_checked,
     })
 }

@@ -207,3 +207,83 @@ impl Mode {
         ]
     }
 }
+
+/// The solution of the inextensional ODEs (paper §3.4; Rayleigh, *Theory of Sound* §234):
+/// ODE 1 gives `W = -U'`; ODE 1 - ODE 2 and ODE 3 are then two first-order equations in `U, V`,
+/// `U' - cot θ U - n V / sin θ = 0` and `V' - cot θ V - n U / sin θ = 0`, whose sum and
+/// difference decouple in `S = U + V` and `D = U - V`:
+/// `S' = (cot θ + n / sin θ) S`, `D' = (cot θ - n / sin θ) D`, solved by
+/// `S = 2 C₁ sin θ tan^n(θ/2)` and `D = 2 C₂ sin θ cot^n(θ/2)` (`d/dθ ln tan(θ/2) = 1/sin θ`).
+#[derive(Clone, Debug)]
+pub struct Decoupling {
+    /// `ODE 1 - ODE 2` (the first-order equation with `W` eliminated).
+    pub eliminated: Expr,
+    /// `(ODE 1 - ODE 2) + ODE 3` in `S = U + V`, `D = U - V`: only `S` appears.
+    pub sum: Expr,
+    /// `(ODE 1 - ODE 2) - ODE 3` in `S`, `D`: only `D` appears.
+    pub difference: Expr,
+    /// `S / (2 C₁) = sin θ tan^n(θ/2)`.
+    pub sum_solution: ThetaFn,
+    /// `D / (2 C₂) = sin θ cot^n(θ/2)`.
+    pub difference_solution: ThetaFn,
+    /// `true` when the sum holds no `D`, the difference no `S`, and both solutions satisfy them
+    /// exactly.
+    pub checked: bool,
+}
+
+fn profile(name: &str, d_theta: u8) -> Symbol {
+    Symbol::Profile {
+        name: name.into(),
+        d_theta,
+    }
+}
+
+/// Decouples and solves the inextensional ODEs of order `n`.
+pub fn decouple(odes: &InextensionalOdes, n: u32) -> Result<Decoupling, AlgebraError> {
+    let eliminated = &odes.odes[0] - &odes.odes[1];
+    let half = hrg_algebra::q(1, 2);
+    let to_sd = |e: &Expr| {
+        e.substitute(&|s| match s {
+            Symbol::Profile { name, d_theta } if name == "U" || name == "V" => {
+                let sgn = if name == "U" { 1 } else { -1 };
+                let sv = Expr::sym(profile("S", *d_theta));
+                let dv = Expr::sym(profile("D", *d_theta));
+                Some((&sv + &dv.scale(&hrg_algebra::qi(sgn))).scale(&half))
+            }
+            _ => None,
+        })
+    };
+    let sum = to_sd(&(&eliminated + &odes.odes[2]))?;
+    let difference = to_sd(&(&eliminated - &odes.odes[2]))?;
+    let has = |e: &Expr, name: &str| {
+        e.symbols()
+            .iter()
+            .any(|s| matches!(s, Symbol::Profile { name: m, .. } if m == name))
+    };
+    let sum_solution = &ThetaFn::sin() * &ThetaFn::tan_half_pow(n as i64);
+    let difference_solution = &ThetaFn::sin() * &ThetaFn::tan_half_pow(-(n as i64));
+    let solve = |e: &Expr, name: &str, f: &ThetaFn| {
+        e.substitute(&|s| match s {
+            Symbol::Profile { name: m, d_theta } if m == name => {
+                let mut g = f.clone();
+                for _ in 0..*d_theta {
+                    g = g.d_theta();
+                }
+                Some(Expr::theta(g))
+            }
+            _ => None,
+        })
+    };
+    let checked = !has(&sum, "D")
+        && !has(&difference, "S")
+        && solve(&sum, "S", &sum_solution)?.is_zero()
+        && solve(&difference, "D", &difference_solution)?.is_zero();
+    Ok(Decoupling {
+        eliminated,
+        sum,
+        difference,
+        sum_solution,
+        difference_solution,
+        checked,
+    })
+}
