@@ -6,7 +6,7 @@
 use crate::render::{input, num};
 use crate::step::{Derivation, Grouping, Step};
 use hrg_algebra::render::{self as arender};
-use hrg_algebra::{Expr, Style};
+use hrg_algebra::{Expr, Style, Symbol};
 use hrg_model::integrals::NamedIntegral;
 use hrg_model::{IdealDerivation, ModelError, Resonator, Results};
 
@@ -41,7 +41,25 @@ fn pole_phrase(r: &Resonator) -> String {
     }
 }
 
+/// `< 1e-k`: the smallest power of ten above `x` (so that no round-off-level digit is printed).
+pub fn bound(x: f64) -> String {
+    if x <= 0.0 || !x.is_finite() {
+        return if x == 0.0 {
+            "= 0".into()
+        } else {
+            format!("= {x}")
+        };
+    }
+    let k = x.log10().floor() as i32 + 1;
+    format!("< 1e{k}")
+}
+
 fn integral_numbers(step: &mut Step, i: &NamedIntegral) {
+    let in_f64 = i.exact.symbols().iter().any(|s| {
+        *s == hrg_algebra::Symbol::theta0()
+            || *s == hrg_algebra::Symbol::ln_tan_half_theta0()
+            || *s == hrg_algebra::Symbol::ln_cos_half_theta0()
+    }) || !i.exact.terms().all(|(_, _, c)| c.as_constant().is_some());
     step.number(
         &i.name.text,
         &i.name.latex,
@@ -50,30 +68,23 @@ fn integral_numbers(step: &mut Step, i: &NamedIntegral) {
         &format!(
             "Gauss-Legendre, {} nodes, error estimate {}",
             i.quadrature.nodes,
-            crate::render::float(i.quadrature.error_estimate, 2)
+            bound(i.quadrature.error_estimate.max(1e-14))
         ),
     );
-    step.number(
-        &format!("{} (exact)", i.name.text),
-        &format!("{}\\ (\\text{{exact}})", i.name.latex),
-        i.exact_value,
-        "",
+    // The tolerance: round-off of the quadrature (and, in f64, of the closed form).
+    let tol = if in_f64 { 1e-10 } else { 1e-13 };
+    step.check(
         &format!(
-            "closed form evaluated {}; |quadrature - exact| / |exact| = {}",
-            if i.exact
-                .symbols()
-                .iter()
-                .any(|s| *s == hrg_algebra::Symbol::theta0()
-                    || *s == hrg_algebra::Symbol::ln_tan_half_theta0()
-                    || *s == hrg_algebra::Symbol::ln_cos_half_theta0())
-                || !i.exact.terms().all(|(_, _, c)| c.as_constant().is_some())
-            {
-                "in f64 (its terms in θ₀ cancel: the quadrature is the more accurate)"
+            "{} by quadrature equals its closed form, evaluated {}",
+            i.name.text,
+            if in_f64 {
+                "in f64 (its terms in θ₀ cancel)"
             } else {
                 "in 50-digit arithmetic"
-            },
-            crate::render::float(i.relative_discrepancy(), 2)
+            }
         ),
+        i.relative_discrepancy() < tol,
+        &format!("relative difference < {}", crate::render::float(tol, 1)),
     );
 }
 
@@ -168,7 +179,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
     let mut s = Step::new(
         "3.3-kirchhoff-love-strains",
         "Kirchhoff-Love geometric deformation equations",
-        "paper §3.3 (its Eq. (9)); Love's first approximation (Novozhilov, Thin shell theory, §5; Soedel, Vibrations of shells and plates, ch. 2)",
+        "paper §3.3 (its Eq. (9), the general relations, and Eq. (10), with the sphere substituted); Love's first approximation (Novozhilov, Thin shell theory, §5; Soedel, Vibrations of shells and plates, ch. 2)",
         "The general relations for a shell of revolution in lines-of-curvature coordinates α = θ, β = φ, written once over the jets of unknown displacement fields u (meridional), v (circumferential) and w (outward normal), with A = R, B = R sin θ, R₁ = R₂ = R substituted. β_α and β_β are the rotations of the normal; κ₁, κ₂ the changes of curvature; τ the engineering twist and χ = τ/2 the tensor twist that the bending energy uses.",
     );
     s.eq_grouped(
@@ -268,18 +279,21 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         &format!("The mode function of order n = {n} (Rayleigh's inextensional mode)"),
         "paper §3.4 (its Eq. (17)); Rayleigh, The Theory of Sound (1894), §234-235",
         &format!(
-            "The displacement is separated into meridian profiles U(θ), V(θ), W(θ) and the generalised coordinates p(t), q(t); the minus sign on q cos {n}φ in v makes the q-mode inextensional too. Substituting the separated form into the general membrane strains of step 2 and equating the coefficients to zero gives three ODEs. Their general solution has two branches; the second (C₂) is singular at the pole (cot^n(θ/2) → ∞), so the regular branch with C₁ = 1 (Rayleigh's functions) is kept{}. Both branches are substituted back into the ODEs and into the general strains: the residuals below are computed, not asserted. Rim values normalise the coordinates: U(π/2) = 1, so p and q are the rim meridional amplitude in metres.",
+            "The displacement is separated into meridian profiles U(θ), V(θ), W(θ) and the generalised coordinates p(t), q(t) (#u)-(#w); the minus sign on q cos {n}φ in v makes the q-mode inextensional too. Substituting the separated form into the general membrane strains of step 2 and equating the coefficients to zero gives three ODEs (#ode1)-(#ode3). They are solved, not guessed: ODE 1 gives W = -U′; eliminating W gives (#elim), and adding and subtracting ODE 3 decouples S = U + V and D = U - V into the first-order equations (#sum) and (#diff), solved by (#ssol) and (#dsol) since d/dθ ln tan(θ/2) = 1/sin θ. So (U, V) = C₁ (U₁, V₁) + C₂ (U₂, V₂) with W = -U′. The D branch, cot^{n}(θ/2), is singular at the pole (→ ∞ as θ → 0), so the regular branch C₂ = 0 is kept, with C₁ = 1 (the amplitude goes into p, q): Rayleigh's functions{}. Both branches are substituted back into the ODEs and the mode into the general strains: the residuals below are computed, not asserted. Normalisation: U(π/2) = 1, so p and q are the rim meridional amplitude in metres; the rim radial amplitude is W(π/2) = {} times it (step 9 gives the modal mass and stiffness for that amplitude too).",
             if r.pole_angle_deg > 0.0 {
-                ", as the paper does, although with a stem the second branch would be admissible; no boundary condition is imposed at θ₀, the stem only shortens the meridian integrals"
+                ", as the paper does. Assumption: with a stem cut-out at θ₀ the singular branch would be admissible, but the pole angle is a cut with no boundary condition at θ₀; the stem only shortens the meridian integrals, so K(θ₀) and f₀(θ₀) reflect shortened integrals, not a clamped stem"
             } else {
                 ""
-            }
+            },
+            hrg_algebra::rational::text(&md.rim_values()[2])
         ),
     );
     let sep = hrg_model::rayleigh::separated_unknown(n);
     s.eq_grouped("u", "u", sep.u.clone(), Grouping::Fields)
+        .tag("u")
         .eq_grouped("v", "v", sep.v.clone(), Grouping::Fields)
         .eq_grouped("w", "w", sep.w.clone(), Grouping::Fields)
+        .tag("w")
         .eq_grouped(
             "ε_α (separated form)",
             "\\varepsilon_\\alpha",
@@ -304,6 +318,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
             md.odes.odes[0].clone(),
             Grouping::Fields,
         )
+        .tag("ode1")
         .eq_grouped(
             &format!("ODE 2: R ε_β / (p cos {n}φ)"),
             "\\text{ODE}_2",
@@ -315,15 +330,49 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
             "\\text{ODE}_3",
             md.odes.odes[2].clone(),
             Grouping::Fields,
+        )
+        .tag("ode3");
+    let dc = hrg_model::rayleigh::decouple(&md.odes, n).ok();
+    if let Some(dc) = &dc {
+        s.eq_grouped(
+            "ODE 1 - ODE 2 (W eliminated)",
+            "\\text{ODE}_1 - \\text{ODE}_2",
+            dc.eliminated.clone(),
+            Grouping::Fields,
+        )
+        .tag("elim")
+        .eq_grouped(
+            "(#elim) + ODE 3, S = U + V, D = U - V",
+            "\\text{ODE}_1 - \\text{ODE}_2 + \\text{ODE}_3",
+            dc.sum.clone(),
+            Grouping::Fields,
+        )
+        .tag("sum")
+        .eq_grouped(
+            "(#elim) - ODE 3",
+            "\\text{ODE}_1 - \\text{ODE}_2 - \\text{ODE}_3",
+            dc.difference.clone(),
+            Grouping::Fields,
+        )
+        .tag("diff")
+        .equation(
+            "S / (2 C₁)",
+            "S/(2C_1)",
+            Expr::theta(dc.sum_solution.clone()),
+        )
+        .tag("ssol")
+        .equation(
+            "D / (2 C₂)",
+            "D/(2C_2)",
+            Expr::theta(dc.difference_solution.clone()),
+        )
+        .tag("dsol");
+        s.check(
+            "(#sum) holds only S, (#diff) only D, and (#ssol), (#dsol) solve them",
+            dc.checked,
+            "exact",
         );
-    s.relation(
-        ("(U, V, W)", "(U, V, W)"),
-        "=",
-        (
-            "C₁ (U₁, V₁, W₁) + C₂ (U₂, V₂, W₂)".into(),
-            "C_1 (U_1, V_1, W_1) + C_2 (U_2, V_2, W_2)".into(),
-        ),
-    );
+    }
     for (k, b) in [(1, &md.regular), (2, &md.singular)] {
         s.equation(
             &format!("U{}", sub(k)),
@@ -362,23 +411,12 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         .equation("V", "V", Expr::theta(md.regular.v.clone()))
         .equation("W", "W", Expr::theta(md.regular.w.clone()));
     let rim = md.rim_values();
-    s.relation(
+    s.eq_list(
         ("(U, V, W) at θ = π/2", "(U, V, W)|_{\\theta=\\pi/2}"),
         "=",
-        (
-            format!(
-                "({}, {}, {})",
-                hrg_algebra::rational::text(&rim[0]),
-                hrg_algebra::rational::text(&rim[1]),
-                hrg_algebra::rational::text(&rim[2])
-            ),
-            format!(
-                "({}, {}, {})",
-                hrg_algebra::rational::latex(&rim[0]),
-                hrg_algebra::rational::latex(&rim[1]),
-                hrg_algebra::rational::latex(&rim[2])
-            ),
-        ),
+        ("", ""),
+        rim.iter().map(|x| Expr::rational(x.clone())).collect(),
+        ("(", ")"),
     );
     s.equation(
         "ε_α (mode)",
@@ -404,7 +442,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         "Curvatures and deformation energy of the mode",
         "paper §3.3-3.4 (its Eq. (16) with Eq. (17))",
         &format!(
-            "The mode's curvatures and twist follow from the general relations of step 2. The bending density of step 3, times A B = R² sin θ, is integrated over φ ∈ [0, 2π) exactly by orthogonality. The ν-free and ν parts of the coefficient are exact opposites, so the energy carries the factor (1 - ν){}; what remains is one θ-integral I_k, evaluated by Gauss-Legendre quadrature and, independently, exactly. Π = k (p² + q²)/2 with k = π D (1 - ν) I_k / R². The pole: {}.",
+            "The φ-integrals use the orthogonality of the trigonometric functions (paper §3.6), computed here for the harmonics of the mode, (#orth)-(#orth4): for integers k ≠ l, ∫ cos kφ cos lφ dφ = ∫ sin kφ sin lφ dφ = 0 over [0, 2π), and ∫ sin kφ cos lφ dφ = 0 for all k, l. The mode's curvatures and twist follow from the general relations of step 2. The bending density of step 3, times A B = R² sin θ, is integrated over φ ∈ [0, 2π) exactly by these relations. The ν-free and ν parts of the coefficient are exact opposites, so the energy carries the factor (1 - ν){}; what remains is one θ-integral I_k, evaluated by Gauss-Legendre quadrature and, independently, exactly. Π = k (p² + q²)/2 with k = π D (1 - ν) I_k / R². The pole: {}.",
             if me.one_minus_nu_factor {
                 " (checked exactly)"
             } else {
@@ -413,6 +451,40 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
             pole_phrase(r)
         ),
     );
+    {
+        use hrg_algebra::Harmonic;
+        let h = |x: Harmonic| Expr::harmonic(x);
+        let (c, sn, c2) = (
+            h(Harmonic::Cos(n)),
+            h(Harmonic::Sin(n)),
+            h(Harmonic::Cos(2 * n)),
+        );
+        s.equation(
+            &format!("∫ cos² {n}φ dφ"),
+            &format!("\\int_0^{{2\\pi}} \\cos^2 {n}\\varphi\\,d\\varphi"),
+            (&c * &c).integrate_phi(),
+        )
+        .tag("orth")
+        .equation(
+            &format!("∫ sin² {n}φ dφ"),
+            &format!("\\int_0^{{2\\pi}} \\sin^2 {n}\\varphi\\,d\\varphi"),
+            (&sn * &sn).integrate_phi(),
+        )
+        .equation(
+            &format!("∫ sin {n}φ cos {n}φ dφ"),
+            &format!("\\int_0^{{2\\pi}} \\sin {n}\\varphi\\cos {n}\\varphi\\,d\\varphi"),
+            (&sn * &c).integrate_phi(),
+        )
+        .equation(
+            &format!("∫ cos {n}φ cos {}φ dφ", 2 * n),
+            &format!(
+                "\\int_0^{{2\\pi}} \\cos {n}\\varphi\\cos {}\\varphi\\,d\\varphi",
+                2 * n
+            ),
+            (&c * &c2).integrate_phi(),
+        )
+        .tag("orth4");
+    }
     s.eq_grouped(
         "κ₁",
         "\\kappa_1",
@@ -594,14 +666,12 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
 
     // Step 8. Natural frequency and precession factor.
     let fr = &d.frequency;
-    let ups = arender::expr(&fr.upsilon, Style::Text);
-    let ups_l = arender::expr(&fr.upsilon, Style::Latex);
     let mut s = Step::new(
         "3.7-frequency-and-precession",
         "Natural frequency and precession factor",
         "paper §3.7 (its Eqs. (35) and (44))",
         &format!(
-            "Neglecting Ω², Ω̇ and ω₀/Q leaves the reduced equations below. The coefficient of Ω q̇ in the p equation is read off and is the negative of that of Ω ṗ in the q equation, so with Z = p + j q the pair becomes one complex equation. For constant Ω its solution is Z = e^(-j υ Ω t) [D₁ e^(j ω t) + D₂ e^(-j ω t)] with ω = √(ω₀² + υ² Ω²): the vector Z turns at -υ Ω in the complex plane, so the standing wave, whose pattern has {n}-fold symmetry, turns at -υ Ω / {n} = -K Ω on the body (it lags the case; (1 - K) Ω in inertial space). K, ω₀² and c follow in closed form from the θ-integrals; the exact forms are shown and evaluated. The identity c = (n² + 1) K / 2 is checked exactly{}.",
+            "For a constant rate Ω and without damping, Ω̇ and ω₀/Q drop out of the equations of step 7 and Ω² stays: (#p) and (#q). The coefficient of Ω q̇ in (#p) is the negative of that of Ω ṗ in (#q), which defines υ (#ups), so with Z = p + j q the pair is the one complex equation (#z), derived from the two and checked: its real and imaginary parts give (#p) and (#q) back. The trial solution Z = e^(j w t) gives the characteristic polynomial (#char); completing the square gives its roots (#roots) with ω² in (#omega): the Coriolis term raises the frequency by υ² Ω² and the centrifugal (spin-softening) term lowers it by c Ω², both of the same order. The paper, neglecting Ω², keeps the first and drops the second (ω = √(ω₀² + υ² Ω²)); here both are kept, and the §4 eigenvalues at Ω = 10 rad/s confirm (#omega). So Z is (#zsol): Z turns at -υ Ω in the complex plane. A standing wave with antinode at ϑ has (p, q) ∝ (cos {n}ϑ, sin {n}ϑ), so ϑ = arg(Z)/{n} (#arg), and the wave turns at (#rate) on the body: it lags the case, turning at (1 - K) Ω in inertial space; for a slowly varying Ω, (#theta). K, Λ, ω₀² and c follow in closed form from the θ-integrals; ω₀² in the material constants (#material) is checked against k/m. The identity c = (n² + 1) K / 2 is checked exactly{}. Assumption: spin softening only; the centrifugal prestress, which stiffens a spinning shell at order ρ R² Ω², is not modelled (the case turns slowly, |Ω| ≤ ω₀/10).",
             if fr.centrifugal_identity {
                 " and holds"
             } else {
@@ -609,17 +679,147 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
             }
         ),
     );
-    s.eq_grouped("0 (p, reduced)", "0_{(p)}", fr.reduced[0].clone(), Grouping::Coordinates)
-        .eq_grouped("0 (q, reduced)", "0_{(q)}", fr.reduced[1].clone(), Grouping::Coordinates)
-        .equation("υ = -(coefficient of Ω q̇)/2", "\\upsilon", fr.upsilon.clone())
-        .relation(("0", "0"), "=", (format!("Z̈ + 2 j ({ups}) Ω Ż + ω₀² Z"), format!("\\ddot Z + 2 j ({ups_l})\\,\\Omega \\dot Z + \\omega_0^2 Z")))
-        .relation(("Z", "Z"), "=", (format!("exp(-j ({ups}) Ω t) [D₁ exp(j ω t) + D₂ exp(-j ω t)],  ω = √(ω₀² + ({ups})² Ω²)"), format!("e^{{-j ({ups_l})\\Omega t}}\\left[D_1 e^{{j\\omega t}} + D_2 e^{{-j\\omega t}}\\right],\\ \\omega = \\sqrt{{\\omega_0^2 + ({ups_l})^2\\Omega^2}}")))
-        .relation(("dϑ/dt", "\\dot\\vartheta"), "=", (format!("-({ups}) Ω / {n} = -K Ω,   ϑ = ϑ₀ - K ∫ Ω dt"), format!("-({ups_l})\\,\\Omega/{n} = -K\\Omega,\\quad \\vartheta = \\vartheta_0 - K\\int\\Omega\\,dt")))
-        .eq_fraction(&format!("K = -I_g / ({n} I_m)"), &format!("K = -I_g/({n} I_m)"), fr.precession_factor.clone())
-        .eq_fraction("Λ = I_k / (12 I_m)", "\\Lambda = I_k/(12 I_m)", fr.frequency_constant.clone())
-        .eq_factored("ω₀² = k/m", "\\omega_0^2 = k/m", d.frequency.omega0_squared.clone(), &modal_factors())
-        .relation(("ω₀²", "\\omega_0^2"), "=", ("Λ E h² / ((1 + ν) ρ R⁴), with D (1 - ν) = E h³ / (12 (1 + ν))".into(), "\\Lambda\\frac{E h^2}{(1+\\nu)\\rho R^4},\\quad D(1-\\nu) = \\frac{E h^3}{12(1+\\nu)}".into()))
-        .eq_fraction("c = I_c / I_m", "c = I_c/I_m", fr.centrifugal.clone());
+    let ws = Grouping::Symbols(vec![hrg_model::frequency::trial_frequency()]);
+    let z_grouping = Grouping::Symbols(vec![
+        hrg_model::frequency::complex_coordinate(0),
+        hrg_model::frequency::complex_coordinate(1),
+        hrg_model::frequency::complex_coordinate(2),
+    ]);
+    let by_coords = || {
+        Grouping::Symbols(
+            ["p", "q"]
+                .iter()
+                .flat_map(|c| {
+                    (0..3).map(move |dt| Symbol::Coord {
+                        name: c.to_string(),
+                        dt,
+                    })
+                })
+                .collect(),
+        )
+    };
+    s.eq_grouped(
+        "0 (p, constant Ω)",
+        "0_{(p)}",
+        fr.constant_rate[0].clone(),
+        by_coords(),
+    )
+    .tag("p")
+    .eq_grouped(
+        "0 (q, constant Ω)",
+        "0_{(q)}",
+        fr.constant_rate[1].clone(),
+        by_coords(),
+    )
+    .tag("q")
+    .equation(
+        "υ = -(coefficient of Ω q̇)/2",
+        "\\upsilon",
+        fr.upsilon.clone(),
+    )
+    .tag("ups")
+    .eq_grouped(
+        "0 (Z = p + j q)",
+        "0_{(Z)}",
+        fr.complex_equation.clone(),
+        z_grouping,
+    )
+    .tag("z")
+    .eq_grouped(
+        "P(w), from Z = e^(j w t)",
+        "P(w)",
+        fr.characteristic.clone(),
+        ws,
+    )
+    .tag("char")
+    .eq_grouped(
+        "ω² = (coefficient of w / 2)² + P(0)",
+        "\\omega^2",
+        fr.omega_squared.clone(),
+        Grouping::Symbols(vec![Symbol::rate()]),
+    )
+    .tag("omega")
+    .eq_list(
+        ("w₁, w₂", "w_1, w_2"),
+        "=",
+        ("", ""),
+        fr.roots.to_vec(),
+        ("", ""),
+    )
+    .tag("roots");
+    let shift = arender::expr(
+        &fr.roots[0].filter(|m, _| m.exponent(&hrg_model::frequency::omega_symbol()) == 0),
+        Style::Text,
+    );
+    let shift_l = arender::expr(
+        &fr.roots[0].filter(|m, _| m.exponent(&hrg_model::frequency::omega_symbol()) == 0),
+        Style::Latex,
+    );
+    s.stated(
+        ("Z", "Z"),
+        "=",
+        (
+            format!(
+                "D₁ exp(j w₁ t) + D₂ exp(j w₂ t) = exp({}) [D₁ exp(j ω t) + D₂ exp(-j ω t)]",
+                signed_j(&shift, "t")
+            ),
+            format!(
+                "D_1 e^{{j w_1 t}} + D_2 e^{{j w_2 t}} = e^{{{}}}\\left[D_1 e^{{j\\omega t}} + D_2 e^{{-j\\omega t}}\\right]",
+                signed_j(&shift_l, "t")
+            ),
+        ),
+        "superposition of the two roots (8.7), D₁, D₂ from the initial conditions",
+    )
+    .tag("zsol")
+    .stated(
+        ("ϑ", "\\vartheta"),
+        "=",
+        (
+            format!("arg(Z) / {n}, for (p, q) = A (cos {n}ϑ, sin {n}ϑ)"),
+            format!("\\mathrm{{arg}}(Z)/{n},\\quad (p, q) = A(\\cos {n}\\vartheta, \\sin {n}\\vartheta)"),
+        ),
+        "the standing wave w = A W(θ) cos n(φ - ϑ) expanded in cos nφ, sin nφ",
+    )
+    .tag("arg")
+    .equation("dϑ/dt = (coefficient of t in arg Z)/n", "\\dot\\vartheta", fr.azimuth_rate.clone())
+    .tag("rate")
+    .equation(
+        "ϑ - ϑ₀",
+        "\\vartheta - \\vartheta_0",
+        fr.azimuth_rate.subs(&Symbol::rate(), &Expr::sym(Symbol::Param(hrg_algebra::Name::new("∫ Ω dt", "\\int\\Omega\\,dt")))).unwrap_or_default(),
+    )
+    .tag("theta")
+    .eq_fraction(&format!("K = -I_g / ({n} I_m)"), &format!("K = -I_g/({n} I_m)"), fr.precession_factor.clone())
+    .eq_fraction("Λ = I_k / (12 I_m)", "\\Lambda = I_k/(12 I_m)", fr.frequency_constant.clone())
+    .eq_factored("ω₀² = k/m", "\\omega_0^2 = k/m", d.frequency.omega0_squared.clone(), &modal_factors())
+    .equation(
+        "(1 + ν) ω₀², with D = E h³ / (12 (1 - ν²))",
+        "(1 + \\nu)\\,\\omega_0^2",
+        fr.omega0_squared_material.num.times_monomial(&inverse(&fr.omega0_squared_material.den.filter(|m, _| m.exponent(&Symbol::param("ν")) == 0))),
+    )
+    .tag("material")
+    .eq_fraction("c = I_c / I_m", "c = I_c/I_m", fr.centrifugal.clone());
+    s.check(
+        "real and imaginary parts of (8.4) with Z = p + j q are (8.1) and (8.2)",
+        fr.complex_equation_checked,
+        "exact, j² = -1",
+    )
+    .check(
+        "P(w₁) = P(w₂) = 0 with ω² from (8.6)",
+        fr.roots_checked,
+        "exact",
+    )
+    .check(
+        "(8.15) is k/m with D = E h³/(12 (1 - ν²)), Λ = I_k/(12 I_m)",
+        fr.omega0_squared_material_checked,
+        "exact, cross-multiplied",
+    )
+    .check("c = (n² + 1) K / 2", fr.centrifugal_identity, "exact");
+    let rate = EXAMPLE_RATE;
+    let w0 = res.angular_frequency_rad_s;
+    let ups_v = n as f64 * fr.precession_factor_value;
+    let omega_v = (w0 * w0 + (ups_v * ups_v - fr.centrifugal_value) * rate * rate).sqrt();
+    let tau = 2.0 * std::f64::consts::PI;
     s.number(
         "K",
         "K",
@@ -642,11 +842,32 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         "centrifugal coefficient per unit modal mass",
     )
     .number(
-        "(n² + 1) K / 2",
-        "(n^2+1)K/2",
-        (n as f64 * n as f64 + 1.0) * fr.precession_factor_value / 2.0,
-        "",
-        "equals c",
+        "ω/2π (Ω = 10 rad/s)",
+        "\\omega/2\\pi",
+        omega_v / tau,
+        "Hz",
+        "√(ω₀² + (υ² - c) Ω²)/2π, (8.6)",
+    )
+    .number(
+        "f₁ = (ω - υ Ω)/2π",
+        "f_1 = (\\omega - \\upsilon\\Omega)/2\\pi",
+        (omega_v - ups_v * rate) / tau,
+        "Hz",
+        "case frame, Ω = 10 rad/s, (8.7)",
+    )
+    .number(
+        "f₂ = (ω + υ Ω)/2π",
+        "f_2 = (\\omega + \\upsilon\\Omega)/2\\pi",
+        (omega_v + ups_v * rate) / tau,
+        "Hz",
+        "case frame, Ω = 10 rad/s, (8.7)",
+    )
+    .number(
+        "√(ω₀² + υ² Ω²)/2π",
+        "\\sqrt{\\omega_0^2+\\upsilon^2\\Omega^2}/2\\pi",
+        (w0 * w0 + ups_v * ups_v * rate * rate).sqrt() / tau,
+        "Hz",
+        "the paper's ω, without c Ω², for comparison",
     );
     steps.push(s);
 
@@ -656,7 +877,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         "Numbers for the resonator in hand",
         "paper §3.8 (its Tables 1-4 are not available; the default is a typical fused-silica resonator)",
         &format!(
-            "Every coefficient evaluated for R = {} m, h = {} m, E = {} Pa, ν = {}, ρ = {} kg/m³, θ₀ = {}°, n = {}{}. The θ-integrals come from the quadrature route; the modal coordinates are normalised by U(π/2) = 1.",
+            "The paper's §3.8 compares f₀ and K with finite-element and measured values through the relative error (#delta), f_m being the measured or simulated value; its FE and measured tables are not available here (the in-tool FE model is a separate crate), so step 10 compares with the thin ring instead. Every coefficient evaluated for R = {} m, h = {} m, E = {} Pa, ν = {}, ρ = {} kg/m³, θ₀ = {}°, n = {}{}. The θ-integrals come from the quadrature route; the modal coordinates are normalised by U(π/2) = 1.",
             input(r.radius),
             input(r.thickness),
             input(r.youngs_modulus),
@@ -715,6 +936,31 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         "natural frequency ω₀/(2π)",
     )
     .number("K", "K", res.precession_factor, "", "precession factor");
+    let w_rim = hrg_algebra::rational::to_f64(&md.rim_values()[2]);
+    s.number(
+        "m_w = m / W(π/2)²",
+        "m_w = m/W(\\pi/2)^2",
+        res.modal_mass_kg / (w_rim * w_rim),
+        "kg",
+        "modal mass for the rim radial amplitude as coordinate",
+    )
+    .number(
+        "k_w = k / W(π/2)²",
+        "k_w = k/W(\\pi/2)^2",
+        res.modal_stiffness_n_per_m / (w_rim * w_rim),
+        "N/m",
+        "modal stiffness for the rim radial amplitude (same ω₀)",
+    );
+    let (fsym, fm) = (
+        Expr::sym(Symbol::Param(hrg_algebra::Name::new("f", "f"))),
+        Expr::sym(Symbol::Param(hrg_algebra::Name::new("f_m", "f_m"))),
+    );
+    s.eq_fraction(
+        "δ",
+        "\\delta",
+        hrg_algebra::Fraction::new(&fsym - &fm, fm.clone()),
+    )
+    .tag("delta");
     if let Some(q) = r.quality_factor {
         s.number(
             "τ_d",
@@ -788,6 +1034,13 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         res.natural_frequency_hz,
         "Hz",
         "step 9",
+    )
+    .number(
+        "δ = (f_shell - f_ring) / f_ring",
+        "\\delta",
+        (res.natural_frequency_hz - ring_f) / ring_f,
+        "",
+        "the relative error (9.1) with the ring as reference",
     );
     steps.push(s);
 
@@ -803,6 +1056,9 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
     }
 }
 
+/// The rate at which step 8 evaluates the rotating-frame frequencies (that of the §4 example).
+pub const EXAMPLE_RATE: f64 = 10.0;
+
 /// The factors the physics predicts in the energies: `1 - ν` and `p² + q²`.
 fn modal_factors() -> [crate::factor::Factor; 2] {
     use crate::factor::Factor;
@@ -811,6 +1067,24 @@ fn modal_factors() -> [crate::factor::Factor; 2] {
         Factor::OneMinus(Symbol::param("ν")),
         Factor::SumOfSquares(Symbol::coord("p"), Symbol::coord("q")),
     ]
+}
+
+/// `j a t` for a rendered coefficient `a`, with its sign in front: `-j 2 K Ω t`.
+fn signed_j(a: &str, t: &str) -> String {
+    match a.strip_prefix('-') {
+        Some(rest) => format!("-j {rest} {t}"),
+        None => format!("j {a} {t}"),
+    }
+}
+
+/// `1/m` for a one-term expression `c m` (the coefficient dropped).
+fn inverse(e: &Expr) -> hrg_algebra::Monomial {
+    let m = e
+        .terms()
+        .next()
+        .map(|(m, _, _)| m.clone())
+        .unwrap_or_else(hrg_algebra::Monomial::one);
+    hrg_algebra::Monomial::from_pairs(m.factors().map(|(s, k)| (s.clone(), -k)))
 }
 
 fn sub(k: usize) -> &'static str {

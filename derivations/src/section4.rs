@@ -64,16 +64,22 @@ fn real_part(re: f64, im: f64) -> String {
     }
 }
 
-fn set(s: &BTreeSet<u32>) -> (String, String) {
-    if s.is_empty() {
-        return ("none".into(), "\\text{none}".into());
+fn set(s: &BTreeSet<u32>) -> Vec<Expr> {
+    s.iter().map(|k| Expr::int(*k as i64)).collect()
+}
+
+/// The grouping of the §4 forms: common factors out, grouped by the density amplitudes.
+fn dens() -> Grouping {
+    let mut v = vec![density::eps0()];
+    for k in 1..=32 {
+        v.push(density::a(k));
+        v.push(density::b(k));
     }
-    let list = s
-        .iter()
-        .map(|k| k.to_string())
-        .collect::<Vec<_>>()
-        .join(", ");
-    (format!("k ∈ {{{list}}}"), format!("k \\in \\{{{list}\\}}"))
+    Grouping::Factored(v)
+}
+
+fn half_q() -> hrg_algebra::Q {
+    q(1, 2)
 }
 
 fn sym(name: &str, latex: &str) -> Symbol {
@@ -131,55 +137,102 @@ pub fn steps(
             if j < i {
                 continue;
             }
-            s.eq_integrated(
+            s.eq_integrated_grouped(
                 &format!("M_{a}{b}"),
                 &format!("M_{{{al}{bl}}}"),
                 ke.integrated.mass[i][j].clone(),
+                dens(),
             );
         }
     }
-    s.eq_integrated("G_pq", "G_{pq}", ke.integrated.gyroscopic[0][1].clone())
-        .eq_integrated("G_qp", "G_{qp}", ke.integrated.gyroscopic[1][0].clone())
-        .eq_integrated(
-            "G_pp + G_qq",
-            "G_{pp} + G_{qq}",
-            &ke.integrated.gyroscopic[0][0] + &ke.integrated.gyroscopic[1][1],
-        );
+    s.eq_integrated_grouped(
+        "G_pq",
+        "G_{pq}",
+        ke.integrated.gyroscopic[0][1].clone(),
+        dens(),
+    )
+    .eq_integrated_grouped(
+        "G_qp",
+        "G_{qp}",
+        ke.integrated.gyroscopic[1][0].clone(),
+        dens(),
+    )
+    .eq_integrated_grouped(
+        "G_pp",
+        "G_{pp}",
+        ke.integrated.gyroscopic[0][0].clone(),
+        dens(),
+    )
+    .eq_integrated_grouped(
+        "G_qq",
+        "G_{qq}",
+        ke.integrated.gyroscopic[1][1].clone(),
+        dens(),
+    );
     for (i, (a, al)) in labels.iter().enumerate() {
         for (j, (b, bl)) in labels.iter().enumerate() {
             if j < i {
                 continue;
             }
-            s.eq_integrated(
+            s.eq_integrated_grouped(
                 &format!("C_{a}{b}"),
                 &format!("C_{{{al}{bl}}}"),
                 ke.integrated.centrifugal[i][j].clone(),
+                dens(),
             );
         }
     }
-    s.eq_integrated("f_p", "f_p", ke.integrated.velocity_forcing[0].clone())
-        .eq_integrated("f_q", "f_q", ke.integrated.velocity_forcing[1].clone())
-        .eq_integrated("g_p", "g_p", ke.integrated.position_forcing[0].clone())
-        .eq_integrated("g_q", "g_q", ke.integrated.position_forcing[1].clone());
-    s.relation(
+    s.eq_integrated_grouped(
+        "f_p",
+        "f_p",
+        ke.integrated.velocity_forcing[0].clone(),
+        dens(),
+    )
+    .eq_integrated_grouped(
+        "f_q",
+        "f_q",
+        ke.integrated.velocity_forcing[1].clone(),
+        dens(),
+    )
+    .eq_integrated_grouped(
+        "g_p",
+        "g_p",
+        ke.integrated.position_forcing[0].clone(),
+        dens(),
+    )
+    .eq_integrated_grouped(
+        "g_q",
+        "g_q",
+        ke.integrated.position_forcing[1].clone(),
+        dens(),
+    );
+    s.eq_list(
         ("harmonics in M", "\\text{harmonics in } M"),
         ":",
+        ("k ∈ ", "k \\in "),
         set(&ke.survival.mass),
+        ("{", "}"),
     )
-    .relation(
+    .eq_list(
         ("harmonics in G", "\\text{harmonics in } G"),
         ":",
+        ("k ∈ ", "k \\in "),
         set(&ke.survival.gyroscopic),
+        ("{", "}"),
     )
-    .relation(
+    .eq_list(
         ("harmonics in C", "\\text{harmonics in } C"),
         ":",
+        ("k ∈ ", "k \\in "),
         set(&ke.survival.centrifugal),
+        ("{", "}"),
     )
-    .relation(
+    .eq_list(
         ("harmonics in f, g", "\\text{harmonics in } f, g"),
         ":",
+        ("k ∈ ", "k \\in "),
         set(&ke.survival.forcing),
+        ("{", "}"),
     );
     let si = &d.integrals;
     for i in [&si.i_m, &si.j, &si.i_c, &si.j_c] {
@@ -190,13 +243,39 @@ pub fn steps(
         );
         s.eq_integrated(&i.name.text, &i.name.latex, i.exact.clone());
     }
-    s.relation(
-        ("M", "M"),
-        "=",
-        (
-            format!("π ρ₀ h R² [(1 + ε₀) I_m 1 + (J/2) [[a_{k2n}, b_{k2n}], [b_{k2n}, -a_{k2n}]]]  (checked exactly)"),
-            format!("\\pi\\rho_0 h R^2\\left[(1+\\varepsilon_0) I_m \\mathbf{{1}} + \\tfrac{{J}}{{2}}\\begin{{pmatrix}} a_{{{k2n}}} & b_{{{k2n}}} \\\\ b_{{{k2n}}} & -a_{{{k2n}}}\\end{{pmatrix}}\\right]"),
-        ),
+    // M / (π ρ₀ h R²) in the integrals I_m, J, checked against the integrated M above.
+    let (e0, a2n, b2n) = (
+        Expr::sym(density::eps0()),
+        Expr::sym(density::a(k2n)),
+        Expr::sym(density::b(k2n)),
+    );
+    let (im_s, j_s) = (Symbol::param("I_m"), Symbol::param("J"));
+    let iso = &(&Expr::int(1) + &e0) * &ex(&im_s);
+    let hj = ex(&j_s).scale(&half_q());
+    let m_form = vec![
+        vec![&iso + &(&hj * &a2n), &hj * &b2n],
+        vec![&hj * &b2n, &iso - &(&hj * &a2n)],
+    ];
+    let base = Expr::monomial(Monomial::from_pairs([
+        (Symbol::pi(), 1),
+        (density::rho0(), 1),
+        (Symbol::param("h"), 1),
+        (Symbol::param("R"), 2),
+    ]));
+    let m_form_ok = (0..2).all(|i| {
+        (0..2).all(|j| {
+            m_form[i][j]
+                .subs(&im_s, &si.i_m.exact)
+                .and_then(|e| e.subs(&j_s, &si.j.exact))
+                .is_ok_and(|e| &e * &base == ke.integrated.mass[i][j])
+        })
+    });
+    s.eq_matrix("M / (π ρ₀ h R²)", "M/(\\pi\\rho_0 h R^2)", m_form)
+        .tag("mform");
+    s.check(
+        "M / (π ρ₀ h R²) with the closed forms of I_m and J gives M_pp, M_pq, M_qq above",
+        m_form_ok,
+        "exact",
     );
     for i in [&si.i_m, &si.j, &si.i_c, &si.j_c] {
         s.number(
@@ -254,7 +333,7 @@ pub fn steps(
         "4.1-motion-equations",
         "Motion equations with mass non-uniformity",
         "paper §4.1; Goldstein §1.4-1.5",
-        "Lagrange's equations of the general quadratic forms of the previous step, with the entries as symbols (m_ij = M_ij, G = G_pq = -G_qp, C_ij, the forcing vectors f and g; G_pp = G_qq = 0 was shown above), the stiffness k (the density does not change the strain energy) and the dissipation F = (ω₀/Q) m (ṗ² + q̇²)/2 with m = π ρ₀ h R² I_m, the modal mass of the uniform resonator. The general form keeps every term; the paper's form ignores the input rate and the damping.",
+        "Lagrange's equations of the general quadratic forms of the previous step, with the entries as symbols (m_ij = M_ij, G = G_pq = -G_qp, C_ij, the forcing vectors f and g; G_pp = G_qq = 0 by step 1), the stiffness k (the density does not change the strain energy) and the dissipation F = (ω₀/Q) m (ṗ² + q̇²)/2 with m = π ρ₀ h R² I_m, the modal mass of the uniform resonator. The general form keeps every term; the paper's form ignores the input rate and the damping.",
     );
     s.eq_grouped("L", "L", l.clone(), Grouping::Coordinates);
     for tm in &terms {
@@ -369,6 +448,16 @@ pub fn steps(
     let expect =
         &(&kk * &kk) * &(&(&diff * &diff) + &(&ex(&mpq) * &ex(&mpq)).scale(&hrg_algebra::qi(4)));
     let disc_ok = disc == expect;
+    // ω² = k/μ: B₂ k²/μ² + B₁ k/μ + B₀ = (k²/μ²) det(μ I - M)
+    let mu = Symbol::Param(Name::new("μ", "\\mu"));
+    let kinv = |e: i32| Monomial::from_pairs([(Symbol::param("k"), e), (mu.clone(), -e)]);
+    let at_mu =
+        (&(&qa.times_monomial(&kinv(2)) + &qb.times_monomial(&kinv(1))) + &qc).times_monomial(
+            &Monomial::from_pairs([(Symbol::param("k"), -2), (mu.clone(), 2)]),
+        );
+    let mu_e = ex(&mu);
+    let det_mu = &(&(&mu_e - &ex(&mpp)) * &(&mu_e - &ex(&mqq))) - &(&ex(&mpq) * &ex(&mpq));
+    let mu_ok = at_mu == det_mu;
     let mut s = Step::new(
         "4.2-characteristic-equation",
         "Characteristic equation and the frequency split",
@@ -384,14 +473,28 @@ pub fn steps(
     );
     s.eq_grouped("det(k I - ω² M)", "\\det(kI - \\omega^2 M)", cp.clone(), Grouping::Symbols(vec![w.clone()]))
         .equation("B₂ (of ω⁴)", "B_2", qa.clone())
-        .equation("B₁ (of ω²)", "B_1", qb.clone())
+        .eq_grouped("B₁ (of ω²)", "B_1", qb.clone(), Grouping::Symbols(vec![Symbol::param("k")]))
         .equation("B₀", "B_0", qc.clone())
         .eq_grouped("B₁² - 4 B₂ B₀", "B_1^2 - 4 B_2 B_0", disc.clone(), Grouping::Symbols(vec![Symbol::param("k")]))
-        .relation(("ω²", "\\omega^2"), "=", (
-            "(-B₁ ∓ √(B₁² - 4 B₂ B₀)) / (2 B₂) = k [(m_pp + m_qq) ∓ √((m_pp - m_qq)² + 4 m_pq²)] / (2 Δ) = k / μ±".into(),
-            "\\frac{-B_1 \\mp \\sqrt{B_1^2 - 4 B_2 B_0}}{2 B_2} = \\frac{k\\left[(m_{pp}+m_{qq}) \\mp \\sqrt{(m_{pp}-m_{qq})^2 + 4 m_{pq}^2}\\right]}{2\\Delta} = \\frac{k}{\\mu_\\pm}".into(),
-        ))
+        .eq_grouped("(μ²/k²) det(k I - ω² M) at ω² = k/μ", "\\tfrac{\\mu^2}{k^2}\\det(kI - \\tfrac{k}{\\mu} M)", at_mu.clone(), Grouping::Symbols(vec![mu.clone()]))
+        .tag("atmu")
+        .eq_grouped("det(μ I - M)", "\\det(\\mu I - M)", det_mu.clone(), Grouping::Symbols(vec![mu.clone()]))
+        .tag("detmu")
+        .stated(("ω²", "\\omega^2"), "=", (
+            "k / μ±,  μ± = [m_pp + m_qq ± √((m_pp - m_qq)² + 4 m_pq²)] / 2 (the eigenvalues of M)".into(),
+            "\\frac{k}{\\mu_\\pm},\\quad \\mu_\\pm = \\tfrac12\\left[m_{pp}+m_{qq} \\pm \\sqrt{(m_{pp}-m_{qq})^2 + 4 m_{pq}^2}\\right]".into(),
+        ), "the quadratic formula on the roots of det(μ I - M), whose discriminant is (B₁² - 4 B₂ B₀)/k²")
         .eq_fraction(&format!("c_{n} = J / (2 I_m)"), &format!("c_{{{n}}} = J/(2 I_m)"), si.first_order.clone());
+    s.check(
+        "(μ²/k²) det(k I - (k/μ) M) = det(μ I - M): ω² = k/μ exactly when μ is an eigenvalue of M",
+        mu_ok,
+        "exact",
+    )
+    .check(
+        "B₁² - 4 B₂ B₀ = k² [(m_pp - m_qq)² + 4 m_pq²]",
+        disc_ok,
+        "exact",
+    );
     s.number(
         &format!("c_{n}"),
         &format!("c_{{{n}}}"),
@@ -416,22 +519,20 @@ pub fn steps(
         "f̄ (μ₊ - μ₋)/(2 μ̄); for a pure 2n-th harmonic c_n ε_2n f̄",
     );
     let fe = frequencies_from_eigenvalues(&ev);
+    let f0 = res.uniform_frequency_hz;
     if fe.len() == 2 {
-        s.number(
-            "Δf (Schur, A)",
-            "\\Delta f_\\text{Schur}(A)",
-            fe[1] - fe[0],
-            "Hz",
-            "difference of two eigenvalues near ±j ω₀: good to a few ε_mach f₀",
+        s.check(
+            "Δf from the Schur eigenvalues of A equals Δf from the discriminant",
+            ((fe[1] - fe[0]) - res.frequency_split_hz).abs() < 1e-11 * f0,
+            "|difference| < 1e-11 f₀: two eigenvalues near ±j ω₀ resolve the split to round-off of f₀",
         );
     }
     if let Some((_, split)) = sys.deflated_frequencies() {
-        s.number(
-            "Δf (Schur, A² + I)",
-            "\\Delta f_\\text{Schur}(A^2+I)",
-            split,
-            "Hz",
-            "nalgebra cross-check resolving the split",
+        s.check(
+            "Δf from the Schur eigenvalues of A² + I (which resolve the split itself) equals Δf",
+            (split - res.frequency_split_hz).abs()
+                < 1e-9 * res.frequency_split_hz.abs().max(1e-9 * f0),
+            "relative difference < 1e-9",
         );
     }
     steps.push(s);
@@ -447,13 +548,10 @@ pub fn steps(
         ),
     );
     if res.degenerate {
-        s.relation(
-            ("axes", "\\text{axes}"),
-            ":",
-            (
-                "undefined: the two frequencies are equal".into(),
-                "\\text{undefined: the two frequencies are equal}".into(),
-            ),
+        s.check(
+            "the two frequencies are equal, so the axes are undefined",
+            true,
+            "M is a multiple of the identity",
         );
     } else {
         s.number(
@@ -520,13 +618,41 @@ pub fn steps(
         if let Some(ev) = syst.eigenvalues(rt, r.quality_factor) {
             let f = frequencies_from_eigenvalues(&ev);
             if f.len() == 2 {
-                s.number(
+                // a difference of two eigenvalues near ±j ω: good to round-off of f
+                s.number_resolved(
                     &format!("Δf ({label})"),
                     &format!("\\Delta f\\ (\\text{{{label}}})"),
                     f[1] - f[0],
+                    1e-11 * f[1],
                     "Hz",
                     &format!("f = {}, {} Hz", num(f[0]), num(f[1])),
                 );
+                if label == "rotation only" && r.quality_factor.is_none() {
+                    // §3 (8.6)-(8.7): f = (ω ∓ υ Ω)/2π, ω² = ω₀² + (υ² - c) Ω²
+                    let fr = &ideal.frequency;
+                    let w0 = 2.0 * std::f64::consts::PI * res.uniform_frequency_hz;
+                    let ups = n as f64 * fr.precession_factor_value;
+                    let tau = 2.0 * std::f64::consts::PI;
+                    let rel = |w2: f64| {
+                        let w = w2.sqrt();
+                        let pred = [(w - ups * rt) / tau, (w + ups * rt) / tau];
+                        ((pred[0] - f[0]) / f[0])
+                            .abs()
+                            .max(((pred[1] - f[1]) / f[1]).abs())
+                    };
+                    let ours = rel(w0 * w0 + (ups * ups - fr.centrifugal_value) * rt * rt);
+                    let paper = rel(w0 * w0 + ups * ups * rt * rt);
+                    s.check(
+                        "rotation only: f = (ω ∓ υ Ω)/2π with ω² = ω₀² + (υ² - c) Ω², §3 (8.6)-(8.7)",
+                        ours < 1e-10,
+                        "relative difference < 1e-10",
+                    )
+                    .check(
+                        "the paper's ω² = ω₀² + υ² Ω² misses these eigenvalues",
+                        paper > 1e-10,
+                        "relative difference > 1e-10",
+                    );
+                }
             }
             // the decay rate σ = -Re λ of each mode (the eigenvalues with Im λ > 0)
             let mut modes: Vec<(f64, f64)> =
@@ -534,10 +660,11 @@ pub fn steps(
             modes.sort_by(|x, y| x.1.total_cmp(&y.1));
             for (i, (re, im)) in modes.iter().enumerate() {
                 let sigma = if below_round_off(*re, *im) { 0.0 } else { -re };
-                s.number(
+                s.number_resolved(
                     &format!("σ{} ({label})", i + 1),
                     &format!("\\sigma_{}\\ (\\text{{{label}}})", i + 1),
                     sigma,
+                    1e-11 * im.abs(),
                     "1/s",
                     "decay rate -Re λ of the lower/higher mode; 0 below round-off",
                 );
