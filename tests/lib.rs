@@ -5,6 +5,7 @@
 mod anchors;
 mod cli;
 mod docs;
+mod provenance;
 mod readme;
 mod reference;
 mod scaling;

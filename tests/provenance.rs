@@ -1,0 +1,113 @@
+//! Every displayed equation of every step is produced by the algebra or explicitly marked as
+//! stated with its source; every check the steps record passes; no line of the terminal output
+//! is longer than 100 columns; the docs mark the stated relations.
+
+use hrg_derivations::Derivation;
+use hrg_derivations::render::{self, Format};
+use hrg_derivations::section4::Imperfections;
+use hrg_derivations::step::Rhs;
+use hrg_model::Resonator;
+use hrg_model::density::DensityHarmonic;
+use hrg_model::point_mass::PointMass;
+
+fn resonators() -> Vec<Resonator> {
+    let mut v = vec![Resonator::default()];
+    for f in ["n3", "pole20", "damped-thin"] {
+        let text = std::fs::read_to_string(format!(
+            "{}/tests/resonators/{f}.toml",
+            env!("CARGO_MANIFEST_DIR")
+        ))
+        .unwrap();
+        v.push(Resonator::from_toml(&text).unwrap());
+    }
+    v
+}
+
+fn derivations() -> Vec<Derivation> {
+    let mut out = Vec::new();
+    let imp = Imperfections {
+        harmonics: vec![DensityHarmonic {
+            order: 4,
+            amplitude: 1e-3,
+            phase_deg: 10.0,
+        }],
+        point_masses: vec![PointMass {
+            mass_kg: 1e-7,
+            theta_deg: 60.0,
+            phi_deg: 20.0,
+        }],
+        rate: 10.0,
+    };
+    for r in resonators() {
+        out.push(hrg_derivations::section3::ideal(&r).unwrap());
+    }
+    // §4 for two of them (the imperfect derivation is the slow part)
+    for r in [Resonator::default(), resonators()[2].clone()] {
+        out.push(hrg_derivations::section4::imperfect(&r, &imp).unwrap());
+    }
+    out
+}
+
+#[test]
+fn every_equation_is_computed_or_stated_and_every_check_passes() {
+    let ds = derivations();
+    let mut stated = 0;
+    for d in &ds {
+        for s in &d.steps {
+            for e in &s.equations {
+                match &e.rhs {
+                    Rhs::Text(l) => panic!(
+                        "step {}: `{} {} {}` is typed-in text: compute it or mark it stated",
+                        s.id, e.lhs.text, e.relation, l.text
+                    ),
+                    Rhs::Stated { source, .. } => {
+                        assert!(
+                            !source.trim().is_empty(),
+                            "step {}: stated without source",
+                            s.id
+                        );
+                        stated += 1;
+                    }
+                    r => assert!(r.is_computed()),
+                }
+            }
+            for c in &s.checks {
+                assert!(
+                    c.passed,
+                    "step {}: check failed: {} ({})",
+                    s.id, c.label, c.tolerance
+                );
+            }
+            // every (#tag) of the prose is resolved
+            assert!(
+                !s.explanation_numbered(1).contains("(#"),
+                "step {}: unresolved equation reference",
+                s.id
+            );
+        }
+    }
+    assert!(stated > 0);
+    // the docs show which relations are stated
+    let md = render::derivation(&ds[0], Format::Markdown);
+    let n = ds[0]
+        .steps
+        .iter()
+        .flat_map(|s| &s.equations)
+        .filter(|e| matches!(e.rhs, Rhs::Stated { .. }))
+        .count();
+    assert_eq!(md.matches("*[stated: ").count(), n);
+}
+
+#[test]
+fn no_terminal_line_exceeds_100_columns() {
+    for d in derivations() {
+        let text = render::derivation(&d, Format::Text);
+        for line in text.lines() {
+            assert!(
+                line.chars().count() <= render::WIDTH,
+                "{} columns: {line}",
+                line.chars().count()
+            );
+        }
+    }
+}
