@@ -5,6 +5,9 @@
 //! - the re-evaluation of `f0` (and every coefficient) for a new material at fixed `n`, `θ0`
 //!   (target: under 1 µs).
 //!
+//! - the main job with the §4 steps, in-process by parts and as a whole `hrg` process
+//!   (target: under 50 ms); `cargo bench --bench derivation -- main-job` runs only these.
+//!
 //! Reports the median and the minimum over repeated runs.
 
 use hrg_model::{Resonator, derive};
@@ -29,8 +32,64 @@ fn measure<F: FnMut()>(name: &str, batch: usize, rounds: usize, mut f: F) -> Dur
     median
 }
 
+/// The main job with the §4 steps, as `hrg derive --mass-harmonic 4,1e-3,10 --rate 10` runs
+/// it: in-process by parts, and as a whole `hrg` process (target: under 50 ms).
+fn main_job() {
+    use hrg_derivations::render::{Format, derivation};
+    let r = Resonator::default();
+    let imp = hrg_docs::site::example_imperfections();
+    measure("main job, §3 model (derive)", 1, 20, || {
+        black_box(derive(2, 0.0).unwrap());
+    });
+    measure("main job, §4 model (derive_imperfect)", 1, 10, || {
+        black_box(hrg_model::derive_imperfect(2, 0.0).unwrap());
+    });
+    let ideal = derive(2, 0.0).unwrap();
+    let imperfect = hrg_model::derive_imperfect(2, 0.0).unwrap();
+    measure("main job, §3 and §4 steps from the models", 1, 20, || {
+        let res = ideal.coefficients().evaluate(&r);
+        black_box(hrg_derivations::section3::steps(&ideal, &r, &res));
+        black_box(hrg_derivations::section4::steps(&ideal, &imperfect, &r, &imp).unwrap());
+    });
+    let d3 = hrg_derivations::section3::ideal(&r).unwrap();
+    let d4 = hrg_derivations::section4::imperfect(&r, &imp).unwrap();
+    measure("main job, text rendering of §3 and §4", 1, 20, || {
+        black_box(derivation(&d3, Format::Text));
+        black_box(derivation(&d4, Format::Text));
+    });
+    measure("main job in-process (§3 + §4, text)", 1, 10, || {
+        let d3 = hrg_derivations::section3::ideal(&r).unwrap();
+        let d4 = hrg_derivations::section4::imperfect(&r, &imp).unwrap();
+        black_box(derivation(&d3, Format::Text) + &derivation(&d4, Format::Text));
+    });
+    let exe = env!("CARGO_BIN_EXE_hrg");
+    for args in [
+        vec!["derive"],
+        vec!["derive", "--mass-harmonic", "4,1e-3,10", "--rate", "10"],
+    ] {
+        measure(
+            &format!("whole process: hrg {}", args.join(" ")),
+            1,
+            15,
+            || {
+                let out = std::process::Command::new(exe)
+                    .args(&args)
+                    .output()
+                    .unwrap();
+                assert!(out.status.success());
+                black_box(out.stdout.len());
+            },
+        );
+    }
+}
+
 fn main() {
     println!("hrg benchmarks (release)");
+    if std::env::args().any(|a| a == "main-job") {
+        main_job();
+        return;
+    }
+    main_job();
     for (n, pole) in [(2, 0.0), (3, 20.0), (6, 0.0)] {
         measure(
             &format!("full derivation, n = {n}, θ0 = {pole}°"),

@@ -304,6 +304,25 @@ impl Expr {
         out
     }
 
+    /// `∫₀^{2π} h(φ) e dφ`, term by term without expanding the product: for each term with
+    /// harmonic `H`, the constant part of `h H` times `2π` (orthogonality; the symbol `π` is kept
+    /// exact). Equal to `(Expr::harmonic(h) * self).integrate_phi()`.
+    pub fn integrate_phi_against(&self, h: Harmonic) -> Expr {
+        let mut out = Expr::zero();
+        for ((m, hh), c) in &self.terms {
+            for (w, prod) in h.times(*hh) {
+                if prod.is_one() {
+                    out.add_term(
+                        c.scale(&(w * qi(2))),
+                        Harmonic::ONE,
+                        m.mul(&Monomial::power(Symbol::pi(), 1)),
+                    );
+                }
+            }
+        }
+        out
+    }
+
     /// The symbols that occur.
     pub fn symbols(&self) -> Vec<Symbol> {
         let mut v: Vec<Symbol> = self

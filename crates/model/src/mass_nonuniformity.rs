@@ -177,6 +177,26 @@ fn union(ms: &[&Expr]) -> BTreeSet<u32> {
     ms.iter().flat_map(|e| orders(e)).collect()
 }
 
+/// `∫ ½ ρ(φ) h |V|² A B dφ` with `ρ = ρ₀ [1 + ε₀ + Σ (a_k cos kφ + b_k sin kφ)]`: the integrand
+/// is linear in the density, so it is formed once with `ρ₀` and each harmonic's part is its
+/// φ-moment, `a_k ∫ cos kφ (…) dφ` (orthogonality, term by term), instead of expanding the
+/// product with the whole density (the same expression, about ten times faster).
+pub fn phi_integrated(g: &Geometry, disp: &Displacement, kmax: u32) -> Result<Expr, ModelError> {
+    use hrg_algebra::Harmonic;
+    let v = velocity(g, &Displacement::general(), &Expr::sym(density::rho0()));
+    let total: Expr = v.density_parts.iter().cloned().sum();
+    let area = &g.lame_a * &g.lame_b;
+    let uniform = &disp.substitute_into(&total)? * &area;
+    let mut out = &(&Expr::int(1) + &Expr::sym(density::eps0())) * &uniform.integrate_phi();
+    for k in 1..=kmax {
+        out =
+            &out + &(&Expr::sym(density::a(k)) * &uniform.integrate_phi_against(Harmonic::Cos(k)));
+        out =
+            &out + &(&Expr::sym(density::b(k)) * &uniform.integrate_phi_against(Harmonic::Sin(k)));
+    }
+    Ok(out)
+}
+
 /// Derives the kinetic energy with density harmonics `0 ..= kmax` for mode `n`.
 pub fn kinetic(
     g: &Geometry,
@@ -186,10 +206,7 @@ pub fn kinetic(
     pole: PoleAngle,
 ) -> Result<NonUniformKinetic, ModelError> {
     let rho = density::symbolic(kmax);
-    let v = velocity(g, &Displacement::general(), &rho);
-    let total: Expr = v.density_parts.iter().cloned().sum();
-    let area = &g.lame_a * &g.lame_b;
-    let phi_integrated = (&disp.substitute_into(&total)? * &area).integrate_phi();
+    let phi_integrated = phi_integrated(g, disp, kmax)?;
     let forms = KineticForms::from_kinetic(&phi_integrated)?;
     let integrated = forms.try_map(|e| Ok(e.integrate_theta(pole)?))?;
     let f = &forms;
@@ -237,4 +254,25 @@ pub fn kinetic(
         survival,
         coriolis_unchanged,
     })
+}
+
+#[cfg(test)]
+mod phi_moment_tests {
+    use super::*;
+
+    /// The φ-moments give exactly the expression of the direct route (the whole density
+    /// multiplied in, then integrated over φ).
+    #[test]
+    fn moments_equal_the_direct_product() {
+        let g = crate::geometry::sphere();
+        let n = 2;
+        let disp = crate::rayleigh::Profiles::rayleigh(n).displacement(n);
+        let kmax = 2 * n + 2;
+        let rho = density::symbolic(kmax);
+        let v = velocity(&g, &Displacement::general(), &rho);
+        let total: Expr = v.density_parts.iter().cloned().sum();
+        let area = &g.lame_a * &g.lame_b;
+        let direct = (&disp.substitute_into(&total).unwrap() * &area).integrate_phi();
+        assert_eq!(phi_integrated(&g, &disp, kmax).unwrap(), direct);
+    }
 }
