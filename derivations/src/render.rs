@@ -876,10 +876,18 @@ pub fn derivation(d: &Derivation, format: Format) -> String {
     match format {
         Format::Text => {
             let bar = "=".repeat(WIDTH);
+            let summary: Vec<String> = d
+                .summary
+                .lines()
+                .map(|l| match l.strip_prefix("- ") {
+                    Some(item) => format!("  - {}", paragraph(item, "    ").trim_start()),
+                    None => paragraph(l, ""),
+                })
+                .collect();
             out.push_str(&format!(
                 "{bar}\n{}\n{bar}\n{}\n\n",
                 d.title,
-                paragraph(&d.summary, "")
+                summary.join("\n")
             ));
             for (i, s) in d.steps.iter().enumerate() {
                 out.push_str(&step_text(s, i + 1));

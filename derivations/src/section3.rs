@@ -1049,11 +1049,29 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
             "Motion equations of the ideal hemispherical resonator (paper §3), mode n = {n}"
         ),
         summary: format!(
-            "Derived step by step from the Kirchhoff-Love strains of a thin spherical shell: inextensional (Rayleigh) mode, deformation energy, kinetic energy in the rotating case frame, Lagrange's equations, natural frequency and precession factor. Conventions: θ from the pole, w positive outward, z from the centre to the pole, the case turns at Ω about z; {}.",
+            "Results for the resonator in hand:\n- natural frequency f₀ = {} Hz (step 9), with ω² = ω₀² + (υ² - c) Ω² in the case turning at Ω (8.6)\n- precession factor K = {} = {} (8.12)\n- frequency-split coefficient c_{n} = Δf/(f₀ ε_{}) = {} (first order; derived in the §4 steps, hrg derive --mass-harmonic ...)\n- thin ring of the same R and h: K = {}, f = {} Hz (step 10)\nDerived step by step from the Kirchhoff-Love strains of a thin spherical shell: inextensional (Rayleigh) mode, deformation energy, kinetic energy in the rotating case frame, Lagrange's equations, natural frequency and precession factor. Conventions: θ from the pole, w positive outward, z from the centre to the pole, the case turns at Ω about z; {}.",
+            num(res.natural_frequency_hz),
+            num(res.precession_factor),
+            d.frequency
+                .precession_factor
+                .render(Style::Text, &hrg_algebra::render::Options::integrated()),
+            2 * n,
+            split_coefficient(d).map_or("?".to_string(), num),
+            num(rg.precession_factor_value()),
+            num(ring_f),
             pole_phrase(r)
         ),
         steps,
     }
+}
+
+/// `c_n = J / (2 I_m)` with `J = ∫ (U² + W² - V²) sin θ dθ` (paper §4.2; the §4 steps derive it
+/// from the kinetic energy with the density harmonics, here only its value for the summary).
+fn split_coefficient(d: &IdealDerivation) -> Option<f64> {
+    let m = &d.mode.regular;
+    let f = &(&(&(&m.u * &m.u) + &(&m.w * &m.w)) - &(&m.v * &m.v)) * &hrg_algebra::ThetaFn::sin();
+    let j = NamedIntegral::new(hrg_algebra::Name::new("J", "J"), "", f, d.pole).ok()?;
+    Some(j.value() / (2.0 * d.kinetic.mass_integral.value()))
 }
 
 /// The rate at which step 8 evaluates the rotating-frame frequencies (that of the §4 example).

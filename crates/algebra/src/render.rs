@@ -88,7 +88,12 @@ fn factors(parts: &[(String, i32)], style: Style) -> String {
         .iter()
         .enumerate()
         .map(|(i, (b, e))| {
-            let spaced = style == Style::Text && b.contains(' ');
+            // `ln 2 π` would read as a logarithm of a product: a logarithm followed by another
+            // factor (or raised to a power) is parenthesised in both styles
+            let spaced = match style {
+                Style::Text => b.contains(' '),
+                Style::Latex => b.starts_with("\\ln"),
+            };
             let b = if spaced && (*e != 1 || i + 1 < n) {
                 format!("({b})")
             } else {
