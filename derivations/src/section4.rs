@@ -716,15 +716,8 @@ pub fn steps(
     steps.push(s);
 
     // Step 8. Fig. 8 data.
-    let eps_max = imp
-        .harmonics
-        .iter()
-        .filter(|h| h.order == k2n)
-        .map(|h| h.amplitude.abs())
-        .fold(0.0_f64, f64::max)
-        .max(1e-3)
-        .mul_add(2.0, 0.0)
-        .min(0.5); // the density stays positive
+    // the range of the docs' Fig. 8: up to ε = 0.3, where the first order visibly parts
+    let eps_max = 0.3;
     let rows = (0..=10)
         .map(|i| {
             let e = eps_max * i as f64 / 10.0;
@@ -744,7 +737,7 @@ pub fn steps(
         ),
         "paper §4.2, Fig. 8",
         &format!(
-            "The split Δf for ρ = ρ₀ [1 + ε_{k2n} cos {k2n}φ] at eleven amplitudes, exact (discriminant) and first order (c_{n} ε f₀), for the resonator in hand. The two agree to second order in ε."
+            "The split Δf for ρ = ρ₀ [1 + ε_{k2n} cos {k2n}φ] at eleven amplitudes up to ε = 0.3, exact (discriminant) and first order (c_{n} ε f̄), for the resonator in hand (the data of the docs' Fig. 8). They agree to first order in ε; the relative difference grows as ε² and is of the order of one per cent at ε = 0.3 (Fig. 8 (b))."
         ),
     );
     s.table(

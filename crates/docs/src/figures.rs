@@ -285,7 +285,9 @@ pub fn fig8() -> Result<Figure, ModelError> {
     let mut exact = Vec::new();
     let mut first = Vec::new();
     let mut rows = Vec::new();
-    for e in lin(0.0, 0.05, 26) {
+    let mut rel = Vec::new();
+    // the grid of the §4 step 8 table (ε = 0, 0.03, ..., 0.3) refined threefold
+    for e in lin(0.0, 0.3, 31) {
         let s = model.split(
             &r,
             &[DensityHarmonic {
@@ -297,36 +299,56 @@ pub fn fig8() -> Result<Figure, ModelError> {
         )?;
         exact.push((e, s.frequency_split_hz));
         first.push((e, s.first_order_split_hz));
+        let d = if s.first_order_split_hz > 0.0 {
+            100.0 * (s.frequency_split_hz - s.first_order_split_hz) / s.first_order_split_hz
+        } else {
+            0.0
+        };
+        rel.push((e, d));
         rows.push(vec![
             num(e),
             num(s.frequency_split_hz),
             num(s.first_order_split_hz),
         ]);
     }
-    let panels = [Panel {
-        legend: SeriesLabelPosition::UpperLeft,
-        title: format!("Frequency split against ε_{k} (n = {})", r.mode),
-        x_label: format!("relative amplitude ε_{k}"),
-        y_label: "Δf (Hz)".into(),
-        curves: vec![
-            Curve {
-                width: 6,
-                label: "exact (discriminant)".into(),
-                color: RGBColor(158, 202, 225),
-                points: exact,
-            },
-            Curve {
+    let panels = [
+        Panel {
+            legend: SeriesLabelPosition::UpperLeft,
+            title: format!("(a) Frequency split against ε_{k} (n = {})", r.mode),
+            x_label: format!("relative amplitude ε_{k}"),
+            y_label: "Δf (Hz)".into(),
+            curves: vec![
+                Curve {
+                    width: 6,
+                    label: "exact (discriminant)".into(),
+                    color: RGBColor(158, 202, 225),
+                    points: exact,
+                },
+                Curve {
+                    width: 2,
+                    label: "first order c₂ ε f₀".into(),
+                    color: RED_,
+                    points: first,
+                },
+            ],
+        },
+        Panel {
+            legend: SeriesLabelPosition::UpperLeft,
+            title: "(b) Where they part: (exact - first order) / first order".into(),
+            x_label: format!("relative amplitude ε_{k}"),
+            y_label: "relative difference (%)".into(),
+            curves: vec![Curve {
                 width: 2,
-                label: "first order c₂ ε f₀".into(),
-                color: RED_,
-                points: first,
-            },
-        ],
-    }];
-    let svg = draw(&panels, 1, (640, 420)).map_err(ModelError::Structure)?;
+                label: "(Δf - Δf⁽¹⁾) / Δf⁽¹⁾".into(),
+                color: BLUE_,
+                points: rel,
+            }],
+        },
+    ];
+    let svg = draw(&panels, 2, (1100, 420)).map_err(ModelError::Structure)?;
     Ok(Figure {
         name: "fig8".into(),
-        caption: "Frequency split of the default resonator against the relative amplitude of the 4th density harmonic, exact and first order (paper Fig. 8).".into(),
+        caption: "Frequency split of the default resonator against the relative amplitude of the 4th density harmonic, exact and first order (paper Fig. 8), over the range of the §4 step 8 table (ε to 0.3), and their relative difference, which shows where they part.".into(),
         svg,
         csv: csv(&[&format!("eps_{k}"), "split_exact_hz", "split_first_order_hz"], &rows),
     })
