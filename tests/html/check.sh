@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Checks the offline HTML docs in headless Chromium: every page loads from file:// with no
 # network, every <math> element is typeset (non-empty box), no raw LaTeX is visible, the
-# figures are there. Screenshots go to target/html-check/ for a person to look at.
+# figures are there, nothing is wider than the page. Whole-page screenshots go to
+# target/html-check/ for a person to look at.
 # Installs Debian's chromium when it is missing (CI runs as root).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -38,8 +39,12 @@ case "$result" in
   *) exit 1 ;;
 esac
 
+# whole-page screenshots: the window is as tall as the page (heights reported by the harness)
 for page in index ideal-resonator mass-nonuniformity conventions; do
-  timeout 120 chromium "${flags[@]}" --window-size=1200,3000 \
+  h="$(printf '%s' "$result" | grep -o " $page=[0-9]*" | head -n 1 | cut -d= -f2)"
+  h="${h:-3000}"
+  [ "$h" -gt 60000 ] && h=60000
+  timeout 180 chromium "${flags[@]}" --hide-scrollbars --window-size=1200,"$h" \
     --screenshot="$out/$page.png" "file://$PWD/docs/html/$page.html" >/dev/null 2>&1
 done
-echo "screenshots in $out/"
+echo "whole-page screenshots in $out/"

@@ -104,7 +104,29 @@ fn step_html(s: &Step, index: usize) -> Result<String, String> {
 }
 
 fn derivation_html(d: &Derivation) -> Result<String, String> {
-    let mut out = format!("<h1>{}</h1>\n<p>{}</p>\n", esc(&d.title), esc(&d.summary));
+    let mut out = format!("<h1>{}</h1>\n", esc(&d.title));
+    let mut in_list = false;
+    for l in d.summary.lines() {
+        match l.strip_prefix("- ") {
+            Some(item) => {
+                if !in_list {
+                    out.push_str("<ul>\n");
+                    in_list = true;
+                }
+                out.push_str(&format!("<li>{}</li>\n", esc(item)));
+            }
+            None => {
+                if in_list {
+                    out.push_str("</ul>\n");
+                    in_list = false;
+                }
+                out.push_str(&format!("<p>{}</p>\n", esc(l)));
+            }
+        }
+    }
+    if in_list {
+        out.push_str("</ul>\n");
+    }
     for (i, s) in d.steps.iter().enumerate() {
         out.push_str(&step_html(s, i + 1)?);
     }
@@ -202,11 +224,26 @@ pub fn pages(inp: &Inputs) -> Result<Vec<(String, String)>, String> {
     let mut index = String::from(
         "<h1>hrg documentation</h1>\n<p>Generated from the derivation steps (the same values the snapshot tests lock). Every equation below is MathML produced by the generator: this page needs no network, script or font file.</p>\n<ul>\n",
     );
-    for (stem, title) in PAGES.iter().skip(1) {
-        index.push_str(&format!(
-            "<li><a href=\"{stem}.html\">{}</a></li>\n",
-            esc(title)
-        ));
+    for (k, (stem, title)) in PAGES.iter().enumerate().skip(1) {
+        index.push_str(&format!("<li><a href=\"{stem}.html\">{}</a>", esc(title)));
+        let d = match k {
+            1 => Some(inp.ideal),
+            2 => Some(inp.split),
+            _ => None,
+        };
+        if let Some(d) = d {
+            index.push_str("\n<ol>\n");
+            for s in &d.steps {
+                index.push_str(&format!(
+                    "<li><a href=\"{stem}.html#{}\">{}</a> <code>{}</code></li>\n",
+                    esc(&s.id),
+                    esc(&s.title),
+                    esc(&s.id)
+                ));
+            }
+            index.push_str("</ol>\n");
+        }
+        index.push_str("</li>\n");
     }
     index.push_str("</ul>\n");
     if let Some(f) = fig(inp.figures, "fig7") {

@@ -136,10 +136,13 @@ pub const CONVENTIONS: &str = r#"# Conventions, and what differs from the paper
 - `u = U(θ)(p cos nφ + q sin nφ)`, `v = V(θ)(p sin nφ − q cos nφ)`, `w = W(θ)(p cos nφ + q sin nφ)`.
   The minus sign on `q cos nφ` is what makes the `q`-mode inextensional too.
 - Rayleigh's functions `U = V = sin θ tan^n(θ/2)`, `W = −(n + cos θ) tan^n(θ/2)` (the regular branch,
-  `C₁ = 1`). With a stem (`θ₀ > 0`) the singular branch `sin θ cot^n(θ/2)` would be admissible; like
-  the paper, the model keeps only the regular one.
+  `C₁ = 1`), derived in step 4: `U ± V` decouple into `sin θ tan^n(θ/2)` and `sin θ cot^n(θ/2)`, and
+  the second is singular at a closed pole. With a stem (`θ₀ > 0`) the singular branch would be
+  admissible; like the paper, the model keeps only the regular one.
 - Modal coordinates are normalised so that the rim meridional amplitude is 1: `U(π/2) = 1`, so
-  `p, q` are in metres and the modal mass `m = π ρ h R² I_m` is in kilograms.
+  `p, q` are in metres and the modal mass `m = π ρ h R² I_m` is in kilograms. Most HRG papers use
+  the rim radial amplitude `W(π/2) = −n` instead: its modal mass and stiffness are `m / n²` and
+  `k / n²` (step 9 prints both; `ω₀` is the same).
 
 ## Energies
 - Bending energy density `D/2 [κ₁² + κ₂² + 2ν κ₁ κ₂ + 2(1 − ν) χ²]` with the **tensor** twist
@@ -175,6 +178,31 @@ thing; the context (and the step) tells which:
   ring's second moment of area, and `I_m, I_g, I_c, I_k, J, J_c` the θ-integrals.
 - Cartesian unit vectors are `x, y, z` in the text output and `i, j, k` in the LaTeX; `j` is also
   the imaginary unit of `Z = p + j q`, and `k` the modal stiffness.
+
+## Assumptions, and where they bite
+- **Mass on the mid-surface only.** The kinetic energy is that of the mid-surface with the mass
+  `ρ h` per area (no rotary inertia of the wall, no variation of the velocity through the
+  thickness): steps 6 (§3.5) and 4.1. The bending energy keeps `z/R` neglected (Love).
+- **Inextensional mode.** The mid-surface is not stretched, so the membrane energy drops and the
+  mode is Rayleigh's (step 4).
+- **Rigid case.** The case (with the stem) is rigid and only turns at `Ω`: it adds no degrees of
+  freedom and takes up every force and moment the vibrating shell exerts on it. That is why the
+  density harmonics `1 .. 2n − 1` drop out: orthogonality leaves only `k = 0` and `k = 2n` in the
+  mass matrix (§4 step 1), and the imbalance that the low harmonics produce (forces and moments on
+  the support, which couple the mode to translations and tilts on a flexible mount) is absorbed by
+  the rigid case; `k = n` only adds forcing under rotation.
+- **The pole angle is a cut.** With `θ₀ > 0` the meridian integrals run over `[θ₀, π/2]`; no
+  boundary condition is imposed at `θ₀` and the regular branch is kept, so `K(θ₀)` and `f₀(θ₀)`
+  reflect shortened integrals, not a clamped stem (the solid-FE model of the next stage has the
+  stem).
+- **Spin softening only.** The rotating case frame gives the Coriolis term and the centrifugal
+  softening `- c Ω²` (step 8: `ω² = ω₀² + (υ² - c) Ω²`, which the paper shortens to
+  `ω = √(ω₀² + υ² Ω²)`); the centrifugal prestress of the shell, which would stiffen it, is not
+  modelled (`|Ω| ≤ ω₀/10`, in practice `Ω ≪ ω₀`).
+- **Equations: computed or stated.** Every displayed equation is a value of the exact algebra, or is
+  marked `[stated: source]` (e.g. the superposition of the two roots of `Z`); the checks of each step
+  print as pass/fail with their tolerance. Equations are numbered `(S.k)` (step, equation); the
+  paper's numbers are quoted only where its text names them.
 
 ## References
 - Y. Huo, S. Ren, G. Yi, C. Wang, Motion equations of hemispherical resonator and analysis of
