@@ -57,11 +57,25 @@ fn main_job() {
         black_box(derivation(&d3, Format::Text));
         black_box(derivation(&d4, Format::Text));
     });
-    measure("main job in-process (§3 + §4, text)", 1, 10, || {
-        let d3 = hrg_derivations::section3::ideal(&r).unwrap();
-        let d4 = hrg_derivations::section4::imperfect(&r, &imp).unwrap();
-        black_box(derivation(&d3, Format::Text) + &derivation(&d4, Format::Text));
-    });
+    measure(
+        "main job in-process (§3 + §4, text), main_job",
+        1,
+        10,
+        || {
+            let (d3, d4) = hrg_derivations::main_job::main_job(&r, &imp).unwrap();
+            black_box(derivation(&d3, Format::Text) + &derivation(&d4.unwrap(), Format::Text));
+        },
+    );
+    measure(
+        "main job in-process, sequential (section3::ideal + section4::imperfect)",
+        1,
+        10,
+        || {
+            let d3 = hrg_derivations::section3::ideal(&r).unwrap();
+            let d4 = hrg_derivations::section4::imperfect(&r, &imp).unwrap();
+            black_box(derivation(&d3, Format::Text) + &derivation(&d4, Format::Text));
+        },
+    );
     let exe = env!("CARGO_BIN_EXE_hrg");
     for args in [
         vec!["derive"],

@@ -441,10 +441,9 @@ fn derive(
 ) -> Result<String, CliError> {
     let r = args.resolve()?;
     let imp = imp.resolve(&r)?;
-    let d = hrg_derivations::section3::ideal(&r)?;
+    let (d, d4) = hrg_derivations::main_job::main_job(&r, &imp)?;
     let mut out = render::derivation(&d, format_of(format));
-    if !imp.is_empty() {
-        let d4 = hrg_derivations::section4::imperfect(&r, &imp)?;
+    if let Some(d4) = d4 {
         out.push('\n');
         out.push_str(&render::derivation(&d4, format_of(format)));
     }

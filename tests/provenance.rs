@@ -111,3 +111,17 @@ fn no_terminal_line_exceeds_100_columns() {
         }
     }
 }
+
+#[test]
+fn the_main_job_is_the_two_derivations() {
+    let r = Resonator::default();
+    let imp = hrg_docs::site::example_imperfections();
+    let (d3, d4) = hrg_derivations::main_job::main_job(&r, &imp).unwrap();
+    assert_eq!(d3, hrg_derivations::section3::ideal(&r).unwrap());
+    assert_eq!(
+        d4.unwrap(),
+        hrg_derivations::section4::imperfect(&r, &imp).unwrap()
+    );
+    let (_, none) = hrg_derivations::main_job::main_job(&r, &Imperfections::default()).unwrap();
+    assert!(none.is_none());
+}

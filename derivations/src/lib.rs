@@ -12,6 +12,7 @@
 //! frequency split caused by slight mass non-uniformity*, Chinese Journal of Aeronautics, 2020.
 
 pub mod factor;
+pub mod main_job;
 pub mod render;
 pub mod section3;
 pub mod section4;
