@@ -442,10 +442,24 @@ fn derive(
     let r = args.resolve()?;
     let imp = imp.resolve(&r)?;
     let (d, d4) = hrg_derivations::main_job::main_job(&r, &imp)?;
-    let mut out = render::derivation(&d, format_of(format));
-    if let Some(d4) = d4 {
+    // the two sections render in parallel (rendering is about a third of the time)
+    let (mut out, text4) = std::thread::scope(|scope| {
+        let t4 = d4.as_ref().map(|d4| {
+            (
+                d4,
+                scope.spawn(|| render::derivation(d4, format_of(format))),
+            )
+        });
+        let t3 = render::derivation(&d, format_of(format));
+        let t4 = t4.map(|(d4, h)| {
+            h.join()
+                .unwrap_or_else(|_| render::derivation(d4, format_of(format)))
+        });
+        (t3, t4)
+    });
+    if let Some(t4) = text4 {
         out.push('\n');
-        out.push_str(&render::derivation(&d4, format_of(format)));
+        out.push_str(&t4);
     }
     Ok(out)
 }

@@ -81,8 +81,14 @@ fn step_html(s: &Step, index: usize) -> Result<String, String> {
         out.push_str("</tr>\n");
         for r in &t.rows {
             out.push_str("<tr>");
-            for x in r {
-                out.push_str(&format!("<td>{}</td>", esc(&num(*x))));
+            for (j, x) in r.iter().enumerate() {
+                // input columns as given (as in the text and Markdown tables)
+                let v = if j < t.input_columns {
+                    hrg_derivations::render::grid(*x)
+                } else {
+                    num(*x)
+                };
+                out.push_str(&format!("<td>{}</td>", esc(&v)));
             }
             out.push_str("</tr>\n");
         }
