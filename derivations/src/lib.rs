@@ -14,6 +14,7 @@
 pub mod balancing;
 pub mod factor;
 pub mod gyro;
+pub mod main_job;
 pub mod render;
 pub mod section3;
 pub mod section4;
