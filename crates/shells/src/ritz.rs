@@ -409,8 +409,8 @@ impl RitzSolution {
 }
 
 /// The lowest eigenvector of `K x = λ M x` (`K = L Lᵀ` given) by inverse iteration,
-/// `x ← K⁻¹ M x`, until the Rayleigh quotient `xᵀ K x / xᵀ M x` is stationary to `1e-15`
-/// (relative, over two iterations); the start vector `K⁻¹ M 1` has a component along every
+/// `x ← K⁻¹ M x`, until the unit vector changes by less than [`INVERSE_ITERATION_TOLERANCE`]
+/// or stagnates at its round-off floor below [`STAGNATION_LEVEL`]; the start vector `K⁻¹ M 1` has a component along every
 /// mode in practice, and the result is checked against nalgebra's dense `SymmetricEigen` in
 /// the tests.
 pub fn lowest_mode(
@@ -421,7 +421,9 @@ pub fn lowest_mode(
     let dim = k.nrows();
     let mut x = DVector::from_element(dim, 1.0);
     let _ = k;
-    for it in 0..MAX_INVERSE_ITERATIONS {
+    let mut previous = f64::INFINITY;
+    let mut stalled = 0;
+    for _ in 0..MAX_INVERSE_ITERATIONS {
         let rhs = m * &x;
         let mut y = chol.solve(&rhs);
         let nrm = y.norm();
@@ -435,16 +437,27 @@ pub fn lowest_mode(
         let change = (&y - &x).norm();
         x = y;
         if change <= INVERSE_ITERATION_TOLERANCE {
-            if std::env::var("HRG_DEBUG").is_ok() {
-                eprintln!("iterations {it}");
-            }
             return Ok(x);
         }
+        // Round-off floor: the change no longer decreases although it is small.
+        if change < STAGNATION_LEVEL && change > 0.5 * previous {
+            stalled += 1;
+            if stalled >= 3 {
+                return Ok(x);
+            }
+        } else {
+            stalled = 0;
+        }
+        previous = change;
     }
     Err(ModelError::Structure(
         "inverse iteration for the lowest Ritz mode did not converge".into(),
     ))
 }
+
+/// Below this change of the unit vector, an iteration that no longer halves the change has
+/// reached the round-off floor of the (ill-conditioned, large) Ritz problem and is accepted.
+pub const STAGNATION_LEVEL: f64 = 1e-7;
 
 /// The change of the unit eigenvector between two inverse iterations that is accepted.
 pub const INVERSE_ITERATION_TOLERANCE: f64 = 1e-11;
