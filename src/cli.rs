@@ -470,7 +470,7 @@ fn derive(
     if let Some(m) = model.filter(|m| *m != ModelArg::Inextensional) {
         if !imp.is_empty() {
             return Err(input_error(
-                "hrg derive --model kirchhoff-love|shear-deformable|all shows the shell-model steps of the ideal resonator; remove the imperfection options".into(),
+                "invalid --model with imperfections: hrg derive --model kirchhoff-love|shear-deformable|all shows the ideal resonator's shell-model steps (remove --mass-harmonic, --point-mass, --rate)".into(),
             ));
         }
         let mut out = String::new();

@@ -1,3 +1,4 @@
+//! Prints the rates of the thin-shell limits (`cargo run --release -p hrg-shells --example limits`).
 use hrg_model::Resonator;
 use hrg_shells::{Model, ShellModel, models};
 fn main() {
