@@ -8,10 +8,11 @@ use hrg_model::{Coefficients, IdealDerivation, ImperfectDerivation, ModelError, 
 use serde::Serialize;
 use std::f64::consts::PI;
 
-/// The default basis size (functions per profile) of a model: the frequency changes by less
-/// than `1e-9` (relative) from `size - 4` to `size` for the default resonator and for
-/// `10 <= R/h <= 60`, `n = 2, 3`, closed pole and clamped cuts (the convergence test and the
-/// model-error table check it; the result reports its own estimate).
+/// The default basis size (functions per profile) of a model, measured: for the default
+/// resonator `|f(N) - f(N-4)|/f` is 5e-14 (Kirchhoff-Love, N = 20) and 7e-12
+/// (shear-deformable, N = 24); thinner shells need more (Kirchhoff-Love at R/h = 60 and the
+/// shear-deformable model beyond R/h = 20 or so), which [`ShellModel::result`] adds until the
+/// estimate is below [`CONVERGENCE_TARGET`].
 pub fn default_basis_size(model: Model) -> usize {
     match model {
         Model::Inextensional => 1,

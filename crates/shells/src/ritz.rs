@@ -33,11 +33,6 @@ pub const QUADRATURE_TOLERANCE: f64 = 1e-11;
 /// The largest quadrature rule tried.
 pub const MAX_NODES: usize = 1024;
 
-/// The default number of basis functions per profile (chosen from the convergence study in
-/// `crates/shells/tests/convergence.rs` and the benchmark: the frequency changes by less than
-/// `1e-9` (relative) from this size to `size + 4` for `5 <= R/h <= 100`, `n <= 4`).
-pub const DEFAULT_BASIS_SIZE: usize = 18;
-
 /// The value of each parameter symbol for a resonator: `R, h, E, ν, ρ₀, ρ, C, D, S, π`.
 pub fn parameter(r: &Resonator, s: &Symbol) -> Option<f64> {
     let nu = r.poisson_ratio;
