@@ -426,15 +426,16 @@ fn plan_step(b: &Balancer) -> Result<Step, ModelError> {
         }
     }
     s.table(
-        &format!("plans for the example (ε_{k2} = 10⁻³ at 10°; 0 after trimming: below 1e-12 relative, round-off)"),
+        &format!("plans for the example (ε_{k2} = 10⁻³ at 10°; Δf before trimming; stem force: the largest \
+             before and after; 0 after trimming: below 1e-12 relative, round-off)"),
         &[
             "case",
             "sites",
-            "sites used",
+            "used",
             "removed (kg)",
-            "Δf before (Hz)",
-            "Δf after / before",
-            "largest stem force before (kg)",
+            "Δf (Hz)",
+            "Δf after/before",
+            "stem force (kg)",
             "after (kg)",
         ],
         3,

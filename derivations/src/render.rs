@@ -490,7 +490,8 @@ pub fn fold(text: &str) -> String {
     let mut out = Vec::new();
     for line in text.split('\n') {
         let mut rest: String = line.to_string();
-        let indent = line.chars().take_while(|c| *c == ' ').count() + 4;
+        let leading = line.chars().take_while(|c| *c == ' ').count();
+        let indent = leading + 4;
         let pad = " ".repeat(indent);
         let mut first = true;
         loop {
@@ -499,7 +500,8 @@ pub fn fold(text: &str) -> String {
                 out.push(rest);
                 break;
             }
-            let start = if first { 0 } else { indent };
+            // never cut inside the leading indentation (that would leave an empty line)
+            let start = if first { leading } else { indent };
             let mut depth = 0i32;
             let (mut best_op, mut best_div, mut best_space) = (None, None, None);
             for i in start..WIDTH.min(chars.len()) {
