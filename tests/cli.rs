@@ -1,19 +1,7 @@
 //! The command line: JSON keys and values, bad input (exit status 2, one line naming the
 //! option and its range, nothing on standard output).
 
-use std::process::Command;
-
-fn hrg(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_hrg"))
-        .args(args)
-        .output()
-        .expect("run hrg");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
-}
+use crate::process::hrg;
 
 #[test]
 fn frequency_json_has_the_documented_keys() {

@@ -6,19 +6,8 @@ use hrg_fem::Stem;
 use hrg_fem::analysis::{material, shape};
 use hrg_fem::solution::solve;
 use hrg_model::Resonator;
-use std::process::Command;
 
-fn hrg(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_hrg"))
-        .args(args)
-        .output()
-        .expect("run hrg");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
-}
+use crate::process::hrg;
 
 fn json(args: &[&str]) -> serde_json::Value {
     let (code, out, err) = hrg(args);

@@ -14,19 +14,7 @@ fn gyro_steps_snapshots() {
     });
 }
 
-use std::process::Command;
-
-fn hrg(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_hrg"))
-        .args(args)
-        .output()
-        .expect("run hrg");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
-}
+use crate::process::hrg;
 
 #[test]
 fn gyro_json_has_the_documented_keys_and_agrees_with_the_averaged_equations() {

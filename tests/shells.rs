@@ -5,19 +5,8 @@
 use hrg_derivations::render::step_text;
 use hrg_model::Resonator;
 use hrg_shells::Model;
-use std::process::Command;
 
-fn hrg(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_hrg"))
-        .args(args)
-        .output()
-        .expect("run hrg");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
-}
+use crate::process::hrg;
 
 fn snapshot_model(model: Model, tag: &str) {
     let r = Resonator::default();

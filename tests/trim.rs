@@ -450,17 +450,7 @@ fn balancing_steps_snapshots() {
     }
 }
 
-fn hrg(args: &[&str]) -> (i32, String, String) {
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_hrg"))
-        .args(args)
-        .output()
-        .expect("run hrg");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8(out.stdout).unwrap(),
-        String::from_utf8(out.stderr).unwrap(),
-    )
-}
+use crate::process::hrg;
 
 #[test]
 fn trim_invalid_plans_exit_2_with_one_line() {
