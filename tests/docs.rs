@@ -45,6 +45,7 @@ fn generation_is_deterministic_and_complete() {
         "ideal-resonator.md",
         "mass-nonuniformity.md",
         "gyroscope.md",
+        "model-error.md",
         "conventions.md",
         "figures/gyro_drift.svg",
         "figures/gyro_drift.csv",
@@ -55,6 +56,7 @@ fn generation_is_deterministic_and_complete() {
         "figures/precession.svg",
         "figures/precession.csv",
         "html/index.html",
+        "html/model-error.html",
     ] {
         assert!(paths.contains(&p), "{p} missing");
     }

@@ -22,7 +22,7 @@ nav{font-family:sans-serif;font-size:.9rem;margin-bottom:1.5rem}nav a{margin-rig
 h1{font-size:1.6rem}h2{font-size:1.2rem;margin-top:2.2rem;border-bottom:1px solid #ccc}\
 .source{font-style:italic;color:#444}.eq{overflow-x:auto;max-width:100%;margin:.4rem 0;display:flex;align-items:baseline;gap:1rem}.eqno{font-family:sans-serif;font-size:.85rem;color:#555;flex:none;min-width:3.5rem}.eq math{flex:1 1 auto;min-width:0;overflow-x:auto}.note{font-size:.85rem;font-style:italic;color:#555;flex:none;max-width:18rem}math[display=block]{margin:.3rem 0}\
 table{border-collapse:collapse;margin:.8rem 0;font-size:.92rem}td,th{border:1px solid #bbb;padding:.2rem .5rem;text-align:left}\
-mtable.matrix{border-left:1.5px solid #222;border-right:1.5px solid #222;padding:0 .3em;background-image:linear-gradient(#222,#222),linear-gradient(#222,#222),linear-gradient(#222,#222),linear-gradient(#222,#222);background-size:.3em 1.5px;background-repeat:no-repeat;background-position:top left,bottom left,top right,bottom right}figure{margin:1.5rem 0}figure svg{max-width:100%;height:auto}figcaption{font-style:italic}code{font-family:monospace}";
+mtable.matrix{border-left:1.5px solid #222;border-right:1.5px solid #222;padding:0 .3em;background-image:linear-gradient(#222,#222),linear-gradient(#222,#222),linear-gradient(#222,#222),linear-gradient(#222,#222);background-size:.3em 1.5px;background-repeat:no-repeat;background-position:top left,bottom left,top right,bottom right}figure{margin:1.5rem 0}figure svg{max-width:100%;height:auto}figcaption{font-style:italic}code{font-family:monospace}.wide{overflow-x:auto;max-width:100%}";
 
 fn page(title: &str, body: &str) -> String {
     let nav: String = PAGES
@@ -156,7 +156,7 @@ fn fig<'a>(figs: &'a [Figure], name: &str) -> Option<&'a Figure> {
 }
 
 /// Inline Markdown of the conventions prose: `code`, **bold**.
-fn inline(s: &str) -> String {
+pub(crate) fn inline(s: &str) -> String {
     let mut out = String::new();
     let mut code = false;
     let mut bold = false;
@@ -269,14 +269,20 @@ pub fn pages(inp: &Inputs) -> Result<Vec<(String, String)>, String> {
     if let Some(f) = fig(inp.figures, "gyro_drift") {
         gyro.push_str(&figure_html(f));
     }
+    let model_error = format!(
+        "<h1>{}</h1>\n{}",
+        esc(PAGES[4].1),
+        crate::model_error::html(crate::model_error::blocks()?)
+    );
     Ok(vec![
         ("index.html".into(), page(PAGES[0].1, &index)),
         ("ideal-resonator.html".into(), page(PAGES[1].1, &ideal)),
         ("mass-nonuniformity.html".into(), page(PAGES[2].1, &split)),
         ("gyroscope.html".into(), page(PAGES[3].1, &gyro)),
+        ("model-error.html".into(), page(PAGES[4].1, &model_error)),
         (
             "conventions.html".into(),
-            page(PAGES[4].1, &conventions_html()),
+            page(PAGES[5].1, &conventions_html()),
         ),
     ])
 }

@@ -12,5 +12,6 @@
 pub mod figures;
 pub mod html;
 pub mod mathml;
+pub mod model_error;
 pub mod pages;
 pub mod site;

@@ -8,7 +8,7 @@ use hrg_derivations::render::{self, Format};
 pub const COMMAND: &str = "cargo run --release -- docs";
 
 /// The page names, in order: (file stem, title).
-pub const PAGES: [(&str, &str); 5] = [
+pub const PAGES: [(&str, &str); 6] = [
     ("index", "hrg documentation"),
     (
         "ideal-resonator",
@@ -21,6 +21,10 @@ pub const PAGES: [(&str, &str); 5] = [
     (
         "gyroscope",
         "The gyroscope: imperfections, Lynch's model, averaging, simulation",
+    ),
+    (
+        "model-error",
+        "How far the paper's model is from the real resonator: shell models and 3-D elasticity",
     ),
     (
         "conventions",
@@ -99,7 +103,11 @@ pub fn index(inp: &Inputs) -> String {
             f.name, f.name, f.name, f.caption
         ));
     }
-    s.push_str(&format!("\nSee also [{}](conventions.md).\n", PAGES[4].1));
+    s.push_str(&format!(
+        "\n## {}\n\nThe paper's Table 2 with 3-D elasticity and the shell models, and the fillet sweeps of its Fig. 7(g)-(h): [model-error.md](model-error.md).\n",
+        PAGES[4].1
+    ));
+    s.push_str(&format!("\nSee also [{}](conventions.md).\n", PAGES[5].1));
     s
 }
 
@@ -135,6 +143,14 @@ pub fn gyro(inp: &Inputs) -> String {
     if let Some(f) = fig(inp.figures, "gyro_drift") {
         s.push_str(&figure_md(f));
     }
+    s
+}
+
+/// `model-error.md`.
+pub fn model_error(blocks: &[crate::model_error::Block]) -> String {
+    let mut s = banner();
+    s.push_str(&format!("# {}\n\n", PAGES[4].1));
+    s.push_str(&crate::model_error::markdown(blocks));
     s
 }
 

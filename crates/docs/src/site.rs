@@ -67,6 +67,10 @@ pub fn generate() -> Result<Vec<File>, String> {
             bytes: pages::gyro(&inp).into_bytes(),
         },
         File {
+            path: "model-error.md".into(),
+            bytes: pages::model_error(crate::model_error::blocks()?).into_bytes(),
+        },
+        File {
             path: "conventions.md".into(),
             bytes: pages::conventions().into_bytes(),
         },
