@@ -159,5 +159,23 @@ pub fn text(r: &Resonator, results: &[ModelResult]) -> String {
         ));
     }
     s.push_str("  (basis: Ritz functions per profile, 1 for Rayleigh's function; Δf/f₀ relative to the inextensional model)\n");
+    let ritz: Vec<String> = results
+        .iter()
+        .filter(|res| res.basis_size > 1)
+        .map(|res| {
+            let e = if res.basis_convergence < 1e-9 {
+                "< 1e-9".to_string()
+            } else {
+                hrg_derivations::render::float(res.basis_convergence, 2)
+            };
+            format!("{} {e}", res.model.cli_name())
+        })
+        .collect();
+    if !ritz.is_empty() {
+        s.push_str(&format!(
+            "  (error estimate of the Ritz frequencies, |f(N) - f(N-4)|/f: {})\n",
+            ritz.join(", ")
+        ));
+    }
     s
 }
