@@ -397,11 +397,12 @@ fn product(fs: &[Expr], style: Style) -> String {
         .iter()
         .map(|f| {
             let mut terms = arender::terms_with(f, style, &Options::default());
-            // a factor such as 1 - ν reads with its constant first
+            // a factor such as 1 + ν reads with its positive constant first (terms_with puts
+            // the constant last unless it is the only positive term, which then leads: 1 - ν)
             let has_constant = f
                 .terms()
                 .any(|(m, h, c)| m.is_one() && h.is_one() && c.as_constant().is_some());
-            if has_constant && terms.len() > 1 {
+            if has_constant && terms.len() > 1 && terms.last().is_some_and(|(neg, _)| !neg) {
                 terms.rotate_right(1);
             }
             let s = arender::join_terms(&terms);

@@ -57,8 +57,8 @@ pub fn bound(x: f64) -> String {
 fn integral_numbers(step: &mut Step, i: &NamedIntegral) {
     let in_f64 = i.exact.symbols().iter().any(|s| {
         *s == hrg_algebra::Symbol::theta0()
-            || *s == hrg_algebra::Symbol::ln_tan_half_theta0()
-            || *s == hrg_algebra::Symbol::ln_cos_half_theta0()
+            || *s == hrg_algebra::Symbol::ln_one_plus_cos_theta0()
+            || *s == hrg_algebra::Symbol::ln_one_minus_cos_theta0()
     }) || !i.exact.terms().all(|(_, _, c)| c.as_constant().is_some());
     step.number(
         &i.name.text,
@@ -86,6 +86,22 @@ fn integral_numbers(step: &mut Step, i: &NamedIntegral) {
         i.relative_discrepancy() < tol,
         &format!("relative difference < {}", crate::render::float(tol, 1)),
     );
+    if in_f64 {
+        // the form in cos θ₀ at θ₀ = 0 against the closed-pole integral, both exact
+        let closed = hrg_algebra::integrate_theta(&i.integrand, hrg_algebra::PoleAngle::CLOSED);
+        if let Ok(closed) = closed {
+            let limit = hrg_algebra::at_closed_pole(&i.exact);
+            step.check(
+                &format!(
+                    "{} at θ₀ = 0 (cos θ₀ = 1, ln(1 + cos θ₀) = ln 2) is {}, the closed-pole integral",
+                    i.name.text,
+                    hrg_algebra::render::expr(&closed, hrg_algebra::Style::Text)
+                ),
+                limit.as_ref() == Some(&closed),
+                "exact",
+            );
+        }
+    }
 }
 
 fn integral_equations(step: &mut Step, i: &NamedIntegral) {

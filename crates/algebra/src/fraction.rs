@@ -2,14 +2,14 @@
 //!
 //! Used for closed forms such as `K = (48 ln 2 - 32)/(60 ln 2 - 37)`: both sides are scaled by
 //! one rational so that every constant coefficient is an integer with no common factor and
-//! the first term of the denominator is positive. Equality is tested by cross-multiplication.
+//! the denominator is positive. Equality is tested by cross-multiplication.
 
 use crate::expr::Expr;
 use crate::rational::Q;
 use crate::render::{self, Style};
 use num_bigint::BigInt;
 use num_integer::Integer;
-use num_traits::{One, Signed, Zero};
+use num_traits::{One, Zero};
 
 /// `num / den`.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -20,53 +20,91 @@ pub struct Fraction {
     pub den: Expr,
 }
 
-fn constant_coeffs(e: &Expr) -> Option<Vec<Q>> {
-    e.terms().map(|(_, _, c)| c.as_constant()).collect()
+/// The rational content of a coefficient: the constant itself, the rational factor `r` of the
+/// cosine form of a function of `θ₀`, or else the content of its numerator in `t`.
+fn coefficient_content(c: &crate::theta::ThetaFn) -> Q {
+    if let Some(x) = c.as_constant() {
+        return x;
+    }
+    if let Some(cf) = crate::cosine::CosForm::of(c) {
+        return cf.coef;
+    }
+    let mut lcm = BigInt::one();
+    for x in c.numerator().coeffs() {
+        lcm = lcm.lcm(x.denom());
+    }
+    let mut gcd = BigInt::zero();
+    for x in c.numerator().coeffs() {
+        gcd = gcd.gcd(&(x * Q::from_integer(lcm.clone())).to_integer());
+    }
+    if gcd.is_zero() {
+        Q::one()
+    } else {
+        Q::new(gcd, lcm)
+    }
+}
+
+/// The sign of `den` as a number, when it is a constant of the θ-integrals: at the closed pole
+/// for `ln 2`, `π`; for functions of `θ₀` near the closed pole (`θ₀ = 0.01`).
+fn value_sign(den: &Expr) -> Option<bool> {
+    use crate::integrate::{PoleAngle, value};
+    use crate::symbol::Symbol;
+    let syms = den.symbols();
+    let closed_only = syms
+        .iter()
+        .all(|s| *s == Symbol::ln2() || *s == Symbol::pi())
+        && den
+            .terms()
+            .all(|(_, h, c)| h.is_one() && c.as_constant().is_some());
+    let lower = if closed_only {
+        PoleAngle::CLOSED
+    } else {
+        PoleAngle::new(0.01).ok()?
+    };
+    if !den.terms().all(|(_, h, _)| h.is_one())
+        || !syms.iter().all(|s| lower.constant_value(s).is_some())
+    {
+        return None;
+    }
+    let v = value(den, lower).ok()?;
+    (v.is_finite() && v != 0.0).then_some(v < 0.0)
 }
 
 impl Fraction {
-    /// `num / den` in normal form (scaled so that the coefficients are coprime integers).
+    /// `num / den` in normal form: scaled by one rational so that the rational contents of the
+    /// coefficients are coprime integers, with the sign that makes the denominator positive as
+    /// a number (a quotient of constants: `(67 - 96 ln 2) / (86 - 120 ln 2)`, never a negative
+    /// over a negative), or else its first rendered term positive.
     pub fn new(num: Expr, den: Expr) -> Fraction {
-        let (Some(a), Some(b)) = (constant_coeffs(&num), constant_coeffs(&den)) else {
-            // Coefficients that depend on θ₀: only make the first rendered term of the
-            // denominator positive.
-            let first = den
-                .terms()
-                .find(|(m, h, c)| !(m.is_one() && h.is_one() && c.as_constant().is_some()))
-                .or_else(|| den.terms().next());
-            let negative = first.is_some_and(|(_, _, c)| {
-                crate::trig::render(c, Style::Text, &crate::trig::Angle::THETA0).negative
-            });
-            return if negative {
-                Fraction {
-                    num: -&num,
-                    den: -&den,
-                }
-            } else {
-                Fraction { num, den }
-            };
-        };
+        let contents: Vec<Q> = num
+            .terms()
+            .chain(den.terms())
+            .map(|(_, _, c)| coefficient_content(c))
+            .collect();
         let mut lcm = BigInt::one();
-        for c in a.iter().chain(b.iter()) {
+        for c in &contents {
             lcm = lcm.lcm(c.denom());
         }
         let mut gcd = BigInt::zero();
-        for c in a.iter().chain(b.iter()) {
-            let v = (c * Q::from_integer(lcm.clone())).to_integer();
-            gcd = gcd.gcd(&v);
+        for c in &contents {
+            gcd = gcd.gcd(&(c * Q::from_integer(lcm.clone())).to_integer());
         }
-        if gcd.is_zero() {
-            return Fraction { num, den };
-        }
-        let mut s = Q::new(lcm, gcd);
-        // The sign makes the first rendered term of the denominator positive (a constant term
-        // renders last).
-        let lead = den
-            .terms()
-            .find(|(m, _, _)| !m.is_one())
-            .or_else(|| den.terms().next())
-            .and_then(|(_, _, c)| c.as_constant());
-        if lead.is_some_and(|x| x.is_negative()) {
+        let mut s = if gcd.is_zero() {
+            Q::one()
+        } else {
+            Q::new(lcm, gcd)
+        };
+        let negative = value_sign(&den).unwrap_or_else(|| {
+            let first = render::terms_with(
+                &den,
+                Style::Text,
+                &render::Options {
+                    angle: crate::trig::Angle::THETA0,
+                },
+            );
+            first.first().is_some_and(|(neg, _)| *neg)
+        });
+        if negative {
             s = -s;
         }
         Fraction {

@@ -10,7 +10,9 @@
 //!
 //! On `[θ0, π/2]`, i.e. `t ∈ [tan(θ0/2), 1]`: for `θ0 = 0` the value lies in `Q + Q ln 2 + Q π`
 //! (and the integral diverges when `α ≠ 0` or `F` has a pole at `t = 0`); for `θ0 > 0` it is an
-//! exact expression in `θ0`, using `ln(1+t0^2) = -2 ln cos(θ0/2)` and `arctan t0 = θ0/2`.
+//! exact expression in `c = cos θ0`, using `ln(1+t0^2) = ln 2 - ln(1 + c)`,
+//! `ln t0 = [ln(1 - c) - ln(1 + c)]/2` and `arctan t0 = θ0/2` (the `ln 2` cancels; `F(t0)` is a
+//! rational function of `c` when it is even in `t`, as for every integral of the derivation).
 //!
 //! Reference: any calculus text (partial fractions, Hermite reduction); physics brief §3.
 
@@ -172,19 +174,19 @@ impl PoleAngle {
     }
 
     /// Numerical values of the constants that exact integrals contain (`π`, `ln 2`, `θ₀`,
-    /// `ln tan(θ₀/2)`, `ln cos(θ₀/2)`); `None` for any other symbol.
+    /// `ln(1 + cos θ₀)`, `ln(1 - cos θ₀)`); `None` for any other symbol.
     pub fn constant_value(self, s: &Symbol) -> Option<f64> {
-        let t0 = (self.0 / 2.0).tan();
         if *s == Symbol::pi() {
             Some(PI)
         } else if *s == Symbol::ln2() {
             Some(std::f64::consts::LN_2)
         } else if *s == Symbol::theta0() {
             Some(self.0)
-        } else if *s == Symbol::ln_tan_half_theta0() {
-            Some(t0.ln())
-        } else if *s == Symbol::ln_cos_half_theta0() {
-            Some((self.0 / 2.0).cos().ln())
+        } else if *s == Symbol::ln_one_plus_cos_theta0() {
+            Some(self.0.cos().ln_1p())
+        } else if *s == Symbol::ln_one_minus_cos_theta0() {
+            // 1 - cos θ₀ = 2 sin²(θ₀/2), without cancellation for a small θ₀
+            Some((2.0 * (self.0 / 2.0).sin().powi(2)).ln())
         } else {
             None
         }
@@ -193,8 +195,9 @@ impl PoleAngle {
 
 /// `∫_{θ0}^{π/2} f(θ) dθ` exactly.
 ///
-/// For a closed pole the result is `r0 + r1 ln 2 + r2 π` with rational `r_i`; otherwise it is an
-/// expression in `θ₀` whose theta-coefficients are functions of `θ₀` (rendered with `θ₀`).
+/// For a closed pole the result is `r0 + r1 ln 2 + r2 π` with rational `r_i`; otherwise it is
+/// `R(θ₀) + a ln(1 + cos θ₀) + b ln(1 - cos θ₀) + g (π/4 - θ₀/2)` with a theta-function `R` of
+/// `θ₀` (a rational function of `cos θ₀` for the integrals of the derivation, rendered so).
 pub fn integrate_theta(f: &ThetaFn, lower: PoleAngle) -> Result<Expr, AlgebraError> {
     let anti = antiderivative(f);
     let ln2 = Expr::sym(Symbol::ln2());
@@ -204,7 +207,7 @@ pub fn integrate_theta(f: &ThetaFn, lower: PoleAngle) -> Result<Expr, AlgebraErr
         .rational
         .eval_t_exact(&one)
         .expect("the ring has no pole at t = 1");
-    let upper = &(&Expr::rational(f_upper) + &ln2.scale(&anti.ln_one_plus_t2))
+    let upper = &(&Expr::rational(f_upper.clone()) + &ln2.scale(&anti.ln_one_plus_t2))
         + &pi.scale(&(&anti.arctan_t * q(1, 4)));
     if lower.is_closed() {
         if !anti.ln_t.is_zero() {
@@ -226,11 +229,49 @@ pub fn integrate_theta(f: &ThetaFn, lower: PoleAngle) -> Result<Expr, AlgebraErr
         let f0 = anti.rational.numerator().coeff(0);
         return Ok(&upper - &Expr::rational(f0));
     }
-    let lower_expr = &(&(&Expr::theta(anti.rational.clone())
-        + &Expr::sym(Symbol::ln_tan_half_theta0()).scale(&anti.ln_t))
-        + &Expr::sym(Symbol::ln_cos_half_theta0()).scale(&(&anti.ln_one_plus_t2 * qi(-2))))
-        + &Expr::sym(Symbol::theta0()).scale(&(&anti.arctan_t * q(1, 2)));
-    Ok(&upper - &lower_expr)
+    // With c = cos θ₀: ln t₀ = [ln(1 - c) - ln(1 + c)]/2 and ln(1 + t₀²) = ln 2 - ln(1 + c),
+    // so the ln 2 of the upper limit cancels and the value is
+    // F(1) - F(t₀) + (β + α/2) ln(1 + c) - (α/2) ln(1 - c) + γ (π/4 - θ₀/2).
+    let half_alpha = &anti.ln_t * q(1, 2);
+    let value = &(&(&(&Expr::rational(f_upper) - &Expr::theta(anti.rational.clone()))
+        + &Expr::sym(Symbol::ln_one_plus_cos_theta0())
+            .scale(&(&anti.ln_one_plus_t2 + &half_alpha)))
+        - &Expr::sym(Symbol::ln_one_minus_cos_theta0()).scale(&half_alpha))
+        + &(&pi.scale(&(&anti.arctan_t * q(1, 4)))
+            - &Expr::sym(Symbol::theta0()).scale(&(&anti.arctan_t * q(1, 2))));
+    Ok(value)
+}
+
+/// The value at the closed pole of an exact result for `θ₀ > 0` (as returned by
+/// [`integrate_theta`], or any expression built from such results), computed exactly: with
+/// `c = cos θ₀ = 1` (`t₀ = 0`), `ln(1 + cos θ₀) = ln 2`, `θ₀ = 0`, each coefficient evaluated at
+/// `t = 0`. `None` when the limit diverges (a term `ln(1 - cos θ₀)` or a pole at `t = 0`).
+pub fn at_closed_pole(e: &Expr) -> Option<Expr> {
+    use crate::expr::Monomial;
+    let mut out = Expr::zero();
+    for (m, h, c) in e.terms() {
+        let c0 = c.eval_t_exact(&Q::zero())?;
+        let mut pairs = Vec::new();
+        let mut vanishes = false;
+        for (s, k) in m.factors() {
+            if *s == Symbol::ln_one_plus_cos_theta0() {
+                pairs.push((Symbol::ln2(), k));
+            } else if *s == Symbol::ln_one_minus_cos_theta0() {
+                return None;
+            } else if *s == Symbol::theta0() {
+                if k < 0 {
+                    return None;
+                }
+                vanishes = true;
+            } else {
+                pairs.push((s.clone(), k));
+            }
+        }
+        if !vanishes {
+            out = &out + &Expr::term(ThetaFn::constant(c0), h, Monomial::from_pairs(pairs));
+        }
+    }
+    Some(out)
 }
 
 /// `ln 2` and `π` to 50 significant digits, as exact rationals.
@@ -340,6 +381,29 @@ mod tests {
             (naive - reference).abs() > 1e3 * f64::EPSILON * reference,
             "the naive sum is not worse"
         );
+    }
+
+    #[test]
+    fn closed_forms_in_cos_theta0_reduce_to_the_closed_pole() {
+        // ∫ tan⁴(θ/2)/sin³θ over [θ₀, π/2] = 7/24 at θ₀ = 0; I_m of n = 2 = 20 ln 2 - 37/3
+        let s = ThetaFn::sin();
+        let c = ThetaFn::cos();
+        let poly = &(&ThetaFn::constant(qi(6)) + &c.scale(&qi(4))) - &c.pow(2);
+        let i_m = &(&s * &poly) * &ThetaFn::tan_half_pow(4);
+        let ik = &ThetaFn::tan_half_pow(4) * &ThetaFn::csc().pow(3);
+        for f in [i_m, ik] {
+            let closed = integrate_theta(&f, PoleAngle::CLOSED).unwrap();
+            let th0 = PoleAngle::new(0.4).unwrap();
+            let open = integrate_theta(&f, th0).unwrap();
+            // no ln 2 and no ln(1 - cos θ₀) in the form of θ₀
+            let syms = open.symbols();
+            assert!(!syms.contains(&Symbol::ln2()));
+            assert!(!syms.contains(&Symbol::ln_one_minus_cos_theta0()));
+            assert_eq!(at_closed_pole(&open).unwrap(), closed);
+        }
+        // a divergent limit: ∫ csc² = cot θ₀
+        let open = integrate_theta(&ThetaFn::csc().pow(2), PoleAngle::new(0.4).unwrap()).unwrap();
+        assert!(at_closed_pole(&open).is_none());
     }
 
     #[test]

@@ -12,6 +12,7 @@
 //! - [`expr::Expr`]: canonical sums of `c(θ) · H(φ) · monomial`, with `∂/∂θ`, `∂/∂φ`,
 //!   `d/dt` (chain rule), `∂/∂s`, substitution and exact `φ`-integration;
 //! - [`integrate`]: exact `θ`-integration over `[θ0, π/2]`;
+//! - [`cosine`]: the values of definite integrals as rational functions of `cos θ₀`;
 //! - [`render`] and [`trig`]: deterministic plain-text and LaTeX rendering.
 //!
 //! Requirements. Every coefficient is an exact rational; canonical forms make `==` an exact
@@ -19,6 +20,7 @@
 //!
 //! Reference. The ring and its half-angle substitution: physics brief §3 (`shared/physics.md`).
 
+pub mod cosine;
 pub mod error;
 pub mod expr;
 pub mod fourier;
@@ -35,7 +37,7 @@ pub use error::AlgebraError;
 pub use expr::{Expr, Monomial};
 pub use fourier::Harmonic;
 pub use fraction::Fraction;
-pub use integrate::{PoleAngle, antiderivative, integrate_theta};
+pub use integrate::{PoleAngle, antiderivative, at_closed_pole, integrate_theta};
 pub use rational::{Q, q, qi};
 pub use render::Style;
 pub use symbol::{DensityPart, Name, Symbol, Var};

@@ -90,9 +90,10 @@ fn factors(parts: &[(String, i32)], style: Style) -> String {
         .map(|(i, (b, e))| {
             // `ln 2 π` would read as a logarithm of a product: a logarithm followed by another
             // factor (or raised to a power) is parenthesised in both styles
+            // (`ln(1 + cos θ₀)` carries its own parentheses)
             let spaced = match style {
-                Style::Text => b.contains(' '),
-                Style::Latex => b.starts_with("\\ln"),
+                Style::Text => b.contains(' ') && !(b.starts_with("ln(") && b.ends_with(')')),
+                Style::Latex => b.starts_with("\\ln") && !b.starts_with("\\ln("),
             };
             let b = if spaced && (*e != 1 || i + 1 < n) {
                 format!("({b})")
@@ -235,7 +236,8 @@ pub fn term(
     (r.negative, body)
 }
 
-/// The signed terms of `e`, each as `(negative, magnitude)`; a constant term comes last.
+/// The signed terms of `e`, each as `(negative, magnitude)`; a constant term comes last, and
+/// the sum opens with a positive term where there is one (`ω₀² - c Ω²`, `64/3 - 32 ln 2`).
 pub fn terms_with(e: &Expr, style: Style, opts: &Options) -> Vec<(bool, String)> {
     let mut out = Vec::new();
     let mut constant = None;
@@ -248,7 +250,18 @@ pub fn terms_with(e: &Expr, style: Style, opts: &Options) -> Vec<(bool, String)>
         }
     }
     out.extend(constant);
+    positive_first(&mut out);
     out
+}
+
+/// Moves the first positive term to the front when the sum opens with a negative one.
+pub fn positive_first(terms: &mut Vec<(bool, String)>) {
+    if terms.first().is_some_and(|(neg, _)| *neg)
+        && let Some(i) = terms.iter().position(|(neg, _)| !neg)
+    {
+        let t = terms.remove(i);
+        terms.insert(0, t);
+    }
 }
 
 /// Joins signed terms: `a + b - c`; `0` when empty.

@@ -173,14 +173,16 @@ impl Symbol {
         Symbol::constant("θ₀", "\\theta_0")
     }
 
-    /// `ln tan(θ₀/2)`.
-    pub fn ln_tan_half_theta0() -> Self {
-        Symbol::constant("ln tan(θ₀/2)", "\\ln\\tan\\frac{\\theta_0}{2}")
+    /// `ln(1 + cos θ₀)`: the logarithm the definite θ-integrals contain for a pole angle
+    /// `θ₀ > 0` (`ln 2 + 2 ln cos(θ₀/2)`; `ln 2` at the closed pole).
+    pub fn ln_one_plus_cos_theta0() -> Self {
+        Symbol::constant("ln(1 + cos θ₀)", "\\ln(1 + \\cos\\theta_0)")
     }
 
-    /// `ln cos(θ₀/2)`.
-    pub fn ln_cos_half_theta0() -> Self {
-        Symbol::constant("ln cos(θ₀/2)", "\\ln\\cos\\frac{\\theta_0}{2}")
+    /// `ln(1 - cos θ₀)` (from `ln tan(θ₀/2) = [ln(1 - cos θ₀) - ln(1 + cos θ₀)]/2`; it diverges
+    /// at the closed pole).
+    pub fn ln_one_minus_cos_theta0() -> Self {
+        Symbol::constant("ln(1 - cos θ₀)", "\\ln(1 - \\cos\\theta_0)")
     }
 
     /// A generalised coordinate.

@@ -12,6 +12,7 @@
 //! `t^2/(1+t^2) = (1 - cos θ)/2` and `t/(1+t^2) = sin θ / 2`. So Rayleigh's functions print as
 //! `sin θ tan²(θ/2)` and `-(2 + cos θ) tan²(θ/2)`.
 
+use crate::cosine::CosForm;
 use crate::poly::Poly;
 use crate::rational::{Q, q, qi};
 use crate::render::{Style, superscript};
@@ -205,6 +206,11 @@ pub fn render(f: &ThetaFn, style: Style, var: &Angle) -> Rendered {
             bare_sum: None,
         };
     }
+    if *var == Angle::THETA0
+        && let Some(cf) = CosForm::of(f)
+    {
+        return render_cos(&cf, style, var);
+    }
     let tf = TrigForm::of(f).expect("non-zero");
     // The content P(c) + sin Q(c), its monomials in reading order.
     let mut monos: Vec<(Q, u32, bool)> = Vec::new(); // (coef, power of cos, has sin)
@@ -271,6 +277,79 @@ pub fn render(f: &ThetaFn, style: Style, var: &Angle) -> Rendered {
         body,
         den,
         lead: lead.abs(),
+        rational,
+        trig,
+        bare_sum,
+    }
+}
+
+/// A function of `θ₀` in its cosine form `r c^k P(c) / ((1 + c)^j (1 - c)^l)`, `c = cos θ₀`
+/// ([`CosForm`]): `P` in descending powers, the rational factor and the power of `c` pulled out.
+fn render_cos(cf: &CosForm, style: Style, var: &Angle) -> Rendered {
+    let mut content = String::new();
+    for (k, a) in cf.poly.coeffs().iter().enumerate().rev() {
+        if a.is_zero() {
+            continue;
+        }
+        if !content.is_empty() {
+            content.push_str(if a.is_negative() { " - " } else { " + " });
+        }
+        content.push_str(&join_coef(
+            &a.abs(),
+            &trig_mono(k as u32, false, style, var),
+            style,
+        ));
+    }
+    let many = cf.poly_terms() > 1;
+    let mut factors: Vec<String> = Vec::new();
+    if cf.c_pow > 0 {
+        factors.push(trig_mono(cf.c_pow, false, style, var));
+    }
+    if many {
+        factors.push(match style {
+            Style::Text => format!("({content})"),
+            Style::Latex => format!("\\left({content}\\right)"),
+        });
+    }
+    let lead = cf.coef.abs();
+    let rational = if lead.is_one() {
+        String::new()
+    } else {
+        style.rational(&lead)
+    };
+    let trig = factors.join(style.product_sep());
+    let body = match (rational.is_empty(), trig.is_empty()) {
+        (true, true) => "1".to_string(),
+        (true, false) => trig.clone(),
+        (false, true) => rational.clone(),
+        (false, false) => format!("{rational}{}{trig}", style.product_sep()),
+    };
+    let v = var.get(style);
+    let one_pm = |sign: &str, j: u32| -> Option<String> {
+        if j == 0 {
+            return None;
+        }
+        let base = match style {
+            Style::Text => format!("(1 {sign} cos {v})"),
+            Style::Latex => format!("(1 {sign} \\cos {v})"),
+        };
+        Some(match (style, j) {
+            (_, 1) => base,
+            (Style::Text, _) => format!("{base}{}", superscript(j as i64)),
+            (Style::Latex, _) => format!("{base}^{{{j}}}"),
+        })
+    };
+    let dens: Vec<String> = [one_pm("-", cf.one_minus), one_pm("+", cf.one_plus)]
+        .into_iter()
+        .flatten()
+        .collect();
+    let den = (!dens.is_empty()).then(|| dens.join(style.product_sep()));
+    let bare_sum = (many && cf.c_pow == 0 && dens.is_empty() && lead.is_one()).then_some(content);
+    Rendered {
+        negative: cf.coef.is_negative(),
+        body,
+        den,
+        lead,
         rational,
         trig,
         bare_sum,
