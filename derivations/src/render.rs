@@ -104,10 +104,58 @@ fn expr_terms(
     }
 }
 
-/// `(c, e / c)` for the monomial `c` of constants and parameters common to every term of `e`
-/// (their smallest positive powers), when `e` has more than one term and `c ≠ 1`.
-pub fn common_factor(e: &Expr) -> Option<(Expr, Expr)> {
-    use hrg_algebra::{Monomial, Symbol};
+/// A factor common to every term of a sum: a positive rational, a monomial of constants and
+/// parameters, and possibly `1 - ν`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CommonFactor {
+    /// The rational content (positive).
+    pub scale: hrg_algebra::Q,
+    /// The constants and parameters (smallest positive powers).
+    pub monomial: hrg_algebra::Monomial,
+    /// `Some(ν)` when `1 - ν` divides the rest.
+    pub one_minus: Option<hrg_algebra::Symbol>,
+}
+
+impl CommonFactor {
+    /// The factor as an expression.
+    pub fn expr(&self) -> Expr {
+        let base = Expr::monomial(self.monomial.clone()).scale(&self.scale);
+        match &self.one_minus {
+            Some(s) => &base * &(&Expr::int(1) - &Expr::sym(s.clone())),
+            None => base,
+        }
+    }
+
+    /// `D/2`, `π R² h ρ₀`, `Ē (1 - ν)`, `1/4 C`.
+    pub fn render(&self, style: Style) -> String {
+        let m = arender::monomial(&self.monomial, style);
+        let single = self.monomial.factors().count() == 1;
+        let one = hrg_algebra::qi(1);
+        let (num, den) = (self.scale.numer(), self.scale.denom());
+        let mut out = if self.scale == one {
+            m
+        } else if *num == *one.numer() && single {
+            match style {
+                Style::Text => format!("{m}/{den}"),
+                Style::Latex => format!("\\frac{{{m}}}{{{den}}}"),
+            }
+        } else {
+            format!("{}{}{m}", style.rational(&self.scale), style.product_sep())
+        };
+        if let Some(s) = &self.one_minus {
+            out.push_str(style.product_sep());
+            out.push_str(&format!("(1 - {})", style.symbol(s)));
+        }
+        out
+    }
+}
+
+/// `(c, e / c)` for the factor `c` common to every term of `e`: the monomial of constants and
+/// parameters (their smallest positive powers), with the rational content of the coefficients
+/// when they are constants and `1 - ν` when it divides the rest, when `e` has more than one
+/// term and there is such a monomial. The product is checked to give `e` back exactly.
+pub fn common_factor(e: &Expr) -> Option<(CommonFactor, Expr)> {
+    use hrg_algebra::{Monomial, Q, Symbol};
     if e.len() < 2 {
         return None;
     }
@@ -137,7 +185,30 @@ pub fn common_factor(e: &Expr) -> Option<(Expr, Expr)> {
     }
     let m = Monomial::from_pairs(common.iter().cloned());
     let inv = Monomial::from_pairs(common.into_iter().map(|(s, k)| (s, -k)));
-    Some((Expr::monomial(m), e.times_monomial(&inv)))
+    let mut rest = e.times_monomial(&inv);
+    // the rational content, when every coefficient is a constant
+    let consts: Option<Vec<Q>> = rest.terms().map(|(_, _, c)| c.as_constant()).collect();
+    let one = hrg_algebra::qi(1);
+    let mut scale = one.clone();
+    if let Some(cs) = consts {
+        scale = hrg_algebra::fraction::rational_content(&cs);
+        rest = rest.scale(&(&one / &scale));
+    }
+    let nu = Symbol::param("ν");
+    let mut one_minus = None;
+    if let Some(f) = crate::factor::factorise(&rest, &[crate::factor::Factor::OneMinus(nu.clone())])
+        && f.len() == 2
+        && !f[0].is_empty()
+    {
+        rest = f[0].clone();
+        one_minus = Some(nu);
+    }
+    let c = CommonFactor {
+        scale,
+        monomial: m,
+        one_minus,
+    };
+    (&c.expr() * &rest == *e).then_some((c, rest))
 }
 
 /// `c [rest]` with the rest collected on the grouping's symbols (one line).
@@ -150,7 +221,7 @@ fn factored(e: &Expr, grouping: &Grouping, style: Style, integrated: bool) -> St
     let body = |x: &Expr| arender::collected(x, |s| inner.selects(s), style, &o);
     match common_factor(e) {
         Some((c, rest)) => {
-            let c = arender::expr(&c, style);
+            let c = c.render(style);
             match style {
                 Style::Text => format!("{c} [{}]", body(&rest)),
                 Style::Latex => format!("{c}\\left[{}\\right]", body(&rest)),
@@ -233,7 +304,7 @@ fn rhs_text(rhs: &Rhs, lead: &str) -> String {
         } => match common_factor(expr) {
             Some((common, rest)) => {
                 let g = Grouping::Symbols(inner.clone());
-                let c = arender::expr(&common, Style::Text);
+                let c = common.render(Style::Text);
                 let body = wrap(
                     &format!("{lead}{c} ["),
                     &expr_terms(&rest, &g, Style::Text, *integrated),

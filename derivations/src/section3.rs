@@ -114,6 +114,53 @@ fn integral_equations(step: &mut Step, i: &NamedIntegral) {
     step.eq_integrated(&i.name.text, &i.name.latex, i.exact.clone());
 }
 
+/// Grouped by `p, q` and their time derivatives only, so that the rate sits in the
+/// coefficients: `(k - m_c Ω²) p`.
+fn coordinates_only() -> Grouping {
+    Grouping::Symbols(
+        ["p", "q"]
+            .iter()
+            .flat_map(|c| {
+                (0..3).map(move |dt| Symbol::Coord {
+                    name: c.to_string(),
+                    dt,
+                })
+            })
+            .collect(),
+    )
+}
+
+/// The common factor out (`π R² h ρ [...]`), the rest grouped by the coordinates and the rate.
+fn factored_on_coordinates() -> Grouping {
+    let mut v = Vec::new();
+    for name in ["p", "q"] {
+        let mut x = Symbol::coord(name);
+        for _ in 0..3 {
+            let next = x.derivative(hrg_algebra::Var::Time);
+            v.push(x);
+            match next {
+                Some(n) => x = n,
+                None => break,
+            }
+        }
+    }
+    let omega = Symbol::rate();
+    v.push(omega.clone());
+    v.extend(omega.derivative(hrg_algebra::Var::Time));
+    Grouping::Factored(v)
+}
+
+/// The common factor out (`1/2 h ρ [...]`), the rest grouped by the displacement fields.
+fn factored_on_fields() -> Grouping {
+    let mut v = Vec::new();
+    for name in ["u", "v", "w"] {
+        let x = Symbol::field(name);
+        v.extend(x.derivative(hrg_algebra::Var::Time));
+        v.push(x);
+    }
+    Grouping::Factored(v)
+}
+
 /// Builds the steps of §3 for a validated resonator.
 pub fn ideal(r: &Resonator) -> Result<Derivation, ModelError> {
     r.validate()?;
@@ -245,46 +292,58 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         "3.3-deformation-energy",
         "Strains through the thickness and the deformation energy",
         "paper §3.3 (its Eqs. (14)-(16)); Novozhilov §6; Soedel §2.8",
-        "Kirchhoff-Love: normals stay normal and unstretched, so the strains at distance z from the mid-surface are linear in z (z/R neglected). The plane-stress law with Ē = E/(1-ν²) and shear modulus Ē(1-ν)/2 gives the stresses; the energy density is integrated over z ∈ [-h/2, h/2] exactly (odd powers of z vanish). The result splits into a membrane part, with C = Ē h, and a bending-torsion part, with D = Ē h³/12; cross terms cancel. Π = ∫∫ (membrane + bending) A B dθ dφ. The vibration amplitude is small and the mid-surface is taken as inextensional (ε_α = ε_β = γ_αβ = 0), so the membrane integral drops and Π ≈ ∫∫ (bending part) A B dθ dφ.",
+        "Kirchhoff-Love: normals stay normal and unstretched, so the strains at distance z from the mid-surface are linear in z (z/R neglected). The plane-stress law with Ē = E/(1-ν²) and shear modulus Ē(1-ν)/2 gives the stresses; the energy density W(z) = (σ_α ε_α(z) + σ_β ε_β(z) + τ_αβ γ(z))/2 (#wz) is integrated over z ∈ [-h/2, h/2] exactly (odd powers of z vanish). The result splits into a membrane part, with C = Ē h, and a bending-torsion part, with D = Ē h³/12; cross terms cancel. Π = ∫∫ (membrane + bending) A B dθ dφ. The vibration amplitude is small and the mid-surface is taken as inextensional (ε_α = ε_β = γ_αβ = 0), so the membrane integral drops and Π ≈ ∫∫ (bending part) A B dθ dφ.",
     );
-    s.equation(
+    let z = || Grouping::Factored(vec![Symbol::param("z")]);
+    let strains = || {
+        Grouping::Factored(
+            ["ε_α", "ε_β", "γ_αβ", "κ₁", "κ₂", "χ"]
+                .iter()
+                .map(|n| Symbol::param(n))
+                .collect(),
+        )
+    };
+    s.eq_grouped(
         "ε_α(z)",
         "\\varepsilon_\\alpha(z)",
         de.strains_at_z[0].clone(),
+        Grouping::Plain,
     )
-    .equation(
+    .eq_grouped(
         "ε_β(z)",
         "\\varepsilon_\\beta(z)",
         de.strains_at_z[1].clone(),
+        Grouping::Plain,
     )
     .equation("γ(z)", "\\gamma(z)", de.strains_at_z[2].clone())
-    .equation("σ_α", "\\sigma_\\alpha", de.stresses[0].clone())
-    .equation("σ_β", "\\sigma_\\beta", de.stresses[1].clone())
-    .equation("τ_αβ", "\\tau_{\\alpha\\beta}", de.stresses[2].clone())
-    .equation(
-        "W(z) = (σ_α ε_α(z) + σ_β ε_β(z) + τ_αβ γ(z))/2",
-        "W(z)",
-        de.density_at_z.clone(),
-    )
-    .equation(
+    .eq_grouped("σ_α", "\\sigma_\\alpha", de.stresses[0].clone(), z())
+    .eq_grouped("σ_β", "\\sigma_\\beta", de.stresses[1].clone(), z())
+    .eq_grouped("τ_αβ", "\\tau_{\\alpha\\beta}", de.stresses[2].clone(), z())
+    .eq_grouped("W(z)", "W(z)", de.density_at_z.clone(), z())
+    .tag("wz")
+    .eq_grouped(
         "∫ W(z) dz (membrane part)",
         "\\int W\\,dz\\ \\text{(membrane)}",
         de.membrane.clone(),
+        strains(),
     )
-    .equation(
+    .eq_grouped(
         "∫ W(z) dz (bending part)",
         "\\int W\\,dz\\ \\text{(bending)}",
         de.bending.clone(),
+        strains(),
     )
-    .equation(
+    .eq_grouped(
         "W_m, membrane density (C := Ē h)",
         "W_m\\ (C := \\bar{E} h)",
         de.membrane_in_c.clone(),
+        strains(),
     )
-    .equation(
+    .eq_grouped(
         "W_b, bending density (D := Ē h³/12)",
         "W_b\\ (D := \\bar{E} h^3/12)",
         de.bending_in_d.clone(),
+        strains(),
     );
     steps.push(s);
 
@@ -556,25 +615,25 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         "ρ h |V|²/2 (relative, Ω⁰)",
         "\\tfrac12\\rho h|\\mathbf{V}|^2\\ (\\Omega^0)",
         ke.general.density_parts[0].clone(),
-        Grouping::Fields,
+        factored_on_fields(),
     )
     .eq_grouped(
         "ρ h |V|²/2 (Coriolis and transport, Ω¹)",
         "\\tfrac12\\rho h|\\mathbf{V}|^2\\ (\\Omega^1)",
         ke.general.density_parts[1].clone(),
-        Grouping::Fields,
+        factored_on_fields(),
     )
     .eq_grouped(
         "ρ h |V|²/2 (centrifugal, Ω²)",
         "\\tfrac12\\rho h|\\mathbf{V}|^2\\ (\\Omega^2)",
         ke.general.density_parts[2].clone(),
-        Grouping::Fields,
+        factored_on_fields(),
     )
     .eq_grouped(
         "∫ ρ h |V|²/2 A B dφ",
         "\\int_0^{2\\pi}\\tfrac12\\rho h|\\mathbf{V}|^2 A B\\,d\\varphi",
         ke.phi_integrated.clone(),
-        Grouping::Coordinates,
+        factored_on_coordinates(),
     );
     for i in [
         &ke.mass_integral,
@@ -664,7 +723,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
             &format!("equation for {x}: 0"),
             &format!("0_{{({xl})}}"),
             t.equation.clone(),
-            Grouping::Coordinates,
+            coordinates_only(),
         );
     }
     for (t, e) in mo.terms.iter().zip(&mo.per_unit_mass) {
@@ -672,7 +731,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
             &format!("0 (per unit mass, {})", t.coord.text()),
             &format!("0_{{({})}}", t.coord.latex()),
             e.clone(),
-            Grouping::Coordinates,
+            coordinates_only(),
         );
     }
     s.eq_matrix("M", "M", mo.matrices[0].clone())

@@ -23,7 +23,6 @@ use crate::poly::Poly;
 use crate::rational::{Q, qi};
 use crate::theta::ThetaFn;
 use num_bigint::BigInt;
-use num_integer::Integer;
 use num_traits::{One, Signed, Zero};
 
 /// `r c^k P(c) / ((1 + c)^j (1 - c)^l)`, `c = cos θ₀`.
@@ -53,23 +52,6 @@ fn one_minus_c() -> Poly {
 fn divide(p: &Poly, d: &Poly) -> Option<Poly> {
     let (quo, rem) = p.div_rem(d)?;
     rem.is_zero().then_some(quo)
-}
-
-/// The positive rational `g` with `p / g` primitive with integer coefficients.
-fn content(p: &Poly) -> Q {
-    let mut lcm = BigInt::one();
-    for c in p.coeffs() {
-        lcm = lcm.lcm(c.denom());
-    }
-    let mut gcd = BigInt::zero();
-    for c in p.coeffs() {
-        gcd = gcd.gcd(&(c * Q::from_integer(lcm.clone())).to_integer());
-    }
-    if gcd.is_zero() {
-        Q::one()
-    } else {
-        Q::new(gcd, lcm)
-    }
 }
 
 impl CosForm {
@@ -131,7 +113,7 @@ impl CosForm {
         }
         let c_pow = p.t_valuation() as u32;
         let p = p.shift_down(c_pow as usize);
-        let mut g = content(&p);
+        let mut g = crate::fraction::rational_content(p.coeffs());
         if p.leading().is_negative() {
             g = -g;
         }

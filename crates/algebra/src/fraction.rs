@@ -20,6 +20,24 @@ pub struct Fraction {
     pub den: Expr,
 }
 
+/// The positive rational `g` such that every `x / g` is an integer and these integers have no
+/// common factor (the content); 1 when every `x` is zero.
+pub fn rational_content<'a>(xs: impl IntoIterator<Item = &'a Q> + Clone) -> Q {
+    let mut lcm = BigInt::one();
+    for c in xs.clone() {
+        lcm = lcm.lcm(c.denom());
+    }
+    let mut gcd = BigInt::zero();
+    for c in xs {
+        gcd = gcd.gcd(&(c * Q::from_integer(lcm.clone())).to_integer());
+    }
+    if gcd.is_zero() {
+        Q::one()
+    } else {
+        Q::new(gcd, lcm)
+    }
+}
+
 /// The rational content of a coefficient: the constant itself, the rational factor `r` of the
 /// cosine form of a function of `θ₀`, or else the content of its numerator in `t`.
 fn coefficient_content(c: &crate::theta::ThetaFn) -> Q {
@@ -29,19 +47,7 @@ fn coefficient_content(c: &crate::theta::ThetaFn) -> Q {
     if let Some(cf) = crate::cosine::CosForm::of(c) {
         return cf.coef;
     }
-    let mut lcm = BigInt::one();
-    for x in c.numerator().coeffs() {
-        lcm = lcm.lcm(x.denom());
-    }
-    let mut gcd = BigInt::zero();
-    for x in c.numerator().coeffs() {
-        gcd = gcd.gcd(&(x * Q::from_integer(lcm.clone())).to_integer());
-    }
-    if gcd.is_zero() {
-        Q::one()
-    } else {
-        Q::new(gcd, lcm)
-    }
+    rational_content(c.numerator().coeffs())
 }
 
 /// The sign of `den` as a number, when it is a constant of the θ-integrals: at the closed pole
@@ -81,19 +87,7 @@ impl Fraction {
             .chain(den.terms())
             .map(|(_, _, c)| coefficient_content(c))
             .collect();
-        let mut lcm = BigInt::one();
-        for c in &contents {
-            lcm = lcm.lcm(c.denom());
-        }
-        let mut gcd = BigInt::zero();
-        for c in &contents {
-            gcd = gcd.gcd(&(c * Q::from_integer(lcm.clone())).to_integer());
-        }
-        let mut s = if gcd.is_zero() {
-            Q::one()
-        } else {
-            Q::new(lcm, gcd)
-        };
+        let mut s = Q::one() / rational_content(&contents);
         let negative = value_sign(&den).unwrap_or_else(|| {
             let first = render::terms_with(
                 &den,

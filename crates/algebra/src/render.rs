@@ -322,7 +322,10 @@ pub fn collected(e: &Expr, pred: impl Fn(&Symbol) -> bool, style: Style, opts: &
             terms.extend(rest_terms);
             continue;
         }
-        if rest.len() == 1 {
+        if let Some((neg, body)) = one_minus_group(rest, &key_s, style, opts) {
+            // a two-term group A - A s: A (1 - s) key
+            terms.push((neg, body));
+        } else if rest.len() == 1 {
             // A single term: render it with its key as one term.
             let (m, h, c) = rest.terms().next().expect("one term");
             terms.push(term(&m.mul(key), h, c, style, opts));
@@ -351,6 +354,42 @@ pub fn collected(e: &Expr, pred: impl Fn(&Symbol) -> bool, style: Style, opts: &
         }
     }
     join_terms(&terms)
+}
+
+/// `A (1 - s) key` for a two-term group `A key - A s key` with a parameter `s` (`2 (1 - ν) χ²`).
+fn one_minus_group(
+    rest: &Expr,
+    key_s: &str,
+    style: Style,
+    opts: &Options,
+) -> Option<(bool, String)> {
+    if rest.len() != 2 || key_s.is_empty() {
+        return None;
+    }
+    let t: Vec<_> = rest.terms().collect();
+    for (a, b) in [(&t[0], &t[1]), (&t[1], &t[0])] {
+        if a.1 != b.1 || *a.2 != -b.2 {
+            continue;
+        }
+        let inv = Monomial::from_pairs(a.0.factors().map(|(s, e)| (s.clone(), -e)));
+        let quotient = b.0.mul(&inv);
+        let f: Vec<_> = quotient.factors().collect();
+        if let [(s @ Symbol::Param(_), 1)] = f.as_slice() {
+            let (neg, base) = term(a.0, a.1, a.2, style, opts);
+            if base.contains(" / ") || base.contains("\\frac") {
+                return None;
+            }
+            let sep = style.product_sep();
+            let factor = format!("(1 - {})", style.symbol(s));
+            let body = if base == "1" {
+                format!("{factor}{sep}{key_s}")
+            } else {
+                format!("{base}{sep}{factor}{sep}{key_s}")
+            };
+            return Some((neg, body));
+        }
+    }
+    None
 }
 
 #[cfg(test)]

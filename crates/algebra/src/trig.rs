@@ -120,8 +120,13 @@ impl TrigForm {
                     q: qq,
                     s: 0,
                 });
-                // Fewest terms, then the smallest |e|, then the larger e.
-                let rank = |t: &TrigForm| (term_count(&t.p, &t.q), t.e.abs(), -t.e);
+                // Fewest terms, then the lowest degree in cos θ (so that an integrand keeps
+                // one form across n: sin θ (4 + 4 cos θ + cos²θ) tan⁴(θ/2), not
+                // (4 - 3 cos²θ - cos³θ) tan³(θ/2)), then the smallest |e|, then the larger e.
+                let rank = |t: &TrigForm| {
+                    let degree = t.p.degree().unwrap_or(0).max(t.q.degree().unwrap_or(0));
+                    (term_count(&t.p, &t.q), degree, t.e.abs(), -t.e)
+                };
                 let better = match &best {
                     None => true,
                     Some(b) => rank(&cand) < rank(b),
