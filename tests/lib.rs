@@ -7,6 +7,7 @@ mod cli;
 mod docs;
 mod fem;
 mod gyro;
+mod presentation;
 mod process;
 mod provenance;
 mod readme;

@@ -152,7 +152,7 @@ impl CommonFactor {
 
 /// `(c, e / c)` for the factor `c` common to every term of `e`: the monomial of constants and
 /// parameters (their smallest positive powers), with the rational content of the coefficients
-/// when they are constants and `1 - ν` when it divides the rest, when `e` has more than one
+/// when they are rationals (no `ln 2`, `π` in the rest) and `1 - ν` when it divides the rest, when `e` has more than one
 /// term and there is such a monomial. The product is checked to give `e` back exactly.
 pub fn common_factor(e: &Expr) -> Option<(CommonFactor, Expr)> {
     use hrg_algebra::{Monomial, Q, Symbol};
@@ -186,8 +186,16 @@ pub fn common_factor(e: &Expr) -> Option<(CommonFactor, Expr)> {
     let m = Monomial::from_pairs(common.iter().cloned());
     let inv = Monomial::from_pairs(common.into_iter().map(|(s, k)| (s, -k)));
     let mut rest = e.times_monomial(&inv);
-    // the rational content, when every coefficient is a constant
-    let consts: Option<Vec<Q>> = rest.terms().map(|(_, _, c)| c.as_constant()).collect();
+    // the rational content, when every coefficient is a constant and no term holds a number
+    // such as ln 2 or π (M_pp = π R² h ρ₀ [(20 ln 2 - 37/3) ε₀ + ...] keeps I_m visible)
+    let numbers = rest
+        .terms()
+        .any(|(m, _, _)| m.factors().any(|(s, _)| matches!(s, Symbol::Const(_))));
+    let consts: Option<Vec<Q>> = if numbers {
+        None
+    } else {
+        rest.terms().map(|(_, _, c)| c.as_constant()).collect()
+    };
     let one = hrg_algebra::qi(1);
     let mut scale = one.clone();
     if let Some(cs) = consts {
@@ -575,11 +583,19 @@ pub fn fold(text: &str) -> String {
             // never cut inside the leading indentation (that would leave an empty line)
             let start = if first { leading } else { indent };
             let mut depth = 0i32;
+            // open parentheses, `true` for a function's argument (`ln(1 + cos θ₀)`)
+            let mut args: Vec<bool> = Vec::new();
             let (mut best_op, mut best_div, mut best_space) = (None, None, None);
             for i in start..WIDTH.min(chars.len()) {
                 match chars[i] {
-                    '(' | '[' | '{' => depth += 1,
-                    ')' | ']' | '}' => depth -= 1,
+                    '(' | '[' | '{' => {
+                        depth += 1;
+                        args.push(i > 0 && chars[i - 1].is_alphabetic());
+                    }
+                    ')' | ']' | '}' => {
+                        depth -= 1;
+                        args.pop();
+                    }
                     ' ' if i > start + 8 => {
                         best_space = Some(i);
                         let next = chars.get(i + 1).copied();
@@ -593,14 +609,19 @@ pub fn fold(text: &str) -> String {
                         if depth == 0 && i > 0 && matches!(chars[i - 1], ',' | ';') {
                             best_op = Some(i);
                         }
-                        if matches!(next, Some('/') | Some('+') | Some('-')) && after == Some(' ') {
-                            best_div = Some(i);
+                        // the outermost operator, never inside a function's argument
+                        if !args.iter().any(|a| *a)
+                            && matches!(next, Some('/') | Some('+') | Some('-'))
+                            && after == Some(' ')
+                            && best_div.is_none_or(|(d, _)| depth <= d)
+                        {
+                            best_div = Some((depth, i));
                         }
                     }
                     _ => {}
                 }
             }
-            let Some(cut) = best_op.or(best_div).or(best_space) else {
+            let Some(cut) = best_op.or(best_div.map(|(_, i)| i)).or(best_space) else {
                 out.push(rest);
                 break;
             };

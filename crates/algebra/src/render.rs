@@ -237,13 +237,16 @@ pub fn term(
 }
 
 /// The signed terms of `e`, each as `(negative, magnitude)`; a constant term comes last, and
-/// the sum opens with a positive term where there is one (`ω₀² - c Ω²`, `64/3 - 32 ln 2`).
+/// a short sum opens with a positive term where there is one (`ω₀² - c Ω²`, `64/3 - 32 ln 2`).
 pub fn terms_with(e: &Expr, style: Style, opts: &Options) -> Vec<(bool, String)> {
     let mut out = Vec::new();
     let mut constant = None;
     for (m, h, c) in e.terms() {
         let t = term(m, h, c, style, opts);
-        if m.is_one() && h.is_one() && c.as_constant().is_some() && e.len() > 1 {
+        // a function of θ₀ alone is the "constant" of an integrated result: 20 ln(1 + cos θ₀)
+        // - R(cos θ₀) reads as 20 ln 2 - 37/3 does at the closed pole
+        let constant_like = c.as_constant().is_some() || opts.angle == Angle::THETA0;
+        if m.is_one() && h.is_one() && constant_like && e.len() > 1 {
             constant = Some(t);
         } else {
             out.push(t);
@@ -254,9 +257,11 @@ pub fn terms_with(e: &Expr, style: Style, opts: &Options) -> Vec<(bool, String)>
     out
 }
 
-/// Moves the first positive term to the front when the sum opens with a negative one.
+/// Moves the first positive term to the front when a short sum (at most three terms) opens with
+/// a negative one; a longer sum keeps its canonical order, which groups like terms.
 pub fn positive_first(terms: &mut Vec<(bool, String)>) {
-    if terms.first().is_some_and(|(neg, _)| *neg)
+    if terms.len() <= 3
+        && terms.first().is_some_and(|(neg, _)| *neg)
         && let Some(i) = terms.iter().position(|(neg, _)| !neg)
     {
         let t = terms.remove(i);
@@ -353,6 +358,7 @@ pub fn collected(e: &Expr, pred: impl Fn(&Symbol) -> bool, style: Style, opts: &
             ));
         }
     }
+    positive_first(&mut terms);
     join_terms(&terms)
 }
 
