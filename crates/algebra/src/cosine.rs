@@ -64,7 +64,7 @@ impl CosForm {
         let a = f.t_denominator();
         let b = f.one_plus_t2_denominator();
         let num = f.numerator();
-        if a % 2 != 0
+        if !a.is_multiple_of(2)
             || num
                 .coeffs()
                 .iter()
