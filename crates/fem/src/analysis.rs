@@ -266,11 +266,22 @@ pub fn refine(
     Ok((meshes, ex, converged))
 }
 
-/// The whole analysis of a resonator with a stem (validated first).
+/// The whole analysis of a resonator with a stem (validated first). The inextensional model
+/// (an exact symbolic derivation, independent of the meshes) is derived on a second thread
+/// while the mesh sequence runs.
 pub fn analyse(r: &Resonator, stem: &Stem, tolerance: f64) -> Result<Analysis, ModelError> {
     validate(r, stem, tolerance)?;
-    let (meshes, ex, converged) =
-        refine(&shape(r, stem), &material(r), r.mode, tolerance).map_err(ModelError::Structure)?;
+    let (fe, inx) = std::thread::scope(|scope| {
+        let model = scope.spawn(|| inextensional(r, stem));
+        let fe = refine(&shape(r, stem), &material(r), r.mode, tolerance);
+        // a panic of the model thread is re-raised here
+        let inx = model
+            .join()
+            .unwrap_or_else(|e| std::panic::resume_unwind(e));
+        (fe, inx)
+    });
+    let (meshes, ex, converged) = fe.map_err(ModelError::Structure)?;
+    let inextensional = inx?;
     Ok(Analysis {
         natural_frequency_hz: ex[0],
         precession_factor: ex[1],
@@ -279,6 +290,6 @@ pub fn analyse(r: &Resonator, stem: &Stem, tolerance: f64) -> Result<Analysis, M
         meshes,
         converged,
         tolerance,
-        inextensional: inextensional(r, stem)?,
+        inextensional,
     })
 }

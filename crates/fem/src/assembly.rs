@@ -19,7 +19,7 @@
 //! the bandwidth of sparse symmetric matrices*, ACM 1969; George & Liu, *Computer solution of
 //! large sparse positive definite systems* (1981), §4.3 (RCM).
 
-use crate::element::{Material, gauss_points, matrices};
+use crate::element::{Material, ShapeTable, matrices_into};
 use crate::mesh::Mesh;
 use crate::skyline::Skyline;
 use std::collections::VecDeque;
@@ -168,12 +168,20 @@ pub fn assemble(mesh: &Mesh, n: u32, mat: &Material, q: usize) -> System {
     }
     let mut k = Skyline::zeros(first.clone());
     let mut m = Skyline::zeros(first);
-    let points = gauss_points(q);
+    let table = ShapeTable::new(q);
+    let mut ke = [0.0; 729];
+    let mut me = [0.0; 81];
+    let mut s: [Slot; 27] = [None; 27];
     for el in &mesh.elements {
-        let (ke, me) = matrices(&mesh.blocks[el.block], el, n, mat, &points);
-        let s = elem_slots(&el.nodes);
+        matrices_into(&mesh.blocks[el.block], el, n, mat, &table, &mut ke, &mut me);
+        for (a, &node) in el.nodes.iter().enumerate() {
+            for c in 0..3 {
+                s[3 * a + c] = dofs.slots[3 * node + c];
+            }
+        }
         for (i, si) in s.iter().enumerate() {
             let Some((gi, sgi)) = *si else { continue };
+            let (a, c) = (i / 3, i % 3);
             for (j, sj) in s.iter().enumerate() {
                 let Some((gj, sgj)) = *sj else { continue };
                 if gi > gj {
@@ -181,7 +189,10 @@ pub fn assemble(mesh: &Mesh, n: u32, mat: &Material, q: usize) -> System {
                 }
                 let sign = sgi * sgj;
                 k.add(gi, gj, sign * ke[i * 27 + j]);
-                m.add(gi, gj, sign * me[i * 27 + j]);
+                // consistent mass: the scalar mass on equal components
+                if j % 3 == c {
+                    m.add(gi, gj, sign * me[a * 9 + j / 3]);
+                }
             }
         }
     }

@@ -7,8 +7,10 @@
 //! beta_j q_{j+1} e_j^T`; the Ritz pairs `(theta_i, Q_j s_i)` of the tridiagonal `T_j` have the
 //! residual `||A y_i - theta_i y_i||_M = beta_j |e_j^T s_i|`, which bounds
 //! `|theta_i - theta_true|` (Kahan-Parlett). Iteration stops when this bound is below
-//! `1e-12 theta_1` (the largest) for the wanted count, checked every third step: the lowest
-//! eigenvalue to about `1e-12` relative, the `i`-th to `1e-12 theta_1 / (theta_i^2 lambda_i)`. `K - sigma M` is factorised once
+//! `1e-12 theta_1` (the largest) for the wanted count, checked at every step: the lowest
+//! eigenvalue to about `1e-12` relative, the `i`-th to `1e-12 theta_1 / (theta_i^2 lambda_i)`.
+//! Modes whose vectors are not needed may stop earlier, on the gap bound
+//! ([`lowest_factored`]). `K - sigma M` is factorised once
 //! ([`crate::skyline::Skyline::factor`]); every step costs one solve.
 //!
 //! Requirements. `sigma < 0`, so `K - sigma M` is positive definite even for a free body
@@ -18,7 +20,7 @@
 //! (1980); Parlett, *The symmetric eigenvalue problem* (1998), ch. 13; Grimes, Lewis & Simon,
 //! SIAM J. Matrix Anal. Appl. 15 (1994).
 
-use crate::skyline::{Skyline, dot};
+use crate::skyline::{Csr, Factor, Skyline, dot};
 use nalgebra::{DMatrix, SymmetricEigen};
 
 /// Eigenpairs, lowest first; `vectors[i]` is `M`-normalised.
@@ -32,14 +34,36 @@ pub struct Eigenpairs {
     pub steps: usize,
 }
 
-/// The `count` lowest eigenpairs of `K x = lambda M x` with the shift `sigma < 0`.
+/// The `count` lowest eigenpairs of `K x = lambda M x` with the shift `sigma < 0`, all
+/// `count` vectors to the residual criterion of the module doc.
 pub fn lowest(k: &Skyline, m: &Skyline, count: usize, sigma: f64) -> Result<Eigenpairs, String> {
-    let n = k.n;
-    let count = count.min(n);
     let factor = k
         .shifted(m, sigma)
         .factor()
         .map_err(|j| format!("K - sigma M is not positive definite (pivot {j})"))?;
+    lowest_factored(&factor, &Csr::from_skyline(m), count, count, sigma)
+}
+
+/// The relative accuracy asked of the Ritz values (module doc).
+pub const TOLERANCE: f64 = 1e-12;
+
+/// The `count` lowest eigenpairs with `K - sigma M` already factorised: the first `vectors`
+/// pairs to the residual criterion `beta_j |e_j^T s_i| <= 1e-12 theta_1` (their vectors are
+/// accurate to about that), the others as eigenvalues only, to Parlett's gap bound
+/// `|theta_i - theta_true| <= (beta_j |e_j^T s_i|)^2 / gap_i <= 1e-12 theta_i`, where `gap_i`
+/// is the distance from `theta_i` to the nearest other Ritz value (their vectors are returned
+/// but accurate only to about `sqrt(1e-12)`). Reference: Parlett (1998), §11.7 (the gap
+/// theorem).
+pub fn lowest_factored(
+    factor: &Factor,
+    m: &Csr,
+    count: usize,
+    vectors: usize,
+    sigma: f64,
+) -> Result<Eigenpairs, String> {
+    let n = m.n;
+    let count = count.min(n);
+    let vectors = vectors.min(count);
     let max_steps = n.min((4 * count + 40).max(60));
     // start vector: a fixed, smooth but generic vector, made M-unit
     let mut q: Vec<f64> = (0..n)
@@ -73,8 +97,7 @@ pub fn lowest(k: &Skyline, m: &Skyline, count: usize, sigma: f64) -> Result<Eige
         m.mul(&w, &mut mw);
         let b = dot(&w, &mw).max(0.0).sqrt();
         let j = alpha.len();
-        let check = j >= count && (j.is_multiple_of(3) || j == max_steps || b < 1e-300);
-        if check || step + 1 == max_steps {
+        if j >= count || step + 1 == max_steps {
             let mut t = DMatrix::zeros(j, j);
             for i in 0..j {
                 t[(i, i)] = alpha[i];
@@ -87,9 +110,19 @@ pub fn lowest(k: &Skyline, m: &Skyline, count: usize, sigma: f64) -> Result<Eige
             let mut idx: Vec<usize> = (0..j).collect();
             idx.sort_by(|&x, &y| eig.eigenvalues[y].total_cmp(&eig.eigenvalues[x]));
             let th_max = eig.eigenvalues[idx[0]].abs();
-            let converged = idx[..count]
-                .iter()
-                .all(|&i| b * eig.eigenvectors[(j - 1, i)].abs() <= 1e-12 * th_max);
+            let converged = idx[..count].iter().enumerate().all(|(rank, &i)| {
+                let res = b * eig.eigenvectors[(j - 1, i)].abs();
+                if rank < vectors {
+                    return res <= TOLERANCE * th_max;
+                }
+                let th = eig.eigenvalues[i];
+                let gap = idx
+                    .iter()
+                    .filter(|&&k| k != i)
+                    .map(|&k| (eig.eigenvalues[k] - th).abs())
+                    .fold(f64::INFINITY, f64::min);
+                res * res <= TOLERANCE * th.abs() * gap
+            });
             if converged || step + 1 == max_steps || b < 1e-300 {
                 result = Some((eig, idx));
                 break;

@@ -125,8 +125,160 @@ pub fn gauss_points(q: usize) -> Vec<(f64, f64, f64)> {
     v
 }
 
+/// The shape functions of the 9-node element at the points of a `q x q` Gauss rule, tabulated
+/// once per rule: `N_k`, `N_k,xi`, `N_k,eta` and the weight at each point (local node
+/// `k = a + 3 b` at `xi = a - 1`, `eta = b - 1`).
+#[derive(Clone, Debug)]
+pub struct ShapeTable {
+    /// `(xi, eta, weight)` of each point.
+    pub points: Vec<(f64, f64, f64)>,
+    /// `N_k` at each point.
+    pub n: Vec<[f64; 9]>,
+    /// `N_k,xi` at each point.
+    pub dxi: Vec<[f64; 9]>,
+    /// `N_k,eta` at each point.
+    pub deta: Vec<[f64; 9]>,
+}
+
+impl ShapeTable {
+    /// The table of the `q x q` Gauss rule ([`gauss_points`]).
+    pub fn new(q: usize) -> ShapeTable {
+        let points = gauss_points(q);
+        let (mut n, mut dxi, mut deta) = (Vec::new(), Vec::new(), Vec::new());
+        for &(xi, eta, _) in &points {
+            let (lx, dlx) = lagrange(xi);
+            let (ly, dly) = lagrange(eta);
+            let (mut nk, mut dx, mut dy) = ([0.0; 9], [0.0; 9], [0.0; 9]);
+            for b in 0..3 {
+                for a in 0..3 {
+                    nk[a + 3 * b] = lx[a] * ly[b];
+                    dx[a + 3 * b] = dlx[a] * ly[b];
+                    dy[a + 3 * b] = lx[a] * dly[b];
+                }
+            }
+            n.push(nk);
+            dxi.push(dx);
+            deta.push(dy);
+        }
+        ShapeTable {
+            points,
+            n,
+            dxi,
+            deta,
+        }
+    }
+}
+
+/// Element stiffness (`27 x 27`, row-major, dofs `(U_k, V_k, W_k)` node by node) and scalar
+/// mass (`9 x 9`, `M_ab = rho int N_a N_b r dr dz`; the consistent mass of the element is
+/// `M_ab` on each of the three components), written into `ke` and `me`.
+///
+/// Definition. The same integrals as [`matrices`], organised by node pairs: with
+/// `r_a = N_a,r`, `z_a = N_a,z`, `p_a = N_a / r` and the moments `S^{xy}_ab = int x_a y_b r dr dz`
+/// (`x, y` in `{r, z, p}`, Gauss rule of `table`), the `3 x 3` block of nodes `a, b` is, with
+/// `l = lambda`, `L = lambda + 2 mu`,
+///
+/// ```text
+/// K_UU = L (S^rr + S^pp) + l (S^rp + S^pr) + mu (S^zz + n^2 S^pp)
+/// K_UV = n (l S^rp + L S^pp) - mu n (S^pr - S^pp)
+/// K_UW = l (S^rz + S^pz) + mu S^zr
+/// K_VV = L n^2 S^pp + mu (S^rr - S^rp - S^pr + S^pp + S^zz)
+/// K_VW = n (l S^pz - mu S^zp)
+/// K_WW = L S^zz + mu (S^rr + n^2 S^pp)
+/// ```
+///
+/// and `K_VU, K_WU, K_WV` their transposes (`B^T D B` of the strains in the module doc,
+/// multiplied out: the strain matrix is two-thirds zeros). The tests check it against
+/// [`matrices`].
+pub fn matrices_into(
+    blk: &Block,
+    el: &Element,
+    n: u32,
+    mat: &Material,
+    table: &ShapeTable,
+    ke: &mut [f64; 729],
+    me: &mut [f64; 81],
+) {
+    let (lam, mu) = mat.lame();
+    let l2m = lam + 2.0 * mu;
+    let nf = n as f64;
+    let corners = blk.corners();
+    let hs = 0.5 * (el.s[1] - el.s[0]);
+    let ht = 0.5 * (el.t[1] - el.t[0]);
+    // moments: symmetric rr, zz, pp, nn (upper triangles used), full rz, rp, zp
+    let mut srr = [[0.0f64; 9]; 9];
+    let mut szz = [[0.0f64; 9]; 9];
+    let mut spp = [[0.0f64; 9]; 9];
+    let mut snn = [[0.0f64; 9]; 9];
+    let mut srz = [[0.0f64; 9]; 9];
+    let mut srp = [[0.0f64; 9]; 9];
+    let mut szp = [[0.0f64; 9]; 9];
+    for (g, &(xi, eta, w)) in table.points.iter().enumerate() {
+        let (s, t) = el.parameters(xi, eta);
+        let (x, xs, xt) = blk.map_with(s, t, &corners);
+        let (r_xi, z_xi) = (xs[0] * hs, xs[1] * hs);
+        let (r_eta, z_eta) = (xt[0] * ht, xt[1] * ht);
+        let det = r_xi * z_eta - z_xi * r_eta;
+        let r = x[0];
+        let dv = w * det.abs() * r;
+        let (nk, dx, dy) = (&table.n[g], &table.dxi[g], &table.deta[g]);
+        let (mut vr, mut vz, mut vp) = ([0.0; 9], [0.0; 9], [0.0; 9]);
+        for k in 0..9 {
+            vr[k] = (z_eta * dx[k] - z_xi * dy[k]) / det;
+            vz[k] = (-r_eta * dx[k] + r_xi * dy[k]) / det;
+            vp[k] = nk[k] / r;
+        }
+        for a in 0..9 {
+            let (ra, za, pa, na) = (vr[a] * dv, vz[a] * dv, vp[a] * dv, nk[a] * dv);
+            for b in 0..9 {
+                srz[a][b] += ra * vz[b];
+                srp[a][b] += ra * vp[b];
+                szp[a][b] += za * vp[b];
+            }
+            for b in a..9 {
+                srr[a][b] += ra * vr[b];
+                szz[a][b] += za * vz[b];
+                spp[a][b] += pa * vp[b];
+                snn[a][b] += na * nk[b];
+            }
+        }
+    }
+    let sym = |m: &[[f64; 9]; 9], a: usize, b: usize| if a <= b { m[a][b] } else { m[b][a] };
+    let n2 = nf * nf;
+    for a in 0..9 {
+        for b in a..9 {
+            let (rr, zz, pp) = (sym(&srr, a, b), sym(&szz, a, b), sym(&spp, a, b));
+            // S^xy_ab for this pair and for the swapped pair (S^yx_ab = S^xy_ba)
+            let (rz, zr) = (srz[a][b], srz[b][a]);
+            let (rp, pr) = (srp[a][b], srp[b][a]);
+            let (zp, pz) = (szp[a][b], szp[b][a]);
+            let uu = l2m * (rr + pp) + lam * (rp + pr) + mu * (zz + n2 * pp);
+            let uv = nf * (lam * rp + l2m * pp) - mu * nf * (pr - pp);
+            let uw = lam * (rz + pz) + mu * zr;
+            // the blocks of (b, a) in this pair's terms: K_VU(a,b) = K_UV(b,a)
+            let vu = nf * (lam * pr + l2m * pp) - mu * nf * (rp - pp);
+            let vv = l2m * n2 * pp + mu * (rr - rp - pr + pp + zz);
+            let vw = nf * (lam * pz - mu * zp);
+            let wu = lam * (zr + zp) + mu * rz;
+            let wv = nf * (lam * zp - mu * pz);
+            let ww = l2m * zz + mu * (rr + n2 * pp);
+            let blk = [[uu, uv, uw], [vu, vv, vw], [wu, wv, ww]];
+            for (c, row) in blk.iter().enumerate() {
+                for (d, &v) in row.iter().enumerate() {
+                    ke[(3 * a + c) * 27 + 3 * b + d] = v;
+                    ke[(3 * b + d) * 27 + 3 * a + c] = v;
+                }
+            }
+            let m = mat.density * sym(&snn, a, b);
+            me[a * 9 + b] = m;
+            me[b * 9 + a] = m;
+        }
+    }
+}
+
 /// Element stiffness and mass, `27 x 27` each, row-major, dofs `(U_k, V_k, W_k)` node by node
-/// (module doc formulas).
+/// (module doc formulas), in the textbook form `K_e = sum_g w_g B^T D B r |J|` with the full
+/// `6 x 27` strain matrix `B`: the reference that [`matrices_into`] is checked against.
 pub fn matrices(
     blk: &Block,
     el: &Element,

@@ -103,14 +103,27 @@ pub struct Block {
 impl Block {
     /// `X(s, t)` and its partial derivatives `X_s`, `X_t` (module doc formula).
     pub fn map(&self, s: f64, t: f64) -> (Point, Point, Point) {
+        self.map_with(s, t, &self.corners())
+    }
+
+    /// The corners `[X00, X10, X01, X11]` (`X(0,0)`, `X(1,0)`, `X(0,1)`, `X(1,1)`), for
+    /// [`Block::map_with`].
+    pub fn corners(&self) -> [Point; 4] {
+        [
+            self.bottom.at(0.0),
+            self.bottom.at(1.0),
+            self.top.at(0.0),
+            self.top.at(1.0),
+        ]
+    }
+
+    /// [`Block::map`] with the corners precomputed ([`Block::corners`]).
+    pub fn map_with(&self, s: f64, t: f64, corners: &[Point; 4]) -> (Point, Point, Point) {
         let (b, db) = self.bottom.eval(s);
         let (tp, dt) = self.top.eval(s);
         let (l, dl) = self.left.eval(t);
         let (r, dr) = self.right.eval(t);
-        let x00 = self.bottom.at(0.0);
-        let x10 = self.bottom.at(1.0);
-        let x01 = self.top.at(0.0);
-        let x11 = self.top.at(1.0);
+        let [x00, x10, x01, x11] = *corners;
         let mut x = [0.0; 2];
         let mut xs = [0.0; 2];
         let mut xt = [0.0; 2];

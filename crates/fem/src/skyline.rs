@@ -117,6 +117,14 @@ impl Skyline {
         out
     }
 
+    /// `self - sigma * other` (same profile), in place.
+    pub fn shift(mut self, other: &Skyline, sigma: f64) -> Skyline {
+        for (a, b) in self.values.iter_mut().zip(&other.values) {
+            *a -= sigma * b;
+        }
+        self
+    }
+
     /// Factorises `A = L D L^T` in place (module doc); `Err(j)` names a column whose pivot is
     /// not positive.
     pub fn factor(mut self) -> Result<Factor, usize> {
@@ -152,6 +160,84 @@ impl Skyline {
             self.values[sj + (j - fj)] = 1.0;
         }
         Ok(Factor { l: self, d: diag })
+    }
+}
+
+/// A symmetric matrix in compressed sparse rows (both triangles, exact zeros of the profile
+/// dropped): the mass matrix in Lanczos, where only `y = A x` is needed. The consistent mass
+/// couples a node only with the nodes of its elements, and only equal components, so it has
+/// a small fraction of the profile's entries.
+#[derive(Clone, Debug)]
+pub struct Csr {
+    /// Order.
+    pub n: usize,
+    /// Start of each row in `cols`/`values` (length `n + 1`).
+    pub rows: Vec<usize>,
+    /// Column of each entry.
+    pub cols: Vec<u32>,
+    /// Values.
+    pub values: Vec<f64>,
+}
+
+impl Csr {
+    /// The non-zero entries of a profile matrix.
+    pub fn from_skyline(a: &Skyline) -> Csr {
+        let n = a.n;
+        let mut count = vec![0usize; n + 1];
+        for j in 0..n {
+            let col = &a.values[a.start[j]..a.start[j + 1]];
+            for (k, v) in col.iter().enumerate() {
+                if *v != 0.0 {
+                    let i = a.first[j] + k;
+                    count[i + 1] += 1;
+                    if i != j {
+                        count[j + 1] += 1;
+                    }
+                }
+            }
+        }
+        for i in 0..n {
+            count[i + 1] += count[i];
+        }
+        let rows = count.clone();
+        let nnz = rows[n];
+        let mut cols = vec![0u32; nnz];
+        let mut values = vec![0.0; nnz];
+        let mut next = count;
+        for j in 0..n {
+            let col = &a.values[a.start[j]..a.start[j + 1]];
+            for (k, &v) in col.iter().enumerate() {
+                if v != 0.0 {
+                    let i = a.first[j] + k;
+                    cols[next[i]] = j as u32;
+                    values[next[i]] = v;
+                    next[i] += 1;
+                    if i != j {
+                        cols[next[j]] = i as u32;
+                        values[next[j]] = v;
+                        next[j] += 1;
+                    }
+                }
+            }
+        }
+        Csr {
+            n,
+            rows,
+            cols,
+            values,
+        }
+    }
+
+    /// `y = A x`.
+    pub fn mul(&self, x: &[f64], y: &mut [f64]) {
+        for (i, yi) in y.iter_mut().enumerate().take(self.n) {
+            let (a, b) = (self.rows[i], self.rows[i + 1]);
+            *yi = self.cols[a..b]
+                .iter()
+                .zip(&self.values[a..b])
+                .map(|(&c, v)| v * x[c as usize])
+                .sum();
+        }
     }
 }
 

@@ -10,10 +10,11 @@
 //! Reference. As the modules named.
 
 use crate::assembly::assemble;
-use crate::eigen::lowest;
+use crate::eigen::lowest_factored;
 use crate::element::Material;
 use crate::mesh::{Density, Mesh, Shape, mesh};
 use crate::modal::{at, integrals};
+use crate::skyline::Csr;
 use crate::wineglass::{MidSurface, is_wineglass, mac, mid_surface};
 use crate::{gyroscopic, split};
 use std::f64::consts::PI;
@@ -67,7 +68,21 @@ pub fn solve(
     let msh: Mesh = mesh(shape, &Density::for_shape(shape, level));
     let sys = assemble(&msh, n, mat, GAUSS);
     let sigma = -0.5 * reference_omega2(shape, mat);
-    let eig = lowest(&sys.k, &sys.m, count, sigma)?;
+    let (k, m, dofs) = (sys.k, sys.m, sys.dofs);
+    let mass = Csr::from_skyline(&m);
+    let factor = k
+        .shift(&m, sigma)
+        .factor()
+        .map_err(|j| format!("K - sigma M is not positive definite (pivot {j})"))?;
+    // the vector of the lowest mode first (the wineglass mode, as a rule); all vectors only
+    // when it is not the wineglass mode
+    let mut eig = lowest_factored(&factor, &mass, count, 1, sigma)?;
+    let mut first = mid_surface(&msh, &dofs, &eig.vectors[0], 4);
+    if !is_wineglass(&first) && count > 1 {
+        eig = lowest_factored(&factor, &mass, count, count, sigma)?;
+        first = mid_surface(&msh, &dofs, &eig.vectors[0], 4);
+    }
+    drop((factor, m, mass));
     let freqs: Vec<f64> = eig
         .values
         .iter()
@@ -75,7 +90,11 @@ pub fn solve(
         .collect();
     let mut found = None;
     for (i, x) in eig.vectors.iter().enumerate() {
-        let ms = mid_surface(&msh, &sys.dofs, x, 4);
+        let ms = if i == 0 {
+            first.clone()
+        } else {
+            mid_surface(&msh, &dofs, x, 4)
+        };
         if is_wineglass(&ms) {
             found = Some((i, ms));
             break;
@@ -85,16 +104,16 @@ pub fn solve(
         format!("no wineglass mode among the lowest {count} modes of harmonic {n}")
     })?;
     let x = &eig.vectors[wi];
-    let ints = integrals(&msh, &sys.dofs, x, mat, GAUSS);
+    let ints = integrals(&msh, &dofs, x, mat, GAUSS);
     // rim meridional amplitude: u = -U_z at (R, 0) (s = 1, t = 1/2 of the shell block)
-    let (u_rim, _) = at(&msh, &sys.dofs, x, 0, 1.0, 0.5);
+    let (u_rim, _) = at(&msh, &dofs, x, 0, 1.0, 0.5);
     let u_mer = -u_rim[2];
     for v in [&mut ms.u, &mut ms.v, &mut ms.w] {
         v.iter_mut().for_each(|a| *a /= u_mer);
     }
     Ok(MeshSolution {
         level,
-        dofs: sys.dofs.count,
+        dofs: dofs.count,
         elements: msh.elements.len(),
         lanczos_steps: eig.steps,
         harmonic_frequencies_hz: freqs.clone(),

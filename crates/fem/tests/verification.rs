@@ -487,3 +487,112 @@ fn fillets_raise_the_frequency_and_the_inner_one_more() {
     assert!(inner > sharp && outer > sharp);
     assert!(inner - sharp > 2.0 * (outer - sharp));
 }
+
+#[test]
+fn node_pair_element_matrices_equal_the_textbook_strain_matrix_product() {
+    // matrices_into (moments S^xy by node pairs) against matrices (the full 6 x 27 strain
+    // matrix B, K = sum B^T D B r |J| w): every element of a stemmed, filleted mesh (curved,
+    // graded, on and off the axis), harmonics 0 to 3.
+    use hrg_fem::element::{ShapeTable, gauss_points, matrices, matrices_into};
+    use hrg_fem::mesh::{Density, mesh};
+    let r = Resonator::default();
+    let stem = Stem {
+        radius: 0.003,
+        inner_length: 0.004,
+        outer_length: 0.002,
+        inner_fillet_radius: 0.001,
+        outer_fillet_radius: 0.0005,
+    };
+    let sh = shape(&r, &stem);
+    let msh = mesh(&sh, &Density::for_shape(&sh, 1));
+    let mat = material(&r);
+    let (pts, table) = (gauss_points(4), ShapeTable::new(4));
+    let (mut ke, mut me) = ([0.0; 729], [0.0; 81]);
+    let mut worst: f64 = 0.0;
+    for n in 0..4 {
+        for el in &msh.elements {
+            let blk = &msh.blocks[el.block];
+            let (k0, m0) = matrices(blk, el, n, &mat, &pts);
+            matrices_into(blk, el, n, &mat, &table, &mut ke, &mut me);
+            let kmax = k0.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+            let mmax = m0.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+            for i in 0..27 {
+                for j in 0..27 {
+                    worst = worst.max((ke[i * 27 + j] - k0[i * 27 + j]).abs() / kmax);
+                    let m = if i % 3 == j % 3 {
+                        me[(i / 3) * 9 + j / 3]
+                    } else {
+                        0.0
+                    };
+                    worst = worst.max((m - m0[i * 27 + j]).abs() / mmax);
+                }
+            }
+        }
+    }
+    println!("largest difference {worst:.1e} (relative to the largest entry)");
+    assert!(worst < 1e-13, "{worst}");
+}
+
+#[test]
+fn sparse_mass_product_equals_the_profile_product() {
+    use hrg_fem::mesh::{Density, mesh};
+    use hrg_fem::skyline::Csr;
+    let r = Resonator::default();
+    let sh = shape(&r, &Stem::default());
+    let sys = assemble(&mesh(&sh, &Density::for_shape(&sh, 1)), 2, &material(&r), 4);
+    let csr = Csr::from_skyline(&sys.m);
+    // the mass couples equal components of neighbouring nodes only: both triangles of its
+    // non-zeros take fewer entries than the upper profile
+    println!(
+        "mass: {} non-zeros, profile {}",
+        csr.values.len(),
+        sys.m.values.len()
+    );
+    assert!(csr.values.len() < sys.m.values.len());
+    let x: Vec<f64> = (0..sys.m.n).map(|i| (i as f64 * 0.37).cos()).collect();
+    let (mut y0, mut y1) = (vec![0.0; sys.m.n], vec![0.0; sys.m.n]);
+    sys.m.mul(&x, &mut y0);
+    csr.mul(&x, &mut y1);
+    let scale = y0.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    for (a, b) in y0.iter().zip(&y1) {
+        assert!((a - b).abs() <= 1e-14 * scale, "{a} {b}");
+    }
+}
+
+#[test]
+fn eigenvalues_on_the_gap_bound_equal_the_fully_converged_ones() {
+    // lowest_factored with one vector wanted stops the other modes on Parlett's gap bound: their
+    // eigenvalues must still agree with the all-vectors run to about 1e-12.
+    use hrg_fem::eigen::lowest_factored;
+    use hrg_fem::mesh::{Density, mesh};
+    use hrg_fem::skyline::Csr;
+    let r = Resonator::default();
+    let sh = shape(&r, &Stem::default());
+    let mat = material(&r);
+    let sys = assemble(&mesh(&sh, &Density::for_shape(&sh, 2)), 2, &mat, 4);
+    let sigma = -0.5 * hrg_fem::solution::reference_omega2(&sh, &mat);
+    let f = sys
+        .k
+        .clone()
+        .shift(&sys.m, sigma)
+        .factor()
+        .expect("positive definite");
+    let m = Csr::from_skyline(&sys.m);
+    let loose = lowest_factored(&f, &m, 3, 1, sigma).expect("eigenpairs");
+    let strict = lowest_factored(&f, &m, 3, 3, sigma).expect("eigenpairs");
+    println!(
+        "steps {} (one vector) and {} (three); {:?}",
+        loose.steps, strict.steps, loose.values
+    );
+    assert!(loose.steps <= strict.steps);
+    for (a, b) in loose.values.iter().zip(&strict.values) {
+        assert!(((a - b) / b).abs() < 1e-11, "{a} {b}");
+    }
+    let d: f64 = loose.vectors[0]
+        .iter()
+        .zip(&strict.vectors[0])
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    let s = strict.vectors[0].iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    assert!(d < 1e-9 * s, "{d} {s}");
+}
