@@ -1,42 +1,74 @@
 //! Benchmark of `hrg fem` (release build, `cargo bench --bench fem`): the default resonator's
 //! wineglass frequency, precession factor and split coefficient together, to the relative
-//! error estimates 1e-5 and 1e-7, in-process (`hrg_fem::analyse`, FE part, and with the
-//! inextensional model) and as a whole `hrg fem` process; reports dofs, the median wall time,
-//! the CPU time of the process, and the true error against a reference from finer meshes
-//! (Richardson on levels 11, 16, 22: up to about 80 000 unknowns).
+//! error estimates 1e-5 and 1e-7, in-process (`hrg_fem::analyse`; its FE part and the
+//! inextensional model, which `analyse` runs on a second thread, also alone) and as a whole
+//! `hrg fem` process; reports meshes and dofs, the best and the median wall time, the CPU
+//! time (this thread for the in-process parts; user + system of the child process), the load
+//! average at the time (`/proc/loadavg`: the machine is shared), and the true error against a
+//! reference from finer meshes (Richardson on levels 11, 16, 22: up to about 80 000 unknowns)
+//! and against the independent SciPy value (`crates/fem/tests/reference/`, 5209.2732 Hz).
 //!
 //! Targets (issue 8): 1e-5 under 50 ms, 1e-7 under 0.5 s, as a process, on the 2-core machine.
 
 use hrg_fem::Stem;
-use hrg_fem::analysis::{analyse, material, refine, shape};
+use hrg_fem::analysis::{analyse, inextensional, material, refine, shape};
 use hrg_fem::refinement::richardson;
 use hrg_fem::solution::solve;
 use hrg_model::Resonator;
 use std::process::Command;
 use std::time::{Duration, Instant};
 
-/// CPU time of this thread so far (Linux `/proc/thread-self/schedstat`, ns), if available:
-/// on a shared machine the wall time includes waiting for a core.
+/// CPU time (user + system) of this process so far, all threads, dead ones included (Linux
+/// `/proc/self/stat`, in clock ticks of 10 ms: so it is read around many rounds and averaged),
+/// if available: on a shared machine the wall time includes waiting for a core.
 fn cpu() -> Option<Duration> {
-    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    let ns: u64 = s.split_whitespace().next()?.parse().ok()?;
-    Some(Duration::from_nanos(ns))
+    let s = std::fs::read_to_string("/proc/self/stat").ok()?;
+    // fields after the command name in parentheses: state is field 3, utime 14, stime 15
+    let rest = s.rsplit_once(')')?.1;
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let ticks: u64 = f.get(11)?.parse::<u64>().ok()? + f.get(12)?.parse::<u64>().ok()?;
+    Some(Duration::from_millis(10 * ticks))
 }
 
-/// CPU time (user + system) of a child process, through `/usr/bin/time` when it exists.
+/// The mean CPU time per round of `rounds` calls of `f`, and the wall time of each.
+fn rounds_of<T>(rounds: usize, mut f: impl FnMut() -> T) -> (Option<Duration>, Vec<Duration>, T) {
+    let c0 = cpu();
+    let mut wall = Vec::with_capacity(rounds);
+    let mut last = None;
+    for _ in 0..rounds {
+        let t = Instant::now();
+        last = Some(std::hint::black_box(f()));
+        wall.push(t.elapsed());
+    }
+    let per = match (c0, cpu()) {
+        (Some(a), Some(b)) => Some((b - a) / rounds as u32),
+        _ => None,
+    };
+    (per, wall, last.expect("at least one round"))
+}
+
+fn show_cpu(c: Option<Duration>) -> String {
+    c.map_or("n/a".into(), |d| format!("{} (mean)", ms(d)))
+}
+
+/// CPU time (user + system) of a child process, from bash's `times` (millisecond
+/// resolution, from `getrusage` of the children), when bash exists.
 fn child_cpu(exe: &std::path::Path, args: &[&str]) -> Option<Duration> {
-    let out = Command::new("/usr/bin/time")
-        .args(["-f", "%U %S"])
+    let out = Command::new("bash")
+        .arg("-c")
+        .arg("\"$0\" \"$@\" > /dev/null; times")
         .arg(exe)
         .args(args)
         .output()
         .ok()?;
-    let err = String::from_utf8(out.stderr).ok()?;
-    let last = err.lines().last()?;
-    let v: Vec<f64> = last
-        .split_whitespace()
-        .filter_map(|x| x.parse().ok())
-        .collect();
+    let text = String::from_utf8(out.stdout).ok()?;
+    // second line: the children's user and system time, e.g. `0m0.083s 0m0.028s`
+    let line = text.lines().nth(1)?;
+    let secs = |t: &str| -> Option<f64> {
+        let (m, s) = t.strip_suffix('s')?.split_once('m')?;
+        Some(m.parse::<f64>().ok()? * 60.0 + s.parse::<f64>().ok()?)
+    };
+    let v: Vec<f64> = line.split_whitespace().filter_map(secs).collect();
     (v.len() == 2).then(|| Duration::from_secs_f64(v[0] + v[1]))
 }
 
@@ -44,6 +76,33 @@ fn median(mut v: Vec<Duration>) -> Duration {
     v.sort();
     v[v.len() / 2]
 }
+
+fn best(v: &[Duration]) -> Duration {
+    v.iter().copied().min().unwrap_or_default()
+}
+
+fn ms(d: Duration) -> String {
+    format!("{:.1} ms", d.as_secs_f64() * 1e3)
+}
+
+fn opt_ms(v: Vec<Duration>) -> String {
+    if v.is_empty() {
+        "n/a".into()
+    } else {
+        format!("best {}, median {}", ms(best(&v)), ms(median(v)))
+    }
+}
+
+/// The 1-, 5- and 15-minute load averages.
+fn load() -> String {
+    std::fs::read_to_string("/proc/loadavg")
+        .map(|s| s.split_whitespace().take(3).collect::<Vec<_>>().join(" "))
+        .unwrap_or_else(|_| "n/a".into())
+}
+
+/// The independent SciPy reference of the default resonator's wineglass frequency, Hz
+/// (`crates/fem/tests/reference/README.md`, ± 0.0001 Hz).
+const SCIPY_HZ: f64 = 5209.2732;
 
 fn main() {
     let r = Resonator::default();
@@ -78,73 +137,59 @@ fn main() {
     let exe = std::env::var("CARGO_BIN_EXE_hrg")
         .map(std::path::PathBuf::from)
         .unwrap_or_else(|_| std::path::PathBuf::from("target/release/hrg"));
+    println!("load average {}", load());
+    let (inx_cpu, inx_wall, _) = rounds_of(20, || inextensional(&r, &st).expect("model"));
+    println!(
+        "inextensional model alone (hrg_model::derive): wall {}, CPU {}",
+        opt_ms(inx_wall),
+        show_cpu(inx_cpu)
+    );
     for tol in [1e-5, 1e-7] {
-        let rounds = 11;
-        let mut fe = Vec::new();
-        let mut fe_cpu = Vec::new();
-        let mut whole = Vec::new();
-        let mut res = None;
-        for _ in 0..rounds {
-            let (t, c) = (Instant::now(), cpu());
-            let out = refine(&sh, &mat, 2, tol).expect("analysis");
-            fe.push(t.elapsed());
-            if let (Some(c0), Some(c1)) = (c, cpu()) {
-                fe_cpu.push(c1 - c0);
-            }
-            res = Some(out);
-            let t = Instant::now();
-            let a = analyse(&r, &st, tol).expect("analysis");
-            whole.push(t.elapsed());
-            std::hint::black_box(a);
-        }
-        let (meshes, ex, _) = res.expect("ran");
+        let rounds = if tol < 1e-6 { 11 } else { 41 };
+        let (fe_cpu, fe, res) = rounds_of(rounds, || refine(&sh, &mat, 2, tol).expect("analysis"));
+        let (whole_cpu, whole, _) = rounds_of(rounds, || analyse(&r, &st, tol).expect("analysis"));
+        let (meshes, ex, _) = res;
         let dofs: usize = meshes.iter().map(|m| m.dofs).sum();
         let err = |x: f64, y: f64| ((x - y) / y).abs();
         println!(
-            "tolerance {tol:.0e}: {} meshes, finest {} dofs ({} in all); estimate f {:.1e}, K {:.1e}, c {:.1e}; \
-             true error f {:.1e}, K {:.1e}, c {:.1e}",
+            "tolerance {tol:.0e}: {} meshes (levels {:?}), finest {} dofs ({} in all); estimate f {:.1e}, K {:.1e}, c {:.1e}; \
+             true error f {:.1e} (SciPy {:.1e}), K {:.1e}, c {:.1e}",
             meshes.len(),
+            meshes.iter().map(|m| m.level).collect::<Vec<_>>(),
             meshes.last().map_or(0, |m| m.dofs),
             dofs,
             ex[0].error / ex[0].value,
             ex[1].error / ex[1].value,
             ex[2].error / ex[2].value,
             err(ex[0].value, f_ref.value),
+            err(ex[0].value, SCIPY_HZ),
             err(ex[1].value, k_ref.value),
             err(ex[2].value, c_ref.value),
         );
         println!(
-            "  in-process: FE only median wall {:?} (CPU {:?}), with the inextensional model median wall {:?}",
-            median(fe),
-            if fe_cpu.is_empty() {
-                None
-            } else {
-                Some(median(fe_cpu))
-            },
-            median(whole)
+            "  in-process: FE only (refine) wall {}, CPU {}; analyse (FE + model on a second thread) wall {}, CPU {}",
+            opt_ms(fe),
+            show_cpu(fe_cpu),
+            opt_ms(whole),
+            show_cpu(whole_cpu)
         );
+        let tol_s = format!("{tol:e}");
+        let args = ["fem", "--json", "--tolerance", tol_s.as_str()];
         let mut wall = Vec::new();
         for _ in 0..rounds {
             let t = Instant::now();
-            let out = Command::new(&exe)
-                .args(["fem", "--json", "--tolerance", &format!("{tol:e}")])
-                .output()
-                .expect("run hrg");
+            let out = Command::new(&exe).args(args).output().expect("run hrg");
             wall.push(t.elapsed());
             assert!(out.status.success());
         }
-        let tol_s = format!("{tol:e}");
-        let args = ["fem", "--json", "--tolerance", tol_s.as_str()];
         let cpus: Vec<Duration> = (0..rounds).filter_map(|_| child_cpu(&exe, &args)).collect();
         println!(
-            "  process `{} fem --json --tolerance {tol:e}`: median wall {:?}, median CPU {:?}",
+            "  process `{} {}`: wall {} (of {rounds}), user + sys {}; load average {}",
             exe.display(),
-            median(wall),
-            if cpus.is_empty() {
-                None
-            } else {
-                Some(median(cpus))
-            }
+            args.join(" "),
+            opt_ms(wall),
+            opt_ms(cpus),
+            load()
         );
     }
 }

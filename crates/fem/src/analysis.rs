@@ -18,7 +18,7 @@
 use crate::element::Material;
 use crate::mesh::{Shape, Stem};
 use crate::refinement::{Extrapolated, LEVELS, estimate};
-use crate::solution::{MeshSolution, solve};
+use crate::solution::{MeshSolution, solve_deferred};
 use hrg_model::{ModelError, Resonator};
 
 /// The number of modes of harmonic `n` computed on each mesh.
@@ -229,7 +229,9 @@ pub fn rayleigh_split(n: u32, theta0: f64) -> f64 {
 }
 
 /// Runs the mesh sequence for a shape until the relative error estimate is below
-/// `tolerance` (or the sequence ends); returns the extrapolated values and the meshes.
+/// `tolerance` (or the sequence ends); returns the extrapolated values and the meshes. Each
+/// mesh is solved for its wineglass mode ([`solve_deferred`]); the other [`MODES`] lowest
+/// frequencies of harmonic `n` are completed on the finest mesh only.
 pub fn refine(
     shape: &Shape,
     mat: &Material,
@@ -239,8 +241,11 @@ pub fn refine(
     let mut meshes: Vec<MeshSolution> = Vec::new();
     let mut converged = false;
     let mut ex = None;
+    let mut pending = None;
     for &level in LEVELS.iter() {
-        meshes.push(solve(shape, mat, n, level, MODES)?);
+        let (sol, p) = solve_deferred(shape, mat, n, level, MODES)?;
+        meshes.push(sol);
+        pending = Some(p);
         if meshes.len() < 3 {
             continue;
         }
@@ -261,6 +266,10 @@ pub fn refine(
             converged = true;
             break;
         }
+    }
+    // the other modes of harmonic n on the finest mesh only
+    if let (Some(p), Some(last)) = (pending, meshes.last_mut()) {
+        p.finish(last)?;
     }
     let ex = ex.ok_or("fewer than three meshes")?;
     Ok((meshes, ex, converged))

@@ -47,13 +47,8 @@ pub fn lowest(k: &Skyline, m: &Skyline, count: usize, sigma: f64) -> Result<Eige
 /// The relative accuracy asked of the Ritz values (module doc).
 pub const TOLERANCE: f64 = 1e-12;
 
-/// The `count` lowest eigenpairs with `K - sigma M` already factorised: the first `vectors`
-/// pairs to the residual criterion `beta_j |e_j^T s_i| <= 1e-12 theta_1` (their vectors are
-/// accurate to about that), the others as eigenvalues only, to Parlett's gap bound
-/// `|theta_i - theta_true| <= (beta_j |e_j^T s_i|)^2 / gap_i <= 1e-12 theta_i`, where `gap_i`
-/// is the distance from `theta_i` to the nearest other Ritz value (their vectors are returned
-/// but accurate only to about `sqrt(1e-12)`). Reference: Parlett (1998), §11.7 (the gap
-/// theorem).
+/// The `count` lowest eigenpairs with `K - sigma M` already factorised (a fresh
+/// [`Lanczos`] run; see [`Lanczos::run`] for `vectors`).
 pub fn lowest_factored(
     factor: &Factor,
     m: &Csr,
@@ -61,96 +56,156 @@ pub fn lowest_factored(
     vectors: usize,
     sigma: f64,
 ) -> Result<Eigenpairs, String> {
-    let n = m.n;
-    let count = count.min(n);
-    let vectors = vectors.min(count);
-    let max_steps = n.min((4 * count + 40).max(60));
-    // start vector: a fixed, smooth but generic vector, made M-unit
-    let mut q: Vec<f64> = (0..n)
-        .map(|i| 1.0 + ((i as f64) * 0.7548776662).sin())
-        .collect();
-    let mut mq = vec![0.0; n];
-    m.mul(&q, &mut mq);
-    let nrm = dot(&q, &mq).sqrt();
-    q.iter_mut().for_each(|v| *v /= nrm);
-    mq.iter_mut().for_each(|v| *v /= nrm);
-    let mut qs: Vec<Vec<f64>> = Vec::new();
-    let mut mqs: Vec<Vec<f64>> = Vec::new();
-    let mut alpha: Vec<f64> = Vec::new();
-    let mut beta: Vec<f64> = Vec::new();
-    let mut result = None;
-    for step in 0..max_steps {
-        let mut w = mq.clone();
-        factor.solve(&mut w);
-        let a = dot(&w, &mq);
-        qs.push(q);
-        mqs.push(mq);
-        alpha.push(a);
-        // full re-orthogonalisation in the M inner product, twice
-        for _ in 0..2 {
-            for (qi, mqi) in qs.iter().zip(&mqs) {
-                let c = dot(&w, mqi);
-                w.iter_mut().zip(qi).for_each(|(x, y)| *x -= c * y);
-            }
+    Lanczos::new(m).run(factor, m, count, vectors, sigma)
+}
+
+/// A shift-invert Lanczos process that can be resumed: after a run for `count` modes it can
+/// be continued for more, reusing the steps already taken (the same Krylov space).
+#[derive(Clone, Debug)]
+pub struct Lanczos {
+    /// The Lanczos vectors `q_i` and `M q_i`.
+    qs: Vec<Vec<f64>>,
+    mqs: Vec<Vec<f64>>,
+    /// The tridiagonal `T_j`.
+    alpha: Vec<f64>,
+    beta: Vec<f64>,
+    /// The next vector and its `M` product (`None` once the space is invariant).
+    next: Option<(Vec<f64>, Vec<f64>)>,
+}
+
+impl Lanczos {
+    /// The start: a fixed, smooth but generic vector, made `M`-unit.
+    pub fn new(m: &Csr) -> Lanczos {
+        let n = m.n;
+        let mut q: Vec<f64> = (0..n)
+            .map(|i| 1.0 + ((i as f64) * 0.7548776662).sin())
+            .collect();
+        let mut mq = vec![0.0; n];
+        m.mul(&q, &mut mq);
+        let nrm = dot(&q, &mq).sqrt();
+        q.iter_mut().for_each(|v| *v /= nrm);
+        mq.iter_mut().for_each(|v| *v /= nrm);
+        Lanczos {
+            qs: Vec::new(),
+            mqs: Vec::new(),
+            alpha: Vec::new(),
+            beta: Vec::new(),
+            next: Some((q, mq)),
         }
-        let mut mw = vec![0.0; n];
-        m.mul(&w, &mut mw);
-        let b = dot(&w, &mw).max(0.0).sqrt();
-        let j = alpha.len();
-        if j >= count || step + 1 == max_steps {
-            let mut t = DMatrix::zeros(j, j);
-            for i in 0..j {
-                t[(i, i)] = alpha[i];
-                if i + 1 < j {
-                    t[(i, i + 1)] = beta[i];
-                    t[(i + 1, i)] = beta[i];
+    }
+
+    /// Steps taken so far.
+    pub fn steps(&self) -> usize {
+        self.alpha.len()
+    }
+
+    /// Continues until the `count` lowest pairs have converged: the first `vectors` to the
+    /// residual criterion `beta_j |e_j^T s_i| <= 1e-12 theta_1` (their vectors are accurate
+    /// to about that), the others as eigenvalues only, to Parlett's gap bound
+    /// `|theta_i - theta_true| <= (beta_j |e_j^T s_i|)^2 / gap_i <= 1e-12 theta_i`, where
+    /// `gap_i` is the distance from `theta_i` to the nearest other Ritz value (their vectors are
+    /// returned but accurate only to about `sqrt(1e-12)`). `factor` and `m` must be the same in
+    /// every call. Reference: Parlett (1998), §11.7 (the gap theorem).
+    pub fn run(
+        &mut self,
+        factor: &Factor,
+        m: &Csr,
+        count: usize,
+        vectors: usize,
+        sigma: f64,
+    ) -> Result<Eigenpairs, String> {
+        let n = m.n;
+        let count = count.min(n);
+        let vectors = vectors.min(count);
+        let max_steps = n.min((4 * count + 40).max(60));
+        let mut result = None;
+        while let Some((q, mq)) = self.next.take() {
+            let mut w = mq.clone();
+            factor.solve(&mut w);
+            let a = dot(&w, &mq);
+            self.qs.push(q);
+            self.mqs.push(mq);
+            self.alpha.push(a);
+            // full re-orthogonalisation in the M inner product, twice
+            for _ in 0..2 {
+                for (qi, mqi) in self.qs.iter().zip(&self.mqs) {
+                    let c = dot(&w, mqi);
+                    w.iter_mut().zip(qi).for_each(|(x, y)| *x -= c * y);
                 }
             }
-            let eig = SymmetricEigen::new(t);
-            let mut idx: Vec<usize> = (0..j).collect();
-            idx.sort_by(|&x, &y| eig.eigenvalues[y].total_cmp(&eig.eigenvalues[x]));
-            let th_max = eig.eigenvalues[idx[0]].abs();
-            let converged = idx[..count].iter().enumerate().all(|(rank, &i)| {
-                let res = b * eig.eigenvectors[(j - 1, i)].abs();
-                if rank < vectors {
-                    return res <= TOLERANCE * th_max;
+            let mut mw = vec![0.0; n];
+            m.mul(&w, &mut mw);
+            let b = dot(&w, &mw).max(0.0).sqrt();
+            if b >= 1e-300 {
+                w.iter_mut().for_each(|v| *v /= b);
+                mw.iter_mut().for_each(|v| *v /= b);
+                self.beta.push(b);
+                self.next = Some((w, mw));
+            }
+            let j = self.alpha.len();
+            let last = j >= max_steps || self.next.is_none();
+            if j >= count || last {
+                let (eig, idx) = self.ritz();
+                let th_max = eig.eigenvalues[idx[0]].abs();
+                let converged = idx[..count.min(j)].len() == count
+                    && idx[..count].iter().enumerate().all(|(rank, &i)| {
+                        let res = b * eig.eigenvectors[(j - 1, i)].abs();
+                        if rank < vectors {
+                            return res <= TOLERANCE * th_max;
+                        }
+                        let th = eig.eigenvalues[i];
+                        let gap = idx
+                            .iter()
+                            .filter(|&&k| k != i)
+                            .map(|&k| (eig.eigenvalues[k] - th).abs())
+                            .fold(f64::INFINITY, f64::min);
+                        res * res <= TOLERANCE * th.abs() * gap
+                    });
+                if converged || last {
+                    result = Some((eig, idx));
+                    break;
                 }
-                let th = eig.eigenvalues[i];
-                let gap = idx
-                    .iter()
-                    .filter(|&&k| k != i)
-                    .map(|&k| (eig.eigenvalues[k] - th).abs())
-                    .fold(f64::INFINITY, f64::min);
-                res * res <= TOLERANCE * th.abs() * gap
-            });
-            if converged || step + 1 == max_steps || b < 1e-300 {
-                result = Some((eig, idx));
-                break;
             }
         }
-        if b < 1e-300 {
-            break;
+        let (eig, idx) = match result {
+            Some(r) => r,
+            // resumed on an invariant space: the Ritz pairs are exact
+            None if !self.alpha.is_empty() => self.ritz(),
+            None => return Err("Lanczos produced no Ritz values".into()),
+        };
+        let mut values = Vec::with_capacity(count);
+        let mut vecs = Vec::with_capacity(count);
+        for &i in idx.iter().take(count) {
+            let th = eig.eigenvalues[i];
+            values.push(sigma + 1.0 / th);
+            let mut y = vec![0.0; n];
+            for (l, ql) in self.qs.iter().enumerate() {
+                let c = eig.eigenvectors[(l, i)];
+                y.iter_mut().zip(ql).for_each(|(a, b)| *a += c * b);
+            }
+            vecs.push(y);
         }
-        beta.push(b);
-        q = w.iter().map(|v| v / b).collect();
-        mq = mw.iter().map(|v| v / b).collect();
+        Ok(Eigenpairs {
+            values,
+            vectors: vecs,
+            steps: self.alpha.len(),
+        })
     }
-    let (eig, idx) = result.ok_or("Lanczos produced no Ritz values")?;
-    let mut values = Vec::with_capacity(count);
-    let mut vectors = Vec::with_capacity(count);
-    for &i in idx.iter().take(count) {
-        let th = eig.eigenvalues[i];
-        values.push(sigma + 1.0 / th);
-        let mut y = vec![0.0; n];
-        for (l, ql) in qs.iter().enumerate() {
-            let c = eig.eigenvectors[(l, i)];
-            y.iter_mut().zip(ql).for_each(|(a, b)| *a += c * b);
+
+    /// The eigen-decomposition of `T_j` and its eigenvalue order, largest `theta` first.
+    fn ritz(&self) -> (SymmetricEigen<f64, nalgebra::Dyn>, Vec<usize>) {
+        let j = self.alpha.len();
+        let mut t = DMatrix::zeros(j, j);
+        for i in 0..j {
+            t[(i, i)] = self.alpha[i];
+            if i + 1 < j {
+                t[(i, i + 1)] = self.beta[i];
+                t[(i + 1, i)] = self.beta[i];
+            }
         }
-        vectors.push(y);
+        let eig = SymmetricEigen::new(t);
+        let mut idx: Vec<usize> = (0..j).collect();
+        idx.sort_by(|&x, &y| eig.eigenvalues[y].total_cmp(&eig.eigenvalues[x]));
+        (eig, idx)
     }
-    Ok(Eigenpairs {
-        values,
-        vectors,
-        steps: alpha.len(),
-    })
 }

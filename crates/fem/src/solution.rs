@@ -1,7 +1,7 @@
 //! One mesh, one harmonic: the lowest modes, the wineglass mode and its quantities.
 //!
 //! Definition. For the mesh of a [`Shape`] at a [`Density`], the lowest `count` modes of
-//! harmonic `n` are computed ([`crate::eigen::lowest`]) with the shift
+//! harmonic `n` are computed ([`crate::eigen::Lanczos`]) with the shift
 //! `sigma = -omega_ref^2 / 2`, `omega_ref^2 = 2.29 E h^2 / ((1 + nu) rho R^4)` (about the
 //! inextensional `omega0^2` of `n = 2`; only the speed of Lanczos depends on it). The
 //! wineglass mode ([`crate::wineglass`]) gives `f = sqrt(lambda) / (2 pi)`, `K`
@@ -10,11 +10,11 @@
 //! Reference. As the modules named.
 
 use crate::assembly::assemble;
-use crate::eigen::lowest_factored;
+use crate::eigen::Lanczos;
 use crate::element::Material;
 use crate::mesh::{Density, Mesh, Shape, mesh};
 use crate::modal::{at, integrals};
-use crate::skyline::Csr;
+use crate::skyline::{Csr, Factor};
 use crate::wineglass::{MidSurface, is_wineglass, mac, mid_surface};
 use crate::{gyroscopic, split};
 use std::f64::consts::PI;
@@ -33,7 +33,8 @@ pub struct MeshSolution {
     pub elements: usize,
     /// Lanczos steps taken.
     pub lanczos_steps: usize,
-    /// The lowest frequencies of harmonic `n`, Hz.
+    /// The lowest frequencies of harmonic `n`, Hz (from [`solve_deferred`], until
+    /// [`Pending::finish`], only those up to the wineglass mode's).
     pub harmonic_frequencies_hz: Vec<f64>,
     /// Index of the wineglass mode in `harmonic_frequencies_hz`.
     pub wineglass_index: usize,
@@ -57,7 +58,7 @@ pub fn reference_omega2(shape: &Shape, mat: &Material) -> f64 {
         / ((1.0 + mat.poisson_ratio) * mat.density * shape.radius.powi(4))
 }
 
-/// Solves one mesh (module doc).
+/// Solves one mesh (module doc): the `count` lowest modes of harmonic `n`.
 pub fn solve(
     shape: &Shape,
     mat: &Material,
@@ -65,6 +66,58 @@ pub fn solve(
     level: usize,
     count: usize,
 ) -> Result<MeshSolution, String> {
+    let (mut sol, pending) = solve_deferred(shape, mat, n, level, count)?;
+    pending.finish(&mut sol)?;
+    Ok(sol)
+}
+
+/// What [`solve_deferred`] keeps of a mesh to compute its other modes later: the factor of
+/// `K - sigma M`, the mass and the Lanczos process (resumed, not restarted).
+#[derive(Debug)]
+pub struct Pending {
+    factor: Factor,
+    mass: Csr,
+    lanczos: Lanczos,
+    sigma: f64,
+    count: usize,
+}
+
+impl Pending {
+    /// Completes `harmonic_frequencies_hz` of `sol` (the mesh this came from) to the `count`
+    /// lowest modes; the wineglass frequency keeps the value its quantities were computed with.
+    pub fn finish(mut self, sol: &mut MeshSolution) -> Result<(), String> {
+        if sol.harmonic_frequencies_hz.len() >= self.count {
+            return Ok(());
+        }
+        let eig = self
+            .lanczos
+            .run(&self.factor, &self.mass, self.count, 1, self.sigma)?;
+        sol.harmonic_frequencies_hz = frequencies(&eig.values);
+        if let Some(f) = sol.harmonic_frequencies_hz.get_mut(sol.wineglass_index) {
+            *f = sol.frequency_hz;
+        }
+        sol.lanczos_steps = eig.steps;
+        Ok(())
+    }
+}
+
+fn frequencies(values: &[f64]) -> Vec<f64> {
+    values
+        .iter()
+        .map(|&l| l.max(0.0).sqrt() / (2.0 * PI))
+        .collect()
+}
+
+/// Solves one mesh for its wineglass mode only: the lowest mode (value and vector) when it is
+/// the wineglass mode, else the `count` lowest; the other frequencies of the `count` lowest
+/// are left to [`Pending::finish`] (a refinement sequence needs them on its finest mesh only).
+pub fn solve_deferred(
+    shape: &Shape,
+    mat: &Material,
+    n: u32,
+    level: usize,
+    count: usize,
+) -> Result<(MeshSolution, Pending), String> {
     let msh: Mesh = mesh(shape, &Density::for_shape(shape, level));
     let sys = assemble(&msh, n, mat, GAUSS);
     let sigma = -0.5 * reference_omega2(shape, mat);
@@ -74,20 +127,24 @@ pub fn solve(
         .shift(&m, sigma)
         .factor()
         .map_err(|j| format!("K - sigma M is not positive definite (pivot {j})"))?;
+    drop(m);
     // the vector of the lowest mode first (the wineglass mode, as a rule); all vectors only
     // when it is not the wineglass mode
-    let mut eig = lowest_factored(&factor, &mass, count, 1, sigma)?;
+    let mut lanczos = Lanczos::new(&mass);
+    let mut eig = lanczos.run(&factor, &mass, 1, 1, sigma)?;
     let mut first = mid_surface(&msh, &dofs, &eig.vectors[0], 4);
     if !is_wineglass(&first) && count > 1 {
-        eig = lowest_factored(&factor, &mass, count, count, sigma)?;
+        eig = lanczos.run(&factor, &mass, count, count, sigma)?;
         first = mid_surface(&msh, &dofs, &eig.vectors[0], 4);
     }
-    drop((factor, m, mass));
-    let freqs: Vec<f64> = eig
-        .values
-        .iter()
-        .map(|&l| l.max(0.0).sqrt() / (2.0 * PI))
-        .collect();
+    let pending = Pending {
+        factor,
+        mass,
+        lanczos,
+        sigma,
+        count,
+    };
+    let freqs = frequencies(&eig.values);
     let mut found = None;
     for (i, x) in eig.vectors.iter().enumerate() {
         let ms = if i == 0 {
@@ -111,7 +168,7 @@ pub fn solve(
     for v in [&mut ms.u, &mut ms.v, &mut ms.w] {
         v.iter_mut().for_each(|a| *a /= u_mer);
     }
-    Ok(MeshSolution {
+    let sol = MeshSolution {
         level,
         dofs: dofs.count,
         elements: msh.elements.len(),
@@ -124,5 +181,6 @@ pub fn solve(
         modal_mass_kg: PI * ints.a / (u_mer * u_mer),
         mode_mac: mac(&ms, n),
         mid_surface: ms,
-    })
+    };
+    Ok((sol, pending))
 }

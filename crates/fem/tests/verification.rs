@@ -596,3 +596,30 @@ fn eigenvalues_on_the_gap_bound_equal_the_fully_converged_ones() {
     let s = strict.vectors[0].iter().fold(0.0f64, |a, v| a.max(v.abs()));
     assert!(d < 1e-9 * s, "{d} {s}");
 }
+
+#[test]
+fn resumed_lanczos_gives_the_frequencies_of_a_fresh_run() {
+    // solve = the wineglass mode first, the other modes by resuming the same Lanczos process;
+    // against a fresh run for all modes with every vector converged (eigen::lowest).
+    use hrg_fem::mesh::{Density, mesh};
+    use hrg_fem::solution::{reference_omega2, solve_deferred};
+    let r = Resonator::default();
+    let sh = shape(&r, &Stem::default());
+    let mat = material(&r);
+    let (mut sol, pending) = solve_deferred(&sh, &mat, 2, 2, 4).expect("solution");
+    assert_eq!(sol.harmonic_frequencies_hz.len(), 1);
+    let steps = sol.lanczos_steps;
+    pending.finish(&mut sol).expect("more modes");
+    assert_eq!(sol.harmonic_frequencies_hz.len(), 4);
+    assert!(sol.lanczos_steps > steps);
+    let sys = assemble(&mesh(&sh, &Density::for_shape(&sh, 2)), 2, &mat, 4);
+    let fresh = lowest(&sys.k, &sys.m, 4, -0.5 * reference_omega2(&sh, &mat)).expect("eigen");
+    for (f, l) in sol.harmonic_frequencies_hz.iter().zip(&fresh.values) {
+        let g = l.sqrt() / (2.0 * PI);
+        assert!(((f - g) / g).abs() < 1e-11, "{f} {g}");
+    }
+    println!(
+        "steps: {steps} for the wineglass mode, {} for four modes ({} fresh)",
+        sol.lanczos_steps, fresh.steps
+    );
+}
