@@ -144,11 +144,14 @@ impl Block {
 
 /// Element boundaries on `[0, 1]`: `count` intervals of the algebraically graded family
 /// `x_i = g(i/N)` with `g(u) = u^a` toward a singular start (exponent `a = start`), the mirror
-/// image toward a singular end (exponent `end`), and, graded toward both ends, each half mapped
-/// so: `g(u) = (2u)^a / 2` for `u <= 1/2`, `1 - (2(1-u))^b / 2` beyond. Exponent 1 means no
-/// grading at that end. An algebraic (not geometric) grading keeps the meshes of one family
-/// the image of a uniform mesh under one fixed map, so the error still behaves as `C h^p`
-/// with `h = 1/N` and Richardson extrapolation applies.
+/// image toward a singular end (exponent `end`), and, graded toward both ends, each part mapped
+/// so: `g(u) = (u/u*)^a / 2` for `u <= u*`, `1 - ((1-u)/(1-u*))^b / 2` beyond, with
+/// `u* = a / (a + b)`, where both parts have the slope `a + b` (so `g` is `C^1`; for `a = b`,
+/// `u* = 1/2`). Exponent 1 means no grading at that end. An algebraic (not geometric) grading
+/// keeps the meshes of one family the image of a uniform mesh under one fixed map, so the
+/// error still behaves as `C h^p` with `h = 1/N` and Richardson extrapolation applies; a slope
+/// jump in that map (the split at `u = 1/2` for `a != b`) would give the meshes with an odd
+/// and an even `N` different constants `C`, and erratic observed orders.
 ///
 /// Reference. Graded meshes for corner singularities: Babuška, Kellogg & Pitkäranta, Numer.
 /// Math. 33 (1979); grading `u^a` with `a >= p / (lambda - 1 + 1)` restores the optimal energy
@@ -162,10 +165,12 @@ pub fn breaks(count: usize, start: f64, end: f64) -> Vec<f64> {
             (true, false) => u.powf(start),
             (false, true) => 1.0 - (1.0 - u).powf(end),
             (true, true) => {
-                if u <= 0.5 {
-                    0.5 * (2.0 * u).powf(start)
+                // split where both halves have the same slope (C1): u* = a / (a + b)
+                let split = start / (start + end);
+                if u <= split {
+                    0.5 * (u / split).powf(start)
                 } else {
-                    1.0 - 0.5 * (2.0 * (1.0 - u)).powf(end)
+                    1.0 - 0.5 * ((1.0 - u) / (1.0 - split)).powf(end)
                 }
             }
         }

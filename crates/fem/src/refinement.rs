@@ -12,7 +12,10 @@
 //! With four or more meshes the error of the reported value is estimated instead by the
 //! change of the extrapolated value, `|f*_k - f*_{k-1}|` (the estimated error of the previous
 //! extrapolation, so again an overestimate of the last one in the asymptotic range), provided
-//! both extrapolations have an observed order.
+//! both extrapolations have an observed order. With five or more, the estimate is at least the
+//! change before, carried to the finest mesh at the observed order,
+//! `|f*_{k-1} - f*_{k-2}| (h_k / h_{k-1})^p`: two successive extrapolations can agree by chance
+//! when their errors change sign (seen near the singular corners of a clamped cut).
 //!
 //! Requirements. At least two values; levels strictly increasing.
 //!
@@ -98,10 +101,18 @@ pub fn estimate(levels: &[usize], values: &[f64]) -> Extrapolated {
     if prev.order.is_none() {
         return last;
     }
-    Extrapolated {
-        error: (last.value - prev.value).abs(),
-        ..last
+    let mut error = (last.value - prev.value).abs();
+    // guard against two extrapolations that agree by chance (an error that changes sign
+    // between meshes, as near a singular corner): the change before, carried to this mesh at
+    // the observed order, also bounds the error
+    if k >= 5 {
+        let before = richardson(&levels[..k - 2], &values[..k - 2]);
+        if let (Some(_), Some(p)) = (before.order, last.order) {
+            let shrink = (levels[k - 2] as f64 / levels[k - 1] as f64).powf(p);
+            error = error.max((prev.value - before.value).abs() * shrink);
+        }
     }
+    Extrapolated { error, ..last }
 }
 
 /// The levels of the refinement sequence: consecutive integers up to 8 (each extrapolation

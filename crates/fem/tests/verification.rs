@@ -623,3 +623,53 @@ fn resumed_lanczos_gives_the_frequencies_of_a_fresh_run() {
         sol.lanczos_steps, fresh.steps
     );
 }
+
+#[test]
+fn grading_toward_two_ends_has_no_slope_jump() {
+    // start 3, end 1.5: the two parts meet at u* = 3/4.5 with equal slopes, so neighbouring
+    // element lengths differ by O(1/N) only (with the split at 1/2 they jumped by 3/1.5 = 2)
+    for n in [21usize, 63, 189] {
+        let b = breaks(n, 3.0, 1.5);
+        // around the split (away from the graded ends, where u^3 makes the ratios large)
+        let worst = b
+            .windows(3)
+            .enumerate()
+            .filter(|(i, _)| (0.4..0.9).contains(&(*i as f64 / n as f64)))
+            .map(|(_, w)| ((w[2] - w[1]) / (w[1] - w[0])).ln().abs())
+            .fold(0.0, f64::max);
+        println!("N = {n}: largest log ratio of neighbouring lengths {worst:.3}");
+        assert!(worst < 6.0 / n as f64, "{worst}");
+    }
+    // equal exponents: the split stays at 1/2 (the closed cap's thickness grading)
+    let b = breaks(8, 1.5, 1.5);
+    assert_eq!(b[4], 0.5);
+}
+
+#[test]
+fn a_clamped_cut_converges_at_a_steady_order() {
+    // 20-degree clamped cut, levels 2..5 (odd and even meridian counts): the observed orders of
+    // successive triples stay near 4 (with the slope jump they alternated 4.2, 2.6).
+    let r = Resonator {
+        pole_angle_deg: 20.0,
+        ..Resonator::default()
+    };
+    let sh = shape(&r, &Stem::default());
+    let mat = material(&r);
+    let levels = [2usize, 3, 4, 5];
+    let f: Vec<f64> = levels
+        .iter()
+        .map(|&l| solve(&sh, &mat, 2, l, 1).expect("solution").frequency_hz)
+        .collect();
+    for i in 0..2 {
+        let x = richardson(&levels[i..i + 3], &f[i..i + 3]);
+        let p = x.order.expect("an observed order");
+        println!(
+            "levels {:?}: f* = {:.5} Hz, order {p:.2}",
+            &levels[i..i + 3],
+            x.value
+        );
+        assert!((3.5..4.3).contains(&p), "{p}");
+        // the independent SciPy value (graded meshes to 199 680 unknowns): 5946.77568 Hz
+        assert!((x.value - 5946.77568).abs() < 1e-5 * 5946.8, "{}", x.value);
+    }
+}
