@@ -18,7 +18,7 @@
 use crate::element::Material;
 use crate::mesh::{Shape, Stem};
 use crate::refinement::{Extrapolated, LEVELS, estimate};
-use crate::solution::{MeshSolution, solve};
+use crate::solution::{MeshSolution, solve_deferred};
 use hrg_model::{ModelError, Resonator};
 
 /// The number of modes of harmonic `n` computed on each mesh.
@@ -229,7 +229,9 @@ pub fn rayleigh_split(n: u32, theta0: f64) -> f64 {
 }
 
 /// Runs the mesh sequence for a shape until the relative error estimate is below
-/// `tolerance` (or the sequence ends); returns the extrapolated values and the meshes.
+/// `tolerance` (or the sequence ends); returns the extrapolated values and the meshes. Each
+/// mesh is solved for its wineglass mode ([`solve_deferred`]); the other [`MODES`] lowest
+/// frequencies of harmonic `n` are completed on the finest mesh only.
 pub fn refine(
     shape: &Shape,
     mat: &Material,
@@ -239,8 +241,11 @@ pub fn refine(
     let mut meshes: Vec<MeshSolution> = Vec::new();
     let mut converged = false;
     let mut ex = None;
+    let mut pending = None;
     for &level in LEVELS.iter() {
-        meshes.push(solve(shape, mat, n, level, MODES)?);
+        let (sol, p) = solve_deferred(shape, mat, n, level, MODES)?;
+        meshes.push(sol);
+        pending = Some(p);
         if meshes.len() < 3 {
             continue;
         }
@@ -262,15 +267,30 @@ pub fn refine(
             break;
         }
     }
+    // the other modes of harmonic n on the finest mesh only
+    if let (Some(p), Some(last)) = (pending, meshes.last_mut()) {
+        p.finish(last)?;
+    }
     let ex = ex.ok_or("fewer than three meshes")?;
     Ok((meshes, ex, converged))
 }
 
-/// The whole analysis of a resonator with a stem (validated first).
+/// The whole analysis of a resonator with a stem (validated first). The inextensional model
+/// (an exact symbolic derivation, independent of the meshes) is derived on a second thread
+/// while the mesh sequence runs.
 pub fn analyse(r: &Resonator, stem: &Stem, tolerance: f64) -> Result<Analysis, ModelError> {
     validate(r, stem, tolerance)?;
-    let (meshes, ex, converged) =
-        refine(&shape(r, stem), &material(r), r.mode, tolerance).map_err(ModelError::Structure)?;
+    let (fe, inx) = std::thread::scope(|scope| {
+        let model = scope.spawn(|| inextensional(r, stem));
+        let fe = refine(&shape(r, stem), &material(r), r.mode, tolerance);
+        // a panic of the model thread is re-raised here
+        let inx = model
+            .join()
+            .unwrap_or_else(|e| std::panic::resume_unwind(e));
+        (fe, inx)
+    });
+    let (meshes, ex, converged) = fe.map_err(ModelError::Structure)?;
+    let inextensional = inx?;
     Ok(Analysis {
         natural_frequency_hz: ex[0],
         precession_factor: ex[1],
@@ -279,6 +299,6 @@ pub fn analyse(r: &Resonator, stem: &Stem, tolerance: f64) -> Result<Analysis, M
         meshes,
         converged,
         tolerance,
-        inextensional: inextensional(r, stem)?,
+        inextensional,
     })
 }

@@ -487,3 +487,189 @@ fn fillets_raise_the_frequency_and_the_inner_one_more() {
     assert!(inner > sharp && outer > sharp);
     assert!(inner - sharp > 2.0 * (outer - sharp));
 }
+
+#[test]
+fn node_pair_element_matrices_equal_the_textbook_strain_matrix_product() {
+    // matrices_into (moments S^xy by node pairs) against matrices (the full 6 x 27 strain
+    // matrix B, K = sum B^T D B r |J| w): every element of a stemmed, filleted mesh (curved,
+    // graded, on and off the axis), harmonics 0 to 3.
+    use hrg_fem::element::{ShapeTable, gauss_points, matrices, matrices_into};
+    use hrg_fem::mesh::{Density, mesh};
+    let r = Resonator::default();
+    let stem = Stem {
+        radius: 0.003,
+        inner_length: 0.004,
+        outer_length: 0.002,
+        inner_fillet_radius: 0.001,
+        outer_fillet_radius: 0.0005,
+    };
+    let sh = shape(&r, &stem);
+    let msh = mesh(&sh, &Density::for_shape(&sh, 1));
+    let mat = material(&r);
+    let (pts, table) = (gauss_points(4), ShapeTable::new(4));
+    let (mut ke, mut me) = ([0.0; 729], [0.0; 81]);
+    let mut worst: f64 = 0.0;
+    for n in 0..4 {
+        for el in &msh.elements {
+            let blk = &msh.blocks[el.block];
+            let (k0, m0) = matrices(blk, el, n, &mat, &pts);
+            matrices_into(blk, el, n, &mat, &table, &mut ke, &mut me);
+            let kmax = k0.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+            let mmax = m0.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+            for i in 0..27 {
+                for j in 0..27 {
+                    worst = worst.max((ke[i * 27 + j] - k0[i * 27 + j]).abs() / kmax);
+                    let m = if i % 3 == j % 3 {
+                        me[(i / 3) * 9 + j / 3]
+                    } else {
+                        0.0
+                    };
+                    worst = worst.max((m - m0[i * 27 + j]).abs() / mmax);
+                }
+            }
+        }
+    }
+    println!("largest difference {worst:.1e} (relative to the largest entry)");
+    assert!(worst < 1e-13, "{worst}");
+}
+
+#[test]
+fn sparse_mass_product_equals_the_profile_product() {
+    use hrg_fem::mesh::{Density, mesh};
+    use hrg_fem::skyline::Csr;
+    let r = Resonator::default();
+    let sh = shape(&r, &Stem::default());
+    let sys = assemble(&mesh(&sh, &Density::for_shape(&sh, 1)), 2, &material(&r), 4);
+    let csr = Csr::from_skyline(&sys.m);
+    // the mass couples equal components of neighbouring nodes only: both triangles of its
+    // non-zeros take fewer entries than the upper profile
+    println!(
+        "mass: {} non-zeros, profile {}",
+        csr.values.len(),
+        sys.m.values.len()
+    );
+    assert!(csr.values.len() < sys.m.values.len());
+    let x: Vec<f64> = (0..sys.m.n).map(|i| (i as f64 * 0.37).cos()).collect();
+    let (mut y0, mut y1) = (vec![0.0; sys.m.n], vec![0.0; sys.m.n]);
+    sys.m.mul(&x, &mut y0);
+    csr.mul(&x, &mut y1);
+    let scale = y0.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    for (a, b) in y0.iter().zip(&y1) {
+        assert!((a - b).abs() <= 1e-14 * scale, "{a} {b}");
+    }
+}
+
+#[test]
+fn eigenvalues_on_the_gap_bound_equal_the_fully_converged_ones() {
+    // lowest_factored with one vector wanted stops the other modes on Parlett's gap bound: their
+    // eigenvalues must still agree with the all-vectors run to about 1e-12.
+    use hrg_fem::eigen::lowest_factored;
+    use hrg_fem::mesh::{Density, mesh};
+    use hrg_fem::skyline::Csr;
+    let r = Resonator::default();
+    let sh = shape(&r, &Stem::default());
+    let mat = material(&r);
+    let sys = assemble(&mesh(&sh, &Density::for_shape(&sh, 2)), 2, &mat, 4);
+    let sigma = -0.5 * hrg_fem::solution::reference_omega2(&sh, &mat);
+    let f = sys
+        .k
+        .clone()
+        .shift(&sys.m, sigma)
+        .factor()
+        .expect("positive definite");
+    let m = Csr::from_skyline(&sys.m);
+    let loose = lowest_factored(&f, &m, 3, 1, sigma).expect("eigenpairs");
+    let strict = lowest_factored(&f, &m, 3, 3, sigma).expect("eigenpairs");
+    println!(
+        "steps {} (one vector) and {} (three); {:?}",
+        loose.steps, strict.steps, loose.values
+    );
+    assert!(loose.steps <= strict.steps);
+    for (a, b) in loose.values.iter().zip(&strict.values) {
+        assert!(((a - b) / b).abs() < 1e-11, "{a} {b}");
+    }
+    let d: f64 = loose.vectors[0]
+        .iter()
+        .zip(&strict.vectors[0])
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    let s = strict.vectors[0].iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    assert!(d < 1e-9 * s, "{d} {s}");
+}
+
+#[test]
+fn resumed_lanczos_gives_the_frequencies_of_a_fresh_run() {
+    // solve = the wineglass mode first, the other modes by resuming the same Lanczos process;
+    // against a fresh run for all modes with every vector converged (eigen::lowest).
+    use hrg_fem::mesh::{Density, mesh};
+    use hrg_fem::solution::{reference_omega2, solve_deferred};
+    let r = Resonator::default();
+    let sh = shape(&r, &Stem::default());
+    let mat = material(&r);
+    let (mut sol, pending) = solve_deferred(&sh, &mat, 2, 2, 4).expect("solution");
+    assert_eq!(sol.harmonic_frequencies_hz.len(), 1);
+    let steps = sol.lanczos_steps;
+    pending.finish(&mut sol).expect("more modes");
+    assert_eq!(sol.harmonic_frequencies_hz.len(), 4);
+    assert!(sol.lanczos_steps > steps);
+    let sys = assemble(&mesh(&sh, &Density::for_shape(&sh, 2)), 2, &mat, 4);
+    let fresh = lowest(&sys.k, &sys.m, 4, -0.5 * reference_omega2(&sh, &mat)).expect("eigen");
+    for (f, l) in sol.harmonic_frequencies_hz.iter().zip(&fresh.values) {
+        let g = l.sqrt() / (2.0 * PI);
+        assert!(((f - g) / g).abs() < 1e-11, "{f} {g}");
+    }
+    println!(
+        "steps: {steps} for the wineglass mode, {} for four modes ({} fresh)",
+        sol.lanczos_steps, fresh.steps
+    );
+}
+
+#[test]
+fn grading_toward_two_ends_has_no_slope_jump() {
+    // start 3, end 1.5: the two parts meet at u* = 3/4.5 with equal slopes, so neighbouring
+    // element lengths differ by O(1/N) only (with the split at 1/2 they jumped by 3/1.5 = 2)
+    for n in [21usize, 63, 189] {
+        let b = breaks(n, 3.0, 1.5);
+        // around the split (away from the graded ends, where u^3 makes the ratios large)
+        let worst = b
+            .windows(3)
+            .enumerate()
+            .filter(|(i, _)| (0.4..0.9).contains(&(*i as f64 / n as f64)))
+            .map(|(_, w)| ((w[2] - w[1]) / (w[1] - w[0])).ln().abs())
+            .fold(0.0, f64::max);
+        println!("N = {n}: largest log ratio of neighbouring lengths {worst:.3}");
+        assert!(worst < 6.0 / n as f64, "{worst}");
+    }
+    // equal exponents: the split stays at 1/2 (the closed cap's thickness grading)
+    let b = breaks(8, 1.5, 1.5);
+    assert_eq!(b[4], 0.5);
+}
+
+#[test]
+fn a_clamped_cut_converges_at_a_steady_order() {
+    // 20-degree clamped cut, levels 2..5 (odd and even meridian counts): the observed orders of
+    // successive triples stay near 4 (with the slope jump they alternated 4.2, 2.6).
+    let r = Resonator {
+        pole_angle_deg: 20.0,
+        ..Resonator::default()
+    };
+    let sh = shape(&r, &Stem::default());
+    let mat = material(&r);
+    let levels = [2usize, 3, 4, 5];
+    let f: Vec<f64> = levels
+        .iter()
+        .map(|&l| solve(&sh, &mat, 2, l, 1).expect("solution").frequency_hz)
+        .collect();
+    for i in 0..2 {
+        let x = richardson(&levels[i..i + 3], &f[i..i + 3]);
+        let p = x.order.expect("an observed order");
+        println!(
+            "levels {:?}: f* = {:.5} Hz, order {p:.2}",
+            &levels[i..i + 3],
+            x.value
+        );
+        assert!((3.5..4.3).contains(&p), "{p}");
+        // the independent SciPy value (graded meshes to 199 680 unknowns): 5946.77568 Hz
+        assert!((x.value - 5946.77568).abs() < 1e-5 * 5946.8, "{}", x.value);
+    }
+}
