@@ -6,11 +6,13 @@
 //! the default resonator; `R/h` from 10 to 60 (thickness `R/(R/h)`, `R = 15 mm`); clamped cuts at
 //! `theta0 = 5, 10, 15, 20` degrees; a stem (`r_s = 3 mm`, 5 mm inside and outside) with sharp
 //! corners and with 1 mm fillets. The sweeps vary one fillet radius of that stem.
+//! [`mode_section`] samples the wineglass mode of one mesh on every element side, for the
+//! drawing of the paper's Fig. 6.
 //!
 //! Requirements. Costly (a refined mesh sequence per row): for the docs generator and
-//! benchmarks, not for tests.
+//! benchmarks, not for tests ([`mode_section`] is one mesh: cheap).
 //!
-//! Reference. Paper §5, Table 2 and Fig. 7(g)-(h).
+//! Reference. Paper §5, Table 2 and Fig. 6, 7(g)-(h).
 
 use crate::analysis::{Analysis, analyse};
 use crate::mesh::Stem;
@@ -114,4 +116,122 @@ pub fn fillet_sweep(
             Ok((rf, analyse(&r, &st, tolerance)?))
         })
         .collect()
+}
+
+/// The wineglass mode on one mesh, for drawing (paper Fig. 6): every element side of the
+/// meridian section sampled with the element shape functions.
+#[derive(Clone, Debug)]
+pub struct ModeSection {
+    /// Refinement level of the mesh.
+    pub level: usize,
+    /// Unknowns.
+    pub dofs: usize,
+    /// Elements.
+    pub elements: usize,
+    /// The wineglass frequency on this mesh, Hz.
+    pub frequency_hz: f64,
+    /// MAC with Rayleigh's inextensional shape.
+    pub mode_mac: f64,
+    /// Each element side as a polyline of `[r, z, U_r, U_z]` (m; the displacements of the
+    /// cos-set at `phi = 0`, normalised to the rim meridional amplitude 1).
+    pub sides: Vec<Vec<[f64; 4]>>,
+    /// `true` for a side on the boundary of the section (a side of one element only).
+    pub boundary: Vec<bool>,
+    /// `[U_r, V, U_z]` at the mid-surface of the rim, `(r, z) = (R, 0)` (same normalisation):
+    /// the rim moves by `U_r cos n phi` radially and `V sin n phi` along the circle.
+    pub rim: [f64; 3],
+}
+
+/// The wineglass mode of a resonator (validated first) on the mesh of refinement `level`,
+/// as [`ModeSection`], with `per_side` sample intervals on each element side: the mode of
+/// [`crate::solution::solve`] (same mesh, shift and identification), with
+/// `u(xi, eta) = sum_k N_k(xi, eta) u_k` on each side.
+pub fn mode_section(
+    r: &Resonator,
+    stem: &Stem,
+    level: usize,
+    per_side: usize,
+) -> Result<ModeSection, ModelError> {
+    use crate::analysis::{MAX_TOLERANCE, MODES, material, shape, validate};
+    use crate::assembly::assemble;
+    use crate::eigen::lowest;
+    use crate::element::sample;
+    use crate::mesh::{Density, mesh};
+    use crate::modal::at;
+    use crate::solution::{GAUSS, reference_omega2};
+    use crate::wineglass::{is_wineglass, mac, mid_surface};
+    validate(r, stem, MAX_TOLERANCE)?;
+    let sh = shape(r, stem);
+    let mat = material(r);
+    let msh = mesh(&sh, &Density::for_shape(&sh, level.max(1)));
+    let sys = assemble(&msh, r.mode, &mat, GAUSS);
+    let eig = lowest(&sys.k, &sys.m, MODES, -0.5 * reference_omega2(&sh, &mat))
+        .map_err(ModelError::Structure)?;
+    let found = eig.vectors.iter().enumerate().find_map(|(i, x)| {
+        let ms = mid_surface(&msh, &sys.dofs, x, 4);
+        is_wineglass(&ms).then_some((i, ms))
+    });
+    let (wi, mut ms) = found.ok_or_else(|| {
+        ModelError::Structure(format!(
+            "no wineglass mode among the lowest {MODES} modes of harmonic {}",
+            r.mode
+        ))
+    })?;
+    let x = &eig.vectors[wi];
+    let (u_rim, _) = at(&msh, &sys.dofs, x, 0, 1.0, 0.5);
+    let u_mer = -u_rim[2];
+    for v in [&mut ms.u, &mut ms.v, &mut ms.w] {
+        v.iter_mut().for_each(|a| *a /= u_mer);
+    }
+    // the four sides of a 9-node element: (corner, mid, corner) local nodes, and the side's
+    // local coordinates as a function of the side parameter in [-1, 1]
+    type Side = ([usize; 3], fn(f64) -> (f64, f64));
+    let sides: [Side; 4] = [
+        ([0, 1, 2], |s| (s, -1.0)),
+        ([6, 7, 8], |s| (s, 1.0)),
+        ([0, 3, 6], |s| (-1.0, s)),
+        ([2, 5, 8], |s| (1.0, s)),
+    ];
+    let key = |el: &crate::mesh::Element, l: [usize; 3]| {
+        let (a, b) = (el.nodes[l[0]], el.nodes[l[2]]);
+        (a.min(b), el.nodes[l[1]], a.max(b))
+    };
+    let mut count = std::collections::HashMap::new();
+    for el in &msh.elements {
+        for (l, _) in &sides {
+            *count.entry(key(el, *l)).or_insert(0usize) += 1;
+        }
+    }
+    let per_side = per_side.max(1);
+    let mut out_sides = Vec::new();
+    let mut boundary = Vec::new();
+    for el in &msh.elements {
+        let vals: Vec<[f64; 3]> = el.nodes.iter().map(|&k| sys.dofs.nodal(x, k)).collect();
+        for (l, local) in &sides {
+            let line: Vec<[f64; 4]> = (0..=per_side)
+                .map(|i| {
+                    let (xi, eta) = local(-1.0 + 2.0 * i as f64 / per_side as f64);
+                    let sp = sample(&msh.blocks[el.block], el, xi, eta);
+                    let (mut ur, mut uz) = (0.0, 0.0);
+                    for (k, v) in vals.iter().enumerate() {
+                        ur += sp.n[k] * v[0];
+                        uz += sp.n[k] * v[2];
+                    }
+                    [sp.x[0], sp.x[1], ur / u_mer, uz / u_mer]
+                })
+                .collect();
+            out_sides.push(line);
+            boundary.push(count[&key(el, *l)] == 1);
+        }
+    }
+    Ok(ModeSection {
+        level: level.max(1),
+        dofs: sys.dofs.count,
+        elements: msh.elements.len(),
+        frequency_hz: eig.values[wi].max(0.0).sqrt() / (2.0 * std::f64::consts::PI),
+        mode_mac: mac(&ms, r.mode),
+        sides: out_sides,
+        boundary,
+        rim: u_rim.map(|u| u / u_mer),
+    })
 }
