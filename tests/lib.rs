@@ -5,6 +5,7 @@
 mod anchors;
 mod cli;
 mod docs;
+mod docs_fe;
 mod fem;
 mod gyro;
 mod process;

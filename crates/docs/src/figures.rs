@@ -2,17 +2,22 @@
 //! behind each one as CSV.
 //!
 //! - `fig7`: natural frequency against `E, ρ, ν, h, R` and `R/h`, each varied around the
-//!   default resonator, shell and thin ring (paper Fig. 7(a)-(f));
+//!   default resonator: the paper's model, the thin ring, the Kirchhoff-Love and
+//!   shear-deformable Ritz models and the 3-D FE (paper Fig. 7(a)-(f));
+//! - `fig7_fillets`, `fig6` ([`crate::fe_figures`]): the FE fillet sweeps (paper Fig. 7(g)-(h))
+//!   and the wineglass mode drawn from the FE solution (paper Fig. 6);
 //! - `fig8`: frequency split against the relative amplitude of the `2n`-th harmonic, exact and
 //!   first order (paper Fig. 8);
 //! - `precession`: the precession factor against the pole angle (n = 2, 3, 4) and against the
 //!   mode number (shell and ring);
 //! - `trim_yield`: the yield of the simulated trimming process (issue 11).
 
-use hrg_derivations::render::num;
+use hrg_derivations::render::{float, num};
 use hrg_model::density::DensityHarmonic;
 use hrg_model::{ModelError, Resonator};
+use plotters::element::DashedPathElement;
 use plotters::prelude::*;
+use std::sync::OnceLock;
 
 /// A generated figure: its base name, SVG text and CSV text.
 #[derive(Clone, Debug, PartialEq)]
@@ -27,28 +32,45 @@ pub struct Figure {
     pub csv: String,
 }
 
+/// How a curve is drawn.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Style {
+    /// A solid line.
+    Line,
+    /// A dashed line.
+    Dashed,
+    /// Filled circles at the points (no line).
+    Points,
+    /// Open circles at the points (no line).
+    OpenPoints,
+}
+
 /// One curve of a panel.
-struct Curve {
-    width: u32,
-    label: String,
-    color: RGBColor,
-    points: Vec<(f64, f64)>,
+pub(crate) struct Curve {
+    pub(crate) width: u32,
+    pub(crate) style: Style,
+    pub(crate) label: String,
+    pub(crate) color: RGBColor,
+    pub(crate) points: Vec<(f64, f64)>,
 }
 
 /// One panel: title, axis labels, curves.
-struct Panel {
-    legend: SeriesLabelPosition,
-    title: String,
-    x_label: String,
-    y_label: String,
-    curves: Vec<Curve>,
+pub(crate) struct Panel {
+    pub(crate) legend: SeriesLabelPosition,
+    /// Extra room above the data for the legend, as a fraction of the data's y span.
+    pub(crate) headroom: f64,
+    pub(crate) title: String,
+    pub(crate) x_label: String,
+    pub(crate) y_label: String,
+    pub(crate) curves: Vec<Curve>,
 }
 
-const BLUE_: RGBColor = RGBColor(31, 119, 180);
-const RED_: RGBColor = RGBColor(214, 39, 40);
-const GREEN_: RGBColor = RGBColor(44, 160, 44);
+pub(crate) const BLUE_: RGBColor = RGBColor(31, 119, 180);
+pub(crate) const RED_: RGBColor = RGBColor(214, 39, 40);
+pub(crate) const GREEN_: RGBColor = RGBColor(44, 160, 44);
+pub(crate) const ORANGE_: RGBColor = RGBColor(255, 127, 14);
 
-fn range(curves: &[Curve], pick: impl Fn(&(f64, f64)) -> f64, pad: f64) -> (f64, f64) {
+pub(crate) fn range(curves: &[Curve], pick: impl Fn(&(f64, f64)) -> f64, pad: f64) -> (f64, f64) {
     let mut lo = f64::INFINITY;
     let mut hi = f64::NEG_INFINITY;
     for c in curves {
@@ -65,6 +87,29 @@ fn range(curves: &[Curve], pick: impl Fn(&(f64, f64)) -> f64, pad: f64) -> (f64,
 }
 
 fn draw(panels: &[Panel], cols: usize, cell: (u32, u32)) -> Result<String, String> {
+    draw_with(panels, cols, cell, false)
+}
+
+/// Draws panels on a grid of `cols` columns, each `cell` pixels; with `shared_y` every panel
+/// gets the same y range (for comparing panels).
+pub(crate) fn draw_with(
+    panels: &[Panel],
+    cols: usize,
+    cell: (u32, u32),
+    shared_y: bool,
+) -> Result<String, String> {
+    let all: Vec<Curve> = panels
+        .iter()
+        .flat_map(|p| &p.curves)
+        .map(|c| Curve {
+            width: 1,
+            style: Style::Line,
+            label: String::new(),
+            color: BLACK,
+            points: c.points.clone(),
+        })
+        .collect();
+    let common_y = range(&all, |p| p.1, 0.05);
     let rows = panels.len().div_ceil(cols);
     let size = (cell.0 * cols as u32, cell.1 * rows as u32);
     let mut svg = String::new();
@@ -74,7 +119,12 @@ fn draw(panels: &[Panel], cols: usize, cell: (u32, u32)) -> Result<String, Strin
         let areas = root.split_evenly((rows, cols));
         for (panel, area) in panels.iter().zip(areas.iter()) {
             let (x0, x1) = range(&panel.curves, |p| p.0, 0.0);
-            let (y0, y1) = range(&panel.curves, |p| p.1, 0.05);
+            let (y0, y1) = if shared_y {
+                common_y
+            } else {
+                range(&panel.curves, |p| p.1, 0.05)
+            };
+            let y1 = y1 + panel.headroom * (y1 - y0) / 1.1;
             let mut chart = ChartBuilder::on(area)
                 .caption(&panel.title, ("sans-serif", 16))
                 .margin(12)
@@ -94,19 +144,52 @@ fn draw(panels: &[Panel], cols: usize, cell: (u32, u32)) -> Result<String, Strin
                 .map_err(|e| e.to_string())?;
             for c in &panel.curves {
                 let color = c.color;
-                chart
-                    .draw_series(LineSeries::new(
-                        c.points.iter().copied(),
-                        color.stroke_width(c.width),
-                    ))
-                    .map_err(|e| e.to_string())?
-                    .label(c.label.as_str())
-                    .legend(move |(x, y)| {
-                        PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
-                    });
+                let w = c.width;
+                let pts = c.points.iter().copied();
+                let series = match c.style {
+                    Style::Line => chart
+                        .draw_series(LineSeries::new(pts, color.stroke_width(w)))
+                        .map_err(|e| e.to_string())?,
+                    Style::Dashed => chart
+                        .draw_series(DashedLineSeries::new(pts, 6, 4, color.stroke_width(w)))
+                        .map_err(|e| e.to_string())?,
+                    Style::Points => chart
+                        .draw_series(pts.map(|p| Circle::new(p, w, color.filled())))
+                        .map_err(|e| e.to_string())?,
+                    Style::OpenPoints => chart
+                        .draw_series(pts.map(|p| Circle::new(p, w, color.stroke_width(2))))
+                        .map_err(|e| e.to_string())?,
+                };
+                let anno = series.label(c.label.as_str());
+                match c.style {
+                    Style::Line => {
+                        anno.legend(move |(x, y)| {
+                            PathElement::new(vec![(x, y), (x + 20, y)], color.stroke_width(2))
+                        });
+                    }
+                    Style::Dashed => {
+                        anno.legend(move |(x, y)| {
+                            DashedPathElement::new(
+                                vec![(x, y), (x + 20, y)],
+                                6,
+                                4,
+                                color.stroke_width(2),
+                            )
+                        });
+                    }
+                    Style::Points => {
+                        anno.legend(move |(x, y)| Circle::new((x + 10, y), w, color.filled()));
+                    }
+                    Style::OpenPoints => {
+                        anno.legend(move |(x, y)| {
+                            Circle::new((x + 10, y), w, color.stroke_width(2))
+                        });
+                    }
+                }
             }
             chart
                 .configure_series_labels()
+                .label_font(("sans-serif", 12))
                 .position(panel.legend.clone())
                 .background_style(WHITE.mix(0.8))
                 .border_style(BLACK)
@@ -138,7 +221,7 @@ fn short(v: f64) -> String {
     if s == "-0" { "0".into() } else { s }
 }
 
-fn csv(header: &[&str], rows: &[Vec<String>]) -> String {
+pub(crate) fn csv(header: &[&str], rows: &[Vec<String>]) -> String {
     let mut s = header.join(",");
     s.push('\n');
     for r in rows {
@@ -154,15 +237,39 @@ fn lin(a: f64, b: f64, n: usize) -> Vec<f64> {
         .collect()
 }
 
-/// Paper Fig. 7: `f` against each parameter, shell and ring.
+/// The FE tolerance of the 3-D points of Fig. 7 (the largest relative error estimate of `f`,
+/// `K` and `c` on which the mesh sequence stops).
+pub const FIG7_TOLERANCE: f64 = 1e-4;
+
+/// Paper Fig. 7: `f` against each parameter: the paper's model, the ring, the Kirchhoff-Love
+/// and shear-deformable Ritz models (every third grid point), and the 3-D FE (every sixth).
+/// Computed once per process (the docs test generates the tree more than once).
 pub fn fig7() -> Result<Figure, ModelError> {
+    static CACHE: OnceLock<Result<Figure, String>> = OnceLock::new();
+    CACHE
+        .get_or_init(|| fig7_compute().map_err(|e| e.to_string()))
+        .clone()
+        .map_err(ModelError::Structure)
+}
+
+fn fig7_compute() -> Result<Figure, ModelError> {
+    use hrg_shells::{Model, ShellModel};
     let base = Resonator::default();
     let d = hrg_model::derive(base.mode, base.pole_angle_deg)?;
     let c = d.coefficients();
+    let kl = ShellModel::new(Model::KirchhoffLove, base.mode)?;
+    let sd = ShellModel::new(Model::ShearDeformable, base.mode)?;
     let ring = |r: &Resonator| d.ring.frequency_hz(r);
     type Setter = fn(&mut Resonator, f64);
-    /// (CSV key, axis label, from, to, SI scale, setters: one curve pair per setter)
-    type Sweep<'a> = (&'a str, &'a str, f64, f64, f64, &'a [(&'a str, Setter)]);
+    /// (CSV key, axis label, from, to, SI scale, setters: (CSV tag, legend tag, setter))
+    type Sweep<'a> = (
+        &'a str,
+        &'a str,
+        f64,
+        f64,
+        f64,
+        &'a [(&'a str, &'a str, Setter)],
+    );
     let params: [Sweep; 6] = [
         (
             "E",
@@ -170,7 +277,7 @@ pub fn fig7() -> Result<Figure, ModelError> {
             50.0,
             100.0,
             1e9,
-            &[("", |r, v| r.youngs_modulus = v)],
+            &[("", "", |r, v| r.youngs_modulus = v)],
         ),
         (
             "rho",
@@ -178,7 +285,7 @@ pub fn fig7() -> Result<Figure, ModelError> {
             1600.0,
             2800.0,
             1.0,
-            &[("", |r, v| r.density = v)],
+            &[("", "", |r, v| r.density = v)],
         ),
         (
             "nu",
@@ -186,7 +293,7 @@ pub fn fig7() -> Result<Figure, ModelError> {
             0.05,
             0.35,
             1.0,
-            &[("", |r, v| r.poisson_ratio = v)],
+            &[("", "", |r, v| r.poisson_ratio = v)],
         ),
         (
             "h",
@@ -194,7 +301,7 @@ pub fn fig7() -> Result<Figure, ModelError> {
             0.5,
             1.5,
             1e-3,
-            &[("", |r, v| r.thickness = v)],
+            &[("", "", |r, v| r.thickness = v)],
         ),
         (
             "R",
@@ -202,7 +309,7 @@ pub fn fig7() -> Result<Figure, ModelError> {
             10.0,
             25.0,
             1e-3,
-            &[("", |r, v| r.radius = v)],
+            &[("", "", |r, v| r.radius = v)],
         ),
         (
             "R/h",
@@ -211,21 +318,35 @@ pub fn fig7() -> Result<Figure, ModelError> {
             40.0,
             1.0,
             &[
-                (" (R varied; h = 1 mm)", |r, v| r.radius = v * r.thickness),
-                (" (h varied; R = 15 mm)", |r, v| r.thickness = r.radius / v),
+                (" (R varied; h = 1 mm)", " (R varied)", |r, v| {
+                    r.radius = v * r.thickness
+                }),
+                (" (h varied; R = 15 mm)", " (h varied)", |r, v| {
+                    r.thickness = r.radius / v
+                }),
             ],
         ),
     ];
+    let cell = (460u32, 360u32);
     let mut panels = Vec::new();
     let mut rows = Vec::new();
-    let colors = [(BLUE_, RED_), (GREEN_, RGBColor(148, 103, 189))];
-    for (key, label, a, b, scale, setters) in params {
+    let opt = |x: Option<f64>| x.map_or(String::new(), num);
+    // the largest FE error estimate, Hz and relative, and the smallest panel span per pixel
+    let (mut worst_hz, mut worst_rel, mut hz_per_px) = (0.0f64, 0.0f64, f64::INFINITY);
+    let (mut sd_worst, mut kl_range) = (0.0f64, (f64::INFINITY, f64::NEG_INFINITY));
+    let mut paper_range = (f64::INFINITY, f64::NEG_INFINITY);
+    let letters = ["a", "b", "c", "d", "e", "f"];
+    for (pi, (key, label, a, b, scale, setters)) in params.into_iter().enumerate() {
         let mut curves = Vec::new();
         let mut rising = false;
-        for (k, (tag, set)) in setters.iter().enumerate() {
+        let two = setters.len() > 1;
+        for (k, (tag, short_tag, set)) in setters.iter().enumerate() {
             let mut shell = Vec::new();
             let mut rg = Vec::new();
-            for x in lin(a, b, 31) {
+            let mut kls = Vec::new();
+            let mut sds = Vec::new();
+            let mut fes = Vec::new();
+            for (i, x) in lin(a, b, 31).into_iter().enumerate() {
                 let mut r = base.clone();
                 set(&mut r, x * scale);
                 r.validate()?;
@@ -233,6 +354,36 @@ pub fn fig7() -> Result<Figure, ModelError> {
                 let fr = ring(&r);
                 shell.push((x, f));
                 rg.push((x, fr));
+                let (fk, fs) = if i % 3 == 0 {
+                    let fk = kl.result(&r)?.natural_frequency_hz;
+                    let fs = sd.result(&r)?.natural_frequency_hz;
+                    kls.push((x, fk));
+                    sds.push((x, fs));
+                    (Some(fk), Some(fs))
+                } else {
+                    (None, None)
+                };
+                let fe = if i % 6 == 0 {
+                    let an = hrg_fem::studies::analyse_cached(
+                        &r,
+                        &hrg_fem::Stem::default(),
+                        FIG7_TOLERANCE,
+                    )?;
+                    let fe = an.natural_frequency_hz;
+                    worst_hz = worst_hz.max(fe.error);
+                    worst_rel = worst_rel.max(fe.error / fe.value);
+                    if let (Some(fk), Some(fs)) = (fk, fs) {
+                        sd_worst = sd_worst.max((fs / fe.value - 1.0).abs());
+                        let e = fk / fe.value - 1.0;
+                        kl_range = (kl_range.0.min(e), kl_range.1.max(e));
+                    }
+                    let e = f / fe.value - 1.0;
+                    paper_range = (paper_range.0.min(e), paper_range.1.max(e));
+                    fes.push((x, fe.value));
+                    Some(fe)
+                } else {
+                    None
+                };
                 rows.push(vec![
                     format!("{key}{tag}"),
                     num(x * scale),
@@ -240,40 +391,105 @@ pub fn fig7() -> Result<Figure, ModelError> {
                     num(r.thickness),
                     num(f),
                     num(fr),
+                    opt(fk),
+                    opt(fs),
+                    opt(fe.map(|e| e.value)),
+                    opt(fe.map(|e| e.error)),
                 ]);
             }
             rising = shell.last().map(|p| p.1) > shell.first().map(|p| p.1);
+            // the second setter of a panel (R/h by h) dashed
+            let line = if k == 0 { Style::Line } else { Style::Dashed };
+            let (c_paper, c_ring) = (BLUE_, RED_);
             curves.push(Curve {
                 width: 2,
-                label: format!("shell{tag}"),
-                color: colors[k].0,
+                style: line,
+                label: format!("paper (inextensional){short_tag}"),
+                color: c_paper,
                 points: shell,
             });
             curves.push(Curve {
                 width: 2,
-                label: format!("ring{tag}"),
-                color: colors[k].1,
+                style: line,
+                label: format!("ring{short_tag}"),
+                color: c_ring,
                 points: rg,
             });
+            if !two {
+                curves.push(Curve {
+                    width: 1,
+                    style: Style::Line,
+                    label: "Kirchhoff-Love".into(),
+                    color: ORANGE_,
+                    points: kls,
+                });
+            }
+            curves.push(Curve {
+                width: 2,
+                style: line,
+                label: format!("shear-deformable{short_tag}"),
+                color: GREEN_,
+                points: sds,
+            });
+            curves.push(Curve {
+                width: 4,
+                style: if k == 0 {
+                    Style::Points
+                } else {
+                    Style::OpenPoints
+                },
+                label: format!("3-D FE{short_tag}"),
+                color: BLACK,
+                points: fes,
+            });
         }
+        let (y0, y1) = range(&curves, |p| p.1, 0.05);
+        hz_per_px = hz_per_px.min((y1 - y0) / cell.1 as f64);
         panels.push(Panel {
             legend: if rising {
                 SeriesLabelPosition::UpperLeft
             } else {
                 SeriesLabelPosition::UpperRight
             },
-            title: format!("f against {label}"),
+            headroom: if two { 0.35 } else { 0.5 },
+            title: format!("({}) f against {label}", letters[pi]),
             x_label: label.into(),
             y_label: "f (Hz)".into(),
             curves,
         });
     }
-    let svg = draw(&panels, 3, (420, 320)).map_err(ModelError::Structure)?;
+    let svg = draw(&panels, 3, cell).map_err(ModelError::Structure)?;
+    let caption = format!(
+        "Natural frequency of the n = 2 wineglass mode against E, ρ, ν, h, R and R/h (R/h once by R at h = 1 mm, once by h at R = 15 mm), each varied around the default resonator (paper Fig. 7(a)-(f)): the paper's inextensional model and the thin ring of the same R, h and material (lines, 31 points), the Kirchhoff-Love (not drawn in (f)) and shear-deformable Ritz models (hrg-shells, basis converged to 1e-9; 11 points), and 3-D elasticity (points: hrg-fem axisymmetric solid FE, refined until the Richardson estimate of f, K and c is below {tol}). The largest FE error estimate is {worst} Hz ({rel} relative), below the line width: every panel spans at least {px} Hz per pixel. At the FE points the shear-deformable model is within {sdw} % of 3-D and Kirchhoff-Love {kl0} to {kl1} % above it, the paper's model {p0} to {p1} % above it (the model-error page has the tables).",
+        tol = hrg_derivations::render::input(FIG7_TOLERANCE),
+        worst = float(worst_hz, 2),
+        rel = float(worst_rel, 2),
+        px = float(hz_per_px, 2),
+        sdw = float(100.0 * sd_worst, 2),
+        kl0 = float(100.0 * kl_range.0, 2),
+        kl1 = float(100.0 * kl_range.1, 2),
+        p0 = float(100.0 * paper_range.0, 2),
+        p1 = float(100.0 * paper_range.1, 2),
+    );
     Ok(Figure {
         name: "fig7".into(),
-        caption: "Natural frequency of the n = 2 mode against E, ρ, ν, h, R and R/h (R/h once by R at h = 1 mm, once by h at R = 15 mm), each varied around the default resonator; the thin ring of the same R, h and material beside the shell (paper Fig. 7).".into(),
+        caption,
         svg,
-        csv: csv(&["parameter", "value_si", "radius_m", "thickness_m", "f_shell_hz", "f_ring_hz"], &rows),
+        csv: csv(
+            &[
+                "parameter",
+                "value_si",
+                "radius_m",
+                "thickness_m",
+                "f_shell_hz",
+                "f_ring_hz",
+                "f_kirchhoff_love_hz",
+                "f_shear_deformable_hz",
+                "f_fe_hz",
+                "fe_error_hz",
+            ],
+            &rows,
+        ),
     })
 }
 
@@ -315,18 +531,21 @@ pub fn fig8() -> Result<Figure, ModelError> {
     let panels = [
         Panel {
             legend: SeriesLabelPosition::UpperLeft,
+            headroom: 0.0,
             title: format!("(a) Frequency split against ε_{k} (n = {})", r.mode),
             x_label: format!("relative amplitude ε_{k}"),
             y_label: "Δf (Hz)".into(),
             curves: vec![
                 Curve {
                     width: 6,
+                    style: Style::Line,
                     label: "exact (discriminant)".into(),
                     color: RGBColor(158, 202, 225),
                     points: exact,
                 },
                 Curve {
                     width: 2,
+                    style: Style::Line,
                     label: "first order c₂ ε f₀".into(),
                     color: RED_,
                     points: first,
@@ -335,11 +554,13 @@ pub fn fig8() -> Result<Figure, ModelError> {
         },
         Panel {
             legend: SeriesLabelPosition::UpperLeft,
+            headroom: 0.0,
             title: "(b) Where they part: (exact - first order) / first order".into(),
             x_label: format!("relative amplitude ε_{k}"),
             y_label: "relative difference (%)".into(),
             curves: vec![Curve {
                 width: 2,
+                style: Style::Line,
                 label: "(Δf - Δf⁽¹⁾) / Δf⁽¹⁾".into(),
                 color: BLUE_,
                 points: rel,
@@ -369,6 +590,7 @@ pub fn precession() -> Result<Figure, ModelError> {
         }
         by_pole.push(Curve {
             width: 2,
+            style: Style::Line,
             label: format!("n = {n}"),
             color,
             points: pts,
@@ -388,6 +610,7 @@ pub fn precession() -> Result<Figure, ModelError> {
     let panels = [
         Panel {
             legend: SeriesLabelPosition::MiddleRight,
+            headroom: 0.0,
             title: "K against the pole angle θ₀".into(),
             x_label: "θ₀ (degrees)".into(),
             y_label: "K".into(),
@@ -395,18 +618,21 @@ pub fn precession() -> Result<Figure, ModelError> {
         },
         Panel {
             legend: SeriesLabelPosition::UpperRight,
+            headroom: 0.0,
             title: "K against the mode number (θ₀ = 0)".into(),
             x_label: "n".into(),
             y_label: "K".into(),
             curves: vec![
                 Curve {
                     width: 2,
+                    style: Style::Line,
                     label: "shell".into(),
                     color: BLUE_,
                     points: shell,
                 },
                 Curve {
                     width: 2,
+                    style: Style::Line,
                     label: "ring 2/(n² + 1)".into(),
                     color: RED_,
                     points: ring,
@@ -461,6 +687,7 @@ pub fn trim_yield() -> Result<Figure, ModelError> {
         }
         curves.push(Curve {
             width: 2,
+            style: Style::Line,
             label: format!("removal error {}", hrg_derivations::render::input(rel)),
             color,
             points: pts,
@@ -468,6 +695,7 @@ pub fn trim_yield() -> Result<Figure, ModelError> {
     }
     let panels = [Panel {
         legend: SeriesLabelPosition::LowerRight,
+        headroom: 0.0,
         title: "Trimming yield: fraction with Δf < 0.01 Hz".into(),
         x_label: "measure-plan-remove cycles".into(),
         y_label: "yield".into(),
@@ -493,6 +721,8 @@ pub fn all() -> Result<Vec<Figure>, ModelError> {
         precession()?,
         gyro_drift()?,
         trim_yield()?,
+        crate::fe_figures::fig7_fillets()?,
+        crate::fe_figures::fig6()?,
     ])
 }
 
@@ -572,6 +802,7 @@ pub fn gyro_drift() -> Result<Figure, ModelError> {
         let (y0, y1) = range(
             &[Curve {
                 width: 1,
+                style: Style::Line,
                 label: String::new(),
                 color: BLUE_,
                 points: curve.iter().chain(points.iter()).copied().collect(),

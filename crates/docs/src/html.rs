@@ -139,7 +139,8 @@ fn derivation_html(d: &Derivation) -> Result<String, String> {
     Ok(out)
 }
 
-fn figure_html(f: &Figure) -> String {
+/// A figure in HTML: the SVG inlined, its caption and a link to its data.
+pub(crate) fn figure_html(f: &Figure) -> String {
     // The SVG is inlined; strip nothing, it has no XML prolog.
     format!(
         "<figure id=\"{}\">\n{}\n<figcaption>{} Data: <a href=\"../figures/{}.csv\">{}.csv</a>.</figcaption>\n</figure>\n",
@@ -272,7 +273,7 @@ pub fn pages(inp: &Inputs) -> Result<Vec<(String, String)>, String> {
     let model_error = format!(
         "<h1>{}</h1>\n{}",
         esc(PAGES[4].1),
-        crate::model_error::html(crate::model_error::blocks()?)
+        crate::model_error::html(crate::model_error::blocks()?, inp.figures)
     );
     Ok(vec![
         ("index.html".into(), page(PAGES[0].1, &index)),

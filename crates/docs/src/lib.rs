@@ -9,6 +9,7 @@
 //! Requirements. Deterministic output (the same bytes on every run); no network, no system
 //! fonts; every equation converts to MathML (an unsupported construct is an error).
 
+pub mod fe_figures;
 pub mod figures;
 pub mod html;
 pub mod mathml;

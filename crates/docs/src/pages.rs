@@ -47,7 +47,8 @@ fn banner() -> String {
     )
 }
 
-fn figure_md(f: &Figure) -> String {
+/// A figure in Markdown: the SVG, its caption and a link to its data.
+pub(crate) fn figure_md(f: &Figure) -> String {
     format!(
         "![{cap}](figures/{name}.svg)\n\n*{cap}* Data: [`figures/{name}.csv`](figures/{name}.csv).\n\n",
         cap = f.caption,
@@ -64,7 +65,7 @@ pub struct Inputs<'a> {
     /// The gyroscope steps (issue 10) for the default resonator with `Q = 10⁶` and one
     /// imperfection of each kind.
     pub gyro: &'a Derivation,
-    /// The figures (fig7, fig8, precession, gyro_drift, trim_yield).
+    /// The figures (fig7, fig8, precession, gyro_drift, trim_yield, fig7_fillets, fig6).
     pub figures: &'a [Figure],
 }
 
@@ -104,7 +105,7 @@ pub fn index(inp: &Inputs) -> String {
         ));
     }
     s.push_str(&format!(
-        "\n## {}\n\nThe paper's Table 2 with 3-D elasticity and the shell models, and the fillet sweeps of its Fig. 7(g)-(h): [model-error.md](model-error.md).\n",
+        "\n## {}\n\nThe wineglass mode drawn from the 3-D FE (paper Fig. 6), the paper's Table 2 with 3-D elasticity and the shell models, the three shell models against 3-D for R/h = 10 to 60, n = 2, 3 and clamped cuts, and the fillet sweeps of its Fig. 7(g)-(h): [model-error.md](model-error.md).\n",
         PAGES[4].1
     ));
     s.push_str(&format!("\nSee also [{}](conventions.md).\n", PAGES[5].1));
@@ -147,10 +148,10 @@ pub fn gyro(inp: &Inputs) -> String {
 }
 
 /// `model-error.md`.
-pub fn model_error(blocks: &[crate::model_error::Block]) -> String {
+pub fn model_error(blocks: &[crate::model_error::Block], figures: &[Figure]) -> String {
     let mut s = banner();
     s.push_str(&format!("# {}\n\n", PAGES[4].1));
-    s.push_str(&crate::model_error::markdown(blocks));
+    s.push_str(&crate::model_error::markdown(blocks, figures));
     s
 }
 

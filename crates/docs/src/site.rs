@@ -42,6 +42,8 @@ pub fn generate() -> Result<Vec<File>, String> {
     let split = hrg_derivations::section4::imperfect(&r, &imp).map_err(|e| e.to_string())?;
     let (gr, gimp, grate) = hrg_derivations::gyro::example();
     let gyro = hrg_derivations::gyro::steps(&gr, &gimp, grate).map_err(|e| e.to_string())?;
+    // the model-error page first: its FE analyses (Table 2) are memoised for the figures
+    let model_error = crate::model_error::blocks()?;
     let figures = crate::figures::all().map_err(|e| e.to_string())?;
     let inp = Inputs {
         ideal: &ideal,
@@ -68,7 +70,7 @@ pub fn generate() -> Result<Vec<File>, String> {
         },
         File {
             path: "model-error.md".into(),
-            bytes: pages::model_error(crate::model_error::blocks()?).into_bytes(),
+            bytes: pages::model_error(model_error, &figures).into_bytes(),
         },
         File {
             path: "conventions.md".into(),

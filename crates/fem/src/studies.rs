@@ -6,7 +6,8 @@
 //! the default resonator; `R/h` from 10 to 60 (thickness `R/(R/h)`, `R = 15 mm`); clamped cuts at
 //! `theta0 = 5, 10, 15, 20` degrees; a stem (`r_s = 3 mm`, 5 mm inside and outside) with sharp
 //! corners and with 1 mm fillets. The sweeps vary one fillet radius of that stem.
-//! [`mode_section`] samples the wineglass mode of one mesh on every element side, for the
+//! [`analyse_cached`] is [`crate::analysis::analyse`] with the inextensional model's
+//! derivation shared between the rows. [`mode_section`] samples the wineglass mode of one mesh on every element side, for the
 //! drawing of the paper's Fig. 6.
 //!
 //! Requirements. Costly (a refined mesh sequence per row): for the docs generator and
@@ -14,9 +15,64 @@
 //!
 //! Reference. Paper §5, Table 2 and Fig. 6, 7(g)-(h).
 
-use crate::analysis::{Analysis, analyse};
+use crate::analysis::{Analysis, Inextensional, material, rayleigh_split, refine, shape, validate};
 use crate::mesh::Stem;
-use hrg_model::{ModelError, Resonator};
+use hrg_model::{Coefficients, ModelError, Resonator};
+use std::collections::HashMap;
+use std::sync::{Mutex, OnceLock};
+
+/// The coefficients `I_m, I_g, I_c, I_k` of the inextensional model for `(n, theta0)`, from
+/// `hrg_model::derive` once per process and pair (the symbolic derivation costs far more than a
+/// coarse FE analysis in a debug build; a study needs only a few pairs).
+fn inextensional_coefficients(n: u32, pole_angle_deg: f64) -> Result<Coefficients, ModelError> {
+    type Cache = Mutex<HashMap<(u32, u64), Coefficients>>;
+    static CACHE: OnceLock<Cache> = OnceLock::new();
+    let cache = CACHE.get_or_init(Default::default);
+    let key = (n, pole_angle_deg.to_bits());
+    let poisoned = |_| ModelError::Structure("the derivation cache is poisoned".into());
+    if let Some(c) = cache.lock().map_err(poisoned)?.get(&key) {
+        return Ok(*c);
+    }
+    let c = hrg_model::derive(n, pole_angle_deg)?.coefficients();
+    cache.lock().map_err(poisoned)?.insert(key, c);
+    Ok(c)
+}
+
+/// [`crate::analysis::analyse`] for parameter studies: the same validation, mesh sequence and
+/// numbers, with the inextensional model of the same shell
+/// ([`crate::analysis::inextensional`], same pole angle rule) evaluated from coefficients
+/// derived once per `(n, theta0)`.
+pub fn analyse_cached(r: &Resonator, stem: &Stem, tolerance: f64) -> Result<Analysis, ModelError> {
+    validate(r, stem, tolerance)?;
+    let (meshes, ex, converged) =
+        refine(&shape(r, stem), &material(r), r.mode, tolerance).map_err(ModelError::Structure)?;
+    let pole_angle_deg = if stem.is_present() {
+        (stem.radius / r.radius).asin().to_degrees()
+    } else {
+        r.pole_angle_deg
+    };
+    let shell = Resonator {
+        pole_angle_deg,
+        ..r.clone()
+    };
+    let res = inextensional_coefficients(r.mode, pole_angle_deg)?.evaluate(&shell);
+    Ok(Analysis {
+        natural_frequency_hz: ex[0],
+        precession_factor: ex[1],
+        split_coefficient: ex[2],
+        modal_mass_kg: ex[3],
+        meshes,
+        converged,
+        tolerance,
+        inextensional: Inextensional {
+            pole_angle_deg,
+            natural_frequency_hz: res.natural_frequency_hz,
+            precession_factor: res.precession_factor,
+            modal_mass_kg: res.modal_mass_kg,
+            split_coefficient: rayleigh_split(r.mode, pole_angle_deg.to_radians()),
+        },
+    })
+}
 
 /// One row of Table 2.
 #[derive(Clone, Debug)]
@@ -85,7 +141,7 @@ pub fn table2(tolerance: f64) -> Result<Vec<Row>, ModelError> {
         .map(|(label, r, st)| {
             Ok(Row {
                 label,
-                analysis: analyse(&r, &st, tolerance)?,
+                analysis: analyse_cached(&r, &st, tolerance)?,
             })
         })
         .collect()
@@ -113,7 +169,7 @@ pub fn fillet_sweep(
                     ..study_stem()
                 }
             };
-            Ok((rf, analyse(&r, &st, tolerance)?))
+            Ok((rf, analyse_cached(&r, &st, tolerance)?))
         })
         .collect()
 }

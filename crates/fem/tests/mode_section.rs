@@ -14,7 +14,14 @@ fn mode_section_is_the_solvers_mode_on_the_exact_section() {
     let r = Resonator::default();
     let level = 2;
     let m = mode_section(&r, &Stem::default(), level, 4).unwrap();
-    let s = solve(&shape(&r, &Stem::default()), &material(&r), r.mode, level, MODES).unwrap();
+    let s = solve(
+        &shape(&r, &Stem::default()),
+        &material(&r),
+        r.mode,
+        level,
+        MODES,
+    )
+    .unwrap();
     assert_eq!(m.frequency_hz, s.frequency_hz);
     assert_eq!(m.mode_mac, s.mode_mac);
     assert_eq!((m.dofs, m.elements), (s.dofs, s.elements));
@@ -71,7 +78,10 @@ fn rim_of_the_sampled_mode_is_close_to_rayleighs() {
     // default resonator (R/h = 15) differs by extension and shear, less so for a thinner one
     let r = Resonator::default();
     let m = mode_section(&r, &Stem::default(), 2, 2).unwrap();
-    assert!((m.rim[2] + 1.0).abs() < 1e-12, "normalised: u_rim = -U_z = 1");
+    assert!(
+        (m.rim[2] + 1.0).abs() < 1e-12,
+        "normalised: u_rim = -U_z = 1"
+    );
     let n = r.mode as f64;
     let thin = Resonator {
         thickness: r.radius / 60.0,
@@ -80,7 +90,10 @@ fn rim_of_the_sampled_mode_is_close_to_rayleighs() {
     let t = mode_section(&thin, &Stem::default(), 1, 2).unwrap();
     // measured: U_r = -1.899 (R/h = 15), -1.973 (R/h = 60): the gap closes about as h/R
     let (gap, gap_thin) = ((m.rim[0] / -n - 1.0).abs(), (t.rim[0] / -n - 1.0).abs());
-    assert!(gap < 0.08 && gap_thin < 0.02 && gap_thin < gap / 3.0, "{gap} {gap_thin}");
+    assert!(
+        gap < 0.08 && gap_thin < 0.02 && gap_thin < gap / 3.0,
+        "{gap} {gap_thin}"
+    );
     assert!((m.rim[1] - 1.0).abs() < 0.01 && (t.rim[1] - 1.0).abs() < 0.001);
     assert!(m.mode_mac > 0.999 && t.mode_mac > m.mode_mac);
     // the sampled rim point agrees with the reported rim values
@@ -91,4 +104,50 @@ fn rim_of_the_sampled_mode_is_close_to_rayleighs() {
         .find(|p| (p[0] - r.radius).abs() < 1e-12 && p[1].abs() < 1e-12)
         .expect("the rim mid-surface point is a node");
     assert!((rim[2] - m.rim[0]).abs() < 1e-12 && (rim[3] - m.rim[2]).abs() < 1e-12);
+}
+
+#[test]
+fn cached_analysis_is_the_analysis() {
+    // same numbers as `analyse`, for a shell, a clamped cut and a stem (the stem's pole angle
+    // asin(r_s/R)); the second call of a pair takes the cached derivation
+    use hrg_fem::analysis::analyse;
+    use hrg_fem::studies::analyse_cached;
+    let d = Resonator::default();
+    let cut = Resonator {
+        pole_angle_deg: 10.0,
+        thickness: d.radius / 10.0,
+        ..d.clone()
+    };
+    for (r, st) in [
+        (d.clone(), Stem::default()),
+        (cut.clone(), Stem::default()),
+        (d.clone(), study_stem()),
+    ] {
+        let a = analyse(&r, &st, 1e-3).unwrap();
+        for _ in 0..2 {
+            let b = analyse_cached(&r, &st, 1e-3).unwrap();
+            assert_eq!(a.natural_frequency_hz, b.natural_frequency_hz);
+            assert_eq!(a.precession_factor, b.precession_factor);
+            assert_eq!(a.split_coefficient, b.split_coefficient);
+            assert_eq!(a.modal_mass_kg, b.modal_mass_kg);
+            assert_eq!(a.converged, b.converged);
+            let (x, y) = (a.inextensional, b.inextensional);
+            assert_eq!(x.pole_angle_deg, y.pole_angle_deg);
+            assert_eq!(x.natural_frequency_hz, y.natural_frequency_hz);
+            assert_eq!(x.precession_factor, y.precession_factor);
+            assert_eq!(x.modal_mass_kg, y.modal_mass_kg);
+            assert_eq!(x.split_coefficient, y.split_coefficient);
+        }
+    }
+    assert!(
+        analyse_cached(
+            &Resonator {
+                thickness: -1.0,
+                ..d
+            },
+            &Stem::default(),
+            1e-3
+        )
+        .is_err()
+    );
 }
