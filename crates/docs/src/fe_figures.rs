@@ -242,7 +242,7 @@ const LIGHT_BLUE: RGBColor = RGBColor(158, 202, 225);
 /// outline, deformed element sides (the cos-set scaled to the drawn rim amplitude).
 fn section_lines(m: &ModeSection, n: u32) -> Vec<Polyline> {
     let s = FIG6_RIM_AMPLITUDE_MM; // mm per unit of the normalised mode
-    let c = if n % 2 == 0 { 1.0 } else { -1.0 }; // cos nπ
+    let c = if n.is_multiple_of(2) { 1.0 } else { -1.0 }; // cos nπ
     let mut under = Vec::new();
     let mut over = Vec::new();
     let mut outline = Vec::new();
