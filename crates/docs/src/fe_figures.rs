@@ -346,8 +346,8 @@ fn fig6_compute() -> Result<Figure, ModelError> {
         outer_fillet_radius: 0.001,
         ..study_stem()
     };
-    let plain = mode_section(&r, &Stem::default(), FIG6_LEVEL, 6)?;
-    let stemmed = mode_section(&r, &stem, FIG6_LEVEL, 6)?;
+    let plain = mode_section(&r, &Stem::default(), FIG6_LEVEL, 3)?;
+    let stemmed = mode_section(&r, &stem, FIG6_LEVEL, 3)?;
     let conv = |st: &Stem| -> Result<f64, ModelError> {
         fe(&r, st, TABLE2_TOLERANCE)
             .map(|a| a.natural_frequency_hz.value)
