@@ -6,15 +6,73 @@
 //! the default resonator; `R/h` from 10 to 60 (thickness `R/(R/h)`, `R = 15 mm`); clamped cuts at
 //! `theta0 = 5, 10, 15, 20` degrees; a stem (`r_s = 3 mm`, 5 mm inside and outside) with sharp
 //! corners and with 1 mm fillets. The sweeps vary one fillet radius of that stem.
+//! [`analyse_cached`] is [`crate::analysis::analyse`] with the inextensional model's
+//! derivation shared between the rows. [`mode_section`] samples the wineglass mode of one mesh on every element side, for the
+//! drawing of the paper's Fig. 6.
 //!
 //! Requirements. Costly (a refined mesh sequence per row): for the docs generator and
-//! benchmarks, not for tests.
+//! benchmarks, not for tests ([`mode_section`] is one mesh: cheap).
 //!
-//! Reference. Paper §5, Table 2 and Fig. 7(g)-(h).
+//! Reference. Paper §5, Table 2 and Fig. 6, 7(g)-(h).
 
-use crate::analysis::{Analysis, analyse};
+use crate::analysis::{Analysis, Inextensional, material, rayleigh_split, refine, shape, validate};
 use crate::mesh::Stem;
-use hrg_model::{ModelError, Resonator};
+use hrg_model::{Coefficients, ModelError, Resonator};
+use std::collections::HashMap;
+use std::sync::{Mutex, OnceLock};
+
+/// The coefficients `I_m, I_g, I_c, I_k` of the inextensional model for `(n, theta0)`, from
+/// `hrg_model::derive` once per process and pair (the symbolic derivation costs far more than a
+/// coarse FE analysis in a debug build; a study needs only a few pairs).
+fn inextensional_coefficients(n: u32, pole_angle_deg: f64) -> Result<Coefficients, ModelError> {
+    type Cache = Mutex<HashMap<(u32, u64), Coefficients>>;
+    static CACHE: OnceLock<Cache> = OnceLock::new();
+    let cache = CACHE.get_or_init(Default::default);
+    let key = (n, pole_angle_deg.to_bits());
+    let poisoned = |_| ModelError::Structure("the derivation cache is poisoned".into());
+    if let Some(c) = cache.lock().map_err(poisoned)?.get(&key) {
+        return Ok(*c);
+    }
+    let c = hrg_model::derive(n, pole_angle_deg)?.coefficients();
+    cache.lock().map_err(poisoned)?.insert(key, c);
+    Ok(c)
+}
+
+/// [`crate::analysis::analyse`] for parameter studies: the same validation, mesh sequence and
+/// numbers, with the inextensional model of the same shell
+/// ([`crate::analysis::inextensional`], same pole angle rule) evaluated from coefficients
+/// derived once per `(n, theta0)`.
+pub fn analyse_cached(r: &Resonator, stem: &Stem, tolerance: f64) -> Result<Analysis, ModelError> {
+    validate(r, stem, tolerance)?;
+    let (meshes, ex, converged) =
+        refine(&shape(r, stem), &material(r), r.mode, tolerance).map_err(ModelError::Structure)?;
+    let pole_angle_deg = if stem.is_present() {
+        (stem.radius / r.radius).asin().to_degrees()
+    } else {
+        r.pole_angle_deg
+    };
+    let shell = Resonator {
+        pole_angle_deg,
+        ..r.clone()
+    };
+    let res = inextensional_coefficients(r.mode, pole_angle_deg)?.evaluate(&shell);
+    Ok(Analysis {
+        natural_frequency_hz: ex[0],
+        precession_factor: ex[1],
+        split_coefficient: ex[2],
+        modal_mass_kg: ex[3],
+        meshes,
+        converged,
+        tolerance,
+        inextensional: Inextensional {
+            pole_angle_deg,
+            natural_frequency_hz: res.natural_frequency_hz,
+            precession_factor: res.precession_factor,
+            modal_mass_kg: res.modal_mass_kg,
+            split_coefficient: rayleigh_split(r.mode, pole_angle_deg.to_radians()),
+        },
+    })
+}
 
 /// One row of Table 2.
 #[derive(Clone, Debug)]
@@ -83,7 +141,7 @@ pub fn table2(tolerance: f64) -> Result<Vec<Row>, ModelError> {
         .map(|(label, r, st)| {
             Ok(Row {
                 label,
-                analysis: analyse(&r, &st, tolerance)?,
+                analysis: analyse_cached(&r, &st, tolerance)?,
             })
         })
         .collect()
@@ -111,7 +169,125 @@ pub fn fillet_sweep(
                     ..study_stem()
                 }
             };
-            Ok((rf, analyse(&r, &st, tolerance)?))
+            Ok((rf, analyse_cached(&r, &st, tolerance)?))
         })
         .collect()
+}
+
+/// The wineglass mode on one mesh, for drawing (paper Fig. 6): every element side of the
+/// meridian section sampled with the element shape functions.
+#[derive(Clone, Debug)]
+pub struct ModeSection {
+    /// Refinement level of the mesh.
+    pub level: usize,
+    /// Unknowns.
+    pub dofs: usize,
+    /// Elements.
+    pub elements: usize,
+    /// The wineglass frequency on this mesh, Hz.
+    pub frequency_hz: f64,
+    /// MAC with Rayleigh's inextensional shape.
+    pub mode_mac: f64,
+    /// Each element side as a polyline of `[r, z, U_r, U_z]` (m; the displacements of the
+    /// cos-set at `phi = 0`, normalised to the rim meridional amplitude 1).
+    pub sides: Vec<Vec<[f64; 4]>>,
+    /// `true` for a side on the boundary of the section (a side of one element only).
+    pub boundary: Vec<bool>,
+    /// `[U_r, V, U_z]` at the mid-surface of the rim, `(r, z) = (R, 0)` (same normalisation):
+    /// the rim moves by `U_r cos n phi` radially and `V sin n phi` along the circle.
+    pub rim: [f64; 3],
+}
+
+/// The wineglass mode of a resonator (validated first) on the mesh of refinement `level`,
+/// as [`ModeSection`], with `per_side` sample intervals on each element side: the mode of
+/// [`crate::solution::solve`] (same mesh, shift and identification), with
+/// `u(xi, eta) = sum_k N_k(xi, eta) u_k` on each side.
+pub fn mode_section(
+    r: &Resonator,
+    stem: &Stem,
+    level: usize,
+    per_side: usize,
+) -> Result<ModeSection, ModelError> {
+    use crate::analysis::{MAX_TOLERANCE, MODES, material, shape, validate};
+    use crate::assembly::assemble;
+    use crate::eigen::lowest;
+    use crate::element::sample;
+    use crate::mesh::{Density, mesh};
+    use crate::modal::at;
+    use crate::solution::{GAUSS, reference_omega2};
+    use crate::wineglass::{is_wineglass, mac, mid_surface};
+    validate(r, stem, MAX_TOLERANCE)?;
+    let sh = shape(r, stem);
+    let mat = material(r);
+    let msh = mesh(&sh, &Density::for_shape(&sh, level.max(1)));
+    let sys = assemble(&msh, r.mode, &mat, GAUSS);
+    let eig = lowest(&sys.k, &sys.m, MODES, -0.5 * reference_omega2(&sh, &mat))
+        .map_err(ModelError::Structure)?;
+    let found = eig.vectors.iter().enumerate().find_map(|(i, x)| {
+        let ms = mid_surface(&msh, &sys.dofs, x, 4);
+        is_wineglass(&ms).then_some((i, ms))
+    });
+    let (wi, mut ms) = found.ok_or_else(|| {
+        ModelError::Structure(format!(
+            "no wineglass mode among the lowest {MODES} modes of harmonic {}",
+            r.mode
+        ))
+    })?;
+    let x = &eig.vectors[wi];
+    let (u_rim, _) = at(&msh, &sys.dofs, x, 0, 1.0, 0.5);
+    let u_mer = -u_rim[2];
+    for v in [&mut ms.u, &mut ms.v, &mut ms.w] {
+        v.iter_mut().for_each(|a| *a /= u_mer);
+    }
+    // the four sides of a 9-node element: (corner, mid, corner) local nodes, and the side's
+    // local coordinates as a function of the side parameter in [-1, 1]
+    type Side = ([usize; 3], fn(f64) -> (f64, f64));
+    let sides: [Side; 4] = [
+        ([0, 1, 2], |s| (s, -1.0)),
+        ([6, 7, 8], |s| (s, 1.0)),
+        ([0, 3, 6], |s| (-1.0, s)),
+        ([2, 5, 8], |s| (1.0, s)),
+    ];
+    let key = |el: &crate::mesh::Element, l: [usize; 3]| {
+        let (a, b) = (el.nodes[l[0]], el.nodes[l[2]]);
+        (a.min(b), el.nodes[l[1]], a.max(b))
+    };
+    let mut count = std::collections::HashMap::new();
+    for el in &msh.elements {
+        for (l, _) in &sides {
+            *count.entry(key(el, *l)).or_insert(0usize) += 1;
+        }
+    }
+    let per_side = per_side.max(1);
+    let mut out_sides = Vec::new();
+    let mut boundary = Vec::new();
+    for el in &msh.elements {
+        let vals: Vec<[f64; 3]> = el.nodes.iter().map(|&k| sys.dofs.nodal(x, k)).collect();
+        for (l, local) in &sides {
+            let line: Vec<[f64; 4]> = (0..=per_side)
+                .map(|i| {
+                    let (xi, eta) = local(-1.0 + 2.0 * i as f64 / per_side as f64);
+                    let sp = sample(&msh.blocks[el.block], el, xi, eta);
+                    let (mut ur, mut uz) = (0.0, 0.0);
+                    for (k, v) in vals.iter().enumerate() {
+                        ur += sp.n[k] * v[0];
+                        uz += sp.n[k] * v[2];
+                    }
+                    [sp.x[0], sp.x[1], ur / u_mer, uz / u_mer]
+                })
+                .collect();
+            out_sides.push(line);
+            boundary.push(count[&key(el, *l)] == 1);
+        }
+    }
+    Ok(ModeSection {
+        level: level.max(1),
+        dofs: sys.dofs.count,
+        elements: msh.elements.len(),
+        frequency_hz: eig.values[wi].max(0.0).sqrt() / (2.0 * std::f64::consts::PI),
+        mode_mac: mac(&ms, r.mode),
+        sides: out_sides,
+        boundary,
+        rim: u_rim.map(|u| u / u_mer),
+    })
 }
