@@ -50,7 +50,7 @@ impl Edge {
 }
 
 /// A basis for every profile of a model.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum Basis {
     /// Edge factor times Legendre polynomials of degree `< size`.
     Legendre {

@@ -7,6 +7,7 @@ use hrg_model::frequency_split::SplitModel;
 use hrg_model::{Coefficients, IdealDerivation, ImperfectDerivation, ModelError, Resonator};
 use serde::Serialize;
 use std::f64::consts::PI;
+use std::sync::Mutex;
 
 /// The default basis size (functions per profile) of a model, measured: for the default
 /// resonator `|f(N) - f(N-4)|/f` is 5e-14 (Kirchhoff-Love, N = 20) and 7e-12
@@ -54,10 +55,37 @@ pub struct ModelResult {
 }
 
 /// A derived model, reusable for many resonators of the same `n` (and edge kind).
-#[derive(Clone, Debug)]
+///
+/// It keeps the [`ritz::Discretisation`]s of the last few bases it solved (at most
+/// [`DISCRETISATION_CACHE`]): a resonator whose basis is one of them (same `n`, pole angle,
+/// basis size and, for the shear-deformable model, rim stretch, which depends on `h/R`) is
+/// solved from the stored matrices without a new quadrature. The results do not depend on
+/// what is cached: the accepted rule follows from the same check on the same matrices.
 pub struct ShellModel {
     /// The symbolic derivation.
     pub derivation: EnergyDerivation,
+    cache: Mutex<Vec<ritz::Discretisation>>,
+}
+
+/// The number of bases (with their matrices) a [`ShellModel`] keeps, most recent first.
+pub const DISCRETISATION_CACHE: usize = 8;
+
+impl Clone for ShellModel {
+    /// The same derivation with an empty cache.
+    fn clone(&self) -> Self {
+        ShellModel {
+            derivation: self.derivation.clone(),
+            cache: Mutex::new(Vec::new()),
+        }
+    }
+}
+
+impl std::fmt::Debug for ShellModel {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ShellModel")
+            .field("derivation", &self.derivation)
+            .finish_non_exhaustive()
+    }
 }
 
 impl ShellModel {
@@ -65,11 +93,18 @@ impl ShellModel {
     pub fn new(model: Model, n: u32) -> Result<Self, ModelError> {
         Ok(ShellModel {
             derivation: energy::derive(model, n)?,
+            cache: Mutex::new(Vec::new()),
         })
     }
 
-    /// The Ritz solution with `size` functions per profile.
-    pub fn solve(&self, r: &Resonator, size: usize) -> Result<RitzSolution, ModelError> {
+    /// Runs `f` on the discretisation of the default basis of `size` for `r` (from the cache,
+    /// or assembled and cached).
+    fn with_discretisation<T>(
+        &self,
+        r: &Resonator,
+        size: usize,
+        f: impl FnOnce(&mut ritz::Discretisation) -> Result<T, ModelError>,
+    ) -> Result<T, ModelError> {
         r.validate()?;
         if self.derivation.n != r.mode {
             return Err(ModelError::Structure(format!(
@@ -78,18 +113,42 @@ impl ShellModel {
             )));
         }
         let basis = ritz::default_basis(&self.derivation, r, size);
-        ritz::solve(&self.derivation, r, &basis)
+        // A poisoned lock only means another thread panicked while holding it; every entry
+        // is complete (entries are inserted fully assembled).
+        let mut cache = self
+            .cache
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        let disc = match cache.iter().position(|c| *c.basis() == basis) {
+            Some(i) => cache.remove(i),
+            None => ritz::Discretisation::new(&self.derivation, &basis)?,
+        };
+        cache.insert(0, disc);
+        cache.truncate(DISCRETISATION_CACHE);
+        f(&mut cache[0])
+    }
+
+    /// The Ritz solution with `size` functions per profile.
+    pub fn solve(&self, r: &Resonator, size: usize) -> Result<RitzSolution, ModelError> {
+        self.with_discretisation(r, size, |d| d.solve(&self.derivation, r))
+    }
+
+    /// The Ritz frequency `f₀` (Hz) with `size` functions per profile (no modal functionals).
+    pub fn frequency_hz(&self, r: &Resonator, size: usize) -> Result<f64, ModelError> {
+        self.with_discretisation(r, size, |d| d.frequency_hz(&self.derivation, r))
     }
 
     /// The result with the default size, grown by 8 (up to [`MAX_BASIS_SIZE`]) until the
     /// convergence estimate `|f(size) - f(size - 4)| / f(size)` is below [`CONVERGENCE_TARGET`]
-    /// (very thin shells need more functions for their rim layer).
+    /// (very thin shells need more functions for their rim layer). The estimate is computed
+    /// afresh for every resonator, from the stored matrices of both sizes when the bases are
+    /// cached.
     pub fn result(&self, r: &Resonator) -> Result<ModelResult, ModelError> {
         let mut size = default_basis_size(self.derivation.model);
         loop {
             let s = self.solve(r, size)?;
-            let coarse = self.solve(r, size - 4)?;
-            let out = from_ritz(self.derivation.model, r, &s, &coarse);
+            let coarse = self.frequency_hz(r, size - 4)?;
+            let out = from_ritz(self.derivation.model, r, &s, coarse);
             if out.basis_convergence <= CONVERGENCE_TARGET || size + 8 > MAX_BASIS_SIZE {
                 return Ok(out);
             }
@@ -98,7 +157,7 @@ impl ShellModel {
     }
 }
 
-fn from_ritz(model: Model, r: &Resonator, s: &RitzSolution, coarse: &RitzSolution) -> ModelResult {
+fn from_ritz(model: Model, r: &Resonator, s: &RitzSolution, coarse_hz: f64) -> ModelResult {
     ModelResult {
         model,
         natural_frequency_hz: s.natural_frequency_hz,
@@ -107,9 +166,7 @@ fn from_ritz(model: Model, r: &Resonator, s: &RitzSolution, coarse: &RitzSolutio
         modal_mass_kg: s.modal_mass_kg,
         modal_stiffness_n_per_m: s.modal_stiffness_n_per_m,
         basis_size: s.basis_size,
-        basis_convergence: ((s.natural_frequency_hz - coarse.natural_frequency_hz)
-            / s.natural_frequency_hz)
-            .abs(),
+        basis_convergence: ((s.natural_frequency_hz - coarse_hz) / s.natural_frequency_hz).abs(),
         integrals: s.integrals(r),
     }
 }

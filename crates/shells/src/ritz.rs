@@ -19,12 +19,14 @@
 
 use crate::basis::{Basis, Edge};
 use crate::energy::{EnergyDerivation, SHEAR_CORRECTION, shear_stiffness};
-use crate::functional::{Jet, NumericThetaFn, QuadraticForm};
-use hrg_algebra::Symbol;
+use crate::functional::QuadraticForm;
+use hrg_algebra::{Monomial, Symbol};
 use hrg_model::deformation_energy::{bending_stiffness, membrane_stiffness};
 use hrg_model::{ModelError, Resonator, density};
 use hrg_quadrature::GaussLegendre;
 use nalgebra::{DMatrix, DVector};
+use std::cell::RefCell;
+use std::collections::HashMap;
 use std::f64::consts::{FRAC_PI_2, PI};
 
 /// The relative (max-norm) agreement of the `N`- and `2N`-node matrices that is accepted.
@@ -65,88 +67,78 @@ pub fn parameter(r: &Resonator, s: &Symbol) -> Option<f64> {
     }
 }
 
-/// A functional prepared for assembly: per term its parameter value, meridian coefficient and
-/// the positions of its two jets in the per-node coefficient matrix.
-#[derive(Clone, Debug)]
-struct Prepared {
-    terms: Vec<(f64, NumericThetaFn, Jet, Jet)>,
-    /// Derivative orders used (jets `0 ..= order` of each profile).
-    order: usize,
+/// [`parameter`] with every symbol evaluated once (the functionals ask for the same few
+/// symbols many times).
+struct ParameterTable<'a> {
+    resonator: &'a Resonator,
+    memo: RefCell<Vec<(Symbol, Option<f64>)>>,
 }
 
-fn prepare(f: &QuadraticForm, values: &[f64]) -> Prepared {
-    Prepared {
-        terms: f
-            .terms
-            .iter()
-            .zip(values)
-            .filter(|(_, v)| **v != 0.0)
-            .map(|(t, v)| (*v, t.numeric.clone(), t.a, t.b))
-            .collect(),
-        order: f.max_derivative as usize,
-    }
-}
-
-/// One block `(a, b)` of a column-major Hessian being accumulated.
-struct Block<'a> {
-    h: &'a mut [f64],
-    dim: usize,
-    rows: usize,
-    cols: usize,
-    /// `a == b`: only the upper triangle is accumulated (mirrored at the end).
-    diagonal: bool,
-}
-
-impl Block<'_> {
-    /// `H_ab += Φ_a C_ab Φ_bᵀ` with `O` jets (`z` is scratch space).
-    #[inline]
-    fn add<const O: usize>(
-        self,
-        ja: &[[f64; 3]],
-        jb: &[[f64; 3]],
-        cab: &[[f64; 3]; 3],
-        z: &mut Vec<[f64; 3]>,
-    ) {
-        z.clear();
-        z.extend(ja.iter().map(|pa| {
-            let mut zr = [0.0; 3];
-            for (j, zj) in zr.iter_mut().enumerate().take(O) {
-                let mut acc = 0.0;
-                for (i, p) in pa.iter().enumerate().take(O) {
-                    acc += p * cab[i][j];
-                }
-                *zj = acc;
-            }
-            zr
-        }));
-        for (s, pb) in jb.iter().enumerate() {
-            let len = if self.diagonal { s + 1 } else { ja.len() };
-            let start = (self.cols + s) * self.dim + self.rows;
-            let col = &mut self.h[start..start + len];
-            for (hr, zr) in col.iter_mut().zip(z.iter()) {
-                let mut acc = 0.0;
-                for j in 0..O {
-                    acc += zr[j] * pb[j];
-                }
-                *hr += acc;
-            }
+impl<'a> ParameterTable<'a> {
+    fn new(resonator: &'a Resonator) -> Self {
+        ParameterTable {
+            resonator,
+            memo: RefCell::new(Vec::new()),
         }
     }
+
+    fn get(&self, s: &Symbol) -> Option<f64> {
+        let mut memo = self.memo.borrow_mut();
+        if let Some((_, v)) = memo.iter().find(|(k, _)| k == s) {
+            return *v;
+        }
+        let v = parameter(self.resonator, s);
+        memo.push((s.clone(), v));
+        v
+    }
 }
 
-/// The Ritz matrices of the given functionals (here `H_k, H_m`) with the rule of `nodes` nodes.
+/// The parameter monomials of a functional, in the order of their first term, and per term
+/// the index of its monomial: `F = Σ_g π_g F_g` with `π_g` a monomial in the physical
+/// parameters and `F_g` free of them.
+fn parameter_groups(f: &QuadraticForm) -> (Vec<Monomial>, Vec<usize>) {
+    let mut groups: Vec<Monomial> = Vec::new();
+    let index = f
+        .terms
+        .iter()
+        .map(|t| match groups.iter().position(|g| *g == t.params) {
+            Some(i) => i,
+            None => {
+                groups.push(t.params.clone());
+                groups.len() - 1
+            }
+        })
+        .collect();
+    (groups, index)
+}
+
+/// The value of a parameter monomial for a resonator.
+fn monomial_value(m: &Monomial, env: &dyn Fn(&Symbol) -> Option<f64>) -> Result<f64, ModelError> {
+    let mut v = 1.0;
+    for (s, e) in m.factors() {
+        let x = env(s).ok_or_else(|| {
+            ModelError::Structure(format!("no value for the symbol {}", s.text()))
+        })?;
+        v *= x.powi(e);
+    }
+    Ok(v)
+}
+
+/// The Ritz matrices of the parameter groups of the given functionals with the rule of `nodes`
+/// nodes: `out[F][g]` is the Hessian of `F_g` (module documentation of [`crate::functional`]).
 ///
-/// At each node the functional is `Σ_{α,β} C_{αβ} P^α P^β` over the jets `α = (profile,
-/// order)`; with `Φ_a` the `N × (order+1)` matrix of basis jets of profile `a`, the block
-/// `(a, b)` of the Hessian gains `w Φ_a C_{ab} Φ_bᵀ` (a rank-`(order+1)` update, `C` made
-/// symmetric: a square `c P_α²` enters `C_{αα}` as `2c`, a product `c P_α P_β` as
-/// `C_{αβ} = C_{βα} = c`).
+/// At each node the group is `Σ_{α,β} C_{αβ} P^α P^β` over the jets `α = (profile, order)`
+/// (`C` symmetric: a square `c P_α²` enters `C_{αα}` as `2c`, a product `c P_α P_β` as
+/// `C_{αβ} = C_{βα} = c`); with `Φ_a` the `(nodes · O) × N_a` matrix of the basis jets of
+/// profile `a` at the nodes (`O` jets per node) and `W_{ab}` the block-diagonal matrix of the
+/// weighted `C_{ab}` of the nodes, the block `(a, b)` of the Hessian is `Φ_aᵀ (W_{ab} Φ_b)`:
+/// one matrix product per profile `a` over all groups and blocks `b >= a` (nalgebra's GEMM).
 fn assemble(
-    prepared: &[Prepared],
+    forms: &[&QuadraticForm],
     basis: &Basis,
     profiles: usize,
     nodes: usize,
-) -> Result<Vec<DMatrix<f64>>, ModelError> {
+) -> Result<Vec<Vec<DMatrix<f64>>>, ModelError> {
     let sizes: Vec<usize> = (0..profiles).map(|p| basis.len(p)).collect();
     let offsets: Vec<usize> = sizes
         .iter()
@@ -157,71 +149,126 @@ fn assemble(
         })
         .collect();
     let dim: usize = sizes.iter().sum();
-    let mut out = vec![DMatrix::<f64>::zeros(dim, dim); prepared.len()];
     let rule = GaussLegendre::new().rule(nodes)?;
-    let mut jets: Vec<Vec<[f64; 3]>> = vec![Vec::new(); profiles];
-    let mut c = vec![[[0.0f64; 3]; 3]; profiles * profiles];
-    let mut z: Vec<[f64; 3]> = Vec::new();
+    // The basis jets at the nodes, and the weight and t = tan(θ/2) of each node.
+    let mut jets: Vec<Vec<Vec<[f64; 3]>>> = vec![Vec::with_capacity(nodes); profiles];
+    let mut weights = Vec::with_capacity(nodes);
+    let mut ts = Vec::with_capacity(nodes);
+    let mut buf = Vec::new();
     for &(xi, w) in rule {
         let (theta, dtheta) = basis.theta_of(xi);
-        let weight = w * dtheta;
-        let t = (0.5 * theta).tan();
+        weights.push(w * dtheta);
+        ts.push((0.5 * theta).tan());
         for (p, j) in jets.iter_mut().enumerate() {
-            basis.eval(p, theta, j);
-        }
-        for (fi, f) in prepared.iter().enumerate() {
-            for blk in c.iter_mut() {
-                *blk = [[0.0; 3]; 3];
-            }
-            for (v, coef, a, b) in &f.terms {
-                let x = v * coef.eval_t(t) * weight;
-                let (ia, da, ib, db) = (a.0, a.1 as usize, b.0, b.1 as usize);
-                // C_{αβ} and C_{βα}, stored in the block of the ordered profile pair
-                if ia <= ib {
-                    c[ia * profiles + ib][da][db] += x;
-                }
-                if ib <= ia {
-                    c[ib * profiles + ia][db][da] += x;
-                }
-            }
-            let o = f.order + 1;
-            let h = out[fi].as_mut_slice();
-            for a in 0..profiles {
-                for b in a..profiles {
-                    let cab = &c[a * profiles + b];
-                    if cab.iter().all(|row| row.iter().all(|x| *x == 0.0)) {
-                        continue;
-                    }
-                    let block = Block {
-                        h: &mut *h,
-                        dim,
-                        rows: offsets[a],
-                        cols: offsets[b],
-                        diagonal: a == b,
-                    };
-                    match o {
-                        1 => block.add::<1>(&jets[a], &jets[b], cab, &mut z),
-                        2 => block.add::<2>(&jets[a], &jets[b], cab, &mut z),
-                        _ => block.add::<3>(&jets[a], &jets[b], cab, &mut z),
-                    }
-                }
-            }
+            basis.eval(p, theta, &mut buf);
+            j.push(buf.clone());
         }
     }
-    // Mirror the upper blocks (and the upper triangles of the diagonal blocks).
-    for h in &mut out {
-        for a in 0..profiles {
-            for r in 0..sizes[a] {
-                for s in (r + 1)..sizes[a] {
-                    let v = h[(offsets[a] + r, offsets[a] + s)];
-                    h[(offsets[a] + s, offsets[a] + r)] = v;
+    // Φ_a for O jets per node: row q O + d, column k.
+    let phi = |a: usize, o: usize| {
+        DMatrix::from_fn(nodes * o, sizes[a], |row, k| jets[a][row / o][k][row % o])
+    };
+    let mut out: Vec<Vec<DMatrix<f64>>> = Vec::with_capacity(forms.len());
+    // Per functional: the groups, and per group and ordered profile pair the per-node C.
+    struct Blocks {
+        order: usize,
+        // (group, a, b) -> C at every node, [q][i][j]
+        c: Vec<((usize, usize, usize), Vec<[[f64; 3]; 3]>)>,
+    }
+    let mut all = Vec::with_capacity(forms.len());
+    for f in forms {
+        let (groups, index) = parameter_groups(f);
+        let mut c: Vec<((usize, usize, usize), Vec<[[f64; 3]; 3]>)> = Vec::new();
+        for (t, &g) in f.terms.iter().zip(&index) {
+            let (ia, da, ib, db) = (t.a.0, t.a.1 as usize, t.b.0, t.b.1 as usize);
+            let key = (g, ia.min(ib), ia.max(ib));
+            let pos = match c.iter().position(|(k, _)| *k == key) {
+                Some(i) => i,
+                None => {
+                    c.push((key, vec![[[0.0; 3]; 3]; nodes]));
+                    c.len() - 1
+                }
+            };
+            let cq = &mut c[pos].1;
+            for (q, cn) in cq.iter_mut().enumerate() {
+                let x = t.numeric.eval_t(ts[q]) * weights[q];
+                // C_{αβ} and C_{βα}, stored in the block of the ordered profile pair
+                if ia <= ib {
+                    cn[da][db] += x;
+                }
+                if ib <= ia {
+                    cn[db][da] += x;
                 }
             }
-            for b in (a + 1)..profiles {
-                for r in 0..sizes[a] {
-                    for s in 0..sizes[b] {
-                        let v = h[(offsets[a] + r, offsets[b] + s)];
-                        h[(offsets[b] + s, offsets[a] + r)] = v;
+        }
+        out.push(vec![DMatrix::<f64>::zeros(dim, dim); groups.len()]);
+        all.push(Blocks {
+            order: f.max_derivative as usize + 1,
+            c,
+        });
+    }
+    let mut orders: Vec<usize> = all.iter().map(|b| b.order).collect();
+    orders.sort_unstable();
+    orders.dedup();
+    for &o in &orders {
+        let phis: Vec<DMatrix<f64>> = (0..profiles).map(|a| phi(a, o)).collect();
+        for a in 0..profiles {
+            // The blocks (F, g, a, b) of this order and row profile, side by side.
+            let mut cols: Vec<(usize, usize, usize, usize)> = Vec::new(); // (F, g, b, column)
+            let mut width = 0;
+            for (fi, blk) in all.iter().enumerate() {
+                if blk.order != o {
+                    continue;
+                }
+                for ((g, ka, b), _) in &blk.c {
+                    if *ka == a {
+                        cols.push((fi, *g, *b, width));
+                        width += sizes[*b];
+                    }
+                }
+            }
+            if width == 0 {
+                continue;
+            }
+            let mut z = DMatrix::<f64>::zeros(nodes * o, width);
+            for &(fi, g, b, col) in &cols {
+                let cq = &all[fi]
+                    .c
+                    .iter()
+                    .find(|(k, _)| *k == (g, a, b))
+                    .expect("block listed above")
+                    .1;
+                let rows = nodes * o;
+                let pb = phis[b].as_slice();
+                let zs = &mut z.as_mut_slice()[col * rows..(col + sizes[b]) * rows];
+                for (src, dst) in pb.chunks_exact(rows).zip(zs.chunks_exact_mut(rows)) {
+                    for ((cn, sq), dq) in cq
+                        .iter()
+                        .zip(src.chunks_exact(o))
+                        .zip(dst.chunks_exact_mut(o))
+                    {
+                        for (i, di) in dq.iter_mut().enumerate() {
+                            *di = cn[i].iter().zip(sq).map(|(c, x)| c * x).sum();
+                        }
+                    }
+                }
+            }
+            let h = phis[a].transpose() * &z;
+            for &(fi, g, b, col) in &cols {
+                let m = &mut out[fi][g];
+                for s in 0..sizes[b] {
+                    for r in 0..sizes[a] {
+                        let v = h[(r, col + s)];
+                        if a == b {
+                            // the upper triangle, mirrored (exactly symmetric)
+                            if r <= s {
+                                m[(offsets[a] + r, offsets[b] + s)] = v;
+                                m[(offsets[b] + s, offsets[a] + r)] = v;
+                            }
+                        } else {
+                            m[(offsets[a] + r, offsets[b] + s)] = v;
+                            m[(offsets[b] + s, offsets[a] + r)] = v;
+                        }
                     }
                 }
             }
@@ -230,8 +277,57 @@ fn assemble(
     Ok(out)
 }
 
-fn max_abs(m: &DMatrix<f64>) -> f64 {
-    m.iter().fold(0.0f64, |a, x| a.max(x.abs()))
+/// `Σ_g v_g H_g`.
+fn combine(groups: &[DMatrix<f64>], values: &[f64]) -> DMatrix<f64> {
+    let dim = groups.first().map_or(0, |g| g.nrows());
+    let mut h = DMatrix::<f64>::zeros(dim, dim);
+    for (g, v) in groups.iter().zip(values) {
+        if *v != 0.0 {
+            for (x, y) in h.as_mut_slice().iter_mut().zip(g.as_slice()) {
+                *x += v * y;
+            }
+        }
+    }
+    h
+}
+
+/// `Σ_g v_g F_g` (as [`combine`]) and, from the same pass, `max |Σ_g v_g (F_g - C_g)|` and
+/// `max |Σ_g v_g F_g|` for the quadrature check of the fine rule `F` against the coarse rule
+/// `C`; the matrices are exactly symmetric, so the upper triangle is computed and mirrored.
+fn combine_checked(
+    fine: &[DMatrix<f64>],
+    coarse: &[DMatrix<f64>],
+    values: &[f64],
+) -> (DMatrix<f64>, f64, f64) {
+    let dim = fine.first().map_or(0, |g| g.nrows());
+    let mut h = DMatrix::<f64>::zeros(dim, dim);
+    let (mut diff, mut max) = (0.0f64, 0.0f64);
+    let mut f = vec![0.0; dim];
+    let mut c = vec![0.0; dim];
+    for j in 0..dim {
+        let (f, c) = (&mut f[..=j], &mut c[..=j]);
+        f.fill(0.0);
+        c.fill(0.0);
+        for ((gf, gc), v) in fine.iter().zip(coarse).zip(values) {
+            if *v == 0.0 {
+                continue;
+            }
+            let range = j * dim..j * dim + j + 1;
+            for (x, y) in f.iter_mut().zip(&gf.as_slice()[range.clone()]) {
+                *x += v * y;
+            }
+            for (x, y) in c.iter_mut().zip(&gc.as_slice()[range]) {
+                *x += v * y;
+            }
+        }
+        for (i, (x, y)) in f.iter().zip(c.iter()).enumerate() {
+            diff = diff.max((x - y).abs());
+            max = max.max(x.abs());
+            h[(i, j)] = *x;
+            h[(j, i)] = *x;
+        }
+    }
+    (h, diff, max)
 }
 
 /// A mode given by its coefficients in a basis.
@@ -273,64 +369,64 @@ impl Mode<'_> {
         env: &dyn Fn(&Symbol) -> Option<f64>,
     ) -> Result<hrg_quadrature::Estimate, ModelError> {
         let values = f.parameter_values(env)?;
-        let integrand = |s: f64| {
+        let sum_at = |s: f64, abs: bool| {
             let (theta, dtheta) = self.basis.theta_of(s);
             let tt = (0.5 * theta).tan();
             let p = self.profile_at(theta);
-            f.terms
-                .iter()
-                .zip(&values)
-                .map(|(t, v)| {
+            term_sum(
+                f.terms.iter().zip(&values).map(|(t, v)| {
                     v * t.numeric.eval_t(tt) * p[t.a.0][t.a.1 as usize] * p[t.b.0][t.b.1 as usize]
-                })
-                .sum::<f64>()
-                * dtheta
+                }),
+                abs,
+            ) * dtheta
         };
-        let opts = hrg_quadrature::Options {
-            initial_nodes: 32,
-            tolerance: hrg_quadrature::Tolerance {
-                relative: 1e-13,
-                absolute: 0.0,
-            },
-            ..Default::default()
-        };
-        let scale = self.functional_scale(f, &values);
-        let opts = hrg_quadrature::Options {
-            tolerance: hrg_quadrature::Tolerance {
-                absolute: 1e-13 * scale,
-                ..opts.tolerance
-            },
-            ..opts
-        };
-        Ok(hrg_quadrature::integrate(&integrand, -1.0, 1.0, &opts)?)
+        functional_at(&sum_at)
     }
+}
 
-    /// A magnitude for the absolute tolerance of a functional that may vanish: the integral of
-    /// the absolute values of its terms on a coarse rule.
-    fn functional_scale(&self, f: &QuadraticForm, values: &[f64]) -> f64 {
-        let Ok(rule) = GaussLegendre::new().rule(32) else {
-            return 0.0;
-        };
-        rule.iter()
-            .map(|&(s, w)| {
-                let (theta, dtheta) = self.basis.theta_of(s);
-                let tt = (0.5 * theta).tan();
-                let p = self.profile_at(theta);
-                f.terms
-                    .iter()
-                    .zip(values)
-                    .map(|(t, v)| {
-                        (v * t.numeric.eval_t(tt)
-                            * p[t.a.0][t.a.1 as usize]
-                            * p[t.b.0][t.b.1 as usize])
-                            .abs()
-                    })
-                    .sum::<f64>()
-                    * dtheta
-                    * w
-            })
-            .sum()
+/// `Σ x` or `Σ |x|`.
+#[inline]
+fn term_sum(terms: impl Iterator<Item = f64>, abs: bool) -> f64 {
+    if abs {
+        terms.map(f64::abs).sum()
+    } else {
+        terms.sum()
     }
+}
+
+/// The adaptive quadrature of [`Mode::functional`] over the basis variable `s ∈ [-1, 1]`, with
+/// the integrand `sum_at(s, false) = Σ_k v_k c_k(θ) P_a P_b dθ/ds` (and `sum_at(s, true)` the
+/// same with `|v_k c_k P_a P_b|`, for the absolute tolerance).
+fn functional_at(
+    sum_at: &dyn Fn(f64, bool) -> f64,
+) -> Result<hrg_quadrature::Estimate, ModelError> {
+    let integrand = |s: f64| sum_at(s, false);
+    let opts = hrg_quadrature::Options {
+        initial_nodes: 32,
+        tolerance: hrg_quadrature::Tolerance {
+            relative: 1e-13,
+            absolute: 0.0,
+        },
+        ..Default::default()
+    };
+    let scale = functional_scale(sum_at);
+    let opts = hrg_quadrature::Options {
+        tolerance: hrg_quadrature::Tolerance {
+            absolute: 1e-13 * scale,
+            ..opts.tolerance
+        },
+        ..opts
+    };
+    Ok(hrg_quadrature::integrate(&integrand, -1.0, 1.0, &opts)?)
+}
+
+/// A magnitude for the absolute tolerance of a functional that may vanish: the integral of
+/// the absolute values of its terms on a coarse rule.
+fn functional_scale(sum_at: &dyn Fn(f64, bool) -> f64) -> f64 {
+    let Ok(rule) = GaussLegendre::new().rule(32) else {
+        return 0.0;
+    };
+    rule.iter().map(|&(s, w)| sum_at(s, true) * w).sum()
 }
 
 /// The Ritz mode of a model for a resonator and its modal quantities.
@@ -460,113 +556,14 @@ pub const INVERSE_ITERATION_TOLERANCE: f64 = 1e-11;
 /// The most inverse iterations tried.
 pub const MAX_INVERSE_ITERATIONS: usize = 1000;
 
-/// Solves the Ritz problem of a derivation for a resonator in a basis.
+/// Solves the Ritz problem of a derivation for a resonator in a basis (a fresh
+/// [`Discretisation`]: the matrices of the basis are assembled and used once).
 pub fn solve(
     d: &EnergyDerivation,
     r: &Resonator,
     basis: &Basis,
 ) -> Result<RitzSolution, ModelError> {
-    let env = |s: &Symbol| parameter(r, s);
-    let fs = [&d.stiffness, &d.mass];
-    let prepared: Vec<Prepared> = fs
-        .iter()
-        .map(|f| Ok(prepare(f, &f.parameter_values(&env)?)))
-        .collect::<Result<_, ModelError>>()?;
-    let np = d.profiles.len();
-    let largest = (0..np).map(|p| basis.len(p)).max().unwrap_or(0);
-    // a stretched map needs about 64 nodes whatever the size (its exponential), a linear one N + 16
-    let mut nodes = if basis.stretch() > 0.0 {
-        (largest + 16).max(64)
-    } else {
-        largest + 16
-    };
-    let mut coarse = assemble(&prepared, basis, np, nodes)?;
-    let (mats, quadrature_error) = loop {
-        if 2 * nodes > MAX_NODES {
-            return Err(ModelError::Structure(format!(
-                "the Ritz matrices did not converge with {MAX_NODES} quadrature nodes"
-            )));
-        }
-        let fine = assemble(&prepared, basis, np, 2 * nodes)?;
-        let err = (0..2)
-            .map(|i| max_abs(&(&fine[i] - &coarse[i])) / max_abs(&fine[i]))
-            .fold(0.0f64, f64::max);
-        nodes *= 2;
-        if err <= QUADRATURE_TOLERANCE {
-            break (fine, err);
-        }
-        coarse = fine;
-    };
-    let (hk, hm) = (&mats[0], &mats[1]);
-    let dim = hk.nrows();
-    // Jacobi scaling by the stiffness diagonal.
-    let scale = DVector::from_iterator(
-        dim,
-        (0..dim).map(|i| {
-            let k = hk[(i, i)];
-            if k > 0.0 { 1.0 / k.sqrt() } else { 1.0 }
-        }),
-    );
-    let sk = DMatrix::from_fn(dim, dim, |i, j| hk[(i, j)] * scale[i] * scale[j]);
-    let sm = DMatrix::from_fn(dim, dim, |i, j| hm[(i, j)] * scale[i] * scale[j]);
-    let chol = sk.clone().cholesky().ok_or_else(|| {
-        ModelError::Structure("the Ritz stiffness matrix is not positive definite".into())
-    })?;
-    let x = lowest_mode(&chol, &sk, &sm)?;
-    // Back to the unscaled unknowns, normalised by U(π/2) = 1.
-    let mut coef: Vec<f64> = (0..dim).map(|i| x[i] * scale[i]).collect();
-    let mut buf = Vec::new();
-    basis.eval(0, FRAC_PI_2, &mut buf);
-    let u_rim: f64 = buf.iter().zip(&coef).map(|(b, c)| b[0] * c).sum();
-    if !(u_rim.is_finite() && u_rim.abs() > 1e-300) {
-        return Err(ModelError::Structure(
-            "the Ritz mode has no meridional rim displacement (U(π/2) = 0)".into(),
-        ));
-    }
-    for c in &mut coef {
-        *c /= u_rim;
-    }
-    let xv = DVector::from_vec(coef.clone());
-    let quad = |h: &DMatrix<f64>| 0.5 * xv.dot(&(h * &xv));
-    let k = quad(&mats[0]);
-    let m = quad(&mats[1]);
-    let mode = Mode {
-        basis,
-        coefficients: &coef,
-        profiles: np,
-    };
-    let scalar = |f: &QuadraticForm| mode.functional(f, &env);
-    let g = scalar(&d.gyroscopic)?.value;
-    let mc = scalar(&d.centrifugal)?.value;
-    let ja = scalar(&d.split)?.value;
-    let jc = scalar(&d.centrifugal_split)?.value;
-    let w2 = k / m;
-    if !(w2.is_finite() && w2 > 0.0) {
-        return Err(ModelError::Structure(
-            "the Ritz frequency is not positive".into(),
-        ));
-    }
-    let w0 = w2.sqrt();
-    Ok(RitzSolution {
-        n: d.n,
-        basis_size: largest,
-        dofs: dim,
-        quadrature_nodes: nodes,
-        quadrature_error,
-        angular_frequency_rad_s: w0,
-        natural_frequency_hz: w0 / (2.0 * PI),
-        modal_stiffness_n_per_m: k,
-        modal_mass_kg: m,
-        gyroscopic_coefficient_kg: g,
-        centrifugal_mass_kg: mc,
-        split_mass_kg: ja,
-        centrifugal_split_mass_kg: jc,
-        precession_factor: -g / (d.n as f64 * m),
-        split_coefficient: ja / m,
-        coefficients: coef,
-        basis: basis.clone(),
-        profiles: np,
-    })
+    Discretisation::new(d, basis)?.solve(d, r)
 }
 
 /// The assembled stiffness and mass matrices `(H_k, H_m)` of a derivation in a basis (for
@@ -577,18 +574,311 @@ pub fn matrices(
     basis: &Basis,
 ) -> Result<(DMatrix<f64>, DMatrix<f64>), ModelError> {
     let env = |s: &Symbol| parameter(r, s);
-    let prepared: Vec<Prepared> = [&d.stiffness, &d.mass]
-        .iter()
-        .map(|f| Ok(prepare(f, &f.parameter_values(&env)?)))
-        .collect::<Result<_, ModelError>>()?;
     let largest = (0..d.profiles.len())
         .map(|p| basis.len(p))
         .max()
         .unwrap_or(0);
-    let mut m = assemble(&prepared, basis, d.profiles.len(), 4 * largest + 64)?;
-    let hm = m.pop().unwrap_or_default();
-    let hk = m.pop().unwrap_or_default();
+    let groups = assemble(
+        &[&d.stiffness, &d.mass],
+        basis,
+        d.profiles.len(),
+        4 * largest + 64,
+    )?;
+    let hk = combine(&groups[0], &group_values(&d.stiffness, &env)?);
+    let hm = combine(&groups[1], &group_values(&d.mass, &env)?);
     Ok((hk, hm))
+}
+
+/// The values `π_g` of the parameter groups of a functional for a resonator.
+fn group_values(
+    f: &QuadraticForm,
+    env: &dyn Fn(&Symbol) -> Option<f64>,
+) -> Result<Vec<f64>, ModelError> {
+    parameter_groups(f)
+        .0
+        .iter()
+        .map(|m| monomial_value(m, env))
+        .collect()
+}
+
+/// The geometry part of a Ritz problem, reusable for every material and size that keeps the
+/// basis (mode number, edge, basis size and map): the Hessians of the stiffness and mass
+/// functionals split by parameter monomial, `H_k = Σ_g π_g(E, ν, h, R) H_{k,g}` (e.g.
+/// `π C H_{C} + π C ν H_{Cν} + π D R⁻² H_{D} + ...`) and `H_m = Σ_g π_g(ρ, h, R) H_{m,g}`,
+/// integrated once on the successive rules `N_q, 2 N_q, ...` of the quadrature check; and the
+/// basis jets at the nodes of the adaptive quadrature of the mode's functionals. A new
+/// material (or a new `R, h` where the basis does not depend on them: every Kirchhoff-Love
+/// basis; the shear-deformable basis depends on `h/R` through its rim stretch) costs the
+/// combination of these matrices, the quadrature check on the combined matrices (the same
+/// criterion as for a fresh assembly, so the accepted rule is the same), one eigen-solve and
+/// the functionals of the mode from the stored jets.
+#[derive(Debug)]
+pub struct Discretisation {
+    basis: Basis,
+    profiles: usize,
+    /// `(nodes, [stiffness groups, mass groups])` of the successive rules.
+    levels: Vec<(usize, [Vec<DMatrix<f64>>; 2])>,
+    /// What the adaptive quadrature of the mode's functionals needs at each of its points `s`
+    /// (by the bits of `s`), for every material.
+    points: RefCell<HashMap<u64, NodePoint>>,
+    /// The model and mode number of the derivation.
+    model: crate::Model,
+    n: u32,
+}
+
+/// The basis jets and the meridian coefficients at one quadrature point.
+#[derive(Debug)]
+struct NodePoint {
+    /// `dθ/ds`.
+    dtheta: f64,
+    /// `φ_k^{(d)}` of profile 0, then 1, ...
+    jets: Vec<[f64; 3]>,
+    /// `c_k(θ)` of every term of `G, m_c, J_a, J_c`.
+    coefficients: Vec<Vec<f64>>,
+}
+
+impl Discretisation {
+    /// Assembles the grouped matrices of a derivation in a basis on the first two rules.
+    pub fn new(d: &EnergyDerivation, basis: &Basis) -> Result<Self, ModelError> {
+        let np = d.profiles.len();
+        let largest = (0..np).map(|p| basis.len(p)).max().unwrap_or(0);
+        // a stretched map needs about 64 nodes whatever the size (its exponential), a linear one N + 16
+        let nodes = if basis.stretch() > 0.0 {
+            (largest + 16).max(64)
+        } else {
+            largest + 16
+        };
+        let mut disc = Discretisation {
+            basis: basis.clone(),
+            profiles: np,
+            levels: Vec::new(),
+            points: RefCell::new(HashMap::new()),
+            model: d.model,
+            n: d.n,
+        };
+        disc.add_level(d, nodes)?;
+        disc.add_level(d, 2 * nodes)?;
+        Ok(disc)
+    }
+
+    /// The basis.
+    pub fn basis(&self) -> &Basis {
+        &self.basis
+    }
+
+    fn add_level(&mut self, d: &EnergyDerivation, nodes: usize) -> Result<(), ModelError> {
+        let mut m = assemble(&[&d.stiffness, &d.mass], &self.basis, self.profiles, nodes)?;
+        let mass = m.pop().unwrap_or_default();
+        let stiffness = m.pop().unwrap_or_default();
+        self.levels.push((nodes, [stiffness, mass]));
+        Ok(())
+    }
+
+    /// The combined `(H_k, H_m)` on the accepted rule for a resonator, its node count and the
+    /// quadrature error: the `N_q`- and `2N_q`-node matrices compared (relative, max-norm) and
+    /// `N_q` doubled (assembling further rules when needed) until they agree to
+    /// [`QUADRATURE_TOLERANCE`].
+    fn matrices(
+        &mut self,
+        d: &EnergyDerivation,
+        r: &Resonator,
+    ) -> Result<([DMatrix<f64>; 2], usize, f64), ModelError> {
+        if (d.model, d.n) != (self.model, self.n) {
+            return Err(ModelError::Structure(
+                "the discretisation belongs to another derivation".into(),
+            ));
+        }
+        let table = ParameterTable::new(r);
+        let env = |s: &Symbol| table.get(s);
+        let values = [
+            group_values(&d.stiffness, &env)?,
+            group_values(&d.mass, &env)?,
+        ];
+        let mut i = 1;
+        loop {
+            let nodes = self.levels[i - 1].0;
+            if 2 * nodes > MAX_NODES {
+                return Err(ModelError::Structure(format!(
+                    "the Ritz matrices did not converge with {MAX_NODES} quadrature nodes"
+                )));
+            }
+            if i == self.levels.len() {
+                self.add_level(d, 2 * nodes)?;
+            }
+            let (coarse, fine) = (&self.levels[i - 1].1, &self.levels[i].1);
+            let (hk, dk, mk) = combine_checked(&fine[0], &coarse[0], &values[0]);
+            let (hm, dm, mm) = combine_checked(&fine[1], &coarse[1], &values[1]);
+            let err = (dk / mk).max(dm / mm);
+            if err <= QUADRATURE_TOLERANCE {
+                return Ok(([hk, hm], 2 * nodes, err));
+            }
+            i += 1;
+        }
+    }
+
+    /// The lowest Ritz eigenpair for a resonator: `(ω², coefficients with U(π/2) = 1, H_k,
+    /// H_m, nodes, quadrature error)`.
+    #[allow(clippy::type_complexity)]
+    fn eigenpair(
+        &mut self,
+        d: &EnergyDerivation,
+        r: &Resonator,
+    ) -> Result<(f64, f64, f64, Vec<f64>, usize, f64), ModelError> {
+        let ([hk, hm], nodes, quadrature_error) = self.matrices(d, r)?;
+        let dim = hk.nrows();
+        // Jacobi scaling by the stiffness diagonal.
+        let scale = DVector::from_iterator(
+            dim,
+            (0..dim).map(|i| {
+                let k = hk[(i, i)];
+                if k > 0.0 { 1.0 / k.sqrt() } else { 1.0 }
+            }),
+        );
+        let scaled = |h: &DMatrix<f64>| {
+            let mut out = h.clone();
+            for (j, col) in out.as_mut_slice().chunks_exact_mut(dim).enumerate() {
+                for (i, x) in col.iter_mut().enumerate() {
+                    *x = *x * scale[i] * scale[j];
+                }
+            }
+            out
+        };
+        let sk = scaled(&hk);
+        let sm = scaled(&hm);
+        let chol = sk.clone().cholesky().ok_or_else(|| {
+            ModelError::Structure("the Ritz stiffness matrix is not positive definite".into())
+        })?;
+        let x = lowest_mode(&chol, &sk, &sm)?;
+        // Back to the unscaled unknowns, normalised by U(π/2) = 1.
+        let mut coef: Vec<f64> = (0..dim).map(|i| x[i] * scale[i]).collect();
+        let mut buf = Vec::new();
+        self.basis.eval(0, FRAC_PI_2, &mut buf);
+        let u_rim: f64 = buf.iter().zip(&coef).map(|(b, c)| b[0] * c).sum();
+        if !(u_rim.is_finite() && u_rim.abs() > 1e-300) {
+            return Err(ModelError::Structure(
+                "the Ritz mode has no meridional rim displacement (U(π/2) = 0)".into(),
+            ));
+        }
+        for c in &mut coef {
+            *c /= u_rim;
+        }
+        let xv = DVector::from_vec(coef.clone());
+        let quad = |h: &DMatrix<f64>| 0.5 * xv.dot(&(h * &xv));
+        let k = quad(&hk);
+        let m = quad(&hm);
+        let w2 = k / m;
+        if !(w2.is_finite() && w2 > 0.0) {
+            return Err(ModelError::Structure(
+                "the Ritz frequency is not positive".into(),
+            ));
+        }
+        Ok((w2, k, m, coef, nodes, quadrature_error))
+    }
+
+    /// `f₀` (Hz) of the Ritz mode for a resonator (no modal functionals).
+    pub fn frequency_hz(&mut self, d: &EnergyDerivation, r: &Resonator) -> Result<f64, ModelError> {
+        Ok(self.eigenpair(d, r)?.0.sqrt() / (2.0 * PI))
+    }
+
+    /// The Ritz solution for a resonator (the basis must be the one of this resonator).
+    pub fn solve(
+        &mut self,
+        d: &EnergyDerivation,
+        r: &Resonator,
+    ) -> Result<RitzSolution, ModelError> {
+        let (w2, k, m, coef, nodes, quadrature_error) = self.eigenpair(d, r)?;
+        let np = self.profiles;
+        let table = ParameterTable::new(r);
+        let env = |s: &Symbol| table.get(s);
+        let basis = &self.basis;
+        let forms = [
+            &d.gyroscopic,
+            &d.centrifugal,
+            &d.split,
+            &d.centrifugal_split,
+        ];
+        let points = &self.points;
+        // The profiles of the mode at s from the stored basis jets (the same sums as
+        // Mode::profile_at), once per point for the four functionals.
+        let profiles: RefCell<HashMap<u64, Vec<[f64; 3]>>> = RefCell::new(HashMap::new());
+        let sum_at = |fi: usize, values: &[f64], s: f64, abs: bool| {
+            let mut memo = points.borrow_mut();
+            let point = memo.entry(s.to_bits()).or_insert_with(|| {
+                let (theta, dtheta) = basis.theta_of(s);
+                let tt = (0.5 * theta).tan();
+                let mut jets = Vec::new();
+                let mut buf = Vec::new();
+                for p in 0..np {
+                    basis.eval(p, theta, &mut buf);
+                    jets.extend_from_slice(&buf);
+                }
+                let coefficients = forms
+                    .iter()
+                    .map(|f| f.terms.iter().map(|t| t.numeric.eval_t(tt)).collect())
+                    .collect();
+                NodePoint {
+                    dtheta,
+                    jets,
+                    coefficients,
+                }
+            });
+            let mut pmemo = profiles.borrow_mut();
+            let p = pmemo.entry(s.to_bits()).or_insert_with(|| {
+                let mut out = Vec::with_capacity(np);
+                let mut off = 0;
+                for q in 0..np {
+                    let mut v = [0.0; 3];
+                    for (k, b) in point.jets[off..off + basis.len(q)].iter().enumerate() {
+                        for dd in 0..3 {
+                            v[dd] += coef[off + k] * b[dd];
+                        }
+                    }
+                    off += basis.len(q);
+                    out.push(v);
+                }
+                out
+            });
+            term_sum(
+                forms[fi]
+                    .terms
+                    .iter()
+                    .zip(values)
+                    .zip(&point.coefficients[fi])
+                    .map(|((t, v), c)| v * c * p[t.a.0][t.a.1 as usize] * p[t.b.0][t.b.1 as usize]),
+                abs,
+            ) * point.dtheta
+        };
+        let scalar = |fi: usize| -> Result<f64, ModelError> {
+            let values = forms[fi].parameter_values(&env)?;
+            Ok(functional_at(&|s, abs| sum_at(fi, &values, s, abs))?.value)
+        };
+        let g = scalar(0)?;
+        let mc = scalar(1)?;
+        let ja = scalar(2)?;
+        let jc = scalar(3)?;
+        let w0 = w2.sqrt();
+        let largest = (0..np).map(|p| basis.len(p)).max().unwrap_or(0);
+        Ok(RitzSolution {
+            n: d.n,
+            basis_size: largest,
+            dofs: coef.len(),
+            quadrature_nodes: nodes,
+            quadrature_error,
+            angular_frequency_rad_s: w0,
+            natural_frequency_hz: w0 / (2.0 * PI),
+            modal_stiffness_n_per_m: k,
+            modal_mass_kg: m,
+            gyroscopic_coefficient_kg: g,
+            centrifugal_mass_kg: mc,
+            split_mass_kg: ja,
+            centrifugal_split_mass_kg: jc,
+            precession_factor: -g / (d.n as f64 * m),
+            split_coefficient: ja / m,
+            coefficients: coef,
+            basis: basis.clone(),
+            profiles: np,
+        })
+    }
 }
 
 /// The default Legendre basis of a model for a resonator (`size` functions per profile).
