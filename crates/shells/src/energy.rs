@@ -34,13 +34,14 @@
 
 use crate::fields::{Fields, profile_name};
 use crate::functional::QuadraticForm;
-use hrg_algebra::{Expr, Harmonic, Monomial, Name, Symbol, ThetaFn, Var, q, qi};
+use hrg_algebra::{Expr, Harmonic, Monomial, Name, Q, Symbol, ThetaFn, Var, q, qi};
 use hrg_model::deformation_energy::{deformation_energy, integrate_thickness, strain_symbols};
 use hrg_model::density;
 use hrg_model::geometry::{Geometry, inv_radius, sphere};
 use hrg_model::kinetic_energy::velocity;
 use hrg_model::mass_nonuniformity::KineticForms;
 use hrg_model::{ModelError, strains};
+use std::collections::BTreeMap;
 
 /// The shell models.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -274,14 +275,167 @@ fn kinetic_density(model: Model, g: &Geometry, rho: &Expr) -> Expr {
     }
 }
 
+/// `∫₀^{2π} e₁ e₂ ⋯ e_k dφ`, the exact φ-integral of a product, term by term without
+/// expanding it: for every choice of one term per factor, the constant part `w` of the
+/// product of their harmonics (`cos a cos b = [cos(a-b) + cos(a+b)]/2`, ...; the rule of
+/// [`Harmonic::times`]) times `2π`, and the θ-coefficients multiplied only for the choices
+/// with `w ≠ 0`. Equal to `(e₁ e₂ ⋯ e_k).integrate_phi()` (the orthogonality of the
+/// harmonics, as `Expr::integrate_phi`); about half the products of two harmonics of order
+/// `n` have no constant part and are never formed.
+pub fn integrate_phi_product(factors: &[&Expr]) -> Expr {
+    let mut sum = PhiIntegral::default();
+    sum.add_product(factors);
+    sum.finish()
+}
+
+/// A sum of φ-integrals of products ([`integrate_phi_product`]), collected term by term and
+/// made an expression once at the end.
+#[derive(Default)]
+pub struct PhiIntegral {
+    acc: BTreeMap<Monomial, ThetaFn>,
+}
+
+impl PhiIntegral {
+    /// The sum so far as an expression.
+    pub fn finish(self) -> Expr {
+        sum_distinct(
+            self.acc
+                .into_iter()
+                .filter(|(_, c)| !c.is_zero())
+                .map(|(m, c)| Expr::term(c, Harmonic::ONE, m))
+                .collect(),
+        )
+    }
+
+    /// Adds `∫₀^{2π} e₁ e₂ ⋯ e_k dφ`.
+    pub fn add_product(&mut self, factors: &[&Expr]) {
+        let acc = &mut self.acc;
+        // per factor, its terms grouped by harmonic
+        let mut groups: Vec<Vec<(Harmonic, Vec<Factor>)>> = Vec::new();
+        for e in factors {
+            let mut g: Vec<(Harmonic, Vec<Factor>)> = Vec::new();
+            for (m, h, c) in e.terms() {
+                let f = (m, c.as_constant().ok_or(c));
+                match g.iter_mut().find(|(hh, _)| *hh == h) {
+                    Some((_, v)) => v.push(f),
+                    None => g.push((h, vec![f])),
+                }
+            }
+            if g.is_empty() {
+                return;
+            }
+            groups.push(g);
+        }
+        let mut idx = vec![0usize; groups.len()];
+        loop {
+            // the constant part of the product of the chosen harmonics
+            let mut parts: Vec<(Q, Harmonic)> = vec![(qi(1), Harmonic::ONE)];
+            for (g, &i) in groups.iter().zip(&idx) {
+                let h = g[i].0;
+                parts = parts
+                    .iter()
+                    .flat_map(|(w, hh)| hh.times(h).into_iter().map(move |(w2, h2)| (w * &w2, h2)))
+                    .collect();
+            }
+            let w = parts
+                .iter()
+                .filter(|(_, h)| h.is_one())
+                .fold(qi(0), |a, (w, _)| a + w);
+            if w != qi(0) {
+                let chosen: Vec<&[Factor]> =
+                    groups.iter().zip(&idx).map(|(g, &i)| &g[i].1[..]).collect();
+                accumulate_products(
+                    &chosen,
+                    w * qi(2),
+                    None,
+                    Monomial::power(Symbol::pi(), 1),
+                    acc,
+                );
+            }
+            // the next choice of harmonics (an odometer over the factors)
+            let mut k = 0;
+            loop {
+                if k == idx.len() {
+                    return;
+                }
+                idx[k] += 1;
+                if idx[k] < groups[k].len() {
+                    break;
+                }
+                idx[k] = 0;
+                k += 1;
+            }
+        }
+    }
+}
+
+/// A term of a factor: its monomial and its θ-coefficient, a rational constant or a function.
+type Factor<'a> = (&'a Monomial, Result<Q, &'a ThetaFn>);
+
+/// Adds `k f m Π_j (c_j m_j)` over every choice of one term `(m_j, c_j)` per list to `acc`
+/// (`k` rational, `f` a θ-function or 1): the rational constants are multiplied as rationals,
+/// the θ-functions only where they occur, and the prefix products are shared.
+fn accumulate_products(
+    lists: &[&[Factor]],
+    k: Q,
+    f: Option<ThetaFn>,
+    m: Monomial,
+    acc: &mut BTreeMap<Monomial, ThetaFn>,
+) {
+    let Some((first, rest)) = lists.split_first() else {
+        let c = match f {
+            Some(f) => f.scale(&k),
+            None => ThetaFn::constant(k),
+        };
+        match acc.get_mut(&m) {
+            Some(existing) => *existing = &*existing + &c,
+            None => {
+                acc.insert(m, c);
+            }
+        }
+        return;
+    };
+    for (mj, cj) in first.iter() {
+        let (kj, fj) = match cj {
+            Ok(q) => (&k * q, f.clone()),
+            Err(c) => (
+                k.clone(),
+                Some(match &f {
+                    Some(f) => f * *c,
+                    None => (*c).clone(),
+                }),
+            ),
+        };
+        accumulate_products(rest, kj, fj, m.mul(mj), acc);
+    }
+}
+
+/// The sum of expressions, added pairwise (each addition copies its left operand, so a
+/// running sum of many terms would copy the growing sum every time).
+fn sum_distinct(mut parts: Vec<Expr>) -> Expr {
+    while parts.len() > 1 {
+        parts = parts
+            .chunks(2)
+            .map(|c| match c {
+                [a, b] => a + b,
+                [a] => a.clone(),
+                _ => Expr::zero(),
+            })
+            .collect();
+    }
+    parts.pop().unwrap_or_default()
+}
+
 fn coeff(e: &Expr, key: &Monomial) -> Expr {
     e.coefficient(key, |s| {
         matches!(s, Symbol::Coord { .. } | Symbol::Rate { .. })
     })
 }
 
+/// The uniform part: the harmonic density symbols `ε₀, a_2n, b_2n` set to zero (the terms
+/// free of them; the forms are polynomials in them).
 fn uniform(e: &Expr) -> Result<Expr, ModelError> {
-    Ok(e.substitute(&|s| density::is_harmonic_symbol(s).then(Expr::zero))?)
+    Ok(e.filter(|m, _| m.factors().all(|(s, _)| !density::is_harmonic_symbol(s))))
 }
 
 /// Derives the functionals of a model for harmonic `n` (the inextensional model has no
@@ -308,13 +462,27 @@ pub fn derive(model: Model, n: u32) -> Result<EnergyDerivation, ModelError> {
     }
     let density = strain_energy_density(model);
     let area = &g.lame_a * &g.lame_b;
-    let pi_density = density.substitute(&|s| {
-        strain_list
-            .iter()
-            .find(|x| x.symbol == *s)
-            .map(|x| x.mode.clone())
-    })?;
-    let potential = (&pi_density * &area).integrate_phi();
+    // Π = ∫ (density with the mode strains) A B dφ, term by term of the density (a product
+    // of two strains and a coefficient): A B does not depend on φ and multiplies the integral.
+    let strain_of = |s: &Symbol| strain_list.iter().find(|x| x.symbol == *s).map(|x| &x.mode);
+    let mut parts = PhiIntegral::default();
+    for (m, h, c) in density.terms() {
+        let (strains_part, rest) = m.split(|s| strain_of(s).is_some());
+        let weight = Expr::term(c.clone(), h, rest);
+        let mut factors = vec![&weight];
+        for (s, e) in strains_part.factors() {
+            let mode = strain_of(s).expect("selected by the split");
+            if e < 0 {
+                return Err(ModelError::Structure(format!(
+                    "a negative power of the strain {} in the energy density",
+                    s.text()
+                )));
+            }
+            factors.extend(std::iter::repeat_n(mode, e as usize));
+        }
+        parts.add_product(&factors);
+    }
+    let potential = &parts.finish() * &area;
     let p = Symbol::coord("p");
     let qq = Symbol::coord("q");
     let p2 = Monomial::power(p.clone(), 2);
@@ -338,8 +506,36 @@ pub fn derive(model: Model, n: u32) -> Result<EnergyDerivation, ModelError> {
     // T is linear in ρ(φ) pointwise: T[ρ(φ)] = (ρ(φ)/ρ₀) T[ρ₀]; the density factor is applied
     // after the substitution (one product instead of carrying four terms through it).
     let factor = split_density(n).times_monomial(&Monomial::power(density::rho0(), -1));
-    let kinetic =
-        (&(&separated.substitute_into(&kinetic_general)? * &area) * &factor).integrate_phi();
+    // T = ∫ (T density of the separated form) (ρ/ρ₀) A B dφ, term by term of the general
+    // density (field jets times a coefficient), each jet replaced by its separated form.
+    let mut jets: Vec<(Symbol, Expr)> = Vec::new();
+    let mut parts = PhiIntegral::default();
+    for (m, h, c) in kinetic_general.terms() {
+        let (fields_part, rest) = m.split(|s| matches!(s, Symbol::Field { .. }));
+        let weight = Expr::term(c.clone(), h, rest);
+        let mut chosen: Vec<usize> = Vec::new();
+        for (s, e) in fields_part.factors() {
+            if e < 0 {
+                return Err(ModelError::Structure(format!(
+                    "a negative power of the field {} in the kinetic energy",
+                    s.text()
+                )));
+            }
+            let i = match jets.iter().position(|(k, _)| k == s) {
+                Some(i) => i,
+                None => {
+                    jets.push((s.clone(), separated.substitute_into(&Expr::sym(s.clone()))?));
+                    jets.len() - 1
+                }
+            };
+            chosen.extend(std::iter::repeat_n(i, e as usize));
+        }
+        let mut factors: Vec<&Expr> = chosen.iter().map(|&i| &jets[i].1).collect();
+        factors.push(&weight);
+        factors.push(&factor);
+        parts.add_product(&factors);
+    }
+    let kinetic = &parts.finish() * &area;
     let forms = KineticForms::from_kinetic(&kinetic)?;
     let a2n = Monomial::power(density::a(2 * n), 1);
     let harmonic_part = |e: &Expr| e.coefficient(&a2n, density::is_harmonic_symbol);
@@ -377,4 +573,48 @@ pub fn derive(model: Model, n: u32) -> Result<EnergyDerivation, ModelError> {
         potential,
         kinetic,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The term-by-term φ-integration of the derivation against the direct route: expand the
+    /// products, multiply by `A B` and the density factor, integrate (`Expr::integrate_phi`).
+    #[test]
+    fn phi_integral_of_products_equals_expand_then_integrate() {
+        let d = derive(Model::KirchhoffLove, 2).unwrap();
+        let g = sphere();
+        let area = &g.lame_a * &g.lame_b;
+        let factor = split_density(2).times_monomial(&Monomial::power(density::rho0(), -1));
+        let kinetic = (&(&d.separated.substitute_into(&d.kinetic_general).unwrap() * &area)
+            * &factor)
+            .integrate_phi();
+        assert_eq!(kinetic, d.kinetic);
+        // the membrane part of the potential (the ε_α, ε_β, γ terms of the density)
+        let membrane = d
+            .density
+            .filter(|m, _| m.exponent(&hrg_model::deformation_energy::membrane_stiffness()) == 1);
+        let modes = |s: &Symbol| d.strains.iter().find(|x| x.symbol == *s).map(|x| x.mode.clone());
+        let direct = (&membrane.substitute(&modes).unwrap() * &area).integrate_phi();
+        let mut sum = PhiIntegral::default();
+        for (m, h, c) in membrane.terms() {
+            let (strains_part, rest) = m.split(|s| modes(s).is_some());
+            let w = Expr::term(c.clone(), h, rest);
+            let fs: Vec<Expr> = strains_part
+                .factors()
+                .flat_map(|(s, e)| std::iter::repeat_n(modes(s).unwrap(), e as usize))
+                .collect();
+            let mut refs: Vec<&Expr> = fs.iter().collect();
+            refs.push(&w);
+            sum.add_product(&refs);
+        }
+        assert_eq!(&sum.finish() * &area, direct);
+        assert!(!direct.is_zero());
+        // a single product: ∫ cos²(nφ) dφ = π, ∫ cos nφ sin nφ dφ = 0
+        let c = Expr::harmonic(Harmonic::Cos(2));
+        let s = Expr::harmonic(Harmonic::Sin(2));
+        assert_eq!(integrate_phi_product(&[&c, &c]), Expr::sym(Symbol::pi()));
+        assert!(integrate_phi_product(&[&c, &s]).is_zero());
+    }
 }
