@@ -292,15 +292,38 @@ pub fn integrate_phi_product(factors: &[&Expr]) -> Expr {
 /// made an expression once at the end.
 #[derive(Default)]
 pub struct PhiIntegral {
-    acc: BTreeMap<Monomial, ThetaFn>,
+    /// Per monomial its coefficient as a rational part plus a θ-function part (the rational
+    /// parts, most of them, are added as rationals).
+    acc: BTreeMap<Monomial, (Q, Option<ThetaFn>)>,
 }
 
 impl PhiIntegral {
     /// The sum so far as an expression.
     pub fn finish(self) -> Expr {
+        self.finish_times(&Expr::int(1))
+    }
+
+    /// The sum so far times a φ-free factor `g` (e.g. the area element `A B`), `g` applied
+    /// to each collected coefficient when it is a single term (one product per term instead
+    /// of an expression product).
+    pub fn finish_times(self, g: &Expr) -> Expr {
+        let single: Vec<(&Monomial, Harmonic, &ThetaFn)> = g.terms().collect();
+        let [(gm, gh, gc)] = single[..] else {
+            return &self.finish() * g;
+        };
+        if !gh.is_one() {
+            return &self.finish() * g;
+        }
         sum_distinct(
             self.acc
                 .into_iter()
+                .map(|(m, (k, f))| {
+                    let c = match f {
+                        Some(f) => &(&f + &ThetaFn::constant(k)) * gc,
+                        None => gc.scale(&k),
+                    };
+                    (m.mul(gm), c)
+                })
                 .filter(|(_, c)| !c.is_zero())
                 .map(|(m, c)| Expr::term(c, Harmonic::ONE, m))
                 .collect(),
@@ -380,18 +403,19 @@ fn accumulate_products(
     k: Q,
     f: Option<ThetaFn>,
     m: Monomial,
-    acc: &mut BTreeMap<Monomial, ThetaFn>,
+    acc: &mut BTreeMap<Monomial, (Q, Option<ThetaFn>)>,
 ) {
     let Some((first, rest)) = lists.split_first() else {
-        let c = match f {
-            Some(f) => f.scale(&k),
-            None => ThetaFn::constant(k),
-        };
-        match acc.get_mut(&m) {
-            Some(existing) => *existing = &*existing + &c,
-            None => {
-                acc.insert(m, c);
+        let entry = acc.entry(m).or_insert_with(|| (qi(0), None));
+        match f {
+            Some(f) => {
+                let c = f.scale(&k);
+                entry.1 = Some(match &entry.1 {
+                    Some(e) => e + &c,
+                    None => c,
+                });
             }
+            None => entry.0 = &entry.0 + &k,
         }
         return;
     };
@@ -482,7 +506,7 @@ pub fn derive(model: Model, n: u32) -> Result<EnergyDerivation, ModelError> {
         }
         parts.add_product(&factors);
     }
-    let potential = &parts.finish() * &area;
+    let potential = parts.finish_times(&area);
     let p = Symbol::coord("p");
     let qq = Symbol::coord("q");
     let p2 = Monomial::power(p.clone(), 2);
@@ -535,7 +559,7 @@ pub fn derive(model: Model, n: u32) -> Result<EnergyDerivation, ModelError> {
         factors.push(&factor);
         parts.add_product(&factors);
     }
-    let kinetic = &parts.finish() * &area;
+    let kinetic = parts.finish_times(&area);
     let forms = KineticForms::from_kinetic(&kinetic)?;
     let a2n = Monomial::power(density::a(2 * n), 1);
     let harmonic_part = |e: &Expr| e.coefficient(&a2n, density::is_harmonic_symbol);
@@ -595,7 +619,12 @@ mod tests {
         let membrane = d
             .density
             .filter(|m, _| m.exponent(&hrg_model::deformation_energy::membrane_stiffness()) == 1);
-        let modes = |s: &Symbol| d.strains.iter().find(|x| x.symbol == *s).map(|x| x.mode.clone());
+        let modes = |s: &Symbol| {
+            d.strains
+                .iter()
+                .find(|x| x.symbol == *s)
+                .map(|x| x.mode.clone())
+        };
         let direct = (&membrane.substitute(&modes).unwrap() * &area).integrate_phi();
         let mut sum = PhiIntegral::default();
         for (m, h, c) in membrane.terms() {
