@@ -4,7 +4,11 @@
 //!   (target: under 100 ms on the 2-core reference machine);
 //! - one Ritz solution for a new material or size at the default basis size (target: under
 //!   5 ms), and the full result (default size and the size - 4 convergence estimate, i.e. two
-//!   Ritz solutions);
+//!   Ritz solutions). A `ShellModel` keeps the matrices of its last bases split by parameter
+//!   monomial, so a new material is a combination of stored matrices, the quadrature check on
+//!   them and one eigen-solve; so is a new size for Kirchhoff-Love (its basis does not depend
+//!   on `R, h`), while the shear-deformable basis follows `h/R` (rim stretch) and a new size
+//!   assembles new matrices, as does every new basis (timed with new pole angles);
 //!
 //! Reports the median and the minimum over repeated runs, wall clock in process.
 
@@ -81,12 +85,37 @@ fn main() {
                 black_box(m.solve(&r, size).unwrap().natural_frequency_hz);
             },
         );
+        measure(
+            &format!(
+                "Ritz solution, new basis (pole angle), {}, N = {size}",
+                model.cli_name()
+            ),
+            5,
+            15,
+            || {
+                k = k.wrapping_add(1);
+                let r = Resonator {
+                    pole_angle_deg: 1.0 + (k % 37) as f64 * 0.5,
+                    ..Resonator::default()
+                };
+                black_box(m.solve(&r, size).unwrap().natural_frequency_hz);
+            },
+        );
         let r = Resonator::default();
         measure(
-            &format!("full result (N and N - 4), {}", model.cli_name()),
+            &format!(
+                "full result (N and N - 4), new material, {}",
+                model.cli_name()
+            ),
             2,
             11,
             || {
+                k = k.wrapping_add(1);
+                let r = Resonator {
+                    density: 2200.0 + (k % 50) as f64,
+                    poisson_ratio: 0.15 + (k % 7) as f64 * 0.01,
+                    ..r.clone()
+                };
                 black_box(m.result(&r).unwrap().natural_frequency_hz);
             },
         );

@@ -172,13 +172,12 @@ fn assemble(
     // Per functional: the groups, and per group and ordered profile pair the per-node C.
     struct Blocks {
         order: usize,
-        // (group, a, b) -> C at every node, [q][i][j]
-        c: Vec<((usize, usize, usize), Vec<[[f64; 3]; 3]>)>,
+        c: NodeBlocks,
     }
     let mut all = Vec::with_capacity(forms.len());
     for f in forms {
         let (groups, index) = parameter_groups(f);
-        let mut c: Vec<((usize, usize, usize), Vec<[[f64; 3]; 3]>)> = Vec::new();
+        let mut c: NodeBlocks = Vec::new();
         for (t, &g) in f.terms.iter().zip(&index) {
             let (ia, da, ib, db) = (t.a.0, t.a.1 as usize, t.b.0, t.b.1 as usize);
             let key = (g, ia.min(ib), ia.max(ib));
@@ -276,6 +275,10 @@ fn assemble(
     }
     Ok(out)
 }
+
+/// Per `(group, a, b)` (`a <= b` profiles) the symmetric jet matrix `C_{ab}` at every node,
+/// `[node][i][j]`, weights included.
+type NodeBlocks = Vec<((usize, usize, usize), Vec<[[f64; 3]; 3]>)>;
 
 /// `Σ_g v_g H_g`.
 fn combine(groups: &[DMatrix<f64>], values: &[f64]) -> DMatrix<f64> {
