@@ -14,6 +14,11 @@
 //! The mode is normalised by `U(π/2) = 1`, as the paper's; then `k = ½ xᵀ H_k x`,
 //! `m = ½ xᵀ H_m x`, `G = ½ xᵀ H_G x`, `K = -G/(n m)`, `c_n = J_a/m`.
 //!
+//! The matrices are assembled per parameter monomial of the functionals
+//! (`H_k = Σ_g π_g H_{k,g}`, e.g. `π C`, `π C ν`, `π D R⁻²`, ...) and kept with their basis in a
+//! [`Discretisation`]: a new material, or a new size where the basis does not change, combines
+//! them (and repeats the quadrature check on the combination) instead of integrating again.
+//!
 //! Reference. Leissa, *Vibration of shells* (1973) §2; Parlett, *The symmetric eigenvalue
 //! problem* (1998) §15 (reduction of `K x = λ M x` by Cholesky), §4 (Rayleigh quotient).
 
