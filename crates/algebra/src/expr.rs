@@ -14,6 +14,7 @@ use crate::symbol::{Symbol, Var};
 use crate::theta::ThetaFn;
 use num_traits::Zero;
 use std::collections::BTreeMap;
+use std::collections::btree_map::Entry;
 use std::ops::{Add, Mul, Neg, Sub};
 
 /// A product of symbols with non-zero integer exponents.
@@ -142,19 +143,29 @@ impl Expr {
         if c.is_zero() {
             return;
         }
-        let key = (m, h);
-        match self.terms.get_mut(&key) {
-            Some(existing) => {
-                let sum = &*existing + &c;
+        match self.terms.entry((m, h)) {
+            Entry::Occupied(mut o) => {
+                let sum = &*o.get() + &c;
                 if sum.is_zero() {
-                    self.terms.remove(&key);
+                    o.remove();
                 } else {
-                    *existing = sum;
+                    *o.get_mut() = sum;
                 }
             }
-            None => {
-                self.terms.insert(key, c);
+            Entry::Vacant(v) => {
+                v.insert(c);
             }
+        }
+    }
+
+    /// Adds every term of `other` (consumed) in place.
+    fn add_assign_terms(&mut self, other: Expr) {
+        if self.terms.is_empty() {
+            *self = other;
+            return;
+        }
+        for ((m, h), c) in other.terms {
+            self.add_term(c, h, m);
         }
     }
 
@@ -210,8 +221,11 @@ impl Expr {
 
     /// `e^k`.
     pub fn pow(&self, k: u32) -> Expr {
-        let mut out = Expr::int(1);
-        for _ in 0..k {
+        if k == 0 {
+            return Expr::int(1);
+        }
+        let mut out = self.clone();
+        for _ in 1..k {
             out = &out * self;
         }
         out
@@ -259,13 +273,15 @@ impl Expr {
     /// Replaces the symbols for which `rule` answers `Some` by the given expressions.
     /// A substituted symbol with a negative exponent is an error (the ring has no division).
     pub fn substitute(&self, rule: &dyn Fn(&Symbol) -> Option<Expr>) -> Result<Expr, AlgebraError> {
+        // the rule's answer per symbol, and the powers of the substituted values, each once
         let mut cache: BTreeMap<Symbol, Option<Expr>> = BTreeMap::new();
+        let mut powers: BTreeMap<(Symbol, i32), Expr> = BTreeMap::new();
         let mut out = Expr::zero();
         for ((m, h), c) in &self.terms {
             let mut term = Expr::term(c.clone(), *h, Monomial::one());
             let mut kept = Monomial::one();
             for (s, e) in m.factors() {
-                let val = cache.entry(s.clone()).or_insert_with(|| rule(s)).clone();
+                let val = cache.entry(s.clone()).or_insert_with(|| rule(s));
                 match val {
                     Some(v) => {
                         if e < 0 {
@@ -273,12 +289,15 @@ impl Expr {
                                 symbol: s.text(),
                             });
                         }
-                        term = &term * &v.pow(e as u32);
+                        let p = powers
+                            .entry((s.clone(), e))
+                            .or_insert_with(|| v.pow(e as u32));
+                        term = &term * &*p;
                     }
                     None => kept = kept.mul(&Monomial::power(s.clone(), e)),
                 }
             }
-            out = &out + &(&term * &Expr::monomial(kept));
+            out.add_assign_terms(term.times_monomial(&kept));
         }
         Ok(out)
     }
@@ -356,7 +375,7 @@ impl Expr {
         let mut out = Expr::zero();
         for ((m, h), c) in &self.terms {
             let v = f(c)?;
-            out = &out + &(&v * &Expr::term(ThetaFn::one(), *h, m.clone()));
+            out.add_assign_terms(&v * &Expr::term(ThetaFn::one(), *h, m.clone()));
         }
         Ok(out)
     }
@@ -396,8 +415,14 @@ impl From<ThetaFn> for Expr {
 impl Add for &Expr {
     type Output = Expr;
     fn add(self, rhs: &Expr) -> Expr {
-        let mut out = self.clone();
-        for ((m, h), c) in &rhs.terms {
+        // the longer sum is cloned, the shorter one added to it
+        let (long, short) = if self.terms.len() >= rhs.terms.len() {
+            (self, rhs)
+        } else {
+            (rhs, self)
+        };
+        let mut out = long.clone();
+        for ((m, h), c) in &short.terms {
             out.add_term(c.clone(), *h, m.clone());
         }
         out
@@ -459,7 +484,34 @@ macro_rules! forward_owned {
         }
     };
 }
-forward_owned!(Add, add);
+impl Add for Expr {
+    type Output = Expr;
+    fn add(self, rhs: Expr) -> Expr {
+        // the shorter sum is added into the longer one
+        let (mut long, short) = if self.terms.len() >= rhs.terms.len() {
+            (self, rhs)
+        } else {
+            (rhs, self)
+        };
+        long.add_assign_terms(short);
+        long
+    }
+}
+impl Add<&Expr> for Expr {
+    type Output = Expr;
+    fn add(mut self, rhs: &Expr) -> Expr {
+        for ((m, h), c) in &rhs.terms {
+            self.add_term(c.clone(), *h, m.clone());
+        }
+        self
+    }
+}
+impl Add<Expr> for &Expr {
+    type Output = Expr;
+    fn add(self, rhs: Expr) -> Expr {
+        rhs + self
+    }
+}
 forward_owned!(Sub, sub);
 forward_owned!(Mul, mul);
 

@@ -48,7 +48,7 @@ impl Fraction {
         };
         let mut lcm = BigInt::one();
         for c in a.iter().chain(b.iter()) {
-            lcm = lcm.lcm(c.denom());
+            lcm = lcm.lcm(&c.denom());
         }
         let mut gcd = BigInt::zero();
         for c in a.iter().chain(b.iter()) {

@@ -157,6 +157,53 @@ impl Poly {
         (r0.scale(&inv), s0.scale(&inv), t0.scale(&inv))
     }
 
+    /// `p (1+t^2)^k`, by shifted additions.
+    pub fn times_one_plus_t2_pow(&self, k: u32) -> Poly {
+        let mut v = self.coeffs.clone();
+        for _ in 0..k {
+            if v.is_empty() {
+                break;
+            }
+            // (1+t^2) p: c_i += c_{i-2}, from the top down
+            v.push(Q::zero());
+            v.push(Q::zero());
+            for i in (2..v.len()).rev() {
+                if !v[i - 2].is_zero() {
+                    let add = v[i - 2].clone();
+                    v[i] += add;
+                }
+            }
+        }
+        Poly { coeffs: v }
+    }
+
+    /// `p / (1+t^2)` when `1+t^2` divides `p` (`None` otherwise, and for zero). The quotient
+    /// follows from `c_k = q_k + q_{k-2}` from the top down, with subtractions only.
+    pub fn div_exact_one_plus_t2(&self) -> Option<Poly> {
+        let n = self.coeffs.len();
+        if n < 3 {
+            return None;
+        }
+        let mut quo = vec![Q::zero(); n - 2];
+        for k in (0..n - 2).rev() {
+            // q_k = c_{k+2} - q_{k+2}
+            quo[k] = match quo.get(k + 2) {
+                Some(above) => &self.coeffs[k + 2] - above,
+                None => self.coeffs[k + 2].clone(),
+            };
+        }
+        // the remainder c_1 - q_1, c_0 - q_0 must vanish
+        let r1 = match quo.get(1) {
+            Some(q1) => *q1 == self.coeffs[1],
+            None => self.coeffs[1].is_zero(),
+        };
+        if r1 && quo[0] == self.coeffs[0] {
+            Some(Poly { coeffs: quo })
+        } else {
+            None
+        }
+    }
+
     /// Value at a rational point.
     pub fn eval_q(&self, x: &Q) -> Q {
         self.coeffs
@@ -237,6 +284,35 @@ mod tests {
         let (quo, rem) = a.div_rem(&b).unwrap();
         assert!(rem.degree().unwrap_or(0) < 2);
         assert_eq!(&(&quo * &b) + &rem, a);
+    }
+
+    #[test]
+    fn one_plus_t2_multiplication_and_exact_division() {
+        let f = Poly::one_plus_t2();
+        let polys = [
+            Poly::new(vec![qi(3), qi(-2), qi(0), qi(5), qi(1)]),
+            Poly::new(vec![q(1, 2)]),
+            Poly::new(vec![qi(0), qi(1)]),
+            Poly::new(vec![qi(1), qi(7), qi(1)]),
+            Poly::new(vec![qi(1), qi(0), qi(1)]),
+        ];
+        for p in &polys {
+            for k in 0..3 {
+                let lifted = p.times_one_plus_t2_pow(k);
+                assert_eq!(lifted, p * &f.pow(k));
+            }
+            let by_division = p
+                .div_rem(&f)
+                .and_then(|(quo, rem)| rem.is_zero().then_some(quo));
+            assert_eq!(p.div_exact_one_plus_t2(), by_division, "{p:?}");
+            assert_eq!((p * &f).div_exact_one_plus_t2().as_ref(), Some(p));
+        }
+        assert_eq!(Poly::zero().div_exact_one_plus_t2(), None);
+        // 1 + t + t^2 and 1 + t^3 are not multiples of 1 + t^2
+        assert_eq!(
+            Poly::new(vec![qi(1), qi(0), qi(0), qi(1)]).div_exact_one_plus_t2(),
+            None
+        );
     }
 
     #[test]

@@ -57,14 +57,14 @@ impl ThetaFn {
             self.num = self.num.shift_down(v as usize);
             self.a -= v;
         }
-        let f = Poly::one_plus_t2();
         while self.b > 0 {
-            let (quo, rem) = self.num.div_rem(&f).expect("1+t^2 is non-zero");
-            if !rem.is_zero() {
-                break;
+            match self.num.div_exact_one_plus_t2() {
+                Some(quo) => {
+                    self.num = quo;
+                    self.b -= 1;
+                }
+                None => break,
             }
-            self.num = quo;
-            self.b -= 1;
         }
     }
 
@@ -158,7 +158,15 @@ impl ThetaFn {
 
     /// Multiplies by a rational.
     pub fn scale(&self, c: &Q) -> Self {
-        ThetaFn::from_parts(self.num.scale(c), self.a, self.b)
+        if c.is_zero() {
+            return ThetaFn::zero();
+        }
+        // a non-zero factor keeps the canonical form canonical
+        ThetaFn {
+            num: self.num.scale(c),
+            a: self.a,
+            b: self.b,
+        }
     }
 
     /// `f^k`.
@@ -208,9 +216,10 @@ impl ThetaFn {
     fn common(&self, other: &ThetaFn) -> (Poly, Poly, u32, u32) {
         let a = self.a.max(other.a);
         let b = self.b.max(other.b);
-        let f = Poly::one_plus_t2();
         let lift = |g: &ThetaFn| -> Poly {
-            (&g.num.shift_up((a - g.a) as usize) * &f.pow(b - g.b)).clone()
+            g.num
+                .shift_up((a - g.a) as usize)
+                .times_one_plus_t2_pow(b - g.b)
         };
         (lift(self), lift(other), a, b)
     }
