@@ -16,24 +16,29 @@ use num_traits::Zero;
 use std::collections::BTreeMap;
 use std::collections::btree_map::Entry;
 use std::ops::{Add, Mul, Neg, Sub};
+use std::sync::Arc;
 
 /// A product of symbols with non-zero integer exponents.
+///
+/// Held as the factors sorted by symbol, shared between copies (a monomial is copied into
+/// every term it multiplies, so a copy is a reference count, not a copy of the symbols); the
+/// order of monomials is that of their factor lists, as for a sorted map.
 #[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Default)]
-pub struct Monomial(BTreeMap<Symbol, i32>);
+pub struct Monomial(Arc<[(Symbol, i32)]>);
 
 impl Monomial {
     /// The empty product 1.
     pub fn one() -> Self {
-        Monomial(BTreeMap::new())
+        Monomial::default()
     }
 
     /// `s^e`.
     pub fn power(s: Symbol, e: i32) -> Self {
-        let mut m = BTreeMap::new();
-        if e != 0 {
-            m.insert(s, e);
+        if e == 0 {
+            Monomial::one()
+        } else {
+            Monomial(Arc::from([(s, e)]))
         }
-        Monomial(m)
     }
 
     /// Builds a monomial from `(symbol, exponent)` pairs.
@@ -47,7 +52,7 @@ impl Monomial {
 
     /// Exponent of `s` (0 when absent).
     pub fn exponent(&self, s: &Symbol) -> i32 {
-        self.0.get(s).copied().unwrap_or(0)
+        self.0.iter().find(|(x, _)| x == s).map_or(0, |(_, e)| *e)
     }
 
     /// Factors in canonical order.
@@ -60,17 +65,40 @@ impl Monomial {
         self.0.is_empty()
     }
 
-    /// Product of two monomials.
+    /// Product of two monomials (a merge of the sorted factor lists).
     pub fn mul(&self, other: &Monomial) -> Monomial {
-        let mut m = self.0.clone();
-        for (s, e) in &other.0 {
-            let v = m.entry(s.clone()).or_insert(0);
-            *v += e;
-            if *v == 0 {
-                m.remove(s);
+        if other.is_one() {
+            return self.clone();
+        }
+        if self.is_one() {
+            return other.clone();
+        }
+        let (a, b) = (&self.0, &other.0);
+        let mut out: Vec<(Symbol, i32)> = Vec::with_capacity(a.len() + b.len());
+        let (mut i, mut j) = (0, 0);
+        while i < a.len() && j < b.len() {
+            match a[i].0.cmp(&b[j].0) {
+                std::cmp::Ordering::Less => {
+                    out.push(a[i].clone());
+                    i += 1;
+                }
+                std::cmp::Ordering::Greater => {
+                    out.push(b[j].clone());
+                    j += 1;
+                }
+                std::cmp::Ordering::Equal => {
+                    let e = a[i].1 + b[j].1;
+                    if e != 0 {
+                        out.push((a[i].0.clone(), e));
+                    }
+                    i += 1;
+                    j += 1;
+                }
             }
         }
-        Monomial(m)
+        out.extend_from_slice(&a[i..]);
+        out.extend_from_slice(&b[j..]);
+        Monomial(Arc::from(out))
     }
 
     /// Total degree in the symbols selected by `pred`.
@@ -84,9 +112,14 @@ impl Monomial {
 
     /// Splits into (factors selected by `pred`, the rest).
     pub fn split(&self, pred: impl Fn(&Symbol) -> bool) -> (Monomial, Monomial) {
-        let (a, b): (BTreeMap<_, _>, BTreeMap<_, _>) =
-            self.0.clone().into_iter().partition(|(s, _)| pred(s));
-        (Monomial(a), Monomial(b))
+        if self.0.iter().all(|(s, _)| pred(s)) {
+            return (self.clone(), Monomial::one());
+        }
+        if !self.0.iter().any(|(s, _)| pred(s)) {
+            return (Monomial::one(), self.clone());
+        }
+        let (a, b): (Vec<_>, Vec<_>) = self.0.iter().cloned().partition(|(s, _)| pred(s));
+        (Monomial(Arc::from(a)), Monomial(Arc::from(b)))
     }
 }
 
