@@ -8,14 +8,36 @@
 //! - the main job with the §4 steps, in-process by parts and as a whole `hrg` process
 //!   (target: under 50 ms); `cargo bench --bench derivation -- main-job` runs only these.
 //!
-//! Reports the median and the minimum over repeated runs.
+//! Reports the median and the minimum wall time over repeated runs and, since the machine is
+//! shared, the CPU time (user + sys) per run, of this process (in-process parts, all threads)
+//! or of the child processes (whole `hrg` process), from `/proc/self/stat` (Linux; clock
+//! ticks of 10 ms, summed over all rounds, so the mean per run is good to about
+//! `10 ms / rounds`), and the load average at the start.
 
 use hrg_model::{Resonator, derive};
 use std::hint::black_box;
 use std::time::{Duration, Instant};
 
+/// `(user + sys of this process, user + sys of its waited-for children)` in clock ticks
+/// (`/proc/self/stat` fields 14-17); zeros where `/proc` is not available.
+fn cpu_ticks() -> (u64, u64) {
+    let stat = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
+    // the fields after `pid (comm) ` start with field 3
+    let rest = stat.rsplit_once(')').map_or("", |(_, r)| r);
+    let f: Vec<u64> = rest
+        .split_whitespace()
+        .map(|x| x.parse().unwrap_or(0))
+        .collect();
+    let field = |k: usize| f.get(k - 3).copied().unwrap_or(0);
+    (field(14) + field(15), field(16) + field(17))
+}
+
+/// Clock ticks per second (`sysconf(_SC_CLK_TCK)`, 100 on Linux x86-64).
+const CLK_TCK: f64 = 100.0;
+
 fn measure<F: FnMut()>(name: &str, batch: usize, rounds: usize, mut f: F) -> Duration {
     let mut samples = Vec::with_capacity(rounds);
+    let (own0, child0) = cpu_ticks();
     for _ in 0..rounds {
         let t = Instant::now();
         for _ in 0..batch {
@@ -23,10 +45,18 @@ fn measure<F: FnMut()>(name: &str, batch: usize, rounds: usize, mut f: F) -> Dur
         }
         samples.push(t.elapsed() / batch as u32);
     }
+    let (own1, child1) = cpu_ticks();
+    // a benchmark either runs child processes or works in-process
+    let ticks = if child1 > child0 {
+        child1 - child0
+    } else {
+        own1 - own0
+    };
+    let cpu_ms = ticks as f64 / CLK_TCK * 1e3 / (rounds * batch) as f64;
     samples.sort();
     let median = samples[rounds / 2];
     println!(
-        "{name:<52} median {:>12?}   min {:>12?}   ({rounds} rounds x {batch})",
+        "{name:<52} median {:>12?}   min {:>12?}   cpu {cpu_ms:>7.2} ms   ({rounds} rounds x {batch})",
         median, samples[0]
     );
     median
@@ -80,11 +110,13 @@ fn main_job() {
     for args in [
         vec!["derive"],
         vec!["derive", "--mass-harmonic", "4,1e-3,10", "--rate", "10"],
+        vec!["frequency"],
+        vec!["split", "--mass-harmonic", "4,1e-3,10"],
     ] {
         measure(
             &format!("whole process: hrg {}", args.join(" ")),
             1,
-            15,
+            30,
             || {
                 let out = std::process::Command::new(exe)
                     .args(&args)
@@ -98,7 +130,15 @@ fn main_job() {
 }
 
 fn main() {
-    println!("hrg benchmarks (release)");
+    println!(
+        "hrg benchmarks (release); load average {}",
+        std::fs::read_to_string("/proc/loadavg")
+            .unwrap_or_default()
+            .split_whitespace()
+            .take(3)
+            .collect::<Vec<_>>()
+            .join(" ")
+    );
     if std::env::args().any(|a| a == "main-job") {
         main_job();
         return;

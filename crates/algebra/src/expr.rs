@@ -12,7 +12,7 @@ use crate::fourier::Harmonic;
 use crate::rational::{Q, qi};
 use crate::symbol::{Symbol, Var};
 use crate::theta::ThetaFn;
-use num_traits::Zero;
+use num_traits::{One, Zero};
 use std::collections::BTreeMap;
 use std::collections::btree_map::Entry;
 use std::ops::{Add, Mul, Neg, Sub};
@@ -486,8 +486,16 @@ impl Mul for &Expr {
             for ((m2, h2), c2) in &rhs.terms {
                 let c = c1 * c2;
                 let m = m1.mul(m2);
-                for (w, h) in h1.times(*h2) {
-                    out.add_term(c.scale(&w), h, m.clone());
+                match h1.times_pair(*h2) {
+                    [Some((w, h)), None] => {
+                        let c = if w.is_one() { c } else { c.scale(&w) };
+                        out.add_term(c, h, m);
+                    }
+                    [first, second] => {
+                        for (w, h) in first.into_iter().chain(second) {
+                            out.add_term(c.scale(&w), h, m.clone());
+                        }
+                    }
                 }
             }
         }

@@ -64,6 +64,39 @@ impl Harmonic {
         out
     }
 
+    /// [`Harmonic::times`] without allocating: the one or two products, the second `None`
+    /// when there is one (weights as there).
+    pub(crate) fn times_pair(self, other: Harmonic) -> [Option<(Q, Harmonic)>; 2] {
+        use Harmonic::*;
+        if self.is_one() {
+            return [Some((qi(1), other)), None];
+        }
+        if other.is_one() {
+            return [Some((qi(1), self)), None];
+        }
+        let half = q(1, 2);
+        let (a, b) = (self.order() as i64, other.order() as i64);
+        let diff = (a - b).unsigned_abs() as u32;
+        let sum = (a + b) as u32;
+        let (first, second) = match (self, other) {
+            (Cos(_), Cos(_)) => ((half.clone(), Cos(diff)), (half, Cos(sum))),
+            (Sin(_), Sin(_)) => ((half.clone(), Cos(diff)), (-half, Cos(sum))),
+            (Sin(_), Cos(_)) => (
+                (half.clone(), Sin(sum)),
+                (half * qi((a - b).signum()), Sin(diff)),
+            ),
+            (Cos(_), Sin(_)) => (
+                (half.clone(), Sin(sum)),
+                (half * qi((b - a).signum()), Sin(diff)),
+            ),
+        };
+        let keep = |(c, h): (Q, Harmonic)| (!(matches!(h, Sin(0)) || c == qi(0))).then_some((c, h));
+        match (keep(first), keep(second)) {
+            (None, x) => [x, None],
+            (x, y) => [x, y],
+        }
+    }
+
     /// `d/dφ`: `(d/dφ) cos kφ = -k sin kφ`, `(d/dφ) sin kφ = k cos kφ`.
     pub fn d_phi(self) -> Option<(Q, Harmonic)> {
         match self {
@@ -127,6 +160,8 @@ mod tests {
                         .map(|(c, h)| crate::rational::to_f64(c) * h.eval(phi))
                         .sum();
                     assert!((lhs - rhs).abs() < 1e-14, "{a:?} {b:?}");
+                    let pair: Vec<(Q, Harmonic)> = a.times_pair(b).into_iter().flatten().collect();
+                    assert_eq!(pair, a.times(b));
                 }
             }
         }

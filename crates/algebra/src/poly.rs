@@ -181,7 +181,7 @@ impl Poly {
     /// follows from `c_k = q_k + q_{k-2}` from the top down, with subtractions only.
     pub fn div_exact_one_plus_t2(&self) -> Option<Poly> {
         let n = self.coeffs.len();
-        if n < 3 {
+        if n < 3 || !self.vanishes_at_i() {
             return None;
         }
         let mut quo = vec![Q::zero(); n - 2];
@@ -202,6 +202,25 @@ impl Poly {
         } else {
             None
         }
+    }
+
+    /// `p(i) = 0` (`i² = -1`): `c0 - c2 + c4 - ... = 0` and `c1 - c3 + c5 - ... = 0`, the test
+    /// of divisibility by the irreducible `1+t^2`, without a division.
+    fn vanishes_at_i(&self) -> bool {
+        let mut re = Q::zero();
+        let mut im = Q::zero();
+        for (k, c) in self.coeffs.iter().enumerate() {
+            if c.is_zero() {
+                continue;
+            }
+            let part = if k % 2 == 0 { &mut re } else { &mut im };
+            if k % 4 < 2 {
+                *part += c;
+            } else {
+                *part -= c;
+            }
+        }
+        re.is_zero() && im.is_zero()
     }
 
     /// Value at a rational point.
@@ -233,8 +252,18 @@ impl Poly {
 impl Add for &Poly {
     type Output = Poly;
     fn add(self, rhs: &Poly) -> Poly {
-        let n = self.coeffs.len().max(rhs.coeffs.len());
-        Poly::new((0..n).map(|k| self.coeff(k) + rhs.coeff(k)).collect())
+        let (long, short) = if self.coeffs.len() >= rhs.coeffs.len() {
+            (self, rhs)
+        } else {
+            (rhs, self)
+        };
+        let mut v = long.coeffs.clone();
+        for (x, y) in v.iter_mut().zip(&short.coeffs) {
+            if !y.is_zero() {
+                *x += y;
+            }
+        }
+        Poly::new(v)
     }
 }
 

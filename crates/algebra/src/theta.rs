@@ -234,6 +234,9 @@ impl Add for &ThetaFn {
         if rhs.is_zero() {
             return self.clone();
         }
+        if self.a == rhs.a && self.b == rhs.b {
+            return ThetaFn::from_parts(&self.num + &rhs.num, self.a, self.b);
+        }
         let (x, y, a, b) = self.common(rhs);
         ThetaFn::from_parts(&x + &y, a, b)
     }
