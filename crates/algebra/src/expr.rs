@@ -178,7 +178,7 @@ impl Expr {
         }
         match self.terms.entry((m, h)) {
             Entry::Occupied(mut o) => {
-                let sum = &*o.get() + &c;
+                let sum = o.get() + &c;
                 if sum.is_zero() {
                     o.remove();
                 } else {

@@ -117,7 +117,7 @@ impl Q {
 
     /// `n / d` for a reduced 128-bit pair with `d > 0`.
     fn reduced_i128(n: i128, d: i128) -> Q {
-        if -LIMIT <= n && n <= LIMIT && d <= LIMIT {
+        if (-LIMIT..=LIMIT).contains(&n) && d <= LIMIT {
             Q::small(n as i64, d as i64)
         } else {
             Q(Repr::Big(Ratio::new_raw(BigInt::from(n), BigInt::from(d))))
