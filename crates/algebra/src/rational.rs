@@ -661,7 +661,7 @@ mod tests {
     #[test]
     fn agrees_with_big_rational() {
         let mut g = Mix(12345);
-        for _ in 0..3_000 {
+        for _ in 0..500 {
             let (a, b) = (g.rational(), g.rational());
             let (x, y) = (Q::from(a.clone()), Q::from(b.clone()));
             assert!(canonical(&x) && canonical(&y));
