@@ -134,7 +134,7 @@ impl CommonFactor {
         let (num, den) = (self.scale.numer(), self.scale.denom());
         let mut out = if self.scale == one {
             m
-        } else if *num == *one.numer() && single {
+        } else if num == one.numer() && single {
             match style {
                 Style::Text => format!("{m}/{den}"),
                 Style::Latex => format!("\\frac{{{m}}}{{{den}}}"),

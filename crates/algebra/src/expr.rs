@@ -12,27 +12,33 @@ use crate::fourier::Harmonic;
 use crate::rational::{Q, qi};
 use crate::symbol::{Symbol, Var};
 use crate::theta::ThetaFn;
-use num_traits::Zero;
+use num_traits::{One, Zero};
 use std::collections::BTreeMap;
+use std::collections::btree_map::Entry;
 use std::ops::{Add, Mul, Neg, Sub};
+use std::sync::Arc;
 
 /// A product of symbols with non-zero integer exponents.
+///
+/// Held as the factors sorted by symbol, shared between copies (a monomial is copied into
+/// every term it multiplies, so a copy is a reference count, not a copy of the symbols); the
+/// order of monomials is that of their factor lists, as for a sorted map.
 #[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Default)]
-pub struct Monomial(BTreeMap<Symbol, i32>);
+pub struct Monomial(Arc<[(Symbol, i32)]>);
 
 impl Monomial {
     /// The empty product 1.
     pub fn one() -> Self {
-        Monomial(BTreeMap::new())
+        Monomial::default()
     }
 
     /// `s^e`.
     pub fn power(s: Symbol, e: i32) -> Self {
-        let mut m = BTreeMap::new();
-        if e != 0 {
-            m.insert(s, e);
+        if e == 0 {
+            Monomial::one()
+        } else {
+            Monomial(Arc::from([(s, e)]))
         }
-        Monomial(m)
     }
 
     /// Builds a monomial from `(symbol, exponent)` pairs.
@@ -46,7 +52,7 @@ impl Monomial {
 
     /// Exponent of `s` (0 when absent).
     pub fn exponent(&self, s: &Symbol) -> i32 {
-        self.0.get(s).copied().unwrap_or(0)
+        self.0.iter().find(|(x, _)| x == s).map_or(0, |(_, e)| *e)
     }
 
     /// Factors in canonical order.
@@ -59,17 +65,40 @@ impl Monomial {
         self.0.is_empty()
     }
 
-    /// Product of two monomials.
+    /// Product of two monomials (a merge of the sorted factor lists).
     pub fn mul(&self, other: &Monomial) -> Monomial {
-        let mut m = self.0.clone();
-        for (s, e) in &other.0 {
-            let v = m.entry(s.clone()).or_insert(0);
-            *v += e;
-            if *v == 0 {
-                m.remove(s);
+        if other.is_one() {
+            return self.clone();
+        }
+        if self.is_one() {
+            return other.clone();
+        }
+        let (a, b) = (&self.0, &other.0);
+        let mut out: Vec<(Symbol, i32)> = Vec::with_capacity(a.len() + b.len());
+        let (mut i, mut j) = (0, 0);
+        while i < a.len() && j < b.len() {
+            match a[i].0.cmp(&b[j].0) {
+                std::cmp::Ordering::Less => {
+                    out.push(a[i].clone());
+                    i += 1;
+                }
+                std::cmp::Ordering::Greater => {
+                    out.push(b[j].clone());
+                    j += 1;
+                }
+                std::cmp::Ordering::Equal => {
+                    let e = a[i].1 + b[j].1;
+                    if e != 0 {
+                        out.push((a[i].0.clone(), e));
+                    }
+                    i += 1;
+                    j += 1;
+                }
             }
         }
-        Monomial(m)
+        out.extend_from_slice(&a[i..]);
+        out.extend_from_slice(&b[j..]);
+        Monomial(Arc::from(out))
     }
 
     /// Total degree in the symbols selected by `pred`.
@@ -83,9 +112,14 @@ impl Monomial {
 
     /// Splits into (factors selected by `pred`, the rest).
     pub fn split(&self, pred: impl Fn(&Symbol) -> bool) -> (Monomial, Monomial) {
-        let (a, b): (BTreeMap<_, _>, BTreeMap<_, _>) =
-            self.0.clone().into_iter().partition(|(s, _)| pred(s));
-        (Monomial(a), Monomial(b))
+        if self.0.iter().all(|(s, _)| pred(s)) {
+            return (self.clone(), Monomial::one());
+        }
+        if !self.0.iter().any(|(s, _)| pred(s)) {
+            return (Monomial::one(), self.clone());
+        }
+        let (a, b): (Vec<_>, Vec<_>) = self.0.iter().cloned().partition(|(s, _)| pred(s));
+        (Monomial(Arc::from(a)), Monomial(Arc::from(b)))
     }
 }
 
@@ -142,19 +176,29 @@ impl Expr {
         if c.is_zero() {
             return;
         }
-        let key = (m, h);
-        match self.terms.get_mut(&key) {
-            Some(existing) => {
-                let sum = &*existing + &c;
+        match self.terms.entry((m, h)) {
+            Entry::Occupied(mut o) => {
+                let sum = o.get() + &c;
                 if sum.is_zero() {
-                    self.terms.remove(&key);
+                    o.remove();
                 } else {
-                    *existing = sum;
+                    *o.get_mut() = sum;
                 }
             }
-            None => {
-                self.terms.insert(key, c);
+            Entry::Vacant(v) => {
+                v.insert(c);
             }
+        }
+    }
+
+    /// Adds every term of `other` (consumed) in place.
+    fn add_assign_terms(&mut self, other: Expr) {
+        if self.terms.is_empty() {
+            *self = other;
+            return;
+        }
+        for ((m, h), c) in other.terms {
+            self.add_term(c, h, m);
         }
     }
 
@@ -210,8 +254,11 @@ impl Expr {
 
     /// `e^k`.
     pub fn pow(&self, k: u32) -> Expr {
-        let mut out = Expr::int(1);
-        for _ in 0..k {
+        if k == 0 {
+            return Expr::int(1);
+        }
+        let mut out = self.clone();
+        for _ in 1..k {
             out = &out * self;
         }
         out
@@ -259,13 +306,15 @@ impl Expr {
     /// Replaces the symbols for which `rule` answers `Some` by the given expressions.
     /// A substituted symbol with a negative exponent is an error (the ring has no division).
     pub fn substitute(&self, rule: &dyn Fn(&Symbol) -> Option<Expr>) -> Result<Expr, AlgebraError> {
+        // the rule's answer per symbol, and the powers of the substituted values, each once
         let mut cache: BTreeMap<Symbol, Option<Expr>> = BTreeMap::new();
+        let mut powers: BTreeMap<(Symbol, i32), Expr> = BTreeMap::new();
         let mut out = Expr::zero();
         for ((m, h), c) in &self.terms {
             let mut term = Expr::term(c.clone(), *h, Monomial::one());
             let mut kept = Monomial::one();
             for (s, e) in m.factors() {
-                let val = cache.entry(s.clone()).or_insert_with(|| rule(s)).clone();
+                let val = cache.entry(s.clone()).or_insert_with(|| rule(s));
                 match val {
                     Some(v) => {
                         if e < 0 {
@@ -273,12 +322,15 @@ impl Expr {
                                 symbol: s.text(),
                             });
                         }
-                        term = &term * &v.pow(e as u32);
+                        let p = powers
+                            .entry((s.clone(), e))
+                            .or_insert_with(|| v.pow(e as u32));
+                        term = &term * &*p;
                     }
                     None => kept = kept.mul(&Monomial::power(s.clone(), e)),
                 }
             }
-            out = &out + &(&term * &Expr::monomial(kept));
+            out.add_assign_terms(term.times_monomial(&kept));
         }
         Ok(out)
     }
@@ -356,7 +408,7 @@ impl Expr {
         let mut out = Expr::zero();
         for ((m, h), c) in &self.terms {
             let v = f(c)?;
-            out = &out + &(&v * &Expr::term(ThetaFn::one(), *h, m.clone()));
+            out.add_assign_terms(&v * &Expr::term(ThetaFn::one(), *h, m.clone()));
         }
         Ok(out)
     }
@@ -396,8 +448,14 @@ impl From<ThetaFn> for Expr {
 impl Add for &Expr {
     type Output = Expr;
     fn add(self, rhs: &Expr) -> Expr {
-        let mut out = self.clone();
-        for ((m, h), c) in &rhs.terms {
+        // the longer sum is cloned, the shorter one added to it
+        let (long, short) = if self.terms.len() >= rhs.terms.len() {
+            (self, rhs)
+        } else {
+            (rhs, self)
+        };
+        let mut out = long.clone();
+        for ((m, h), c) in &short.terms {
             out.add_term(c.clone(), *h, m.clone());
         }
         out
@@ -428,8 +486,16 @@ impl Mul for &Expr {
             for ((m2, h2), c2) in &rhs.terms {
                 let c = c1 * c2;
                 let m = m1.mul(m2);
-                for (w, h) in h1.times(*h2) {
-                    out.add_term(c.scale(&w), h, m.clone());
+                match h1.times_pair(*h2) {
+                    [Some((w, h)), None] => {
+                        let c = if w.is_one() { c } else { c.scale(&w) };
+                        out.add_term(c, h, m);
+                    }
+                    [first, second] => {
+                        for (w, h) in first.into_iter().chain(second) {
+                            out.add_term(c.scale(&w), h, m.clone());
+                        }
+                    }
                 }
             }
         }
@@ -459,7 +525,34 @@ macro_rules! forward_owned {
         }
     };
 }
-forward_owned!(Add, add);
+impl Add for Expr {
+    type Output = Expr;
+    fn add(self, rhs: Expr) -> Expr {
+        // the shorter sum is added into the longer one
+        let (mut long, short) = if self.terms.len() >= rhs.terms.len() {
+            (self, rhs)
+        } else {
+            (rhs, self)
+        };
+        long.add_assign_terms(short);
+        long
+    }
+}
+impl Add<&Expr> for Expr {
+    type Output = Expr;
+    fn add(mut self, rhs: &Expr) -> Expr {
+        for ((m, h), c) in &rhs.terms {
+            self.add_term(c.clone(), *h, m.clone());
+        }
+        self
+    }
+}
+impl Add<Expr> for &Expr {
+    type Output = Expr;
+    fn add(self, rhs: Expr) -> Expr {
+        rhs + self
+    }
+}
 forward_owned!(Sub, sub);
 forward_owned!(Mul, mul);
 

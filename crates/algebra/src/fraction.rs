@@ -25,7 +25,7 @@ pub struct Fraction {
 pub fn rational_content<'a>(xs: impl IntoIterator<Item = &'a Q> + Clone) -> Q {
     let mut lcm = BigInt::one();
     for c in xs.clone() {
-        lcm = lcm.lcm(c.denom());
+        lcm = lcm.lcm(&c.denom());
     }
     let mut gcd = BigInt::zero();
     for c in xs {
