@@ -22,8 +22,9 @@ fn mode_section_is_the_solvers_mode_on_the_exact_section() {
         MODES,
     )
     .unwrap();
-    assert_eq!(m.frequency_hz, s.frequency_hz);
-    assert_eq!(m.mode_mac, s.mode_mac);
+    // the same mesh and mode; the eigen-solve may stop at another Lanczos step (round-off)
+    assert!((m.frequency_hz - s.frequency_hz).abs() < 1e-12 * s.frequency_hz);
+    assert!((m.mode_mac - s.mode_mac).abs() < 1e-10);
     assert_eq!((m.dofs, m.elements), (s.dofs, s.elements));
     // boundary sides lie on the inner or outer sphere, the rim face z = 0 or the axis r = 0
     let (a, b) = (r.radius - 0.5 * r.thickness, r.radius + 0.5 * r.thickness);
