@@ -155,23 +155,48 @@ fn assemble(
         .collect();
     let dim: usize = sizes.iter().sum();
     let rule = GaussLegendre::new().rule(nodes)?;
-    // The basis jets at the nodes, and the weight and t = tan(θ/2) of each node.
-    let mut jets: Vec<Vec<Vec<[f64; 3]>>> = vec![Vec::with_capacity(nodes); profiles];
+    // Φ_a for O = 2 and O = 3 jets per node (row q O + d, column k), written column-major as
+    // the basis is evaluated node by node, and the weight and t = tan(θ/2) of each node.
+    let mut phi2: Vec<Vec<f64>> = sizes.iter().map(|&n| vec![0.0; 2 * nodes * n]).collect();
+    let mut phi3: Vec<Vec<f64>> = sizes.iter().map(|&n| vec![0.0; 3 * nodes * n]).collect();
     let mut weights = Vec::with_capacity(nodes);
     let mut ts = Vec::with_capacity(nodes);
     let mut buf = Vec::new();
-    for &(xi, w) in rule {
+    for (q, &(xi, w)) in rule.iter().enumerate() {
         let (theta, dtheta) = basis.theta_of(xi);
         weights.push(w * dtheta);
         ts.push((0.5 * theta).tan());
-        for (p, j) in jets.iter_mut().enumerate() {
+        for p in 0..profiles {
             basis.eval(p, theta, &mut buf);
-            j.push(buf.clone());
+            let (p2, p3) = (&mut phi2[p], &mut phi3[p]);
+            for (k, jet) in buf.iter().enumerate() {
+                p2[k * 2 * nodes + 2 * q..k * 2 * nodes + 2 * q + 2].copy_from_slice(&jet[..2]);
+                p3[k * 3 * nodes + 3 * q..k * 3 * nodes + 3 * q + 3].copy_from_slice(jet);
+            }
         }
     }
-    // Φ_a for O jets per node: row q O + d, column k.
-    let phi = |a: usize, o: usize| {
-        DMatrix::from_fn(nodes * o, sizes[a], |row, k| jets[a][row / o][k][row % o])
+    let phi = |a: usize, o: usize| -> DMatrix<f64> {
+        let data = match o {
+            2 => phi2[a].clone(),
+            3 => phi3[a].clone(),
+            _ => {
+                let src = &phi3[a];
+                let mut d = Vec::with_capacity(nodes * o * sizes[a]);
+                for k in 0..sizes[a] {
+                    for q in 0..nodes {
+                        for dd in 0..o {
+                            d.push(if dd < 3 {
+                                src[k * 3 * nodes + 3 * q + dd]
+                            } else {
+                                0.0
+                            });
+                        }
+                    }
+                }
+                d
+            }
+        };
+        DMatrix::from_vec(nodes * o, sizes[a], data)
     };
     let mut out: Vec<Vec<DMatrix<f64>>> = Vec::with_capacity(forms.len());
     // Per functional: the groups, and per group and ordered profile pair the per-node C.
@@ -179,11 +204,28 @@ fn assemble(
         order: usize,
         c: NodeBlocks,
     }
+    // The coefficient functions of all terms, each distinct one weighted at the nodes once:
+    // `c_t(θ_q) w_q`, the same products for every term that shares the function.
+    let mut distinct: Vec<&crate::functional::NumericThetaFn> = Vec::new();
+    let mut weighted: Vec<Vec<f64>> = Vec::new();
     let mut all = Vec::with_capacity(forms.len());
     for f in forms {
         let (groups, index) = parameter_groups(f);
         let mut c: NodeBlocks = Vec::new();
         for (t, &g) in f.terms.iter().zip(&index) {
+            let u = match distinct.iter().position(|g| **g == t.numeric) {
+                Some(i) => i,
+                None => {
+                    distinct.push(&t.numeric);
+                    weighted.push(
+                        ts.iter()
+                            .zip(&weights)
+                            .map(|(x, w)| t.numeric.eval_t(*x) * w)
+                            .collect(),
+                    );
+                    distinct.len() - 1
+                }
+            };
             let (ia, da, ib, db) = (t.a.0, t.a.1 as usize, t.b.0, t.b.1 as usize);
             let key = (g, ia.min(ib), ia.max(ib));
             let pos = match c.iter().position(|(k, _)| *k == key) {
@@ -194,8 +236,7 @@ fn assemble(
                 }
             };
             let cq = &mut c[pos].1;
-            for (q, cn) in cq.iter_mut().enumerate() {
-                let x = t.numeric.eval_t(ts[q]) * weights[q];
+            for (cn, &x) in cq.iter_mut().zip(&weighted[u]) {
                 // C_{αβ} and C_{βα}, stored in the block of the ordered profile pair
                 if ia <= ib {
                     cn[da][db] += x;
@@ -246,13 +287,40 @@ fn assemble(
                 let pb = phis[b].as_slice();
                 let zs = &mut z.as_mut_slice()[col * rows..(col + sizes[b]) * rows];
                 for (src, dst) in pb.chunks_exact(rows).zip(zs.chunks_exact_mut(rows)) {
-                    for ((cn, sq), dq) in cq
-                        .iter()
-                        .zip(src.chunks_exact(o))
-                        .zip(dst.chunks_exact_mut(o))
-                    {
-                        for (i, di) in dq.iter_mut().enumerate() {
-                            *di = cn[i].iter().zip(sq).map(|(c, x)| c * x).sum();
+                    match o {
+                        // (the same sums in the same order, with the jet count known)
+                        2 => {
+                            for ((cn, sq), dq) in cq
+                                .iter()
+                                .zip(src.chunks_exact(2))
+                                .zip(dst.chunks_exact_mut(2))
+                            {
+                                for i in 0..2 {
+                                    dq[i] = cn[i][0] * sq[0] + cn[i][1] * sq[1];
+                                }
+                            }
+                        }
+                        3 => {
+                            for ((cn, sq), dq) in cq
+                                .iter()
+                                .zip(src.chunks_exact(3))
+                                .zip(dst.chunks_exact_mut(3))
+                            {
+                                for i in 0..3 {
+                                    dq[i] = cn[i][0] * sq[0] + cn[i][1] * sq[1] + cn[i][2] * sq[2];
+                                }
+                            }
+                        }
+                        _ => {
+                            for ((cn, sq), dq) in cq
+                                .iter()
+                                .zip(src.chunks_exact(o))
+                                .zip(dst.chunks_exact_mut(o))
+                            {
+                                for (i, di) in dq.iter_mut().enumerate() {
+                                    *di = cn[i].iter().zip(sq).map(|(c, x)| c * x).sum();
+                                }
+                            }
                         }
                     }
                 }
