@@ -255,6 +255,9 @@ fn assemble(
     let mut orders: Vec<usize> = all.iter().map(|b| b.order).collect();
     orders.sort_unstable();
     orders.dedup();
+    // The weighted jets and the products, in buffers reused for every row profile.
+    let mut zbuf: Vec<f64> = Vec::new();
+    let mut hbuf: Vec<f64> = Vec::new();
     for &o in &orders {
         let phis: Vec<DMatrix<f64>> = (0..profiles).map(|a| phi(a, o)).collect();
         for a in 0..profiles {
@@ -275,7 +278,9 @@ fn assemble(
             if width == 0 {
                 continue;
             }
-            let mut z = DMatrix::<f64>::zeros(nodes * o, width);
+            // every entry of z is written below
+            zbuf.resize(nodes * o * width, 0.0);
+            let z = &mut zbuf[..nodes * o * width];
             for &(fi, g, b, col) in &cols {
                 let cq = &all[fi]
                     .c
@@ -285,7 +290,7 @@ fn assemble(
                     .1;
                 let rows = nodes * o;
                 let pb = phis[b].as_slice();
-                let zs = &mut z.as_mut_slice()[col * rows..(col + sizes[b]) * rows];
+                let zs = &mut z[col * rows..(col + sizes[b]) * rows];
                 for (src, dst) in pb.chunks_exact(rows).zip(zs.chunks_exact_mut(rows)) {
                     match o {
                         // (the same sums in the same order, with the jet count known)
@@ -325,7 +330,14 @@ fn assemble(
                     }
                 }
             }
-            let h = phis[a].transpose() * &z;
+            let z = nalgebra::DMatrixView::from_slice(z, nodes * o, width);
+            hbuf.resize(sizes[a] * width, 0.0);
+            let mut h = nalgebra::DMatrixViewMut::from_slice(
+                &mut hbuf[..sizes[a] * width],
+                sizes[a],
+                width,
+            );
+            phis[a].transpose().mul_to(&z, &mut h);
             for &(fi, g, b, col) in &cols {
                 let m = &mut out[fi][g];
                 for s in 0..sizes[b] {
