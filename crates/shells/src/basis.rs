@@ -188,6 +188,16 @@ impl Basis {
         self.len(p) == 0
     }
 
+    /// The first profile before `p` with the same functions as `p` (a Legendre basis whose
+    /// edge exponents agree: e.g. `u, v, x, y` at a closed pole, or every field at a clamped
+    /// cut of the shear-deformable model), whose values can be copied instead of evaluated.
+    pub fn same_functions_as(&self, p: usize) -> Option<usize> {
+        match self {
+            Basis::Legendre { exponents, .. } => (0..p).find(|&q| exponents[q] == exponents[p]),
+            Basis::Profiles { .. } => None,
+        }
+    }
+
     /// The values `φ_k^{(d)}(θ)`, `d = 0, 1, 2`, of profile `p`, written to `out[k][d]`.
     pub fn eval(&self, p: usize, theta: f64, out: &mut Vec<[f64; 3]>) {
         out.clear();

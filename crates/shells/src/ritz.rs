@@ -167,12 +167,21 @@ fn assemble(
         weights.push(w * dtheta);
         ts.push((0.5 * theta).tan());
         for p in 0..profiles {
+            if basis.same_functions_as(p).is_some() {
+                continue;
+            }
             basis.eval(p, theta, &mut buf);
             let (p2, p3) = (&mut phi2[p], &mut phi3[p]);
             for (k, jet) in buf.iter().enumerate() {
                 p2[k * 2 * nodes + 2 * q..k * 2 * nodes + 2 * q + 2].copy_from_slice(&jet[..2]);
                 p3[k * 3 * nodes + 3 * q..k * 3 * nodes + 3 * q + 3].copy_from_slice(jet);
             }
+        }
+    }
+    for p in 0..profiles {
+        if let Some(q) = basis.same_functions_as(p) {
+            phi2[p] = phi2[q].clone();
+            phi3[p] = phi3[q].clone();
         }
     }
     let phi = |a: usize, o: usize| -> DMatrix<f64> {
@@ -290,10 +299,38 @@ fn assemble(
                     .1;
                 let rows = nodes * o;
                 let pb = phis[b].as_slice();
+                // the entries C_ij that vanish at every node are left out of the sums (adding
+                // a zero product changes no sum)
+                let mut nz = [[false; 3]; 3];
+                for cn in cq.iter() {
+                    for i in 0..o {
+                        for j in 0..o {
+                            nz[i][j] |= cn[i][j] != 0.0;
+                        }
+                    }
+                }
+                let full = (0..o).all(|i| (0..o).all(|j| nz[i][j]));
                 let zs = &mut z[col * rows..(col + sizes[b]) * rows];
                 for (src, dst) in pb.chunks_exact(rows).zip(zs.chunks_exact_mut(rows)) {
                     match o {
                         // (the same sums in the same order, with the jet count known)
+                        _ if !full => {
+                            for ((cn, sq), dq) in cq
+                                .iter()
+                                .zip(src.chunks_exact(o))
+                                .zip(dst.chunks_exact_mut(o))
+                            {
+                                for i in 0..o {
+                                    let mut acc = 0.0;
+                                    for j in 0..o {
+                                        if nz[i][j] {
+                                            acc += cn[i][j] * sq[j];
+                                        }
+                                    }
+                                    dq[i] = acc;
+                                }
+                            }
+                        }
                         2 => {
                             for ((cn, sq), dq) in cq
                                 .iter()
@@ -896,9 +933,16 @@ impl Discretisation {
                 let tt = (0.5 * theta).tan();
                 let mut jets = Vec::new();
                 let mut buf = Vec::new();
+                let mut offsets = Vec::with_capacity(np);
                 for p in 0..np {
-                    basis.eval(p, theta, &mut buf);
-                    jets.extend_from_slice(&buf);
+                    offsets.push(jets.len());
+                    match basis.same_functions_as(p) {
+                        Some(q) => jets.extend_from_within(offsets[q]..offsets[q] + basis.len(q)),
+                        None => {
+                            basis.eval(p, theta, &mut buf);
+                            jets.extend_from_slice(&buf);
+                        }
+                    }
                 }
                 let coefficients = forms
                     .iter()
