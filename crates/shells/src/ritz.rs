@@ -299,58 +299,39 @@ fn assemble(
                     .1;
                 let rows = nodes * o;
                 let pb = phis[b].as_slice();
-                // the entries C_ij that vanish at every node are left out of the sums (adding
-                // a zero product changes no sum)
-                let mut nz = [[false; 3]; 3];
-                for cn in cq.iter() {
-                    for i in 0..o {
-                        for j in 0..o {
-                            nz[i][j] |= cn[i][j] != 0.0;
-                        }
-                    }
-                }
-                let full = (0..o).all(|i| (0..o).all(|j| nz[i][j]));
+                // C of the nodes packed as o x o (row-major) per node, read once per column
+                let cc: Vec<f64> = cq
+                    .iter()
+                    .flat_map(|cn| (0..o).flat_map(move |i| (0..o).map(move |j| cn[i][j])))
+                    .collect();
                 let zs = &mut z[col * rows..(col + sizes[b]) * rows];
                 for (src, dst) in pb.chunks_exact(rows).zip(zs.chunks_exact_mut(rows)) {
                     match o {
                         // (the same sums in the same order, with the jet count known)
-                        _ if !full => {
-                            for ((cn, sq), dq) in cq
-                                .iter()
-                                .zip(src.chunks_exact(o))
-                                .zip(dst.chunks_exact_mut(o))
-                            {
-                                for i in 0..o {
-                                    let mut acc = 0.0;
-                                    for j in 0..o {
-                                        if nz[i][j] {
-                                            acc += cn[i][j] * sq[j];
-                                        }
-                                    }
-                                    dq[i] = acc;
-                                }
+                        1 => {
+                            for ((c, x), d) in cc.iter().zip(src).zip(dst.iter_mut()) {
+                                *d = c * x;
                             }
                         }
                         2 => {
-                            for ((cn, sq), dq) in cq
-                                .iter()
+                            for ((c, sq), dq) in cc
+                                .chunks_exact(4)
                                 .zip(src.chunks_exact(2))
                                 .zip(dst.chunks_exact_mut(2))
                             {
-                                for i in 0..2 {
-                                    dq[i] = cn[i][0] * sq[0] + cn[i][1] * sq[1];
-                                }
+                                dq[0] = c[0] * sq[0] + c[1] * sq[1];
+                                dq[1] = c[2] * sq[0] + c[3] * sq[1];
                             }
                         }
                         3 => {
-                            for ((cn, sq), dq) in cq
-                                .iter()
+                            for ((c, sq), dq) in cc
+                                .chunks_exact(9)
                                 .zip(src.chunks_exact(3))
                                 .zip(dst.chunks_exact_mut(3))
                             {
-                                for i in 0..3 {
-                                    dq[i] = cn[i][0] * sq[0] + cn[i][1] * sq[1] + cn[i][2] * sq[2];
-                                }
+                                dq[0] = c[0] * sq[0] + c[1] * sq[1] + c[2] * sq[2];
+                                dq[1] = c[3] * sq[0] + c[4] * sq[1] + c[5] * sq[2];
+                                dq[2] = c[6] * sq[0] + c[7] * sq[1] + c[8] * sq[2];
                             }
                         }
                         _ => {
