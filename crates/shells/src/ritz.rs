@@ -155,23 +155,57 @@ fn assemble(
         .collect();
     let dim: usize = sizes.iter().sum();
     let rule = GaussLegendre::new().rule(nodes)?;
-    // The basis jets at the nodes, and the weight and t = tan(θ/2) of each node.
-    let mut jets: Vec<Vec<Vec<[f64; 3]>>> = vec![Vec::with_capacity(nodes); profiles];
+    // Φ_a for O = 2 and O = 3 jets per node (row q O + d, column k), written column-major as
+    // the basis is evaluated node by node, and the weight and t = tan(θ/2) of each node.
+    let mut phi2: Vec<Vec<f64>> = sizes.iter().map(|&n| vec![0.0; 2 * nodes * n]).collect();
+    let mut phi3: Vec<Vec<f64>> = sizes.iter().map(|&n| vec![0.0; 3 * nodes * n]).collect();
     let mut weights = Vec::with_capacity(nodes);
     let mut ts = Vec::with_capacity(nodes);
     let mut buf = Vec::new();
-    for &(xi, w) in rule {
+    for (q, &(xi, w)) in rule.iter().enumerate() {
         let (theta, dtheta) = basis.theta_of(xi);
         weights.push(w * dtheta);
         ts.push((0.5 * theta).tan());
-        for (p, j) in jets.iter_mut().enumerate() {
+        for p in 0..profiles {
+            if basis.same_functions_as(p).is_some() {
+                continue;
+            }
             basis.eval(p, theta, &mut buf);
-            j.push(buf.clone());
+            let (p2, p3) = (&mut phi2[p], &mut phi3[p]);
+            for (k, jet) in buf.iter().enumerate() {
+                p2[k * 2 * nodes + 2 * q..k * 2 * nodes + 2 * q + 2].copy_from_slice(&jet[..2]);
+                p3[k * 3 * nodes + 3 * q..k * 3 * nodes + 3 * q + 3].copy_from_slice(jet);
+            }
         }
     }
-    // Φ_a for O jets per node: row q O + d, column k.
-    let phi = |a: usize, o: usize| {
-        DMatrix::from_fn(nodes * o, sizes[a], |row, k| jets[a][row / o][k][row % o])
+    for p in 0..profiles {
+        if let Some(q) = basis.same_functions_as(p) {
+            phi2[p] = phi2[q].clone();
+            phi3[p] = phi3[q].clone();
+        }
+    }
+    let phi = |a: usize, o: usize| -> DMatrix<f64> {
+        let data = match o {
+            2 => phi2[a].clone(),
+            3 => phi3[a].clone(),
+            _ => {
+                let src = &phi3[a];
+                let mut d = Vec::with_capacity(nodes * o * sizes[a]);
+                for k in 0..sizes[a] {
+                    for q in 0..nodes {
+                        for dd in 0..o {
+                            d.push(if dd < 3 {
+                                src[k * 3 * nodes + 3 * q + dd]
+                            } else {
+                                0.0
+                            });
+                        }
+                    }
+                }
+                d
+            }
+        };
+        DMatrix::from_vec(nodes * o, sizes[a], data)
     };
     let mut out: Vec<Vec<DMatrix<f64>>> = Vec::with_capacity(forms.len());
     // Per functional: the groups, and per group and ordered profile pair the per-node C.
@@ -179,11 +213,28 @@ fn assemble(
         order: usize,
         c: NodeBlocks,
     }
+    // The coefficient functions of all terms, each distinct one weighted at the nodes once:
+    // `c_t(θ_q) w_q`, the same products for every term that shares the function.
+    let mut distinct: Vec<&crate::functional::NumericThetaFn> = Vec::new();
+    let mut weighted: Vec<Vec<f64>> = Vec::new();
     let mut all = Vec::with_capacity(forms.len());
     for f in forms {
         let (groups, index) = parameter_groups(f);
         let mut c: NodeBlocks = Vec::new();
         for (t, &g) in f.terms.iter().zip(&index) {
+            let u = match distinct.iter().position(|g| **g == t.numeric) {
+                Some(i) => i,
+                None => {
+                    distinct.push(&t.numeric);
+                    weighted.push(
+                        ts.iter()
+                            .zip(&weights)
+                            .map(|(x, w)| t.numeric.eval_t(*x) * w)
+                            .collect(),
+                    );
+                    distinct.len() - 1
+                }
+            };
             let (ia, da, ib, db) = (t.a.0, t.a.1 as usize, t.b.0, t.b.1 as usize);
             let key = (g, ia.min(ib), ia.max(ib));
             let pos = match c.iter().position(|(k, _)| *k == key) {
@@ -194,8 +245,7 @@ fn assemble(
                 }
             };
             let cq = &mut c[pos].1;
-            for (q, cn) in cq.iter_mut().enumerate() {
-                let x = t.numeric.eval_t(ts[q]) * weights[q];
+            for (cn, &x) in cq.iter_mut().zip(&weighted[u]) {
                 // C_{αβ} and C_{βα}, stored in the block of the ordered profile pair
                 if ia <= ib {
                     cn[da][db] += x;
@@ -214,6 +264,9 @@ fn assemble(
     let mut orders: Vec<usize> = all.iter().map(|b| b.order).collect();
     orders.sort_unstable();
     orders.dedup();
+    // The weighted jets and the products, in buffers reused for every row profile.
+    let mut zbuf: Vec<f64> = Vec::new();
+    let mut hbuf: Vec<f64> = Vec::new();
     for &o in &orders {
         let phis: Vec<DMatrix<f64>> = (0..profiles).map(|a| phi(a, o)).collect();
         for a in 0..profiles {
@@ -234,7 +287,9 @@ fn assemble(
             if width == 0 {
                 continue;
             }
-            let mut z = DMatrix::<f64>::zeros(nodes * o, width);
+            // every entry of z is written below
+            zbuf.resize(nodes * o * width, 0.0);
+            let z = &mut zbuf[..nodes * o * width];
             for &(fi, g, b, col) in &cols {
                 let cq = &all[fi]
                     .c
@@ -244,20 +299,63 @@ fn assemble(
                     .1;
                 let rows = nodes * o;
                 let pb = phis[b].as_slice();
-                let zs = &mut z.as_mut_slice()[col * rows..(col + sizes[b]) * rows];
+                // C of the nodes packed as o x o (row-major) per node, read once per column
+                let cc: Vec<f64> = cq
+                    .iter()
+                    .flat_map(|cn| (0..o).flat_map(move |i| (0..o).map(move |j| cn[i][j])))
+                    .collect();
+                let zs = &mut z[col * rows..(col + sizes[b]) * rows];
                 for (src, dst) in pb.chunks_exact(rows).zip(zs.chunks_exact_mut(rows)) {
-                    for ((cn, sq), dq) in cq
-                        .iter()
-                        .zip(src.chunks_exact(o))
-                        .zip(dst.chunks_exact_mut(o))
-                    {
-                        for (i, di) in dq.iter_mut().enumerate() {
-                            *di = cn[i].iter().zip(sq).map(|(c, x)| c * x).sum();
+                    match o {
+                        // (the same sums in the same order, with the jet count known)
+                        1 => {
+                            for ((c, x), d) in cc.iter().zip(src).zip(dst.iter_mut()) {
+                                *d = c * x;
+                            }
+                        }
+                        2 => {
+                            for ((c, sq), dq) in cc
+                                .chunks_exact(4)
+                                .zip(src.chunks_exact(2))
+                                .zip(dst.chunks_exact_mut(2))
+                            {
+                                dq[0] = c[0] * sq[0] + c[1] * sq[1];
+                                dq[1] = c[2] * sq[0] + c[3] * sq[1];
+                            }
+                        }
+                        3 => {
+                            for ((c, sq), dq) in cc
+                                .chunks_exact(9)
+                                .zip(src.chunks_exact(3))
+                                .zip(dst.chunks_exact_mut(3))
+                            {
+                                dq[0] = c[0] * sq[0] + c[1] * sq[1] + c[2] * sq[2];
+                                dq[1] = c[3] * sq[0] + c[4] * sq[1] + c[5] * sq[2];
+                                dq[2] = c[6] * sq[0] + c[7] * sq[1] + c[8] * sq[2];
+                            }
+                        }
+                        _ => {
+                            for ((cn, sq), dq) in cq
+                                .iter()
+                                .zip(src.chunks_exact(o))
+                                .zip(dst.chunks_exact_mut(o))
+                            {
+                                for (i, di) in dq.iter_mut().enumerate() {
+                                    *di = cn[i].iter().zip(sq).map(|(c, x)| c * x).sum();
+                                }
+                            }
                         }
                     }
                 }
             }
-            let h = phis[a].transpose() * &z;
+            let z = nalgebra::DMatrixView::from_slice(z, nodes * o, width);
+            hbuf.resize(sizes[a] * width, 0.0);
+            let mut h = nalgebra::DMatrixViewMut::from_slice(
+                &mut hbuf[..sizes[a] * width],
+                sizes[a],
+                width,
+            );
+            phis[a].transpose().mul_to(&z, &mut h);
             for &(fi, g, b, col) in &cols {
                 let m = &mut out[fi][g];
                 for s in 0..sizes[b] {
@@ -816,9 +914,16 @@ impl Discretisation {
                 let tt = (0.5 * theta).tan();
                 let mut jets = Vec::new();
                 let mut buf = Vec::new();
+                let mut offsets = Vec::with_capacity(np);
                 for p in 0..np {
-                    basis.eval(p, theta, &mut buf);
-                    jets.extend_from_slice(&buf);
+                    offsets.push(jets.len());
+                    match basis.same_functions_as(p) {
+                        Some(q) => jets.extend_from_within(offsets[q]..offsets[q] + basis.len(q)),
+                        None => {
+                            basis.eval(p, theta, &mut buf);
+                            jets.extend_from_slice(&buf);
+                        }
+                    }
                 }
                 let coefficients = forms
                     .iter()
