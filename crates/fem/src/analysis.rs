@@ -18,7 +18,7 @@
 use crate::element::Material;
 use crate::mesh::{Shape, Stem};
 use crate::refinement::{Extrapolated, LEVELS, estimate};
-use crate::solution::{MeshSolution, solve_deferred};
+use crate::solution::{MeshSolution, Pending, solve_deferred};
 use hrg_model::{ModelError, Resonator};
 
 /// The number of modes of harmonic `n` computed on each mesh.
@@ -232,6 +232,11 @@ pub fn rayleigh_split(n: u32, theta0: f64) -> f64 {
 /// `tolerance` (or the sequence ends); returns the extrapolated values and the meshes. Each
 /// mesh is solved for its wineglass mode ([`solve_deferred`]); the other [`MODES`] lowest
 /// frequencies of harmonic `n` are completed on the finest mesh only.
+///
+/// The meshes are independent, so they are solved two at a time on two threads (levels
+/// `L_1, L_2`, then `L_3, L_4`, ...); the sequence is still examined level by level and stops
+/// at the same mesh as a one-at-a-time run, a mesh solved beyond it being discarded. Each
+/// mesh's computation is the same either way, so the results are identical.
 pub fn refine(
     shape: &Shape,
     mat: &Material,
@@ -242,8 +247,26 @@ pub fn refine(
     let mut converged = false;
     let mut ex = None;
     let mut pending = None;
-    for &level in LEVELS.iter() {
-        let (sol, p) = solve_deferred(shape, mat, n, level, MODES)?;
+    let solve = |level: usize| solve_deferred(shape, mat, n, level, MODES);
+    let mut ahead: Option<Result<(MeshSolution, Pending), String>> = None;
+    for (i, &level) in LEVELS.iter().enumerate() {
+        let solved = match ahead.take() {
+            Some(s) => s,
+            None => match LEVELS.get(i + 1) {
+                Some(&next) => std::thread::scope(|scope| {
+                    let other = scope.spawn(move || solve(next));
+                    let this = solve(level);
+                    ahead = Some(
+                        other
+                            .join()
+                            .unwrap_or_else(|e| std::panic::resume_unwind(e)),
+                    );
+                    this
+                }),
+                None => solve(level),
+            },
+        };
+        let (sol, p) = solved?;
         meshes.push(sol);
         pending = Some(p);
         if meshes.len() < 3 {
