@@ -186,17 +186,24 @@ pub fn material(r: &Resonator) -> Material {
     }
 }
 
-/// The inextensional model of the same shell (module doc for the pole angle).
-pub fn inextensional(r: &Resonator, stem: &Stem) -> Result<Inextensional, ModelError> {
+/// The shell the inextensional model is compared with (module doc): the resonator itself, or
+/// with a stem the pole angle `asin(r_s / R)` where the stem meets the mid-surface.
+pub fn inextensional_shell(r: &Resonator, stem: &Stem) -> Resonator {
     let pole_angle_deg = if stem.is_present() {
         (stem.radius / r.radius).asin().to_degrees()
     } else {
         r.pole_angle_deg
     };
-    let shell = Resonator {
+    Resonator {
         pole_angle_deg,
         ..r.clone()
-    };
+    }
+}
+
+/// The inextensional model of the same shell (module doc for the pole angle).
+pub fn inextensional(r: &Resonator, stem: &Stem) -> Result<Inextensional, ModelError> {
+    let shell = inextensional_shell(r, stem);
+    let pole_angle_deg = shell.pole_angle_deg;
     let d = hrg_model::derive(r.mode, pole_angle_deg)?;
     let res = d.coefficients().evaluate(&shell);
     Ok(Inextensional {

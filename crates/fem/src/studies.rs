@@ -15,7 +15,9 @@
 //!
 //! Reference. Paper §5, Table 2 and Fig. 6, 7(g)-(h).
 
-use crate::analysis::{Analysis, Inextensional, material, rayleigh_split, refine, shape, validate};
+use crate::analysis::{
+    Analysis, Inextensional, inextensional_shell, material, rayleigh_split, refine, shape, validate,
+};
 use crate::mesh::Stem;
 use hrg_model::{Coefficients, ModelError, Resonator};
 use std::collections::HashMap;
@@ -46,15 +48,8 @@ pub fn analyse_cached(r: &Resonator, stem: &Stem, tolerance: f64) -> Result<Anal
     validate(r, stem, tolerance)?;
     let (meshes, ex, converged) =
         refine(&shape(r, stem), &material(r), r.mode, tolerance).map_err(ModelError::Structure)?;
-    let pole_angle_deg = if stem.is_present() {
-        (stem.radius / r.radius).asin().to_degrees()
-    } else {
-        r.pole_angle_deg
-    };
-    let shell = Resonator {
-        pole_angle_deg,
-        ..r.clone()
-    };
+    let shell = inextensional_shell(r, stem);
+    let pole_angle_deg = shell.pole_angle_deg;
     let res = inextensional_coefficients(r.mode, pole_angle_deg)?.evaluate(&shell);
     Ok(Analysis {
         natural_frequency_hz: ex[0],
