@@ -760,31 +760,18 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         hrg_model::frequency::complex_coordinate(1),
         hrg_model::frequency::complex_coordinate(2),
     ]);
-    let by_coords = || {
-        Grouping::Symbols(
-            ["p", "q"]
-                .iter()
-                .flat_map(|c| {
-                    (0..3).map(move |dt| Symbol::Coord {
-                        name: c.to_string(),
-                        dt,
-                    })
-                })
-                .collect(),
-        )
-    };
     s.eq_grouped(
         "0 (p, constant Ω)",
         "0_{(p)}",
         fr.constant_rate[0].clone(),
-        by_coords(),
+        coordinates_only(),
     )
     .tag("p")
     .eq_grouped(
         "0 (q, constant Ω)",
         "0_{(q)}",
         fr.constant_rate[1].clone(),
-        by_coords(),
+        coordinates_only(),
     )
     .tag("q")
     .equation(

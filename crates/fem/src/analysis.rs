@@ -19,7 +19,7 @@ use crate::element::Material;
 use crate::mesh::{Shape, Stem};
 use crate::refinement::{Extrapolated, LEVELS, estimate};
 use crate::solution::{MeshSolution, Pending, solve_deferred};
-use hrg_model::{ModelError, Resonator};
+use hrg_model::{Coefficients, ModelError, Resonator};
 
 /// The number of modes of harmonic `n` computed on each mesh.
 pub const MODES: usize = 3;
@@ -200,12 +200,23 @@ pub fn inextensional_shell(r: &Resonator, stem: &Stem) -> Resonator {
     }
 }
 
-/// The inextensional model of the same shell (module doc for the pole angle).
+/// The inextensional model of the same shell (module doc for the pole angle), derived exactly.
 pub fn inextensional(r: &Resonator, stem: &Stem) -> Result<Inextensional, ModelError> {
+    inextensional_with(r, stem, |n, theta0_deg| {
+        Ok(hrg_model::derive(n, theta0_deg)?.coefficients())
+    })
+}
+
+/// The inextensional model of the same shell from the coefficients `coefficients(n, theta0_deg)`
+/// of the paper's model (an exact derivation, or a cached one in parameter studies).
+pub fn inextensional_with(
+    r: &Resonator,
+    stem: &Stem,
+    coefficients: impl FnOnce(u32, f64) -> Result<Coefficients, ModelError>,
+) -> Result<Inextensional, ModelError> {
     let shell = inextensional_shell(r, stem);
     let pole_angle_deg = shell.pole_angle_deg;
-    let d = hrg_model::derive(r.mode, pole_angle_deg)?;
-    let res = d.coefficients().evaluate(&shell);
+    let res = coefficients(r.mode, pole_angle_deg)?.evaluate(&shell);
     Ok(Inextensional {
         pole_angle_deg,
         natural_frequency_hz: res.natural_frequency_hz,
@@ -309,9 +320,19 @@ pub fn refine(
 /// (an exact symbolic derivation, independent of the meshes) is derived on a second thread
 /// while the mesh sequence runs.
 pub fn analyse(r: &Resonator, stem: &Stem, tolerance: f64) -> Result<Analysis, ModelError> {
+    analyse_with(r, stem, tolerance, inextensional)
+}
+
+/// [`analyse`] with the inextensional model given by `model` (run beside the mesh sequence).
+pub fn analyse_with(
+    r: &Resonator,
+    stem: &Stem,
+    tolerance: f64,
+    model: impl FnOnce(&Resonator, &Stem) -> Result<Inextensional, ModelError> + Send,
+) -> Result<Analysis, ModelError> {
     validate(r, stem, tolerance)?;
     let (fe, inx) = std::thread::scope(|scope| {
-        let model = scope.spawn(|| inextensional(r, stem));
+        let model = scope.spawn(|| model(r, stem));
         let fe = refine(&shape(r, stem), &material(r), r.mode, tolerance);
         // a panic of the model thread is re-raised here
         let inx = model

@@ -15,9 +15,7 @@
 //!
 //! Reference. Paper §5, Table 2 and Fig. 6, 7(g)-(h).
 
-use crate::analysis::{
-    Analysis, Inextensional, inextensional_shell, material, rayleigh_split, refine, shape, validate,
-};
+use crate::analysis::{Analysis, analyse_with, inextensional_with};
 use crate::mesh::Stem;
 use hrg_model::{Coefficients, ModelError, Resonator};
 use std::collections::HashMap;
@@ -45,27 +43,8 @@ fn inextensional_coefficients(n: u32, pole_angle_deg: f64) -> Result<Coefficient
 /// ([`crate::analysis::inextensional`], same pole angle rule) evaluated from coefficients
 /// derived once per `(n, theta0)`.
 pub fn analyse_cached(r: &Resonator, stem: &Stem, tolerance: f64) -> Result<Analysis, ModelError> {
-    validate(r, stem, tolerance)?;
-    let (meshes, ex, converged) =
-        refine(&shape(r, stem), &material(r), r.mode, tolerance).map_err(ModelError::Structure)?;
-    let shell = inextensional_shell(r, stem);
-    let pole_angle_deg = shell.pole_angle_deg;
-    let res = inextensional_coefficients(r.mode, pole_angle_deg)?.evaluate(&shell);
-    Ok(Analysis {
-        natural_frequency_hz: ex[0],
-        precession_factor: ex[1],
-        split_coefficient: ex[2],
-        modal_mass_kg: ex[3],
-        meshes,
-        converged,
-        tolerance,
-        inextensional: Inextensional {
-            pole_angle_deg,
-            natural_frequency_hz: res.natural_frequency_hz,
-            precession_factor: res.precession_factor,
-            modal_mass_kg: res.modal_mass_kg,
-            split_coefficient: rayleigh_split(r.mode, pole_angle_deg.to_radians()),
-        },
+    analyse_with(r, stem, tolerance, |r, stem| {
+        inextensional_with(r, stem, inextensional_coefficients)
     })
 }
 
