@@ -64,6 +64,8 @@ pub enum Basis {
         exponents: Vec<i32>,
         /// Stretching `β` of the map towards the rim (0: linear map).
         stretch: f64,
+        /// Stretching `γ` of the map towards the cut `θ0` (0: none).
+        cut_stretch: f64,
     },
     /// Given exact profiles: per profile, its functions (and their derivatives up to 2).
     Profiles {
@@ -93,6 +95,7 @@ impl Basis {
             n,
             exponents,
             stretch: 0.0,
+            cut_stretch: 0.0,
         }
     }
 
@@ -102,6 +105,22 @@ impl Basis {
             *stretch = beta;
         }
         self
+    }
+
+    /// The same basis with the map stretched towards the cut by `γ` (see [`Basis::theta_of`]).
+    pub fn cut_stretched(mut self, gamma: f64) -> Self {
+        if let Basis::Legendre { cut_stretch, .. } = &mut self {
+            *cut_stretch = gamma;
+        }
+        self
+    }
+
+    /// The stretching `γ` towards the cut (0: none).
+    pub fn cut_stretch(&self) -> f64 {
+        match self {
+            Basis::Legendre { cut_stretch, .. } => *cut_stretch,
+            Basis::Profiles { .. } => 0.0,
+        }
     }
 
     /// The stretching `β` (0 for the linear map).
@@ -119,6 +138,18 @@ impl Basis {
     /// `θ = θ0 + L [1 - (e^(β(1-s)/2) - 1)/(e^β - 1)]`, so that `s = 1` is the rim and
     /// `dθ/ds = L β / (2 (e^β - 1))` there, `(e^β - 1)/β` times finer than at the pole end.
     pub fn theta_of(&self, s: f64) -> (f64, f64) {
+        let gamma = self.cut_stretch();
+        if gamma == 0.0 {
+            return self.rim_theta_of(s);
+        }
+        let e = gamma.exp_m1();
+        let x = (0.5 * gamma * (1.0 + s)).exp();
+        let sigma = -1.0 + 2.0 * (x - 1.0) / e;
+        let (theta, dtheta) = self.rim_theta_of(sigma);
+        (theta, dtheta * gamma * x / e)
+    }
+
+    fn rim_theta_of(&self, s: f64) -> (f64, f64) {
         let theta0 = self.edge().theta0();
         let len = FRAC_PI_2 - theta0;
         let beta = self.stretch();
@@ -136,6 +167,22 @@ impl Basis {
 
     /// `(s, ds/dθ, d²s/dθ²)` at `θ` (the inverse of [`Basis::theta_of`]).
     pub fn coordinate(&self, theta: f64) -> [f64; 3] {
+        let [sigma, d1, d2] = self.rim_coordinate(theta);
+        let gamma = self.cut_stretch();
+        if gamma == 0.0 {
+            return [sigma, d1, d2];
+        }
+        let e = gamma.exp_m1();
+        let q = 1.0 + 0.5 * (1.0 + sigma) * e;
+        let (s1, s2) = (e / (gamma * q), -e * e / (2.0 * gamma * q * q));
+        [
+            -1.0 + 2.0 / gamma * q.ln(),
+            s1 * d1,
+            s2 * d1 * d1 + s1 * d2,
+        ]
+    }
+
+    fn rim_coordinate(&self, theta: f64) -> [f64; 3] {
         let theta0 = self.edge().theta0();
         let len = FRAC_PI_2 - theta0;
         let beta = self.stretch();
@@ -239,6 +286,34 @@ impl Basis {
             }
         }
     }
+}
+
+/// The stretching `γ` towards a clamped cut that, after the rim stretch `β`, gives the cut end
+/// the spacing `ratio` times that of the linear map: with the composed map of
+/// [`Basis::theta_of`], `dθ/ds` at `s = -1` is `(L/2) [β e^β/(e^β - 1)] [γ/(e^γ - 1)]`, so `γ`
+/// solves `γ/(e^γ - 1) = ratio (e^β - 1)/(β e^β)` (bisection; `γ = 0` when the rim stretch
+/// alone leaves the cut end that fine).
+pub fn cut_stretch(beta: f64, ratio: f64) -> f64 {
+    let coarsening = if beta == 0.0 {
+        1.0
+    } else {
+        beta / (-(-beta).exp_m1())
+    };
+    let target = ratio / coarsening;
+    let g = |x: f64| x / x.exp_m1();
+    if target >= 1.0 {
+        return 0.0;
+    }
+    let (mut lo, mut hi) = (1e-12f64, 700.0f64);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if g(mid) > target {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    0.5 * (lo + hi)
 }
 
 /// `s, s', s''` of the edge factor `sin^e θ` (closed pole) or `(θ - θ0)^e` (clamped cut).

@@ -995,21 +995,32 @@ impl Discretisation {
 }
 
 /// The default Legendre basis of a model for a resonator (`size` functions per profile).
+///
+/// The shear-deformable map is stretched towards the free rim by [`rim_stretch`] and, at a
+/// clamped cut, towards the cut by [`crate::basis::cut_stretch`] with the spacing ratio
+/// [`CUT_SPACING`] (the rim stretch alone leaves the cut end `β` times coarser than a linear
+/// map, and the clamped edge layers then converge slowly: 3e-7 at N = 64 for R/h = 60).
 pub fn default_basis(d: &EnergyDerivation, r: &Resonator, size: usize) -> Basis {
-    let beta = if d.model == crate::Model::ShearDeformable {
-        rim_stretch(r)
-    } else {
-        0.0
+    let sd = d.model == crate::Model::ShearDeformable;
+    let beta = if sd { rim_stretch(r) } else { 0.0 };
+    let edge = Edge::of_pole_angle(r.pole_angle());
+    let gamma = match edge {
+        Edge::Clamped(_) if sd => crate::basis::cut_stretch(beta, CUT_SPACING),
+        _ => 0.0,
     };
     Basis::legendre(
         size,
-        Edge::of_pole_angle(r.pole_angle()),
+        edge,
         d.n,
         d.model.field_names(),
         d.model == crate::Model::KirchhoffLove,
     )
     .stretched(beta)
+    .cut_stretched(gamma)
 }
+
+/// The spacing of the shear-deformable map at a clamped cut relative to the linear map's.
+pub const CUT_SPACING: f64 = 0.5;
 
 /// The stretching `β` of the map for the edge layer of the shear-deformable model at the free
 /// rim, whose width is `δ = h / (R √(12 k_s))` in `θ` (the decay length of the twist layer of
