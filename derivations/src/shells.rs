@@ -147,13 +147,20 @@ fn ritz_step(m: &ShellModel, r: &Resonator, res: &ModelResult) -> Result<Step, M
             }
         )
     };
-    let stretch = hrg_shells::ritz::default_basis(d, r, 4).stretch();
+    let basis = hrg_shells::ritz::default_basis(d, r, 4);
+    let (stretch, cut) = (basis.stretch(), basis.cut_stretch());
     let map = if stretch == 0.0 {
         "ξ = 2(θ - θ₀)/(π/2 - θ₀) - 1".to_string()
-    } else {
+    } else if cut == 0.0 {
         format!(
             "a variable s ∈ [-1, 1] stretched towards the rim (θ = θ₀ + L[1 - (e^(β(1-s)/2) - 1)/(e^β - 1)], β = {}) so that the edge layer of width h/(R√(12 k_s)) of the free rim is resolved",
             float(stretch, 4)
+        )
+    } else {
+        format!(
+            "a variable s ∈ [-1, 1] stretched towards the rim and the cut (θ = θ₀ + L[1 - (e^(β(1-σ)/2) - 1)/(e^β - 1)], β = {}, σ = -1 + 2(e^(γ(1+s)/2) - 1)/(e^γ - 1), γ = {}) so that the edge layer of width h/(R√(12 k_s)) of the free rim is resolved and the clamped cut has half the spacing of a linear map",
+            float(stretch, 4),
+            float(cut, 4)
         )
     };
     let mut s = Step::new(

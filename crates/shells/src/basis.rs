@@ -12,6 +12,14 @@
 //! - the rim `θ = π/2` is free (no factor; the natural boundary conditions follow from the
 //!   minimisation).
 //!
+//! The variable `ξ` is either the linear image of `θ` or, for the shear-deformable model, an
+//! exponentially stretched one ([`Basis::theta_of`]) that clusters resolution at the free rim
+//! (edge layer of width `h/(R√(12 k_s))`) and, at a clamped cut, also at the cut: with the rim
+//! stretch alone the cut end is `β` times coarser than with the linear map, and the clamped
+//! edge layers (transverse shear, width `~h`; bending, width `~√(R h)`) converge slowly there
+//! (3e-7 at 64 functions for `R/h = 60`, `θ0 = 20°`), so the map is composed with a second
+//! exponential stretch towards the cut ([`cut_stretch`]).
+//!
 //! A second kind of basis holds given exact profiles (one function per profile, e.g.
 //! Rayleigh's inextensional functions): the Ritz method restricted to that subspace.
 //!
@@ -137,6 +145,12 @@ impl Basis {
     /// clusters towards the rim (for the edge layer of the shear-deformable model):
     /// `θ = θ0 + L [1 - (e^(β(1-s)/2) - 1)/(e^β - 1)]`, so that `s = 1` is the rim and
     /// `dθ/ds = L β / (2 (e^β - 1))` there, `(e^β - 1)/β` times finer than at the pole end.
+    /// With a cut stretch `γ > 0` that rim map is applied to
+    /// `σ = -1 + 2 (e^(γ(1+s)/2) - 1)/(e^γ - 1)` instead of `s` (`dσ/ds = γ e^(γ(1+s)/2)/(e^γ - 1)`,
+    /// `γ/(e^γ - 1)` at `s = -1`): a composition of two entire maps, so a function analytic in
+    /// `θ` stays analytic in `s` and the Legendre series keeps its geometric convergence
+    /// (Boyd 2001, ch. 16-17, mapped coordinates; Tee and Trefethen 2006 for maps that cluster
+    /// at an edge layer).
     pub fn theta_of(&self, s: f64) -> (f64, f64) {
         let gamma = self.cut_stretch();
         if gamma == 0.0 {
@@ -418,5 +432,48 @@ mod tests {
         }
         assert!((b.theta_of(1.0).0 - FRAC_PI_2).abs() < 1e-15);
         assert!((b.theta_of(-1.0).0 - 0.3).abs() < 1e-15);
+    }
+
+    /// The map stretched towards the rim and the cut: inverse, jets against central
+    /// differences, and the cut-end spacing that [`cut_stretch`] asks for.
+    #[test]
+    fn rim_and_cut_stretched_map() {
+        let (beta, ratio) = (5.0, 0.5);
+        let gamma = cut_stretch(beta, ratio);
+        assert!(gamma > 0.0);
+        let b = Basis::legendre(6, Edge::Clamped(0.35), 2, &["x"], false)
+            .stretched(beta)
+            .cut_stretched(gamma);
+        for s in [-0.999, -0.6, 0.1, 0.7, 0.999] {
+            let (th, dth) = b.theta_of(s);
+            let [s2, ds, _] = b.coordinate(th);
+            assert!((s2 - s).abs() < 1e-13, "{s} {s2}");
+            assert!((ds * dth - 1.0).abs() < 1e-13);
+            // dθ/ds against a central difference of the forward map
+            let h = 1e-6;
+            let fd = (b.theta_of(s + h).0 - b.theta_of(s - h).0) / (2.0 * h);
+            assert!((fd / dth - 1.0).abs() < 1e-8);
+        }
+        let len = FRAC_PI_2 - 0.35;
+        let cut_spacing = b.theta_of(-1.0).1 / (0.5 * len);
+        assert!((cut_spacing - ratio).abs() < 1e-12, "{cut_spacing}");
+        assert!((b.theta_of(1.0).0 - FRAC_PI_2).abs() < 1e-15);
+        assert!((b.theta_of(-1.0).0 - 0.35).abs() < 1e-15);
+        let (th, h) = (0.9, 1e-5);
+        let (mut o, mut a, mut c) = (Vec::new(), Vec::new(), Vec::new());
+        b.eval(0, th, &mut o);
+        b.eval(0, th - h, &mut a);
+        b.eval(0, th + h, &mut c);
+        for k in 0..6 {
+            assert!(
+                ((c[k][0] - a[k][0]) / (2.0 * h) - o[k][1]).abs() < 1e-6 * (1.0 + o[k][1].abs())
+            );
+            assert!(
+                ((c[k][1] - a[k][1]) / (2.0 * h) - o[k][2]).abs() < 1e-5 * (1.0 + o[k][2].abs())
+            );
+        }
+        // no cut stretch where the rim stretch leaves the cut end fine enough
+        assert_eq!(cut_stretch(0.0, 1.0), 0.0);
+        assert_eq!(cut_stretch(1e-9, 2.0), 0.0);
     }
 }

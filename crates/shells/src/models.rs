@@ -13,7 +13,10 @@ use std::sync::Mutex;
 /// resonator `|f(N) - f(N-4)|/f` is 5e-14 (Kirchhoff-Love, N = 20) and 7e-12
 /// (shear-deformable, N = 24); thinner shells need more (Kirchhoff-Love at R/h = 60 and the
 /// shear-deformable model beyond R/h = 20 or so), which [`ShellModel::result`] adds until the
-/// estimate is below [`CONVERGENCE_TARGET`].
+/// estimate is below [`CONVERGENCE_TARGET`]. On the docs' model-error grid (R/h 10-60, n = 2, 3,
+/// closed pole and clamped cuts at 10° and 20°) the shear-deformable result ends at N = 24, 32
+/// or 40 with every estimate at most 6.2e-10, and it agrees with an independent basis (linear
+/// map, N = 64) to 1.4e-11 or better (`crates/shells/tests/clamped_convergence.rs`).
 pub fn default_basis_size(model: Model) -> usize {
     match model {
         Model::Inextensional => 1,
