@@ -189,11 +189,7 @@ impl Basis {
         let e = gamma.exp_m1();
         let q = 1.0 + 0.5 * (1.0 + sigma) * e;
         let (s1, s2) = (e / (gamma * q), -e * e / (2.0 * gamma * q * q));
-        [
-            -1.0 + 2.0 / gamma * q.ln(),
-            s1 * d1,
-            s2 * d1 * d1 + s1 * d2,
-        ]
+        [-1.0 + 2.0 / gamma * q.ln(), s1 * d1, s2 * d1 * d1 + s1 * d2]
     }
 
     fn rim_coordinate(&self, theta: f64) -> [f64; 3] {
