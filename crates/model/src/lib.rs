@@ -5,7 +5,8 @@
 //! *Chinese Journal of Aeronautics* 2020, §3), each step a value built with `hrg-algebra`:
 //!
 //! 1. [`geometry`]: mid-surface, Lamé parameters, local frame;
-//! 2. [`strains`]: Kirchhoff-Love relations over general `u, v, w`;
+//! 2. [`strains`]: Kirchhoff-Love relations over general `u, v, w`; [`fields`]: the field
+//!    jets, their substitution and the separated form for harmonic `n`;
 //! 3. [`deformation_energy`]: through-thickness integration, membrane and bending parts;
 //! 4. [`rayleigh`]: the inextensional mode and its exact check;
 //! 5. [`deformation_energy::mode_energy`]: `Π = ½ k (p² + q²)`;
@@ -30,6 +31,7 @@ pub mod coefficients;
 pub mod deformation_energy;
 pub mod density;
 pub mod error;
+pub mod fields;
 pub mod frequency;
 pub mod frequency_split;
 pub mod geometry;

@@ -15,18 +15,7 @@ use crate::geometry::Geometry;
 use crate::strains::{Displacement, Strains, kirchhoff_love};
 use hrg_algebra::{AlgebraError, Expr, Harmonic, Monomial, Symbol, ThetaFn, qi};
 
-/// The coordinates `p` and `q`.
-pub fn coords() -> (Expr, Expr) {
-    (Expr::sym(Symbol::coord("p")), Expr::sym(Symbol::coord("q")))
-}
-
-/// `(p cos nφ + q sin nφ, p sin nφ - q cos nφ)`, the two circumferential patterns.
-pub fn patterns(n: u32) -> (Expr, Expr) {
-    let (p, q) = coords();
-    let c = Expr::harmonic(Harmonic::Cos(n));
-    let s = Expr::harmonic(Harmonic::Sin(n));
-    (&(&p * &c) + &(&q * &s), &(&p * &s) - &(&q * &c))
-}
+pub use crate::fields::{coords, patterns};
 
 /// The separated form with the given meridian profiles.
 pub fn separated(n: u32, u: &Expr, v: &Expr, w: &Expr) -> Displacement {

@@ -11,8 +11,12 @@
 //! - `τ = (A/B) ∂(β_α/A)/∂β + (B/A) ∂(β_β/B)/∂α`, and the tensor twist `χ = τ/2`.
 //!
 //! The relations are written once, over the jets of general fields `u, v, w`, for `α = θ`,
-//! `β = φ`, `A = R`, `B = R sin θ`, `R1 = R2 = R`; the mode shapes are substituted afterwards.
+//! `β = φ`, `A = R`, `B = R sin θ`, `R1 = R2 = R`; the mode shapes are substituted afterwards
+//! (by the one field substitution of [`crate::fields`]). The changes of curvature and twist
+//! are those of a field of rotations `(β_α, β_β)` ([`curvatures`]): of the Kirchhoff-Love
+//! rotations here, of independent rotations in a shear-deformable shell.
 
+use crate::fields::{Fields, substitute_jets};
 use crate::geometry::Geometry;
 use hrg_algebra::{AlgebraError, Expr, Symbol, ThetaFn, Var, q};
 
@@ -69,38 +73,22 @@ impl Displacement {
         }
     }
 
-    /// Replaces every field jet (`u_θ`, `w_θφ`, `u̇`, ...) in `e` by the corresponding
-    /// derivative of this displacement. A jet of a field this displacement does not define
-    /// is an error.
-    pub fn substitute_into(&self, e: &Expr) -> Result<Expr, AlgebraError> {
-        for s in e.symbols() {
-            if let Symbol::Field { name, .. } = &s
-                && self.field(name).is_none()
-            {
-                return Err(AlgebraError::MissingField { field: s.text() });
-            }
+    /// The mid-surface displacement of a set of fields: its `u, v, w` (zero where a field is
+    /// not defined).
+    pub fn of_fields(f: &Fields) -> Self {
+        let get = |n: &str| f.get(n).cloned().unwrap_or_default();
+        Displacement {
+            u: get("u"),
+            v: get("v"),
+            w: get("w"),
         }
-        e.substitute(&|s| match s {
-            Symbol::Field {
-                name,
-                d_theta,
-                d_phi,
-                dt,
-            } => {
-                let mut x = self.field(name)?.clone();
-                for _ in 0..*d_theta {
-                    x = x.derivative(Var::Theta);
-                }
-                for _ in 0..*d_phi {
-                    x = x.derivative(Var::Phi);
-                }
-                for _ in 0..*dt {
-                    x = x.derivative(Var::Time);
-                }
-                Some(x)
-            }
-            _ => None,
-        })
+    }
+
+    /// Replaces every field jet (`u_θ`, `w_θφ`, `u̇`, ...) in `e` by the corresponding
+    /// derivative of this displacement ([`substitute_jets`]). A jet of a field this
+    /// displacement does not define is an error.
+    pub fn substitute_into(&self, e: &Expr) -> Result<Expr, AlgebraError> {
+        substitute_jets(e, &|name| self.field(name))
     }
 }
 
@@ -114,28 +102,64 @@ fn th(f: ThetaFn) -> Expr {
     Expr::theta(f)
 }
 
+/// The changes of curvature and the twist of a field of rotations of the normal
+/// `(r_α, r_β)` (module documentation, Novozhilov §5):
+/// `κ1 = (1/A) ∂r_α/∂α + r_β/(A B) ∂A/∂β`, `κ2 = (1/B) ∂r_β/∂β + r_α/(A B) ∂B/∂α`,
+/// `τ = (A/B) ∂(r_α/A)/∂β + (B/A) ∂(r_β/B)/∂α`; returned as `[κ1, κ2, τ]`.
+/// Kirchhoff-Love: `r = (β_α, β_β)`; a shear-deformable shell: its independent rotations.
+pub fn curvatures(g: &Geometry, r_alpha: &Expr, r_beta: &Expr) -> [Expr; 3] {
+    let m = Metric::of(g);
+    curvatures_in(g, &m, r_alpha, r_beta)
+}
+
+/// The metric factors of the relations: `1/A`, `1/B`, `1/(A B)`, `∂A/∂β`, `∂B/∂α`.
+struct Metric {
+    inv_a: Expr,
+    inv_b: Expr,
+    inv_ab: Expr,
+    da_db: Expr,
+    db_da: Expr,
+}
+
+impl Metric {
+    fn of(g: &Geometry) -> Self {
+        let inv_a = crate::geometry::inv_radius();
+        let inv_b = &inv_a * &th(ThetaFn::csc());
+        Metric {
+            inv_ab: &inv_a * &inv_b,
+            da_db: g.lame_a.derivative(Var::Phi),
+            db_da: g.lame_b.derivative(Var::Theta),
+            inv_a,
+            inv_b,
+        }
+    }
+}
+
+fn curvatures_in(g: &Geometry, m: &Metric, r_alpha: &Expr, r_beta: &Expr) -> [Expr; 3] {
+    let (a, b) = (&g.lame_a, &g.lame_b);
+    let dth = |e: &Expr| e.derivative(Var::Theta);
+    let dph = |e: &Expr| e.derivative(Var::Phi);
+    let kappa1 = &(&m.inv_a * &dth(r_alpha)) + &(&(r_beta * &m.inv_ab) * &m.da_db);
+    let kappa2 = &(&m.inv_b * &dph(r_beta)) + &(&(r_alpha * &m.inv_ab) * &m.db_da);
+    let tau = &(&(a * &m.inv_b) * &dph(&(r_alpha * &m.inv_a)))
+        + &(&(b * &m.inv_a) * &dth(&(r_beta * &m.inv_b)));
+    [kappa1, kappa2, tau]
+}
+
 /// The relations of the module documentation, applied to a given displacement.
 pub fn kirchhoff_love_of(g: &Geometry, d: &Displacement) -> Strains {
-    let inv_r = crate::geometry::inv_radius();
-    let a = &g.lame_a;
-    let b = &g.lame_b;
-    let inv_a = inv_r.clone();
-    let inv_b = &inv_r * &th(ThetaFn::csc());
-    let da_db = a.derivative(Var::Phi);
-    let db_da = b.derivative(Var::Theta);
+    let m = Metric::of(g);
+    let (a, b) = (&g.lame_a, &g.lame_b);
+    let (inv_a, inv_b, inv_ab) = (&m.inv_a, &m.inv_b, &m.inv_ab);
     let dth = |e: &Expr| e.derivative(Var::Theta);
     let dph = |e: &Expr| e.derivative(Var::Phi);
     let (u, v, w) = (&d.u, &d.v, &d.w);
-    let inv_ab = &inv_a * &inv_b;
-    let eps_alpha = &(&(&inv_a * &dth(u)) + &(&(v * &inv_ab) * &da_db)) + &(w * &g.inv_r1);
-    let eps_beta = &(&(&inv_b * &dph(v)) + &(&(u * &inv_ab) * &db_da)) + &(w * &g.inv_r2);
-    let gamma = &(&(a * &inv_b) * &dph(&(u * &inv_a))) + &(&(b * &inv_a) * &dth(&(v * &inv_b)));
-    let beta_alpha = &(u * &g.inv_r1) - &(&inv_a * &dth(w));
-    let beta_beta = &(v * &g.inv_r2) - &(&inv_b * &dph(w));
-    let kappa1 = &(&inv_a * &dth(&beta_alpha)) + &(&(&beta_beta * &inv_ab) * &da_db);
-    let kappa2 = &(&inv_b * &dph(&beta_beta)) + &(&(&beta_alpha * &inv_ab) * &db_da);
-    let tau = &(&(a * &inv_b) * &dph(&(&beta_alpha * &inv_a)))
-        + &(&(b * &inv_a) * &dth(&(&beta_beta * &inv_b)));
+    let eps_alpha = &(&(inv_a * &dth(u)) + &(&(v * inv_ab) * &m.da_db)) + &(w * &g.inv_r1);
+    let eps_beta = &(&(inv_b * &dph(v)) + &(&(u * inv_ab) * &m.db_da)) + &(w * &g.inv_r2);
+    let gamma = &(&(a * inv_b) * &dph(&(u * inv_a))) + &(&(b * inv_a) * &dth(&(v * inv_b)));
+    let beta_alpha = &(u * &g.inv_r1) - &(inv_a * &dth(w));
+    let beta_beta = &(v * &g.inv_r2) - &(inv_b * &dph(w));
+    let [kappa1, kappa2, tau] = curvatures_in(g, &m, &beta_alpha, &beta_beta);
     let chi = tau.scale(&q(1, 2));
     Strains {
         eps_alpha,

@@ -5,7 +5,7 @@
 //! Definition (both models, sphere `A = R`, `B = R sin θ`, `R₁ = R₂ = R`):
 //! - strains over general fields: the Kirchhoff-Love relations of `hrg_model::strains`; for the
 //!   shear-deformable model the changes of curvature are those of the rotations `x = ψ_θ`,
-//!   `y = ψ_φ`: `κ₁ = (1/A) ∂x/∂α + y/(A B) ∂A/∂β`, `κ₂ = (1/B) ∂y/∂β + x/(A B) ∂B/∂α`,
+//!   `y = ψ_φ` (`hrg_model::strains::curvatures` of `x, y` instead of `β_α, β_β`): `κ₁ = (1/A) ∂x/∂α + y/(A B) ∂A/∂β`, `κ₂ = (1/B) ∂y/∂β + x/(A B) ∂B/∂α`,
 //!   `τ = (A/B) ∂(x/A)/∂β + (B/A) ∂(y/B)/∂α`, `χ = τ/2`, and the transverse shear strains are
 //!   `γ₁ = x - β_α = x - u/R + (1/A) ∂w/∂α`, `γ₂ = y - β_β = y - v/R + (1/B) ∂w/∂β`
 //!   (Kirchhoff-Love is the constraint `γ₁ = γ₂ = 0`, i.e. `x = β_α`, `y = β_β`);
@@ -23,7 +23,8 @@
 //!   the shear-deformable model through the thickness with `r + s = (R + z) m + s(z)` and
 //!   `dV = (1 + z/R)² A B dz`: rotary inertia and its `z/R` couplings are kept exactly (the
 //!   `z`-polynomial is integrated exactly over `[-h/2, h/2]`);
-//! - the separated form of [`crate::fields`] substituted, the product with `A B` integrated
+//! - the separated form of [`crate::fields`] substituted (the field-jet substitution of
+//!   `hrg_model::fields`), the product with `A B` integrated
 //!   exactly over `φ`. Density `ρ(φ) = ρ₀ [1 + ε₀ + a_2n cos 2nφ + b_2n sin 2nφ]` (the only
 //!   harmonics that enter the mass matrix, paper §4.1 / `hrg_model::mass_nonuniformity`).
 //!
@@ -32,9 +33,9 @@
 //! `k, m, G` of the profiles, and `m_pp - m_qq = 2 J_a[P] a_2n` (the split functional).
 //! Every identification is an exact check (a structure error otherwise).
 
-use crate::fields::{Fields, profile_name};
+use crate::fields::{self, Fields, profile_name};
 use crate::functional::QuadraticForm;
-use hrg_algebra::{Expr, Harmonic, Monomial, Name, Q, Symbol, ThetaFn, Var, q, qi};
+use hrg_algebra::{Expr, Harmonic, Monomial, Name, Q, Symbol, ThetaFn, q, qi};
 use hrg_model::deformation_energy::{deformation_energy, integrate_thickness, strain_symbols};
 use hrg_model::density;
 use hrg_model::geometry::{Geometry, inv_radius, sphere};
@@ -176,25 +177,6 @@ pub struct EnergyDerivation {
     pub centrifugal_split: QuadraticForm,
 }
 
-fn th(f: ThetaFn) -> Expr {
-    Expr::theta(f)
-}
-
-/// Changes of curvature and twist of the rotations `x, y` (module documentation).
-pub fn rotation_curvatures(g: &Geometry, x: &Expr, y: &Expr) -> [Expr; 3] {
-    let inv_a = inv_radius();
-    let inv_b = &inv_a * &th(ThetaFn::csc());
-    let (a, b) = (&g.lame_a, &g.lame_b);
-    let da_db = a.derivative(Var::Phi);
-    let db_da = b.derivative(Var::Theta);
-    let inv_ab = &inv_a * &inv_b;
-    let k1 = &(&inv_a * &x.derivative(Var::Theta)) + &(&(y * &inv_ab) * &da_db);
-    let k2 = &(&inv_b * &y.derivative(Var::Phi)) + &(&(x * &inv_ab) * &db_da);
-    let tau = &(&(a * &inv_b) * &(x * &inv_a).derivative(Var::Phi))
-        + &(&(b * &inv_a) * &(y * &inv_b).derivative(Var::Theta));
-    [k1, k2, tau]
-}
-
 /// The general strains of a model (over the jets of general fields).
 fn general_strains(model: Model, g: &Geometry) -> Vec<(String, String, Symbol, Expr)> {
     let kl = strains::kirchhoff_love(g);
@@ -213,7 +195,7 @@ fn general_strains(model: Model, g: &Geometry) -> Vec<(String, String, Symbol, E
         Model::ShearDeformable => {
             let x = Expr::sym(Symbol::field("x"));
             let y = Expr::sym(Symbol::field("y"));
-            let [k1, k2, tau] = rotation_curvatures(g, &x, &y);
+            let [k1, k2, tau] = strains::curvatures(g, &x, &y);
             out.push(("κ₁", "\\kappa_1", k1));
             out.push(("κ₂", "\\kappa_2", k2));
             out.push(("χ", "\\chi", tau.scale(&q(1, 2))));
@@ -254,13 +236,13 @@ fn kinetic_density(model: Model, g: &Geometry, rho: &Expr) -> Expr {
     let general = Fields::general(model.field_names());
     match model {
         Model::Inextensional | Model::KirchhoffLove => {
-            let v = velocity(g, &general.displacement(), rho);
+            let v = velocity(g, &strains::Displacement::of_fields(&general), rho);
             v.density_parts.iter().cloned().sum()
         }
         Model::ShearDeformable => {
             let zz = Expr::sym(z());
             let f = |n: &str| general.get(n).cloned().unwrap_or_default();
-            let d = hrg_model::strains::Displacement {
+            let d = strains::Displacement {
                 u: &f("u") + &(&zz * &f("x")),
                 v: &f("v") + &(&zz * &f("y")),
                 // r + s = R m + s(z) + z m: the point at height z sits at (R + z) m.
@@ -472,7 +454,7 @@ pub fn derive(model: Model, n: u32) -> Result<EnergyDerivation, ModelError> {
     }
     let g = sphere();
     let profiles = model.profile_names();
-    let separated = Fields::separated(model.field_names(), n);
+    let separated = fields::separated(model.field_names(), n);
     let mut strain_list = Vec::new();
     for (text, latex, symbol, general) in general_strains(model, &g) {
         let mode = separated.substitute_into(&general)?;

@@ -1,0 +1,326 @@
+//! Fields and their jets: the one substitution of named fields (and their derivatives) into
+//! expressions over general fields, and the separated form of a field for harmonic `n`.
+//!
+//! Definition. A field is an unknown function `f(θ, φ, t)` named by a letter (`u, v, w` of the
+//! mid-surface displacement, the rotations `x, y` of a shear-deformable shell, ...); its jets
+//! are the symbols `f`, `f_θ`, `f_θφ`, `ḟ`, ... ([`Symbol::Field`]). A set of [`Fields`]
+//! assigns an expression to each name, and substituting it replaces every jet
+//! `∂^{i+j+k} f / ∂θ^i ∂φ^j ∂t^k` by that derivative of the assigned expression
+//! ([`substitute_jets`]).
+//!
+//! Separated form for harmonic `n` with generalised coordinates `p(t), q(t)` and a meridian
+//! profile `F(θ)` (physics brief §3, paper §3.4, Eqs. (17)-(19)):
+//! `f = F(θ) (p cos nφ + q sin nφ)` for a field of the [`Pattern::Cosine`] pattern
+//! (`u, w`, and a rotation in the meridian plane) and `f = F(θ) (p sin nφ - q cos nφ)` for
+//! the [`Pattern::Sine`] pattern (`v`, and a rotation in the parallel plane); the minus sign
+//! on `q cos nφ` makes the `q`-mode the `p`-mode turned by `π/(2n)`.
+//!
+//! Requirements. A jet of a field the set does not define is an error
+//! ([`AlgebraError::MissingField`]), never silently left in place.
+//!
+//! Reference. Novozhilov, *Thin shell theory*, §5; Soedel, *Vibrations of shells and plates*,
+//! ch. 2 (separation of variables for shells of revolution); physics brief `shared/physics.md`.
+
+use hrg_algebra::{AlgebraError, Expr, Harmonic, Symbol, Var};
+
+/// The coordinates `p` and `q`.
+pub fn coords() -> (Expr, Expr) {
+    (Expr::sym(Symbol::coord("p")), Expr::sym(Symbol::coord("q")))
+}
+
+/// `(p cos nφ + q sin nφ, p sin nφ - q cos nφ)`, the two circumferential patterns.
+pub fn patterns(n: u32) -> (Expr, Expr) {
+    let (p, q) = coords();
+    let c = Expr::harmonic(Harmonic::Cos(n));
+    let s = Expr::harmonic(Harmonic::Sin(n));
+    (&(&p * &c) + &(&q * &s), &(&p * &s) - &(&q * &c))
+}
+
+/// The circumferential pattern of a field in the separated form for harmonic `n`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Pattern {
+    /// `p cos nφ + q sin nφ` (`u`, `w`).
+    Cosine,
+    /// `p sin nφ - q cos nφ` (`v`).
+    Sine,
+}
+
+/// The profile name of a field: `u -> U`, ..., `y -> Y`.
+pub fn profile_name(field: &str) -> String {
+    field.to_uppercase()
+}
+
+/// A set of named fields: per name the expression that replaces its jets.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Fields {
+    /// `(field name, expression)`, e.g. `("u", U(θ)(p cos nφ + q sin nφ))`.
+    pub fields: Vec<(String, Expr)>,
+}
+
+impl Fields {
+    /// General (unknown) fields with the given names: each name is its own jet `f`.
+    pub fn general(names: &[&str]) -> Self {
+        Fields {
+            fields: names
+                .iter()
+                .map(|n| (n.to_string(), Expr::sym(Symbol::field(n))))
+                .collect(),
+        }
+    }
+
+    /// The separated form for harmonic `n` (module documentation) with the given meridian
+    /// profiles: per field `(name, profile F(θ), pattern)`, `f = F(θ) · pattern`.
+    pub fn separated(n: u32, fields: &[(&str, Expr, Pattern)]) -> Self {
+        let (cosine, sine) = patterns(n);
+        Fields {
+            fields: fields
+                .iter()
+                .map(|(name, profile, pattern)| {
+                    let pattern = match pattern {
+                        Pattern::Cosine => &cosine,
+                        Pattern::Sine => &sine,
+                    };
+                    (name.to_string(), profile * pattern)
+                })
+                .collect(),
+        }
+    }
+
+    /// The separated form for harmonic `n` with unknown profiles named by [`profile_name`]
+    /// (`u -> U(θ)`, ...): per field `(name, pattern)`.
+    pub fn separated_unknown(n: u32, fields: &[(&str, Pattern)]) -> Self {
+        let with_profiles: Vec<(&str, Expr, Pattern)> = fields
+            .iter()
+            .map(|&(name, pattern)| {
+                (
+                    name,
+                    Expr::sym(Symbol::profile(&profile_name(name))),
+                    pattern,
+                )
+            })
+            .collect();
+        Fields::separated(n, &with_profiles)
+    }
+
+    /// The expression of a field.
+    pub fn get(&self, name: &str) -> Option<&Expr> {
+        self.fields.iter().find(|(n, _)| n == name).map(|(_, e)| e)
+    }
+
+    /// Replaces every field jet (`u_θ`, `x_φ`, `ẇ`, ...) in `e` by the corresponding
+    /// derivative of these fields ([`substitute_jets`]).
+    pub fn substitute_into(&self, e: &Expr) -> Result<Expr, AlgebraError> {
+        substitute_jets(e, &|name| self.get(name))
+    }
+}
+
+/// Replaces every field jet `f_{θ^i φ^j t^k}` in `e` by `∂^{i+j+k} F / ∂θ^i ∂φ^j ∂t^k`, where
+/// `F = field(f)` is the expression of the field named `f`. A jet of a field for which `field`
+/// gives `None` is an error ([`AlgebraError::MissingField`]) naming that jet.
+pub fn substitute_jets<'a>(
+    e: &Expr,
+    field: &dyn Fn(&str) -> Option<&'a Expr>,
+) -> Result<Expr, AlgebraError> {
+    for s in e.symbols() {
+        if let Symbol::Field { name, .. } = &s
+            && field(name).is_none()
+        {
+            return Err(AlgebraError::MissingField { field: s.text() });
+        }
+    }
+    e.substitute(&|s| match s {
+        Symbol::Field {
+            name,
+            d_theta,
+            d_phi,
+            dt,
+        } => {
+            let mut x = field(name)?.clone();
+            for _ in 0..*d_theta {
+                x = x.derivative(Var::Theta);
+            }
+            for _ in 0..*d_phi {
+                x = x.derivative(Var::Phi);
+            }
+            for _ in 0..*dt {
+                x = x.derivative(Var::Time);
+            }
+            Some(x)
+        }
+        _ => None,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::{inv_radius, sphere};
+    use crate::strains::{Displacement, Strains, kirchhoff_love};
+    use hrg_algebra::{Harmonic, ThetaFn, q};
+
+    fn th(f: ThetaFn) -> Expr {
+        Expr::theta(f)
+    }
+
+    fn profile(name: &str, d_theta: u8) -> Expr {
+        Expr::sym(Symbol::Profile {
+            name: name.into(),
+            d_theta,
+        })
+    }
+
+    /// The Kirchhoff-Love relations of the physics brief §2 written out by hand for the
+    /// sphere (`A = R`, `B = R sin θ`, `R1 = R2 = R`), applied directly to given `u, v, w`:
+    /// `ε_α = (u_θ + w)/R`, `ε_β = (v_φ/sin θ + u cot θ + w)/R`,
+    /// `γ = (u_φ/sin θ + v_θ - v cot θ)/R`, `β_α = (u - w_θ)/R`, `β_β = (v - w_φ/sin θ)/R`,
+    /// `κ1 = β_α,θ/R`, `κ2 = (β_β,φ/sin θ + β_α cot θ)/R`,
+    /// `τ = (β_α,φ/sin θ + β_β,θ - β_β cot θ)/R`, `χ = τ/2`.
+    fn hand_written(u: &Expr, v: &Expr, w: &Expr) -> Strains {
+        let r = inv_radius();
+        let (csc, cot) = (th(ThetaFn::csc()), th(ThetaFn::cot()));
+        let dth = |e: &Expr| e.derivative(Var::Theta);
+        let dph = |e: &Expr| e.derivative(Var::Phi);
+        let eps_alpha = &r * &(&dth(u) + w);
+        let eps_beta = &r * &(&(&(&csc * &dph(v)) + &(&cot * u)) + w);
+        let gamma = &r * &(&(&(&csc * &dph(u)) + &dth(v)) - &(&cot * v));
+        let beta_alpha = &r * &(u - &dth(w));
+        let beta_beta = &r * &(v - &(&csc * &dph(w)));
+        let kappa1 = &r * &dth(&beta_alpha);
+        let kappa2 = &r * &(&(&csc * &dph(&beta_beta)) + &(&cot * &beta_alpha));
+        let tau = &r * &(&(&(&csc * &dph(&beta_alpha)) + &dth(&beta_beta)) - &(&cot * &beta_beta));
+        let chi = tau.scale(&q(1, 2));
+        Strains {
+            eps_alpha,
+            eps_beta,
+            gamma,
+            beta_alpha,
+            beta_beta,
+            kappa1,
+            kappa2,
+            tau,
+            chi,
+        }
+    }
+
+    fn substitute(s: &Strains, f: &Fields) -> Strains {
+        let g = |e: &Expr| f.substitute_into(e).unwrap();
+        Strains {
+            eps_alpha: g(&s.eps_alpha),
+            eps_beta: g(&s.eps_beta),
+            gamma: g(&s.gamma),
+            beta_alpha: g(&s.beta_alpha),
+            beta_beta: g(&s.beta_beta),
+            kappa1: g(&s.kappa1),
+            kappa2: g(&s.kappa2),
+            tau: g(&s.tau),
+            chi: g(&s.chi),
+        }
+    }
+
+    /// The general strains (built from the Lamé parameters over the field jets) with a set of
+    /// fields substituted equal the hand-written sphere relations applied to those fields:
+    /// for the separated form with unknown profiles, for a concrete mode (Rayleigh's `n = 3`
+    /// profiles plus an extensional `w`), and for the general fields themselves (the
+    /// substitution of a field by its own jet is the identity).
+    #[test]
+    fn substitution_reproduces_the_hand_written_kirchhoff_love_strains() {
+        let general = kirchhoff_love(&sphere());
+        let uvw = [
+            ("u", Pattern::Cosine),
+            ("v", Pattern::Sine),
+            ("w", Pattern::Cosine),
+        ];
+        let (tn, s, c) = (ThetaFn::tan_half_pow(3), ThetaFn::sin(), ThetaFn::cos());
+        let concrete = [
+            ("u", th(&s * &tn), Pattern::Cosine),
+            ("v", th(&s * &tn), Pattern::Sine),
+            ("w", th(&c * &c), Pattern::Cosine),
+        ];
+        for fields in [
+            Fields::separated_unknown(2, &uvw),
+            Fields::separated(3, &concrete),
+            Fields::general(&["u", "v", "w"]),
+        ] {
+            let (u, v, w) = (
+                fields.get("u").unwrap(),
+                fields.get("v").unwrap(),
+                fields.get("w").unwrap(),
+            );
+            let expected = hand_written(u, v, w);
+            let got = substitute(&general, &fields);
+            assert_eq!(got, expected);
+            assert!(!got.is_inextensional());
+            // the same through the model's displacement route
+            let d = Displacement::of_fields(&fields);
+            assert_eq!(general.substitute(&d).unwrap(), expected);
+        }
+        assert_eq!(
+            substitute(&general, &Fields::general(&["u", "v", "w"])),
+            general
+        );
+    }
+
+    /// A field beyond `u, v, w` (a rotation `x` of the cosine pattern, `y` of the sine
+    /// pattern, harmonic 3) is replaced by the derivatives of its separated form:
+    /// `x_θφ = X'(θ) (-3 p sin 3φ + 3 q cos 3φ)`, `ẏ = Y(θ) (ṗ sin 3φ - q̇ cos 3φ)`,
+    /// `u = U(θ) (p cos 3φ + q sin 3φ)`; a jet of a field the set does not define is an error.
+    #[test]
+    fn an_extra_field_is_substituted_by_its_separated_form() {
+        let f = Fields::separated_unknown(
+            3,
+            &[
+                ("u", Pattern::Cosine),
+                ("x", Pattern::Cosine),
+                ("y", Pattern::Sine),
+            ],
+        );
+        let jet = |name: &str, d_theta, d_phi, dt| {
+            Expr::sym(Symbol::Field {
+                name: name.into(),
+                d_theta,
+                d_phi,
+                dt,
+            })
+        };
+        let e = &(&jet("x", 1, 1, 0) + &jet("y", 0, 0, 1).scale(&q(2, 1))) + &jet("u", 0, 0, 0);
+        let (p, qq) = coords();
+        let dot = |name: &str| {
+            Expr::sym(Symbol::Coord {
+                name: name.into(),
+                dt: 1,
+            })
+        };
+        let (c3, s3) = (
+            Expr::harmonic(Harmonic::Cos(3)),
+            Expr::harmonic(Harmonic::Sin(3)),
+        );
+        let x_th_ph = &profile("X", 1) * &(&(&qq * &c3) - &(&p * &s3)).scale(&q(3, 1));
+        let y_dot = &profile("Y", 0) * &(&(&dot("p") * &s3) - &(&dot("q") * &c3));
+        let u = &profile("U", 0) * &(&(&p * &c3) + &(&qq * &s3));
+        let expected = &(&x_th_ph + &y_dot.scale(&q(2, 1))) + &u;
+        assert_eq!(f.substitute_into(&e).unwrap(), expected);
+        assert!(!expected.is_zero());
+        // a field the set does not define
+        let missing = &e + &jet("w", 1, 0, 0);
+        assert_eq!(
+            f.substitute_into(&missing),
+            Err(AlgebraError::MissingField {
+                field: "w_θ".into()
+            })
+        );
+        // given profiles: the same form as the Rayleigh mode's separated displacement
+        let (a, b) = (th(ThetaFn::sin()), th(ThetaFn::cos()));
+        let given = Fields::separated(
+            3,
+            &[
+                ("u", a.clone(), Pattern::Cosine),
+                ("v", b.clone(), Pattern::Sine),
+                ("w", a.clone(), Pattern::Cosine),
+            ],
+        );
+        assert_eq!(
+            Displacement::of_fields(&given),
+            crate::rayleigh::separated(3, &a, &b, &a)
+        );
+    }
+}
