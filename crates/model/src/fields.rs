@@ -128,26 +128,23 @@ pub fn substitute_jets<'a>(
             return Err(AlgebraError::MissingField { field: s.text() });
         }
     }
-    e.substitute(&|s| match s {
-        Symbol::Field {
+    e.substitute(&|s| {
+        let Symbol::Field {
             name,
             d_theta,
             d_phi,
             dt,
-        } => {
-            let mut x = field(name)?.clone();
-            for _ in 0..*d_theta {
-                x = x.derivative(Var::Theta);
+        } = s
+        else {
+            return None;
+        };
+        let mut x = field(name)?.clone();
+        for (var, order) in [(Var::Theta, d_theta), (Var::Phi, d_phi), (Var::Time, dt)] {
+            for _ in 0..*order {
+                x = x.derivative(var);
             }
-            for _ in 0..*d_phi {
-                x = x.derivative(Var::Phi);
-            }
-            for _ in 0..*dt {
-                x = x.derivative(Var::Time);
-            }
-            Some(x)
         }
-        _ => None,
+        Some(x)
     })
 }
 
@@ -175,7 +172,7 @@ mod tests {
     /// `γ = (u_φ/sin θ + v_θ - v cot θ)/R`, `β_α = (u - w_θ)/R`, `β_β = (v - w_φ/sin θ)/R`,
     /// `κ1 = β_α,θ/R`, `κ2 = (β_β,φ/sin θ + β_α cot θ)/R`,
     /// `τ = (β_α,φ/sin θ + β_β,θ - β_β cot θ)/R`, `χ = τ/2`.
-    fn hand_written(u: &Expr, v: &Expr, w: &Expr) -> Strains {
+    fn hand_written(u: &Expr, v: &Expr, w: &Expr) -> [Expr; 9] {
         let r = inv_radius();
         let (csc, cot) = (th(ThetaFn::csc()), th(ThetaFn::cot()));
         let dth = |e: &Expr| e.derivative(Var::Theta);
@@ -189,32 +186,24 @@ mod tests {
         let kappa2 = &r * &(&(&csc * &dph(&beta_beta)) + &(&cot * &beta_alpha));
         let tau = &r * &(&(&(&csc * &dph(&beta_alpha)) + &dth(&beta_beta)) - &(&cot * &beta_beta));
         let chi = tau.scale(&q(1, 2));
-        Strains {
-            eps_alpha,
-            eps_beta,
-            gamma,
-            beta_alpha,
-            beta_beta,
-            kappa1,
-            kappa2,
-            tau,
-            chi,
-        }
+        [
+            eps_alpha, eps_beta, gamma, beta_alpha, beta_beta, kappa1, kappa2, tau, chi,
+        ]
     }
 
-    fn substitute(s: &Strains, f: &Fields) -> Strains {
-        let g = |e: &Expr| f.substitute_into(e).unwrap();
-        Strains {
-            eps_alpha: g(&s.eps_alpha),
-            eps_beta: g(&s.eps_beta),
-            gamma: g(&s.gamma),
-            beta_alpha: g(&s.beta_alpha),
-            beta_beta: g(&s.beta_beta),
-            kappa1: g(&s.kappa1),
-            kappa2: g(&s.kappa2),
-            tau: g(&s.tau),
-            chi: g(&s.chi),
-        }
+    /// The nine measures in the order of [`hand_written`].
+    fn measures(s: &Strains) -> [&Expr; 9] {
+        [
+            &s.eps_alpha,
+            &s.eps_beta,
+            &s.gamma,
+            &s.beta_alpha,
+            &s.beta_beta,
+            &s.kappa1,
+            &s.kappa2,
+            &s.tau,
+            &s.chi,
+        ]
     }
 
     /// The general strains (built from the Lamé parameters over the field jets) with a set of
@@ -247,15 +236,17 @@ mod tests {
                 fields.get("w").unwrap(),
             );
             let expected = hand_written(u, v, w);
-            let got = substitute(&general, &fields);
-            assert_eq!(got, expected);
+            let got = general.substitute_fields(&fields).unwrap();
+            assert_eq!(measures(&got), expected.each_ref());
             assert!(!got.is_inextensional());
             // the same through the model's displacement route
             let d = Displacement::of_fields(&fields);
-            assert_eq!(general.substitute(&d).unwrap(), expected);
+            assert_eq!(general.substitute(&d).unwrap(), got);
         }
         assert_eq!(
-            substitute(&general, &Fields::general(&["u", "v", "w"])),
+            general
+                .substitute_fields(&Fields::general(&["u", "v", "w"]))
+                .unwrap(),
             general
         );
     }

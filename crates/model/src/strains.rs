@@ -177,7 +177,19 @@ pub fn kirchhoff_love_of(g: &Geometry, d: &Displacement) -> Strains {
 impl Strains {
     /// Substitutes a displacement into every strain measure.
     pub fn substitute(&self, d: &Displacement) -> Result<Strains, AlgebraError> {
-        let f = |e: &Expr| d.substitute_into(e);
+        self.map(&|e| d.substitute_into(e))
+    }
+
+    /// Substitutes a set of fields (e.g. a separated form, [`Fields::separated`]) into every
+    /// strain measure.
+    pub fn substitute_fields(&self, f: &Fields) -> Result<Strains, AlgebraError> {
+        self.map(&|e| f.substitute_into(e))
+    }
+
+    fn map(
+        &self,
+        f: &dyn Fn(&Expr) -> Result<Expr, AlgebraError>,
+    ) -> Result<Strains, AlgebraError> {
         Ok(Strains {
             eps_alpha: f(&self.eps_alpha)?,
             eps_beta: f(&self.eps_beta)?,
