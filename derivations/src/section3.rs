@@ -116,7 +116,7 @@ fn integral_equations(step: &mut Step, i: &NamedIntegral) {
 
 /// Grouped by `p, q` and their time derivatives only, so that the rate sits in the
 /// coefficients: `(k - m_c Ω²) p`.
-fn coordinates_only() -> Grouping {
+pub(crate) fn coordinates_only() -> Grouping {
     Grouping::Symbols(
         ["p", "q"]
             .iter()
@@ -797,7 +797,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
     .eq_grouped(
         "ω² = (coefficient of w / 2)² + P(0)",
         "\\omega^2",
-        fr.omega_squared.clone(),
+        fr.omega_squared_upsilon.clone(),
         Grouping::Symbols(vec![Symbol::rate()]),
     )
     .tag("omega")
@@ -865,6 +865,11 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         "real and imaginary parts of (8.4) with Z = p + j q are (8.1) and (8.2)",
         fr.complex_equation_checked,
         "exact, j² = -1",
+    )
+    .check(
+        "(8.6) is (coefficient of w / 2)² + P(0) of (8.5) with K = υ / n, υ from (8.3)",
+        fr.omega_squared_upsilon_checked,
+        "exact, substituted back",
     )
     .check(
         "P(w₁) = P(w₂) = 0 with ω² from (8.6)",

@@ -342,7 +342,7 @@ pub fn steps(
             &format!("0 ({})", tm.coord.text()),
             &format!("0_{{({})}}", tm.coord.latex()),
             tm.equation.clone(),
-            Grouping::Coordinates,
+            crate::section3::coordinates_only(),
         );
     }
     let reduced: Vec<Expr> = terms

@@ -239,6 +239,30 @@ impl Poly {
             .fold(0.0, |acc, c| acc * x + to_f64(c))
     }
 
+    /// `true` when every Bernstein coefficient of `p` on `[0, 1]` is non-negative, which
+    /// implies `p(x) >= 0` for `0 <= x <= 1` (a sufficient, exact test).
+    ///
+    /// Definition: for `p = Σ a_i x^i` of degree `d`, `p = Σ_k b_k C(d,k) x^k (1 - x)^(d-k)`
+    /// with `b_k = Σ_{i<=k} C(k,i)/C(d,i) a_i`; the basis functions are non-negative on
+    /// `[0, 1]`. `false` for the zero polynomial. Reference: Farouki, "The Bernstein
+    /// polynomial basis: a centennial retrospective", CAGD 29 (2012), §3.
+    pub fn bernstein_nonnegative_on_unit_interval(&self) -> bool {
+        let Some(d) = self.degree() else {
+            return false;
+        };
+        let binom = |n: usize, k: usize| -> Q {
+            (0..k).fold(Q::one(), |acc, i| {
+                acc * qi((n - i) as i64) / qi((i + 1) as i64)
+            })
+        };
+        (0..=d).all(|k| {
+            let b = (0..=k).fold(Q::zero(), |acc, i| {
+                acc + binom(k, i) / binom(d, i) * &self.coeffs[i]
+            });
+            b >= Q::zero()
+        })
+    }
+
     /// `p^k`.
     pub fn pow(&self, k: u32) -> Poly {
         let mut out = Poly::constant(Q::one());

@@ -241,7 +241,17 @@ pub fn term(
 pub fn terms_with(e: &Expr, style: Style, opts: &Options) -> Vec<(bool, String)> {
     let mut out = Vec::new();
     let mut constant = None;
-    for (m, h, c) in e.terms() {
+    // terms with coordinates (fields, profiles) in the physicist's order of [`reading_order`]
+    // (the coordinates and their derivatives, then ascending powers of the rate); the sort is
+    // stable, so terms that differ in other symbols keep the canonical order
+    let mut ordered: Vec<_> = e.terms().collect();
+    if ordered
+        .iter()
+        .any(|(m, _, _)| m.factors().any(|(s, _)| key_part(s) == KeyPart::Coordinate))
+    {
+        ordered.sort_by(|a, b| coordinate_order(a.0, b.0));
+    }
+    for (m, h, c) in ordered {
         let t = term(m, h, c, style, opts);
         // a function of θ₀ alone is the "constant" of an integrated result: 20 ln(1 + cos θ₀)
         // - R(cos θ₀) reads as 20 ln 2 - 37/3 does at the closed pole
@@ -301,24 +311,7 @@ pub fn expr_with(e: &Expr, style: Style, opts: &Options) -> String {
 /// `(rest₁) key₁ + (rest₂) key₂ + ...`, e.g. the Lagrangian grouped by `ṗ², q̇², ṗ q, ...`.
 pub fn collected(e: &Expr, pred: impl Fn(&Symbol) -> bool, style: Style, opts: &Options) -> String {
     let mut groups: Vec<(Monomial, Expr)> = e.collect(pred).into_iter().collect();
-    // Highest time derivatives first (p̈ before ṗ before p), then canonical order.
-    let order = |m: &Monomial| -> i32 {
-        m.factors()
-            .map(|(s, _)| match s {
-                Symbol::Coord { dt, .. } => *dt as i32,
-                _ => 0,
-            })
-            .max()
-            .unwrap_or(-1)
-    };
-    // Then descending total degree (w² before w, p² before p q before ... before 1).
-    let degree = |m: &Monomial| -> i32 { m.factors().map(|(_, e)| e).sum() };
-    groups.sort_by(|a, b| {
-        order(&b.0)
-            .cmp(&order(&a.0))
-            .then_with(|| degree(&b.0).cmp(&degree(&a.0)))
-            .then_with(|| a.0.cmp(&b.0))
-    });
+    groups.sort_by(|a, b| reading_order(&a.0, &b.0));
     let mut terms = Vec::new();
     for (key, rest) in &groups {
         let key_s = monomial(key, style);
@@ -360,6 +353,109 @@ pub fn collected(e: &Expr, pred: impl Fn(&Symbol) -> bool, style: Style, opts: &
     }
     positive_first(&mut terms);
     join_terms(&terms)
+}
+
+/// What a factor of a group's key is for the reading order of [`reading_order`].
+#[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+enum KeyPart {
+    /// A generalised coordinate, a field or a meridian profile.
+    Coordinate,
+    /// The case rate `Ω` and its derivatives.
+    Rate,
+    /// Any other symbol (a polynomial variable such as `w`, `z`, `μ`).
+    Other,
+}
+
+fn key_part(s: &Symbol) -> KeyPart {
+    match s {
+        Symbol::Coord { .. } | Symbol::Field { .. } | Symbol::Profile { .. } => KeyPart::Coordinate,
+        Symbol::Rate { .. } => KeyPart::Rate,
+        _ => KeyPart::Other,
+    }
+}
+
+/// The order of time derivatives of a coordinate or field (0 for a profile).
+fn time_order(s: &Symbol) -> i32 {
+    match s {
+        Symbol::Coord { dt, .. } | Symbol::Field { dt, .. } => *dt as i32,
+        _ => 0,
+    }
+}
+
+/// The physicist's order of the groups of [`collected`], comparing their keys:
+/// 1. keys with coordinates (fields, profiles) first, the coordinate-free ones (the forcing
+///    `g_p Ω²`, the rigid rotation energy) last;
+/// 2. by their coordinates and derivatives: more time derivatives first (the total order of
+///    the product: `p̈` before `ṗ` before `p`, `ṗ²` before `Ω ṗ q` before `p²`), then the higher
+///    degree (`ṗ²` before `ṗ`), then factor by factor, each factor taken in the order
+///    highest derivative first, `p` before `q` (`ṗ²`, `ṗ q̇`, `q̇²`; `Ω ṗ q` before `Ω p q̇`),
+///    a higher power first;
+/// 3. by the other symbols (polynomial variables): descending powers (`w²`, `w`, `1`);
+/// 4. by the rate, a small parameter: ascending powers of `Ω`, then `Ω̇`
+///    (`ω₀² + (υ² - c) Ω²`, `k p - C_pp Ω² p`, `G Ω̇ q` after `C_pq Ω² q`);
+/// 5. the canonical order.
+pub fn reading_order(a: &Monomial, b: &Monomial) -> std::cmp::Ordering {
+    let other = |m: &Monomial| m.degree_in(|s| key_part(s) == KeyPart::Other);
+    coordinate_order_then(a, b, || other(b).cmp(&other(a))).then_with(|| a.cmp(b))
+}
+
+/// Criteria 1, 2 and 4 of [`reading_order`] (no canonical tie-break).
+fn coordinate_order(a: &Monomial, b: &Monomial) -> std::cmp::Ordering {
+    coordinate_order_then(a, b, || std::cmp::Ordering::Equal)
+}
+
+fn coordinate_order_then(
+    a: &Monomial,
+    b: &Monomial,
+    between: impl FnOnce() -> std::cmp::Ordering,
+) -> std::cmp::Ordering {
+    fn coords(m: &Monomial) -> Vec<(&Symbol, i32)> {
+        let mut v: Vec<(&Symbol, i32)> = m
+            .factors()
+            .filter(|(s, _)| key_part(s) == KeyPart::Coordinate)
+            .collect();
+        v.sort_by(|x, y| time_order(y.0).cmp(&time_order(x.0)).then(x.0.cmp(y.0)));
+        v
+    }
+    fn dots(c: &[(&Symbol, i32)]) -> i32 {
+        c.iter().map(|(s, e)| time_order(s) * e).sum()
+    }
+    fn degree(c: &[(&Symbol, i32)]) -> i32 {
+        c.iter().map(|(_, e)| e).sum()
+    }
+    fn factor_order(x: &[(&Symbol, i32)], y: &[(&Symbol, i32)]) -> std::cmp::Ordering {
+        for (fx, fy) in x.iter().zip(y) {
+            let o = time_order(fy.0)
+                .cmp(&time_order(fx.0))
+                .then(fx.0.cmp(fy.0))
+                .then(fy.1.cmp(&fx.1));
+            if o.is_ne() {
+                return o;
+            }
+        }
+        y.len().cmp(&x.len())
+    }
+    let rate = |m: &Monomial| {
+        let (mut power, mut dot) = (0, 0);
+        for (s, e) in m.factors() {
+            if let Symbol::Rate { dt } = s {
+                if *dt == 0 {
+                    power += e;
+                } else {
+                    dot += *dt as i32 * e;
+                }
+            }
+        }
+        (dot, power)
+    };
+    let (ca, cb) = (coords(a), coords(b));
+    ca.is_empty()
+        .cmp(&cb.is_empty())
+        .then_with(|| dots(&cb).cmp(&dots(&ca)))
+        .then_with(|| degree(&cb).cmp(&degree(&ca)))
+        .then_with(|| factor_order(&ca, &cb))
+        .then_with(between)
+        .then_with(|| rate(a).cmp(&rate(b)))
 }
 
 /// `A (1 - s) key` for a two-term group `A key - A s key` with a parameter `s` (`2 (1 - ν) χ²`).

@@ -10,7 +10,8 @@
 //! (ties: the smallest `|e|`, then the larger `e`); powers of `sin θ` are then factored out of
 //! the bracket (`sin² θ = 1 - cos² θ`) and cancelled against the denominator. The conversion uses `1/(1+t^2) = (1 + cos θ)/2`,
 //! `t^2/(1+t^2) = (1 - cos θ)/2` and `t/(1+t^2) = sin θ / 2`. So Rayleigh's functions print as
-//! `sin θ tan²(θ/2)` and `-(2 + cos θ) tan²(θ/2)`.
+//! `sin θ tan²(θ/2)` and `-(cos θ + 2) tan²(θ/2)`; the bracket's order and sign follow the
+//! physicist's rule of [`bracket_order`] (descending powers of `cos θ`).
 
 use crate::cosine::CosForm;
 use crate::poly::Poly;
@@ -121,8 +122,8 @@ impl TrigForm {
                     s: 0,
                 });
                 // Fewest terms, then the lowest degree in cos θ (so that an integrand keeps
-                // one form across n: sin θ (4 + 4 cos θ + cos²θ) tan⁴(θ/2), not
-                // (4 - 3 cos²θ - cos³θ) tan³(θ/2)), then the smallest |e|, then the larger e.
+                // one form across n: sin θ (cos²θ + 4 cos θ + 4) tan⁴(θ/2), not
+                // (-cos³θ - 3 cos²θ + 4) tan³(θ/2)), then the smallest |e|, then the larger e.
                 let rank = |t: &TrigForm| {
                     let degree = t.p.degree().unwrap_or(0).max(t.q.degree().unwrap_or(0));
                     (term_count(&t.p, &t.q), degree, t.e.abs(), -t.e)
@@ -217,25 +218,11 @@ pub fn render(f: &ThetaFn, style: Style, var: &Angle) -> Rendered {
         return render_cos(&cf, style, var);
     }
     let tf = TrigForm::of(f).expect("non-zero");
-    // The content P(c) + sin Q(c), its monomials in reading order.
-    let mut monos: Vec<(Q, u32, bool)> = Vec::new(); // (coef, power of cos, has sin)
-    for (k, a) in tf.p.coeffs().iter().enumerate() {
-        if !a.is_zero() {
-            monos.push((a.clone(), k as u32, false));
-        }
-    }
-    for (k, a) in tf.q.coeffs().iter().enumerate() {
-        if !a.is_zero() {
-            monos.push((a.clone(), k as u32, true));
-        }
-    }
-    let negative = monos[0].0.is_negative();
-    let sign = if negative { -Q::one() } else { Q::one() };
+    let (negative, monos) = bracket_order(&tf);
     let content_atomic = monos.len() == 1;
     let mut lead = Q::one();
     let mut content = String::new();
     for (i, (a, k, s)) in monos.iter().enumerate() {
-        let a = a * &sign;
         let body = trig_mono(*k, *s, style, var);
         let coef = if content_atomic {
             lead = a.clone();
@@ -243,8 +230,11 @@ pub fn render(f: &ThetaFn, style: Style, var: &Angle) -> Rendered {
         } else {
             a.abs()
         };
-        if i > 0 {
-            content.push_str(if a.is_negative() { " - " } else { " + " });
+        match (i, a.is_negative()) {
+            (0, true) if !content_atomic => content.push('-'),
+            (0, _) => {}
+            (_, true) => content.push_str(" - "),
+            (_, false) => content.push_str(" + "),
         }
         content.push_str(&join_coef(&coef, &body, style));
     }
@@ -286,6 +276,48 @@ pub fn render(f: &ThetaFn, style: Style, var: &Angle) -> Rendered {
         trig,
         bare_sum,
     }
+}
+
+/// The monomials `(coefficient, power of cos θ, has sin θ)` of the bracket `P(cos θ) + sin θ
+/// Q(cos θ)` of a trigonometric form in reading order, with the sign that goes out of the
+/// bracket into the product (`true`: the factor reads `-(...)`).
+///
+/// Rule (the physicist's order, as for the `θ₀` forms of [`CosForm`]):
+/// - the bracket runs in descending powers of `cos θ` (`sin θ cos^k θ` counts as degree
+///   `k + 1` and follows `cos^(k+1) θ`): `(cos²θ + 4 cos θ + 4)`, `(cos θ + 2)`;
+/// - its leading coefficient is made positive, the sign going out into the product
+///   (`-(cos θ + 2) tan²(θ/2)`), except when `P` is non-negative on the whole shell
+///   (`0 <= cos θ <= 1`, exact Bernstein test [`Poly::bernstein_nonnegative_on_unit_interval`]):
+///   then the sign stays in the bracket, so that a positive integrand reads positive
+///   (`sin θ (-cos²θ + 4 cos θ + 6) tan⁴(θ/2)`, not `-sin θ (cos²θ - 4 cos θ - 6) tan⁴(θ/2)`);
+/// - a two-term bracket opens with its positive term, as every short sum does
+///   (`(2 - cos θ)`, like `1 - ν` and `ω₀² - c Ω²`).
+fn bracket_order(tf: &TrigForm) -> (bool, Vec<(Q, u32, bool)>) {
+    let mut monos: Vec<(Q, u32, bool)> = Vec::new();
+    for (poly, sin) in [(&tf.p, false), (&tf.q, true)] {
+        for (k, a) in poly.coeffs().iter().enumerate() {
+            if !a.is_zero() {
+                monos.push((a.clone(), k as u32, sin));
+            }
+        }
+    }
+    let degree = |m: &(Q, u32, bool)| m.1 + m.2 as u32;
+    monos.sort_by(|a, b| degree(b).cmp(&degree(a)).then(a.2.cmp(&b.2)));
+    let leading_negative = monos[0].0.is_negative();
+    let keeps_sign = monos.len() > 1
+        && leading_negative
+        && tf.q.is_zero()
+        && tf.p.bernstein_nonnegative_on_unit_interval();
+    let negative = leading_negative && !keeps_sign;
+    if negative {
+        for m in monos.iter_mut() {
+            m.0 = -&m.0;
+        }
+    }
+    if monos.len() == 2 && monos[0].0.is_negative() {
+        monos.swap(0, 1);
+    }
+    (negative, monos)
 }
 
 /// A function of `θ₀` in its cosine form `r c^k P(c) / ((1 + c)^j (1 - c)^l)`, `c = cos θ₀`
@@ -541,7 +573,18 @@ mod tests {
         let u = &ThetaFn::sin() * &t2;
         let w = -(&(&ThetaFn::constant(qi(2)) + &ThetaFn::cos()) * &t2);
         assert_eq!(text(&u), "sin θ tan²(θ/2)");
-        assert_eq!(text(&w), "-(2 + cos θ) tan²(θ/2)");
+        assert_eq!(text(&w), "-(cos θ + 2) tan²(θ/2)");
+        // the cot branch: positive on the shell, a two-term bracket opens positive
+        let w2 = &(&ThetaFn::constant(qi(2)) - &ThetaFn::cos()) * &ThetaFn::tan_half_pow(-2);
+        assert_eq!(text(&w2), "(2 - cos θ) cot²(θ/2)");
+        // the integrand of I_m (n = 2): positive on the shell, so the sign stays inside
+        let c = ThetaFn::cos();
+        let p = &(&ThetaFn::constant(qi(6)) + &c.scale(&qi(4))) - &c.pow(2);
+        let im = &(&ThetaFn::sin() * &p) * &ThetaFn::tan_half_pow(4);
+        assert_eq!(text(&im), "sin θ (-cos²θ + 4 cos θ + 6) tan⁴(θ/2)");
+        // a bracket of both signs on the shell: the leading coefficient goes out
+        let g = &(&ThetaFn::constant(qi(1)) - &c.pow(2).scale(&qi(3))) * &ThetaFn::tan_half_pow(2);
+        assert_eq!(text(&g), "-(3 cos²θ - 1) tan²(θ/2)");
         let f = &ThetaFn::tan_half_pow(4) * &ThetaFn::csc().pow(3);
         assert_eq!(text(&f), "tan⁴(θ/2) / sin³θ");
         assert_eq!(text(&ThetaFn::cot()), "cos θ / sin θ");

@@ -239,7 +239,7 @@ fn rendering_round_trips_numerically() {
         assert_eq!(render::expr(&-&neg, Style::Text), text);
         // a negative lone sum is parenthesised
         let lone = Expr::theta(-(&ThetaFn::cos() + &ThetaFn::cos().pow(2).scale(&qi(2))));
-        assert_eq!(render::expr(&lone, Style::Text), "-(cos θ + 2 cos²θ)");
+        assert_eq!(render::expr(&lone, Style::Text), "-(2 cos²θ + cos θ)");
     }
 }
 

@@ -54,6 +54,11 @@ pub struct FrequencyAnalysis {
     pub characteristic: Expr,
     /// `ω² = (coefficient of w / 2)² + P(0)`: `ω₀² + (υ² - c) Ω²`.
     pub omega_squared: Expr,
+    /// [`Self::omega_squared`] written with the Bryan coefficient `υ = n K` of
+    /// [`Self::upsilon`]: `K` replaced by `υ / n` (exact), `ω₀² + (υ² - c) Ω²`.
+    pub omega_squared_upsilon: Expr,
+    /// `omega_squared_upsilon` with `υ = n K` substituted back is `omega_squared` (exact).
+    pub omega_squared_upsilon_checked: bool,
     /// The roots `w₁,₂ = -υ Ω ± ω` of `P`.
     pub roots: [Expr; 2],
     /// `P(w₁) = P(w₂) = 0` with `ω²` from [`Self::omega_squared`] (checked exactly).
@@ -88,6 +93,11 @@ pub fn trial_frequency() -> Symbol {
 /// `ω`, the angular frequency of the standing wave in the rotating frame.
 pub fn omega_symbol() -> Symbol {
     Symbol::Param(hrg_algebra::Name::new("ω", "\\omega"))
+}
+
+/// `υ`, the Bryan coefficient `n K` of the Coriolis coupling (`-2 υ Ω q̇` in the `p` equation).
+pub fn upsilon_symbol() -> Symbol {
+    Symbol::Param(hrg_algebra::Name::new("υ", "\\upsilon"))
 }
 
 /// `(real part, imaginary part)` of an expression polynomial in `j`, with `j² = -1`.
@@ -271,6 +281,15 @@ pub fn frequency_analysis(
     // -w² + b w + c0 = -(w - b/2)² + (b/2)² + c0
     let half_b = wc(1).scale(&hrg_algebra::q(1, 2));
     let omega_squared = &(&half_b * &half_b) + &wc(0);
+    // the same with υ: K = υ / n, and back (υ = n K, derived above from the equations)
+    let ups = Expr::sym(upsilon_symbol());
+    let omega_squared_upsilon = omega_squared
+        .subs(&precession(), &ups.scale(&hrg_algebra::q(1, n as i64)))
+        .map_err(|e| ModelError::Structure(e.to_string()))?;
+    let omega_squared_upsilon_checked = omega_squared_upsilon
+        .subs(&upsilon_symbol(), &upsilon)
+        .is_ok_and(|e| e == omega_squared)
+        && !omega_squared_upsilon.symbols().contains(&precession());
     let om = Expr::sym(omega_symbol());
     let roots = [&half_b + &om, &half_b - &om];
     let roots_checked = roots.iter().all(|r| {
@@ -358,6 +377,8 @@ pub fn frequency_analysis(
         complex_equation_checked,
         characteristic,
         omega_squared,
+        omega_squared_upsilon,
+        omega_squared_upsilon_checked,
         roots,
         roots_checked,
         azimuth_rate,
