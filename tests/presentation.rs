@@ -176,8 +176,9 @@ fn closed_pole_constants_open_with_a_positive_term_and_fractions_are_positive_ov
 
 #[test]
 fn one_integrand_form_across_n() {
-    // f(I_m) = sin θ (n² + 2 + 2n cos θ - cos²θ) tan^(2n)(θ/2), f(J) = sin θ (n + cos θ)²
-    // tan^(2n)(θ/2) for every n (n = 2 used to print J as (4 - 3 cos²θ - cos³θ) tan³(θ/2))
+    // f(I_m) = sin θ (-cos²θ + 2n cos θ + n² + 2) tan^(2n)(θ/2), f(J) = sin θ (cos θ + n)²
+    // tan^(2n)(θ/2) for every n (n = 2 used to print J as (4 - 3 cos²θ - cos³θ) tan³(θ/2)), in
+    // descending powers of cos θ; the bracket of I_m is positive on the shell and keeps its sign
     for n in 2..=6i64 {
         let d = derive(n as u32, 0.0).unwrap();
         let f = render::expr(
@@ -188,9 +189,9 @@ fn one_integrand_form_across_n() {
         assert_eq!(
             f,
             format!(
-                "sin θ ({} + {} cos θ - cos²θ) tan{sup}(θ/2)",
-                n * n + 2,
-                2 * n
+                "sin θ (-cos²θ + {} cos θ + {}) tan{sup}(θ/2)",
+                2 * n,
+                n * n + 2
             )
         );
         let p = hrg_model::rayleigh::Profiles::rayleigh(n as u32);
@@ -198,7 +199,269 @@ fn one_integrand_form_across_n() {
             &(&(&(&p.u * &p.u) + &(&p.w * &p.w)) - &(&p.v * &p.v)) * &hrg_algebra::ThetaFn::sin();
         assert_eq!(
             render::expr(&Expr::theta(j), Style::Text),
-            format!("sin θ ({} + {} cos θ + cos²θ) tan{sup}(θ/2)", n * n, 2 * n)
+            format!("sin θ (cos²θ + {} cos θ + {}) tan{sup}(θ/2)", 2 * n, n * n)
         );
+    }
+}
+
+/// The powers of `cos θ` (or `cos θ₀`) of the terms of `inner` with their signs, when `inner`
+/// is a polynomial in one cosine with rational coefficients (`-cos²θ + 4 cos θ + 6`), else
+/// `None`.
+fn cosine_polynomial(inner: &str) -> Option<Vec<(bool, u32)>> {
+    let mut terms = Vec::new();
+    let (mut neg, mut rest) = match inner.strip_prefix('-') {
+        Some(r) => (true, r),
+        None => (false, inner),
+    };
+    loop {
+        let cut = [" + ", " - "]
+            .iter()
+            .filter_map(|op| rest.find(op).map(|i| (i, *op)))
+            .min();
+        let (term, next) = match cut {
+            Some((i, op)) => (&rest[..i], Some((op == " - ", &rest[i + 3..]))),
+            None => (rest, None),
+        };
+        terms.push((neg, term.trim()));
+        match next {
+            Some((n, r)) => {
+                neg = n;
+                rest = r;
+            }
+            None => break,
+        }
+    }
+    let sup = |c: char| "⁰¹²³⁴⁵⁶⁷⁸⁹".chars().position(|d| d == c);
+    let mut out = Vec::new();
+    let mut var = None;
+    for (neg, t) in terms {
+        let is_number =
+            |w: &str| !w.is_empty() && w.chars().all(|c| c.is_ascii_digit() || c == '/');
+        if is_number(t) {
+            out.push((neg, 0));
+            continue;
+        }
+        let body = match t.split_once(' ') {
+            Some((w, rest)) if is_number(w) => rest,
+            _ => t,
+        };
+        let (power, v) = if let Some(v) = body.strip_prefix("cos ") {
+            (1, v)
+        } else {
+            let b = body.strip_prefix("cos")?;
+            let digits: String = b.chars().take_while(|c| sup(*c).is_some()).collect();
+            if digits.is_empty() {
+                return None;
+            }
+            let p = digits
+                .chars()
+                .fold(0u32, |acc, c| acc * 10 + sup(c).unwrap() as u32);
+            (p, &b[digits.len()..])
+        };
+        if v != "θ" && v != "θ₀" {
+            return None;
+        }
+        if var.is_some_and(|x| x != v) {
+            return None;
+        }
+        var = Some(v);
+        out.push((neg, power));
+    }
+    (out.len() > 1 && var.is_some()).then_some(out)
+}
+
+/// Every parenthesised polynomial in `cos θ` or `cos θ₀` of `text` (innermost parentheses).
+fn cosine_polynomials(text: &str) -> Vec<(String, Vec<(bool, u32)>)> {
+    let mut out = Vec::new();
+    let mut open: Vec<usize> = Vec::new();
+    for (i, c) in text.char_indices() {
+        match c {
+            '(' => open.push(i),
+            ')' => {
+                if let Some(j) = open.pop() {
+                    let inner = &text[j + 1..i];
+                    if !inner.contains('(')
+                        && let Some(p) = cosine_polynomial(inner)
+                    {
+                        out.push((inner.to_string(), p));
+                    }
+                }
+            }
+            '\n' => open.clear(),
+            _ => {}
+        }
+    }
+    out
+}
+
+/// The rule of `hrg_algebra::trig` (and of the `θ₀` forms): descending powers of the cosine;
+/// a two-term bracket opens with its positive term (`2 - cos θ`); `1 ± cos θ₀` are the named
+/// factors of the cosine form (denominators, `ln(1 + cos θ₀)`).
+fn reads_in_descending_powers(inner: &str, p: &[(bool, u32)]) -> bool {
+    let descending = p.windows(2).all(|w| w[0].1 > w[1].1);
+    let positive_first_binomial = p.len() == 2 && !p[0].0 && p[1].0 && p[0].1 < p[1].1;
+    descending || positive_first_binomial || inner == "1 + cos θ₀" || inner == "1 - cos θ₀"
+}
+
+#[test]
+fn polynomials_in_cos_theta_print_in_descending_powers() {
+    use hrg_derivations::render::{Format, derivation};
+    use hrg_model::Resonator;
+    // the scanner finds the forms it must judge, and rejects the old constant-first order
+    let old = cosine_polynomials("f = sin θ (6 + 4 cos θ - cos²θ) tan⁴(θ/2), -(2 + cos θ)");
+    assert_eq!(old.len(), 2);
+    assert!(old.iter().all(|(s, p)| !reads_in_descending_powers(s, p)));
+    let mut texts = Vec::new();
+    for (n, pole) in [(2, 0.0), (3, 0.0), (4, 20.0), (6, 10.0)] {
+        let r = Resonator {
+            mode: n,
+            pole_angle_deg: pole,
+            ..Resonator::default()
+        };
+        let d = hrg_derivations::section3::ideal(&r).unwrap();
+        texts.push((
+            format!("§3 n = {n}, θ₀ = {pole}°"),
+            derivation(&d, Format::Text),
+        ));
+    }
+    let imp = hrg_derivations::section4::Imperfections {
+        harmonics: vec![hrg_model::density::DensityHarmonic {
+            order: 4,
+            amplitude: 1e-3,
+            phase_deg: 10.0,
+        }],
+        point_masses: vec![],
+        rate: 10.0,
+    };
+    let d = hrg_derivations::section4::imperfect(&Resonator::default(), &imp).unwrap();
+    texts.push(("§4".into(), derivation(&d, Format::Text)));
+    for m in [
+        hrg_shells::Model::KirchhoffLove,
+        hrg_shells::Model::ShearDeformable,
+    ] {
+        let d = hrg_derivations::shells::derivation(&Resonator::default(), m).unwrap();
+        texts.push((format!("{m:?}"), derivation(&d, Format::Text)));
+    }
+    let mut seen = 0;
+    for (what, text) in &texts {
+        for (inner, p) in cosine_polynomials(text) {
+            seen += 1;
+            assert!(
+                reads_in_descending_powers(&inner, &p),
+                "{what}: ({inner}) is not in descending powers of the cosine"
+            );
+        }
+    }
+    // the integrands of I_m, J and the θ₀ closed forms are among them
+    assert!(seen > 40, "only {seen} polynomials found");
+    assert!(
+        texts[0]
+            .1
+            .contains("sin θ (-cos²θ + 4 cos θ + 6) tan⁴(θ/2)")
+    );
+    assert!(texts[0].1.contains("W = -(cos θ + 2) tan²(θ/2)"));
+    assert!(texts[4].1.contains("sin θ (cos²θ + 4 cos θ + 4) tan⁴(θ/2)"));
+}
+
+#[test]
+fn omega_squared_reads_with_upsilon_and_equals_the_eigenvalue_route() {
+    use hrg_derivations::render::step_text;
+    use hrg_model::Resonator;
+    for (n, pole) in [(2u32, 0.0), (3, 0.0), (2, 20.0)] {
+        let r = Resonator {
+            mode: n,
+            pole_angle_deg: pole,
+            ..Resonator::default()
+        };
+        let d3 = hrg_derivations::section3::ideal(&r).unwrap();
+        let (i, step) = d3
+            .steps
+            .iter()
+            .enumerate()
+            .find(|(_, s)| s.id == "3.7-frequency-and-precession")
+            .unwrap();
+        let text = step_text(step, i + 1);
+        let line = text
+            .lines()
+            .find(|l| l.trim_start().starts_with("(8.6)"))
+            .expect("(8.6)");
+        assert!(
+            line.ends_with("= (coefficient of w / 2)² + P(0) = ω₀² + (υ² - c) Ω²"),
+            "n = {n}: {line}"
+        );
+        // the value: ω² of (8.6) against the eigenvalues of the state matrix of
+        // p̈ - 2 υ Ω q̇ + (ω₀² - c Ω²) p = 0, q̈ + 2 υ Ω ṗ + (ω₀² - c Ω²) q = 0, which are
+        // ±j (ω ± υ Ω)
+        let d = hrg_model::derive(n, pole).unwrap();
+        let fr = &d.frequency;
+        let w0 = d.coefficients().evaluate(&r).angular_frequency_rad_s;
+        let (ups, c) = (n as f64 * fr.precession_factor_value, fr.centrifugal_value);
+        for rate in [10.0, w0 / 10.0] {
+            let env = |s: &Symbol| match s.text().as_str() {
+                "ω₀" => Some(w0),
+                "υ" => Some(ups),
+                "c" => Some(c),
+                "Ω" => Some(rate),
+                _ => None,
+            };
+            let printed = fr.omega_squared_upsilon.eval(&env, 0.0, 0.0).unwrap();
+            let s = w0 * w0 - c * rate * rate;
+            let g = 2.0 * ups * rate;
+            #[rustfmt::skip]
+            let a = nalgebra::Matrix4::new(
+                0.0, 0.0, 1.0, 0.0,
+                0.0, 0.0, 0.0, 1.0,
+                -s, 0.0, 0.0, g,
+                0.0, -s, -g, 0.0,
+            );
+            let mut im: Vec<f64> = a.complex_eigenvalues().iter().map(|l| l.im.abs()).collect();
+            im.sort_by(f64::total_cmp);
+            let omega = (im[0] + im[3]) / 2.0;
+            let rel = (printed - omega * omega).abs() / (omega * omega);
+            assert!(rel < 1e-12, "n = {n}, Ω = {rate}: {rel:e}");
+            // and the split of the roots is 2 υ Ω
+            assert!(((im[3] - im[0]) - g).abs() < 1e-9 * w0);
+            // at Ω = ω₀/10 the centrifugal term is visible: the paper's ω₀² + υ² Ω² is off
+            if rate > 10.0 {
+                let paper = w0 * w0 + ups * ups * rate * rate;
+                assert!((paper - omega * omega).abs() / (omega * omega) > 1e-3);
+            }
+        }
+    }
+}
+
+#[test]
+fn groups_follow_the_coordinates_and_their_derivatives() {
+    use hrg_derivations::render::{Format, derivation};
+    use hrg_model::Resonator;
+    let r = Resonator::default();
+    let s3 = derivation(&hrg_derivations::section3::ideal(&r).unwrap(), Format::Text);
+    // ṗ² before Ω ṗ q before p², p before q; ascending powers of the small rate Ω
+    for line in [
+        "T = 1/2 m ṗ² + 1/2 m q̇² + G Ω ṗ q - G Ω p q̇ + 1/2 m_c Ω² p² + 1/2 m_c Ω² q²",
+        "∂L/∂q = G Ω ṗ - k q + m_c Ω² q",
+        "equation for p: 0 = m p̈ + m ω₀ ṗ / Q + 2 G Ω q̇ + (k - m_c Ω²) p + G Ω̇ q",
+        "π R² h ρ [sin θ (-1/2 cos²θ + 2 cos θ + 3) tan⁴(θ/2) ṗ²",
+    ] {
+        assert!(s3.contains(line), "§3 lacks `{line}`");
+    }
+    let imp = hrg_derivations::section4::Imperfections {
+        harmonics: vec![hrg_model::density::DensityHarmonic {
+            order: 4,
+            amplitude: 1e-3,
+            phase_deg: 0.0,
+        }],
+        point_masses: vec![],
+        rate: 0.0,
+    };
+    let s4 = derivation(
+        &hrg_derivations::section4::imperfect(&r, &imp).unwrap(),
+        Format::Text,
+    );
+    for line in [
+        "L = 1/2 m_pp ṗ² + m_pq ṗ q̇ + 1/2 m_qq q̇² + G Ω ṗ q - G Ω p q̇ + f_p Ω ṗ + f_q Ω q̇",
+        "0 (p) = m_pp p̈ + m_pq q̈ + m ω₀ ṗ / Q + 2 G Ω q̇ + (k - C_pp Ω²) p",
+    ] {
+        assert!(s4.contains(line), "§4 lacks `{line}`");
     }
 }
