@@ -1,8 +1,11 @@
 //! Deterministic rendering of expressions as plain Unicode text and as LaTeX.
 //!
-//! Terms appear in the canonical order of [`Expr`]; each term reads
-//! `coefficient(θ) · constants · parameters · Ω · coordinates · harmonic(φ)`, with the
-//! coefficient in the trigonometric form of [`crate::trig`]. Exponents are superscripts in
+//! Terms appear in the canonical order of [`Expr`], except that terms with coordinates (fields,
+//! profiles) and the groups of [`collected`] follow the physicist's order of [`reading_order`]
+//! (`p̈` before `ṗ` before `p`, `p` before `q`, ascending powers of the small rate `Ω`); each
+//! term reads `coefficient(θ) · constants · parameters · Ω · coordinates · harmonic(φ)`, with
+//! the coefficient in the trigonometric form of [`crate::trig`] (polynomials in `cos θ` in
+//! descending powers). Exponents are superscripts in
 //! text (`R²`, `R⁻²`) and `^{..}` in LaTeX. Equal expressions render identically.
 
 use crate::expr::{Expr, Monomial};
