@@ -292,6 +292,10 @@ pub fn render(f: &ThetaFn, style: Style, var: &Angle) -> Rendered {
 ///   (`sin θ (-cos²θ + 4 cos θ + 6) tan⁴(θ/2)`, not `-sin θ (cos²θ - 4 cos θ - 6) tan⁴(θ/2)`);
 /// - a two-term bracket opens with its positive term, as every short sum does
 ///   (`(2 - cos θ)`, like `1 - ν` and `ω₀² - c Ω²`).
+///
+/// The `θ₀` forms keep their leading coefficient positive without the exception: there the
+/// bracket is one factor of a closed form beside logarithms, and a sign kept inside would
+/// read `- cos θ₀ (-cos⁴θ₀ - 2 cos³θ₀ + ...)` (tried for n = 3, 6 at θ₀ > 0, and rejected).
 fn bracket_order(tf: &TrigForm) -> (bool, Vec<(Q, u32, bool)>) {
     let mut monos: Vec<(Q, u32, bool)> = Vec::new();
     for (poly, sin) in [(&tf.p, false), (&tf.q, true)] {
