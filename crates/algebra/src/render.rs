@@ -13,6 +13,7 @@ use crate::rational::{self, Q};
 use crate::symbol::Symbol;
 use crate::trig::{self, Angle};
 use num_traits::One;
+use std::cmp::Reverse;
 
 /// Output style.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -252,7 +253,13 @@ pub fn terms_with(e: &Expr, style: Style, opts: &Options) -> Vec<(bool, String)>
         .iter()
         .any(|(m, _, _)| m.factors().any(|(s, _)| key_part(s) == KeyPart::Coordinate))
     {
-        ordered.sort_by(|a, b| coordinate_order(a.0, b.0));
+        // criteria 1, 2 and 4 of [`reading_order`], each key computed once (a stable sort)
+        let mut keyed: Vec<_> = ordered
+            .into_iter()
+            .map(|t| (reading_key(t.0, false), t))
+            .collect();
+        keyed.sort_by(|a, b| a.0.cmp(&b.0));
+        ordered = keyed.into_iter().map(|(_, t)| t).collect();
     }
     for (m, h, c) in ordered {
         let t = term(m, h, c, style, opts);
@@ -398,67 +405,54 @@ fn time_order(s: &Symbol) -> i32 {
 ///    (`ω₀² + (υ² - c) Ω²`, `k p - C_pp Ω² p`, `G Ω̇ q` after `C_pq Ω² q`);
 /// 5. the canonical order.
 pub fn reading_order(a: &Monomial, b: &Monomial) -> std::cmp::Ordering {
-    let other = |m: &Monomial| m.degree_in(|s| key_part(s) == KeyPart::Other);
-    coordinate_order_then(a, b, || other(b).cmp(&other(a))).then_with(|| a.cmp(b))
+    reading_key(a, true)
+        .cmp(&reading_key(b, true))
+        .then_with(|| a.cmp(b))
 }
 
-/// Criteria 1, 2 and 4 of [`reading_order`] (no canonical tie-break).
-fn coordinate_order(a: &Monomial, b: &Monomial) -> std::cmp::Ordering {
-    coordinate_order_then(a, b, || std::cmp::Ordering::Equal)
+/// The criteria of [`reading_order`] as a key compared field by field (`other`, criterion 3,
+/// only when `with_other`).
+#[derive(PartialEq, Eq, PartialOrd, Ord)]
+struct ReadingKey<'a> {
+    no_coordinates: bool,
+    dots: Reverse<i32>,
+    degree: Reverse<i32>,
+    factors: Vec<(Reverse<i32>, &'a Symbol, Reverse<i32>)>,
+    other: Reverse<i32>,
+    rate: (i32, i32),
 }
 
-fn coordinate_order_then(
-    a: &Monomial,
-    b: &Monomial,
-    between: impl FnOnce() -> std::cmp::Ordering,
-) -> std::cmp::Ordering {
-    fn coords(m: &Monomial) -> Vec<(&Symbol, i32)> {
-        let mut v: Vec<(&Symbol, i32)> = m
-            .factors()
-            .filter(|(s, _)| key_part(s) == KeyPart::Coordinate)
-            .collect();
-        v.sort_by(|x, y| time_order(y.0).cmp(&time_order(x.0)).then(x.0.cmp(y.0)));
-        v
-    }
-    fn dots(c: &[(&Symbol, i32)]) -> i32 {
-        c.iter().map(|(s, e)| time_order(s) * e).sum()
-    }
-    fn degree(c: &[(&Symbol, i32)]) -> i32 {
-        c.iter().map(|(_, e)| e).sum()
-    }
-    fn factor_order(x: &[(&Symbol, i32)], y: &[(&Symbol, i32)]) -> std::cmp::Ordering {
-        for (fx, fy) in x.iter().zip(y) {
-            let o = time_order(fy.0)
-                .cmp(&time_order(fx.0))
-                .then(fx.0.cmp(fy.0))
-                .then(fy.1.cmp(&fx.1));
-            if o.is_ne() {
-                return o;
+fn reading_key(m: &Monomial, with_other: bool) -> ReadingKey<'_> {
+    let mut factors: Vec<(Reverse<i32>, &Symbol, Reverse<i32>)> = Vec::new();
+    let (mut dots, mut degree, mut other) = (0, 0, 0);
+    let (mut rate_dot, mut rate_power) = (0, 0);
+    for (s, e) in m.factors() {
+        match key_part(s) {
+            KeyPart::Coordinate => {
+                factors.push((Reverse(time_order(s)), s, Reverse(e)));
+                dots += time_order(s) * e;
+                degree += e;
             }
+            KeyPart::Rate => match s {
+                Symbol::Rate { dt: 0 } => rate_power += e,
+                Symbol::Rate { dt } => rate_dot += *dt as i32 * e,
+                _ => {}
+            },
+            KeyPart::Other => other += e,
         }
-        y.len().cmp(&x.len())
     }
-    let rate = |m: &Monomial| {
-        let (mut power, mut dot) = (0, 0);
-        for (s, e) in m.factors() {
-            if let Symbol::Rate { dt } = s {
-                if *dt == 0 {
-                    power += e;
-                } else {
-                    dot += *dt as i32 * e;
-                }
-            }
-        }
-        (dot, power)
-    };
-    let (ca, cb) = (coords(a), coords(b));
-    ca.is_empty()
-        .cmp(&cb.is_empty())
-        .then_with(|| dots(&cb).cmp(&dots(&ca)))
-        .then_with(|| degree(&cb).cmp(&degree(&ca)))
-        .then_with(|| factor_order(&ca, &cb))
-        .then_with(between)
-        .then_with(|| rate(a).cmp(&rate(b)))
+    // highest derivative first, then the canonical order (p before q), a higher power first;
+    // with equal degrees no list is a proper prefix of another, so the lexicographic order of
+    // the lists is the factor-by-factor order of criterion 2
+    factors.sort();
+    ReadingKey {
+        no_coordinates: factors.is_empty(),
+        dots: Reverse(dots),
+        degree: Reverse(degree),
+        factors,
+        other: Reverse(if with_other { other } else { 0 }),
+        rate: (rate_dot, rate_power),
+    }
 }
 
 /// `A (1 - s) key` for a two-term group `A key - A s key` with a parameter `s` (`2 (1 - ν) χ²`).
