@@ -1,8 +1,11 @@
 //! Deterministic rendering of expressions as plain Unicode text and as LaTeX.
 //!
-//! Terms appear in the canonical order of [`Expr`]; each term reads
-//! `coefficient(θ) · constants · parameters · Ω · coordinates · harmonic(φ)`, with the
-//! coefficient in the trigonometric form of [`crate::trig`]. Exponents are superscripts in
+//! Terms appear in the canonical order of [`Expr`], except that terms with coordinates (fields,
+//! profiles) and the groups of [`collected`] follow the physicist's order of [`reading_order`]
+//! (`p̈` before `ṗ` before `p`, `p` before `q`, ascending powers of the small rate `Ω`); each
+//! term reads `coefficient(θ) · constants · parameters · Ω · coordinates · harmonic(φ)`, with
+//! the coefficient in the trigonometric form of [`crate::trig`] (polynomials in `cos θ` in
+//! descending powers). Exponents are superscripts in
 //! text (`R²`, `R⁻²`) and `^{..}` in LaTeX. Equal expressions render identically.
 
 use crate::expr::{Expr, Monomial};
@@ -10,6 +13,7 @@ use crate::rational::{self, Q};
 use crate::symbol::Symbol;
 use crate::trig::{self, Angle};
 use num_traits::One;
+use std::cmp::Reverse;
 
 /// Output style.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -241,7 +245,23 @@ pub fn term(
 pub fn terms_with(e: &Expr, style: Style, opts: &Options) -> Vec<(bool, String)> {
     let mut out = Vec::new();
     let mut constant = None;
-    for (m, h, c) in e.terms() {
+    // terms with coordinates (fields, profiles) in the physicist's order of [`reading_order`]
+    // (the coordinates and their derivatives, then ascending powers of the rate); the sort is
+    // stable, so terms that differ in other symbols keep the canonical order
+    let mut ordered: Vec<_> = e.terms().collect();
+    if ordered
+        .iter()
+        .any(|(m, _, _)| m.factors().any(|(s, _)| key_part(s) == KeyPart::Coordinate))
+    {
+        // criteria 1, 2 and 4 of [`reading_order`], each key computed once (a stable sort)
+        let mut keyed: Vec<_> = ordered
+            .into_iter()
+            .map(|t| (reading_key(t.0, false), t))
+            .collect();
+        keyed.sort_by(|a, b| a.0.cmp(&b.0));
+        ordered = keyed.into_iter().map(|(_, t)| t).collect();
+    }
+    for (m, h, c) in ordered {
         let t = term(m, h, c, style, opts);
         // a function of θ₀ alone is the "constant" of an integrated result: 20 ln(1 + cos θ₀)
         // - R(cos θ₀) reads as 20 ln 2 - 37/3 does at the closed pole
@@ -301,24 +321,7 @@ pub fn expr_with(e: &Expr, style: Style, opts: &Options) -> String {
 /// `(rest₁) key₁ + (rest₂) key₂ + ...`, e.g. the Lagrangian grouped by `ṗ², q̇², ṗ q, ...`.
 pub fn collected(e: &Expr, pred: impl Fn(&Symbol) -> bool, style: Style, opts: &Options) -> String {
     let mut groups: Vec<(Monomial, Expr)> = e.collect(pred).into_iter().collect();
-    // Highest time derivatives first (p̈ before ṗ before p), then canonical order.
-    let order = |m: &Monomial| -> i32 {
-        m.factors()
-            .map(|(s, _)| match s {
-                Symbol::Coord { dt, .. } => *dt as i32,
-                _ => 0,
-            })
-            .max()
-            .unwrap_or(-1)
-    };
-    // Then descending total degree (w² before w, p² before p q before ... before 1).
-    let degree = |m: &Monomial| -> i32 { m.factors().map(|(_, e)| e).sum() };
-    groups.sort_by(|a, b| {
-        order(&b.0)
-            .cmp(&order(&a.0))
-            .then_with(|| degree(&b.0).cmp(&degree(&a.0)))
-            .then_with(|| a.0.cmp(&b.0))
-    });
+    groups.sort_by(|a, b| reading_order(&a.0, &b.0));
     let mut terms = Vec::new();
     for (key, rest) in &groups {
         let key_s = monomial(key, style);
@@ -360,6 +363,96 @@ pub fn collected(e: &Expr, pred: impl Fn(&Symbol) -> bool, style: Style, opts: &
     }
     positive_first(&mut terms);
     join_terms(&terms)
+}
+
+/// What a factor of a group's key is for the reading order of [`reading_order`].
+#[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+enum KeyPart {
+    /// A generalised coordinate, a field or a meridian profile.
+    Coordinate,
+    /// The case rate `Ω` and its derivatives.
+    Rate,
+    /// Any other symbol (a polynomial variable such as `w`, `z`, `μ`).
+    Other,
+}
+
+fn key_part(s: &Symbol) -> KeyPart {
+    match s {
+        Symbol::Coord { .. } | Symbol::Field { .. } | Symbol::Profile { .. } => KeyPart::Coordinate,
+        Symbol::Rate { .. } => KeyPart::Rate,
+        _ => KeyPart::Other,
+    }
+}
+
+/// The order of time derivatives of a coordinate or field (0 for a profile).
+fn time_order(s: &Symbol) -> i32 {
+    match s {
+        Symbol::Coord { dt, .. } | Symbol::Field { dt, .. } => *dt as i32,
+        _ => 0,
+    }
+}
+
+/// The physicist's order of the groups of [`collected`], comparing their keys:
+/// 1. keys with coordinates (fields, profiles) first, the coordinate-free ones (the forcing
+///    `g_p Ω²`, the rigid rotation energy) last;
+/// 2. by their coordinates and derivatives: more time derivatives first (the total order of
+///    the product: `p̈` before `ṗ` before `p`, `ṗ²` before `Ω ṗ q` before `p²`), then the higher
+///    degree (`ṗ²` before `ṗ`), then factor by factor, each factor taken in the order
+///    highest derivative first, `p` before `q` (`ṗ²`, `ṗ q̇`, `q̇²`; `Ω ṗ q` before `Ω p q̇`),
+///    a higher power first;
+/// 3. by the other symbols (polynomial variables): descending powers (`w²`, `w`, `1`);
+/// 4. by the rate, a small parameter: ascending powers of `Ω`, then `Ω̇`
+///    (`ω₀² + (υ² - c) Ω²`, `k p - C_pp Ω² p`, `G Ω̇ q` after `C_pq Ω² q`);
+/// 5. the canonical order.
+pub fn reading_order(a: &Monomial, b: &Monomial) -> std::cmp::Ordering {
+    reading_key(a, true)
+        .cmp(&reading_key(b, true))
+        .then_with(|| a.cmp(b))
+}
+
+/// The criteria of [`reading_order`] as a key compared field by field (`other`, criterion 3,
+/// only when `with_other`).
+#[derive(PartialEq, Eq, PartialOrd, Ord)]
+struct ReadingKey<'a> {
+    no_coordinates: bool,
+    dots: Reverse<i32>,
+    degree: Reverse<i32>,
+    factors: Vec<(Reverse<i32>, &'a Symbol, Reverse<i32>)>,
+    other: Reverse<i32>,
+    rate: (i32, i32),
+}
+
+fn reading_key(m: &Monomial, with_other: bool) -> ReadingKey<'_> {
+    let mut factors: Vec<(Reverse<i32>, &Symbol, Reverse<i32>)> = Vec::new();
+    let (mut dots, mut degree, mut other) = (0, 0, 0);
+    let (mut rate_dot, mut rate_power) = (0, 0);
+    for (s, e) in m.factors() {
+        match key_part(s) {
+            KeyPart::Coordinate => {
+                factors.push((Reverse(time_order(s)), s, Reverse(e)));
+                dots += time_order(s) * e;
+                degree += e;
+            }
+            KeyPart::Rate => match s {
+                Symbol::Rate { dt: 0 } => rate_power += e,
+                Symbol::Rate { dt } => rate_dot += *dt as i32 * e,
+                _ => {}
+            },
+            KeyPart::Other => other += e,
+        }
+    }
+    // highest derivative first, then the canonical order (p before q), a higher power first;
+    // with equal degrees no list is a proper prefix of another, so the lexicographic order of
+    // the lists is the factor-by-factor order of criterion 2
+    factors.sort();
+    ReadingKey {
+        no_coordinates: factors.is_empty(),
+        dots: Reverse(dots),
+        degree: Reverse(degree),
+        factors,
+        other: Reverse(if with_other { other } else { 0 }),
+        rate: (rate_dot, rate_power),
+    }
 }
 
 /// `A (1 - s) key` for a two-term group `A key - A s key` with a parameter `s` (`2 (1 - ν) χ²`).
