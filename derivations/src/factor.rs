@@ -1,7 +1,9 @@
 //! Factoring for display: pulling the factors the physics predicts (`1 - ν`, `p² + q²`) out of
 //! an expanded expression, with an exact check that the product gives the expression back.
 
-use hrg_algebra::{Expr, Monomial, Symbol};
+use hrg_algebra::fraction::rational_content;
+use hrg_algebra::trig::TrigForm;
+use hrg_algebra::{Expr, Harmonic, Monomial, Q, Symbol, ThetaFn, qi};
 
 /// A factor to try.
 #[derive(Clone, Debug)]
@@ -80,6 +82,223 @@ pub fn factorise(e: &Expr, candidates: &[Factor]) -> Option<Vec<Expr>> {
         .skip(1)
         .fold(factors[0].clone(), |acc, f| &acc * f);
     (product == *e).then_some(factors)
+}
+
+/// A factor common to every term of a sum, as every printed term shows it:
+/// `± r · s₁^k₁ s₂^k₂ ... · tan^e(θ/2) · sin^j θ · (1 - ν)`.
+///
+/// Definition (the display rule of issue 12, "factor common factors"): for a sum of at least
+/// two terms,
+/// - a symbol enters with the smallest power it has in every term, provided its exponent has
+///   the same sign in every term (so a common `1/R²` is a factor, `R` and `1/R` are not); only
+///   parameters, named constants other than logarithms (`ln 2` is a number of the closed forms,
+///   not a factor of the physics) and the rate `Ω` enter, never a symbol the sum is grouped on
+///   (those are the variables: coordinates, fields, density amplitudes, `z`, `ω`);
+/// - `tan(θ/2)` and `sin θ` enter with the smallest power (same sign in every term) of the
+///   trigonometric form of each coefficient ([`hrg_algebra::trig::TrigForm`]): the factor is
+///   what every printed term visibly shares;
+/// - `r` is the positive rational content of the coefficients when no term holds a number
+///   such as `ln 2` or `π` (so `20 ln 2 - 37/3` stays visible as a whole); for trigonometric
+///   coefficients only the content that every term shows, or an integer content (no `1/2`
+///   that would put `2`s into the other terms);
+/// - a bare rational is not a factor: there must be a symbol or a trigonometric part;
+/// - `1 - ν` when it divides what is left.
+///
+/// Requirement: the factor times the rest is the sum exactly (checked by
+/// [`common_factor`]). The sign is decided when the rest is printed (every printed term
+/// negative: the minus goes in front).
+#[derive(Clone, Debug, PartialEq)]
+pub struct CommonFactor {
+    /// The rational content (positive).
+    pub scale: Q,
+    /// The symbols (non-zero exponents of either sign).
+    pub monomial: Monomial,
+    /// Exponent of `tan(θ/2)`.
+    pub tan_half: i64,
+    /// Exponent of `sin θ`.
+    pub sin: i64,
+    /// `Some(ν)` when `1 - ν` divides the rest.
+    pub one_minus: Option<Symbol>,
+}
+
+impl CommonFactor {
+    /// `tan^e(θ/2) sin^j θ · r`.
+    pub fn theta(&self) -> ThetaFn {
+        let s = if self.sin >= 0 {
+            ThetaFn::sin().pow(self.sin as u32)
+        } else {
+            ThetaFn::csc().pow((-self.sin) as u32)
+        };
+        (&ThetaFn::tan_half_pow(self.tan_half) * &s).scale(&self.scale)
+    }
+
+    /// The factor without `1 - ν`.
+    pub fn monomial_part(&self) -> Expr {
+        Expr::term(self.theta(), Harmonic::ONE, self.monomial.clone())
+    }
+
+    /// The factor as an expression.
+    pub fn expr(&self) -> Expr {
+        let base = self.monomial_part();
+        match &self.one_minus {
+            Some(s) => &base * &(&Expr::int(1) - &Expr::sym(s.clone())),
+            None => base,
+        }
+    }
+
+    /// `true` when the factor has a denominator of symbols or of `sin θ` (`m ω₀ / (2 Q)`).
+    pub fn is_fraction(&self) -> bool {
+        self.sin < 0 || self.monomial.factors().any(|(_, k)| k < 0)
+    }
+
+    /// `true` when the factor has a trigonometric part.
+    pub fn has_theta(&self) -> bool {
+        self.tan_half != 0 || self.sin != 0
+    }
+}
+
+/// `true` for the symbols that may enter a common factor when the sum is grouped on the
+/// symbols selected by `grouped`.
+fn factorable(s: &Symbol, grouped: &dyn Fn(&Symbol) -> bool) -> bool {
+    let kind = match s {
+        Symbol::Param(_) | Symbol::Rate { .. } => true,
+        Symbol::Const(n) => !n.text.starts_with("ln"),
+        _ => false,
+    };
+    kind && !grouped(s)
+}
+
+/// The power common to every item: the smallest in magnitude when all have the same sign,
+/// else 0.
+fn common_power(ks: impl IntoIterator<Item = i64>) -> i64 {
+    let ks: Vec<i64> = ks.into_iter().collect();
+    if ks.iter().all(|k| *k > 0) {
+        ks.iter().copied().min().unwrap_or(0)
+    } else if ks.iter().all(|k| *k < 0) {
+        ks.iter().copied().max().unwrap_or(0)
+    } else {
+        0
+    }
+}
+
+/// `(c, e / c)` for the [`CommonFactor`] `c` of `e` (see there for the rule), `None` when `e`
+/// has fewer than two terms or nothing is common. `grouped` selects the symbols `e` is grouped
+/// on; `integrated` marks a function of `θ₀` (a definite integral's value), whose coefficients
+/// are not searched for trigonometric factors. The product is checked to give `e` exactly.
+pub fn common_factor(
+    e: &Expr,
+    grouped: &dyn Fn(&Symbol) -> bool,
+    integrated: bool,
+) -> Option<(CommonFactor, Expr)> {
+    use std::collections::BTreeMap;
+    if e.len() < 2 {
+        return None;
+    }
+    let mut common: Option<BTreeMap<Symbol, i32>> = None;
+    for (m, _, _) in e.terms() {
+        let here: BTreeMap<Symbol, i32> = m
+            .factors()
+            .filter(|(s, _)| factorable(s, grouped))
+            .map(|(s, k)| (s.clone(), k))
+            .collect();
+        common = Some(match common {
+            None => here,
+            Some(c) => c
+                .into_iter()
+                .filter_map(|(s, k)| {
+                    let h = *here.get(&s)?;
+                    (h.signum() == k.signum())
+                        .then(|| (s, if k > 0 { k.min(h) } else { k.max(h) }))
+                })
+                .collect(),
+        });
+    }
+    let monomial = Monomial::from_pairs(common?);
+    // the trigonometric forms of the coefficients (none for the functions of θ₀)
+    let forms: Option<Vec<TrigForm>> = if integrated {
+        None
+    } else {
+        e.terms().map(|(_, _, c)| TrigForm::of(c)).collect()
+    };
+    let (tan_half, sin) = match &forms {
+        Some(fs) => (
+            common_power(fs.iter().map(|f| f.e)),
+            common_power(fs.iter().map(|f| f.s as i64 - f.m as i64)),
+        ),
+        None => (0, 0),
+    };
+    // the rational content, when no term holds a number such as ln 2 or π
+    let numbers = e.terms().any(|(m, _, _)| {
+        m.factors()
+            .any(|(s, _)| matches!(s, Symbol::Const(_)) && monomial.exponent(s) == 0)
+    });
+    let scale = if numbers {
+        qi(1)
+    } else if let Some(cs) = e
+        .terms()
+        .map(|(_, _, c)| c.as_constant())
+        .collect::<Option<Vec<Q>>>()
+    {
+        // constant coefficients: their rational content (D/2, Ē/4, m ω₀ / (2 Q))
+        rational_content(&cs)
+    } else if let Some(fs) = &forms {
+        // trigonometric coefficients: the content every term shows (6 tan²(θ/2), 1/2
+        // tan⁴(θ/2) [6 + 4 cos θ - cos²θ + ...]), else an integer content, else none (no 1/2
+        // that would put 2s into the other terms)
+        let per_term: Vec<Q> = fs
+            .iter()
+            .map(|f| {
+                let cs: Vec<Q> = f
+                    .p
+                    .coeffs()
+                    .iter()
+                    .chain(f.q.coeffs())
+                    .filter(|c| **c != qi(0))
+                    .cloned()
+                    .collect();
+                rational_content(&cs)
+            })
+            .collect();
+        let all = rational_content(&per_term);
+        if per_term.iter().all(|c| *c == per_term[0]) {
+            per_term[0].clone()
+        } else if all.denom() == qi(1).denom() {
+            all
+        } else {
+            qi(1)
+        }
+    } else {
+        qi(1)
+    };
+    let mut c = CommonFactor {
+        scale,
+        monomial,
+        tan_half,
+        sin,
+        one_minus: None,
+    };
+    // a bare number in front of a bracket only moves fractions into the other terms
+    // (T = 1/2 (-2 G Ω p q̇ + ...)): a factor needs a symbol or a trigonometric part
+    if c.monomial.is_one() && !c.has_theta() {
+        return None;
+    }
+    let inverse = CommonFactor {
+        scale: &qi(1) / &c.scale,
+        monomial: Monomial::from_pairs(c.monomial.factors().map(|(s, k)| (s.clone(), -k))),
+        tan_half: -c.tan_half,
+        sin: -c.sin,
+        one_minus: None,
+    };
+    let mut rest = e * &inverse.monomial_part();
+    let nu = Symbol::param("ν");
+    if let Some(f) = factorise(&rest, &[Factor::OneMinus(nu.clone())])
+        && f.len() == 2
+        && !f[0].is_empty()
+    {
+        rest = f[0].clone();
+        c.one_minus = Some(nu);
+    }
+    (&c.expr() * &rest == *e).then_some((c, rest))
 }
 
 #[cfg(test)]

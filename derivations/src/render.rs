@@ -5,9 +5,10 @@
 //! print exactly. Long text equations wrap between top-level terms, so that a snapshot diff
 //! shows which term of which equation changed.
 
+use crate::factor::{CommonFactor, common_factor};
 use crate::step::{Derivation, Equation, Grouping, Rhs, Step};
 use hrg_algebra::render::{self as arender, Options};
-use hrg_algebra::{Expr, Style};
+use hrg_algebra::{Expr, Style, Symbol};
 
 /// Significant digits of every printed float.
 pub const SIGNIFICANT: usize = 10;
@@ -86,6 +87,8 @@ fn opts(integrated: bool) -> Options {
     }
 }
 
+/// The signed terms of `e` (a whole sum or the rest of a factored one) in the grouping's
+/// reading order.
 fn expr_terms(
     e: &Expr,
     grouping: &Grouping,
@@ -95,7 +98,7 @@ fn expr_terms(
     let o = opts(integrated);
     match grouping {
         Grouping::Plain => arender::terms_with(e, style, &o),
-        Grouping::Factored(_) => vec![(false, factored(e, grouping, style, integrated))],
+        Grouping::Series(v) => series_terms(e, &|x| v.contains(x), style, &o),
         g => {
             // One "term" per group, already signed inside.
             let s = arender::collected(e, |x| g.selects(x), style, &o);
@@ -104,139 +107,298 @@ fn expr_terms(
     }
 }
 
-/// A factor common to every term of a sum: a positive rational, a monomial of constants and
-/// parameters, and possibly `1 - ν`.
-#[derive(Clone, Debug, PartialEq)]
-pub struct CommonFactor {
-    /// The rational content (positive).
-    pub scale: hrg_algebra::Q,
-    /// The constants and parameters (smallest positive powers).
-    pub monomial: hrg_algebra::Monomial,
-    /// `Some(ν)` when `1 - ν` divides the rest.
-    pub one_minus: Option<hrg_algebra::Symbol>,
+/// The value of a coefficient that is a number (rationals, `ln 2`, `π`), else `None`.
+fn numeric_value(c: &Expr) -> Option<f64> {
+    if !c
+        .terms()
+        .all(|(_, h, f)| h.is_one() && f.as_constant().is_some())
+    {
+        return None;
+    }
+    let (ln2, pi) = (Symbol::ln2(), Symbol::pi());
+    c.eval(
+        &|s| {
+            if *s == ln2 {
+                Some(std::f64::consts::LN_2)
+            } else if *s == pi {
+                Some(std::f64::consts::PI)
+            } else {
+                None
+            }
+        },
+        0.0,
+        0.0,
+    )
+    .ok()
 }
 
-impl CommonFactor {
-    /// The factor as an expression.
-    pub fn expr(&self) -> Expr {
-        let base = Expr::monomial(self.monomial.clone()).scale(&self.scale);
-        match &self.one_minus {
-            Some(s) => &base * &(&Expr::int(1) - &Expr::sym(s.clone())),
-            None => base,
+/// `(flipped, ±c)`: a coefficient with the sign that a physicist writes in front of it. A
+/// number is written positive as a number (`5/6 - 2 ln 2` becomes `-(2 ln 2 - 5/6)`); any
+/// other coefficient is flipped when every printed term of it is negative.
+fn signed_coefficient(c: &Expr, style: Style, o: &Options) -> (bool, Expr) {
+    let negative = match numeric_value(c) {
+        Some(v) => v < 0.0,
+        None => arender::terms_with(c, style, o).iter().all(|(neg, _)| *neg),
+    };
+    if negative { (true, -c) } else { (false, c.clone()) }
+}
+
+fn paren(s: &str, style: Style) -> String {
+    match style {
+        Style::Text => format!("({s})"),
+        Style::Latex => format!("\\left({s}\\right)"),
+    }
+}
+
+/// The signed terms of a perturbation series in the small amplitudes selected by `small`
+/// (the density harmonics `ε₀, a_k, b_k`), as a physicist writes one:
+/// - the zeroth order first (`1 + ε₀ + a_1 cos φ + ...`, not the constant last as in a
+///   polynomial);
+/// - amplitudes whose coefficients are equal up to sign share it:
+///   `(20 ln 2 - 37/3) (1 + ε₀)` for `(20 ln 2 - 37/3) ε₀ + 20 ln 2 - 37/3`;
+/// - a coefficient that is a number is written positive as a number, its sign in front of
+///   the term (`-(2 ln 2 - 5/6) a_4`, so that `M_pp` and `M_qq` visibly differ by the sign).
+///
+/// The terms are those of the algebra's expression, only regrouped (tested by expansion).
+fn series_terms(
+    e: &Expr,
+    small: &dyn Fn(&Symbol) -> bool,
+    style: Style,
+    o: &Options,
+) -> Vec<(bool, String)> {
+    // (coefficient, its amplitudes with their signs), in the canonical order of the
+    // amplitudes, which puts the zeroth order (key 1) first
+    let mut groups: Vec<(Expr, Vec<(bool, hrg_algebra::Monomial)>)> = Vec::new();
+    for (key, coef) in e.collect(small) {
+        let (flip, c) = signed_coefficient(&coef, style, o);
+        match groups.iter_mut().find(|g| g.0 == c) {
+            Some(g) => g.1.push((flip, key)),
+            None => groups.push((c, vec![(flip, key)])),
         }
     }
+    let sep = style.product_sep();
+    let mut out = Vec::new();
+    for (c, keys) in groups {
+        let one = c.as_rational() == Some(hrg_algebra::qi(1));
+        if keys.len() == 1 || one {
+            // a coefficient of its own (or 1): `c key` as the algebra renders a group
+            for (flip, key) in &keys {
+                if key.is_one() || c.len() == 1 {
+                    for (neg, body) in arender::terms_with(&c.times_monomial(key), style, o) {
+                        out.push((neg ^ flip, body));
+                    }
+                } else {
+                    let ct = arender::terms_with(&c, style, o);
+                    let k = arender::monomial(key, style);
+                    out.push((
+                        *flip,
+                        format!("{}{sep}{k}", paren(&arender::join_terms(&ct), style)),
+                    ));
+                }
+            }
+            continue;
+        }
+        let negative = keys.iter().all(|(flip, _)| *flip);
+        let mut ks: Vec<(bool, String)> = keys
+            .iter()
+            .map(|(flip, key)| {
+                let k = arender::monomial(key, style);
+                (flip ^ negative, if k.is_empty() { "1".into() } else { k })
+            })
+            .collect();
+        arender::positive_first(&mut ks);
+        let keys_s = paren(&arender::join_terms(&ks), style);
+        let ct = arender::terms_with(&c, style, o);
+        let coef_s = if ct.len() > 1 || (style == Style::Text && ct[0].1.contains(" / ")) {
+            paren(&arender::join_terms(&ct), style)
+        } else {
+            ct[0].1.clone()
+        };
+        out.push((negative, format!("{coef_s}{sep}{keys_s}")));
+    }
+    out
+}
 
-    /// `D/2`, `π R² h ρ₀`, `Ē (1 - ν)`, `1/4 C`.
-    pub fn render(&self, style: Style) -> String {
-        let m = arender::monomial(&self.monomial, style);
-        let single = self.monomial.factors().count() == 1;
+/// A displayed sum: its common factor (see [`crate::factor::common_factor`]), whether a
+/// minus sign goes in front (every printed term of the rest is negative), the rest, and the
+/// signed terms of the rest in the grouping's reading order.
+#[derive(Clone, Debug)]
+pub struct Displayed {
+    /// The common factor, if any.
+    pub factor: Option<CommonFactor>,
+    /// `true` when the minus sign is put in front of the factor.
+    pub negative: bool,
+    /// What multiplies the factor (the whole expression when there is none).
+    pub rest: Expr,
+    /// The signed terms of the rest (signs relative to `negative`).
+    pub terms: Vec<(bool, String)>,
+    /// `true` for a perturbation series, always in brackets (`ρ₀ [1 + ε₀ + ...]`).
+    pub series: bool,
+}
+
+impl Displayed {
+    /// The displayed product `± factor · rest` as an expression (equal to the expression
+    /// displayed, by construction and by test).
+    pub fn expr(&self) -> Expr {
+        let e = match &self.factor {
+            Some(c) => &c.expr() * &self.rest,
+            None => self.rest.clone(),
+        };
+        e
+    }
+}
+
+/// How the renderer displays `e` with a grouping: every sum of two or more terms has its
+/// common factor pulled out in front.
+pub fn displayed(e: &Expr, grouping: &Grouping, style: Style, integrated: bool) -> Displayed {
+    match common_factor(e, &|s| grouping.selects(s), integrated) {
+        Some((c, rest)) => {
+            let mut terms = expr_terms(&rest, grouping, style, integrated);
+            let negative = !terms.is_empty() && terms.iter().all(|(neg, _)| *neg);
+            if negative {
+                for t in terms.iter_mut() {
+                    t.0 = false;
+                }
+            }
+            Displayed {
+                factor: Some(c),
+                negative,
+                rest,
+                terms,
+                series: matches!(grouping, Grouping::Series(_)),
+            }
+        }
+        None => Displayed {
+            factor: None,
+            negative: false,
+            terms: expr_terms(e, grouping, style, integrated),
+            rest: e.clone(),
+            series: matches!(grouping, Grouping::Series(_)),
+        },
+    }
+}
+
+/// A common factor as `(numerator, denominator)`: `D/2`, `π R² h ρ₀`, `Ē/2 (1 - ν)`,
+/// `1/4 h Ē` without a denominator; `(m ω₀, 2 Q)` and `(6 tan²(θ/2), R² sin²θ)` (text) with
+/// one. In LaTeX the whole factor is the numerator (`\frac{m\,\omega_0}{2\,Q}`).
+pub fn factor_parts(c: &CommonFactor, style: Style) -> (String, Option<String>) {
+    let sep = style.product_sep();
+    let one_minus = c
+        .one_minus
+        .as_ref()
+        .map(|s| format!("(1 - {})", style.symbol(s)));
+    let (mut num, den) = if !c.is_fraction() && !c.has_theta() {
+        let m = arender::monomial(&c.monomial, style);
+        let single = c.monomial.factors().count() == 1;
         let one = hrg_algebra::qi(1);
-        let (num, den) = (self.scale.numer(), self.scale.denom());
-        let mut out = if self.scale == one {
+        let (n, d) = (c.scale.numer(), c.scale.denom());
+        let s = if c.scale == one {
             m
-        } else if num == one.numer() && single {
+        } else if n == one.numer() && single {
             match style {
-                Style::Text => format!("{m}/{den}"),
-                Style::Latex => format!("\\frac{{{m}}}{{{den}}}"),
+                Style::Text => format!("{m}/{d}"),
+                Style::Latex => format!("\\frac{{{m}}}{{{d}}}"),
+            }
+        } else if m.is_empty() {
+            style.rational(&c.scale)
+        } else {
+            format!("{}{sep}{m}", style.rational(&c.scale))
+        };
+        (s, None)
+    } else {
+        let (_, body) = arender::term(
+            &c.monomial,
+            hrg_algebra::Harmonic::ONE,
+            &c.theta(),
+            style,
+            &Options::default(),
+        );
+        match (style, body.split_once(" / ")) {
+            (Style::Text, Some((n, d))) => (if n == "1" { String::new() } else { n.into() }, Some(d.into())),
+            _ => (body, None),
+        }
+    };
+    if let Some(f) = one_minus {
+        num = if num.is_empty() { f } else { format!("{num}{sep}{f}") };
+    }
+    (num, den)
+}
+
+/// `(inner)` when the inner sum holds no parentheses, else `[inner]`.
+fn enclose(inner: &str, style: Style) -> String {
+    let nested = inner.contains('(') || inner.contains('[');
+    match (style, nested) {
+        (Style::Text, false) => format!("({inner})"),
+        (Style::Text, true) => format!("[{inner}]"),
+        (Style::Latex, false) => format!("\\left({inner}\\right)"),
+        (Style::Latex, true) => format!("\\left[{inner}\\right]"),
+    }
+}
+
+/// The factored sum on one line. Text: `c (rest)`, `c [rest]` when the rest holds parentheses,
+/// and a factor with a denominator goes around the rest, `m ω₀ (ṗ² + q̇²) / (2 Q)`, so that
+/// no reader takes the bracket into the denominator. LaTeX: `\frac{..}{..}\left(rest\right)`.
+/// A rest of one term needs no bracket: `-π R² h ρ₀ (32 ln 2 - 64/3) (1 + ε₀)`.
+fn factored_line(d: &Displayed, c: &CommonFactor, style: Style) -> String {
+    let inner = arender::join_terms(&d.terms);
+    let enclose = |s: &str, st: Style| {
+        if d.series {
+            match st {
+                Style::Text => format!("[{s}]"),
+                Style::Latex => format!("\\left[{s}\\right]"),
             }
         } else {
-            format!("{}{}{m}", style.rational(&self.scale), style.product_sep())
-        };
-        if let Some(s) = &self.one_minus {
-            out.push_str(style.product_sep());
-            out.push_str(&format!("(1 - {})", style.symbol(s)));
+            enclose(s, st)
         }
-        out
+    };
+    let single = d.terms.len() == 1
+        && !(style == Style::Text && inner.contains(" / "))
+        && !inner.starts_with('-');
+    let body = if single { inner } else { enclose(&inner, style) };
+    let sign = if d.negative { "-" } else { "" };
+    let sep = style.product_sep();
+    match factor_parts(c, style) {
+        (n, None) => format!("{sign}{n}{sep}{body}"),
+        (n, Some(den)) if n.is_empty() => format!("{sign}{body} / {den}"),
+        (n, Some(den)) => format!("{sign}{n} {body} / {den}"),
     }
 }
 
-/// `(c, e / c)` for the factor `c` common to every term of `e`: the monomial of constants and
-/// parameters (their smallest positive powers), with the rational content of the coefficients
-/// when they are rationals (no `ln 2`, `π` in the rest) and `1 - ν` when it divides the rest, when `e` has more than one
-/// term and there is such a monomial. The product is checked to give `e` back exactly.
-pub fn common_factor(e: &Expr) -> Option<(CommonFactor, Expr)> {
-    use hrg_algebra::{Monomial, Q, Symbol};
-    if e.len() < 2 {
-        return None;
+/// A displayed sum in one line (LaTeX, or text before wrapping).
+fn displayed_line(e: &Expr, grouping: &Grouping, style: Style, integrated: bool) -> String {
+    let d = displayed(e, grouping, style, integrated);
+    match &d.factor {
+        Some(c) => factored_line(&d, c, style),
+        None => arender::join_terms(&d.terms),
     }
-    let mut common: Option<std::collections::BTreeMap<Symbol, i32>> = None;
-    for (m, _, _) in e.terms() {
-        let here: std::collections::BTreeMap<Symbol, i32> = m
-            .factors()
-            .filter(|(s, k)| *k > 0 && matches!(s, Symbol::Param(_) | Symbol::Const(_)))
-            .map(|(s, k)| (s.clone(), k))
-            .collect();
-        common = Some(match common {
-            None => here,
-            Some(c) => c
-                .into_iter()
-                .filter_map(|(s, k)| here.get(&s).map(|h| (s, k.min(*h))))
-                .collect(),
-        });
+}
+
+/// A displayed sum as text after `lead`, wrapped at [`WIDTH`]: on one line when it fits, else
+/// the factor in front of a bracket whose terms wrap (`(N / D) [ ... ]` for a factor with a
+/// denominator).
+fn displayed_text(lead: &str, e: &Expr, grouping: &Grouping, integrated: bool) -> String {
+    let d = displayed(e, grouping, Style::Text, integrated);
+    let Some(c) = &d.factor else {
+        return wrap(lead, &d.terms);
+    };
+    let one = format!("{lead}{}", factored_line(&d, c, Style::Text));
+    if one.chars().count() <= WIDTH {
+        return one;
     }
-    let common = common?;
-    // ln 2 and the θ₀ logarithms stay inside: they are numbers, not factors of the physics
-    let common: Vec<(Symbol, i32)> = common
-        .into_iter()
-        .filter(|(s, _)| !matches!(s, Symbol::Const(n) if n.text.starts_with("ln")))
-        .collect();
-    if common.is_empty() {
-        return None;
-    }
-    let m = Monomial::from_pairs(common.iter().cloned());
-    let inv = Monomial::from_pairs(common.into_iter().map(|(s, k)| (s, -k)));
-    let mut rest = e.times_monomial(&inv);
-    // the rational content, when every coefficient is a constant and no term holds a number
-    // such as ln 2 or π (M_pp = π R² h ρ₀ [(20 ln 2 - 37/3) ε₀ + ...] keeps I_m visible)
-    let numbers = rest
-        .terms()
-        .any(|(m, _, _)| m.factors().any(|(s, _)| matches!(s, Symbol::Const(_))));
-    let consts: Option<Vec<Q>> = if numbers {
-        None
+    let sign = if d.negative { "-" } else { "" };
+    let f = match factor_parts(c, Style::Text) {
+        (n, None) => n,
+        (n, Some(den)) if n.is_empty() => format!("1/{den}"),
+        (n, Some(den)) => format!("({n} / {den})"),
+    };
+    let inner = arender::join_terms(&d.terms);
+    let (open, close) = if d.series || enclose(&inner, Style::Text).starts_with('[') {
+        ("[", "]")
     } else {
-        rest.terms().map(|(_, _, c)| c.as_constant()).collect()
+        ("(", ")")
     };
-    let one = hrg_algebra::qi(1);
-    let mut scale = one.clone();
-    if let Some(cs) = consts {
-        scale = hrg_algebra::fraction::rational_content(&cs);
-        rest = rest.scale(&(&one / &scale));
-    }
-    let nu = Symbol::param("ν");
-    let mut one_minus = None;
-    if let Some(f) = crate::factor::factorise(&rest, &[crate::factor::Factor::OneMinus(nu.clone())])
-        && f.len() == 2
-        && !f[0].is_empty()
-    {
-        rest = f[0].clone();
-        one_minus = Some(nu);
-    }
-    let c = CommonFactor {
-        scale,
-        monomial: m,
-        one_minus,
-    };
-    (&c.expr() * &rest == *e).then_some((c, rest))
-}
-
-/// `c [rest]` with the rest collected on the grouping's symbols (one line).
-fn factored(e: &Expr, grouping: &Grouping, style: Style, integrated: bool) -> String {
-    let inner = match grouping {
-        Grouping::Factored(v) => Grouping::Symbols(v.clone()),
-        g => g.clone(),
-    };
-    let o = opts(integrated);
-    let body = |x: &Expr| arender::collected(x, |s| inner.selects(s), style, &o);
-    match common_factor(e) {
-        Some((c, rest)) => {
-            let c = c.render(style);
-            match style {
-                Style::Text => format!("{c} [{}]", body(&rest)),
-                Style::Latex => format!("{c}\\left[{}\\right]", body(&rest)),
-            }
-        }
-        None => body(e),
-    }
+    let body = wrap(&format!("{lead}{sign}{f} {open}"), &d.terms);
+    format!("{body}{close}")
 }
 
 /// Splits a rendered sum at its top-level ` + ` / ` - ` (outside parentheses and braces).
@@ -307,33 +469,9 @@ fn rhs_text(rhs: &Rhs, lead: &str) -> String {
     match rhs {
         Rhs::Expr {
             expr,
-            grouping: Grouping::Factored(inner),
-            integrated,
-        } => match common_factor(expr) {
-            Some((common, rest)) => {
-                let g = Grouping::Symbols(inner.clone());
-                let c = common.render(Style::Text);
-                let body = wrap(
-                    &format!("{lead}{c} ["),
-                    &expr_terms(&rest, &g, Style::Text, *integrated),
-                );
-                format!("{body}]")
-            }
-            None => wrap(
-                lead,
-                &expr_terms(
-                    expr,
-                    &Grouping::Symbols(inner.clone()),
-                    Style::Text,
-                    *integrated,
-                ),
-            ),
-        },
-        Rhs::Expr {
-            expr,
             grouping,
             integrated,
-        } => wrap(lead, &expr_terms(expr, grouping, Style::Text, *integrated)),
+        } => displayed_text(lead, expr, grouping, *integrated),
         Rhs::Fraction(f) => {
             let one = format!("{lead}{}", f.render(Style::Text, &Options::integrated()));
             if one.chars().count() <= WIDTH {
@@ -506,14 +644,7 @@ pub fn rhs_latex(rhs: &Rhs) -> String {
             expr,
             grouping,
             integrated,
-        } => {
-            let o = opts(*integrated);
-            match grouping {
-                Grouping::Plain => arender::expr_with(expr, Style::Latex, &o),
-                Grouping::Factored(_) => factored(expr, grouping, Style::Latex, *integrated),
-                g => arender::collected(expr, |x| g.selects(x), Style::Latex, &o),
-            }
-        }
+        } => displayed_line(expr, grouping, Style::Latex, *integrated),
         Rhs::Fraction(f) => f.render(Style::Latex, &Options::integrated()),
         Rhs::Vector { components, basis } => {
             arender::join_terms(&vector_terms(components, basis, Style::Latex))

@@ -69,14 +69,15 @@ fn set(s: &BTreeSet<u32>) -> Vec<Expr> {
     s.iter().map(|k| Expr::int(*k as i64)).collect()
 }
 
-/// The grouping of the §4 forms: common factors out, grouped by the density amplitudes.
+/// The grouping of the §4 forms: a series in the density amplitudes (the renderer pulls the
+/// common factor out).
 fn dens() -> Grouping {
     let mut v = vec![density::eps0()];
     for k in 1..=32 {
         v.push(density::a(k));
         v.push(density::b(k));
     }
-    Grouping::Factored(v)
+    Grouping::Series(v)
 }
 
 fn half_q() -> hrg_algebra::Q {
@@ -131,7 +132,7 @@ pub fn steps(
             }
         ),
     );
-    s.equation("ρ(φ)", "\\rho(\\varphi)", ke.density.clone());
+    s.eq_grouped("ρ(φ)", "\\rho(\\varphi)", ke.density.clone(), dens());
     let labels = [("p", "p"), ("q", "q")];
     for (i, (a, al)) in labels.iter().enumerate() {
         for (j, (b, bl)) in labels.iter().enumerate() {

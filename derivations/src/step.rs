@@ -37,9 +37,13 @@ pub enum Grouping {
     Fields,
     /// Grouped by the given symbols.
     Symbols(Vec<Symbol>),
-    /// The constants and parameters common to every term factored out (`π R² h ρ₀ [...]`),
-    /// the rest grouped by the given symbols.
+    /// Grouped by the given symbols (the renderer pulls the common factor out of every
+    /// grouping; kept as the name of the groupings that were written for it).
     Factored(Vec<Symbol>),
+    /// A perturbation series in the given small amplitudes: the zeroth order first, the
+    /// amplitudes that share a coefficient grouped (`ρ₀ [1 + ε₀ + ...]`,
+    /// `(20 ln 2 - 37/3) (1 + ε₀)`).
+    Series(Vec<Symbol>),
 }
 
 impl Grouping {
@@ -49,7 +53,7 @@ impl Grouping {
             Grouping::Plain => false,
             Grouping::Coordinates => matches!(s, Symbol::Coord { .. } | Symbol::Rate { .. }),
             Grouping::Fields => matches!(s, Symbol::Field { .. } | Symbol::Profile { .. }),
-            Grouping::Symbols(v) | Grouping::Factored(v) => v.contains(s),
+            Grouping::Symbols(v) | Grouping::Factored(v) | Grouping::Series(v) => v.contains(s),
         }
     }
 }

@@ -352,6 +352,25 @@ pub fn collected(e: &Expr, pred: impl Fn(&Symbol) -> bool, style: Style, opts: &
                 Style::Text => format!("({inner})"),
                 Style::Latex => format!("\\left({inner}\\right)"),
             };
+            // parameters in every term of the group come out: k (m_pp + m_qq) ω²
+            let common = common_parameters(rest);
+            let paren = if common.is_one() {
+                paren
+            } else {
+                let inv = Monomial::from_pairs(common.factors().map(|(s, e)| (s.clone(), -e)));
+                let mut inner = terms_with(&rest.times_monomial(&inv), style, opts);
+                if all_negative {
+                    inner.iter_mut().for_each(|t| t.0 = !t.0);
+                }
+                let inner = join_terms(&inner);
+                match style {
+                    Style::Text => format!("{} ({inner})", monomial(&common, style)),
+                    Style::Latex => format!(
+                        "{}\\,\\left({inner}\\right)",
+                        monomial(&common, style)
+                    ),
+                }
+            };
             terms.push((
                 all_negative,
                 format!("{paren}{}{key_s}", style.product_sep()),
@@ -360,6 +379,27 @@ pub fn collected(e: &Expr, pred: impl Fn(&Symbol) -> bool, style: Style, opts: &
     }
     positive_first(&mut terms);
     join_terms(&terms)
+}
+
+/// The parameters (positive powers) common to every term of `e`: the factor that
+/// [`collected`] pulls out of a group's coefficient.
+fn common_parameters(e: &Expr) -> Monomial {
+    let mut it = e.terms();
+    let Some((first, _, _)) = it.next() else {
+        return Monomial::one();
+    };
+    let mut common: Vec<(Symbol, i32)> = first
+        .factors()
+        .filter(|(s, k)| *k > 0 && matches!(s, Symbol::Param(_)))
+        .map(|(s, k)| (s.clone(), k))
+        .collect();
+    for (m, _, _) in it {
+        common.retain_mut(|(s, k)| {
+            *k = (*k).min(m.exponent(s));
+            *k > 0
+        });
+    }
+    Monomial::from_pairs(common)
 }
 
 /// `A (1 - s) key` for a two-term group `A key - A s key` with a parameter `s` (`2 (1 - ν) χ²`).
