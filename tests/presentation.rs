@@ -6,7 +6,7 @@
 use hrg_algebra::cosine::CosForm;
 use hrg_algebra::render::{self, Options};
 use hrg_algebra::{
-    Expr, Fraction, PoleAngle, Style, Symbol, at_closed_pole, integrate_theta, q, qi,
+    Expr, Fraction, PoleAngle, Style, Symbol, ThetaFn, at_closed_pole, integrate_theta, q, qi,
 };
 use hrg_model::derive;
 use hrg_model::integrals::NamedIntegral;
@@ -200,5 +200,274 @@ fn one_integrand_form_across_n() {
             render::expr(&Expr::theta(j), Style::Text),
             format!("sin θ ({} + {} cos θ + cos²θ) tan{sup}(θ/2)", n * n, 2 * n)
         );
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Factoring for display (issue 12, Presentation: "factor common factors", "no ambiguous
+// juxtaposition"): the rules of `hrg_derivations::factor::common_factor` and the series form of
+// the §4 quadratic forms, checked on every displayed equation of §3 and §4.
+
+use hrg_derivations::render::{Format, displayed, step_text};
+use hrg_derivations::section4::Imperfections;
+use hrg_derivations::step::{Grouping, Rhs};
+use hrg_model::Resonator;
+use hrg_model::density::DensityHarmonic;
+use hrg_model::point_mass::PointMass;
+
+fn resonator(file: &str) -> Resonator {
+    let text = std::fs::read_to_string(format!(
+        "{}/tests/resonators/{file}.toml",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap();
+    Resonator::from_toml(&text).unwrap()
+}
+
+fn eps4() -> Imperfections {
+    Imperfections {
+        harmonics: vec![DensityHarmonic {
+            order: 4,
+            amplitude: 1e-3,
+            phase_deg: 10.0,
+        }],
+        point_masses: vec![PointMass {
+            mass_kg: 1e-7,
+            theta_deg: 60.0,
+            phi_deg: 20.0,
+        }],
+        rate: 10.0,
+    }
+}
+
+/// §3 for the default, n = 3 and the 20° pole; §4 for the default and the 20° pole.
+fn all_derivations() -> Vec<hrg_derivations::Derivation> {
+    let mut out = Vec::new();
+    for r in [Resonator::default(), resonator("n3"), resonator("pole20")] {
+        out.push(hrg_derivations::section3::ideal(&r).unwrap());
+    }
+    for r in [Resonator::default(), resonator("pole20")] {
+        out.push(hrg_derivations::section4::imperfect(&r, &eps4()).unwrap());
+    }
+    out
+}
+
+/// The equation with left-hand side `lhs` of step `id`, as printed (number and all; runs of
+/// spaces and the line breaks of a wrapped equation as single spaces).
+fn printed(d: &hrg_derivations::Derivation, id: &str, lhs: &str) -> String {
+    let (i, s) = d
+        .steps
+        .iter()
+        .enumerate()
+        .find(|(_, s)| s.id == id)
+        .unwrap();
+    let text = step_text(s, i + 1);
+    let mut out = Vec::new();
+    let mut on = false;
+    for line in text.lines() {
+        if line.starts_with("  (") {
+            on = line.contains(&format!(" {lhs} = "));
+        } else if !line.starts_with("       ") {
+            on = false;
+        }
+        if on {
+            out.push(line.trim_start().to_string());
+        }
+    }
+    assert!(!out.is_empty(), "{id}: no equation {lhs}");
+    out.join(" ")
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// Exponents of the symbols that may be factored (parameters, the rate, constants other than
+/// logarithms, not grouped on), of `tan(θ/2)` and of `sin θ` in each term.
+fn visible_powers(
+    e: &Expr,
+    grouping: &Grouping,
+    integrated: bool,
+) -> Vec<std::collections::BTreeMap<String, i64>> {
+    e.terms()
+        .map(|(m, _, c)| {
+            let mut p: std::collections::BTreeMap<String, i64> = m
+                .factors()
+                .filter(|(s, _)| {
+                    let kind = match s {
+                        Symbol::Param(_) | Symbol::Rate { .. } => true,
+                        Symbol::Const(n) => !n.text.starts_with("ln"),
+                        _ => false,
+                    };
+                    kind && !grouping.selects(s)
+                })
+                .map(|(s, k)| (s.text(), k as i64))
+                .collect();
+            if !integrated && let Some(f) = hrg_algebra::trig::TrigForm::of(c) {
+                p.insert("tan(θ/2)".into(), f.e);
+                p.insert("sin θ".into(), f.s as i64 - f.m as i64);
+            }
+            p
+        })
+        .collect()
+}
+
+#[test]
+fn every_displayed_sum_is_its_factor_times_the_rest_and_no_common_factor_is_left() {
+    let mut factored = 0;
+    for d in all_derivations() {
+        for s in &d.steps {
+            for eq in &s.equations {
+                let Rhs::Expr {
+                    expr,
+                    grouping,
+                    integrated,
+                } = &eq.rhs
+                else {
+                    continue;
+                };
+                let shown = displayed(expr, grouping, Style::Text, *integrated);
+                // the factored form expands back to the algebra's expression, exactly
+                assert_eq!(shown.expr(), *expr, "{}: {}", s.id, eq.lhs.text);
+                if shown.factor.is_some() {
+                    factored += 1;
+                }
+                // no printed sum whose terms all share a symbol, tan(θ/2) or sin θ (the same
+                // sign of the exponent in every term)
+                if shown.rest.len() < 2 {
+                    continue;
+                }
+                let powers = visible_powers(&shown.rest, grouping, *integrated);
+                for (name, _) in powers[0].iter() {
+                    let ks: Vec<i64> = powers
+                        .iter()
+                        .map(|p| p.get(name).copied().unwrap_or(0))
+                        .collect();
+                    assert!(
+                        !(ks.iter().all(|k| *k > 0) || ks.iter().all(|k| *k < 0)),
+                        "{}: {} keeps the common factor {name} in {:?}",
+                        s.id,
+                        eq.lhs.text,
+                        ks
+                    );
+                }
+            }
+        }
+    }
+    assert!(factored > 30, "only {factored} factored sums");
+}
+
+#[test]
+fn section3_steps_5_and_7_show_the_common_factors() {
+    let d = hrg_derivations::section3::ideal(&Resonator::default()).unwrap();
+    let k1 = printed(&d, "3.4-mode-deformation-energy", "κ₁");
+    assert_eq!(
+        k1,
+        "(5.5) κ₁ = 6 tan²(θ/2) (p cos 2φ + q sin 2φ) / (R² sin²θ)"
+    );
+    let k2 = printed(&d, "3.4-mode-deformation-energy", "κ₂");
+    assert_eq!(
+        k2,
+        "(5.6) κ₂ = -6 tan²(θ/2) (p cos 2φ + q sin 2φ) / (R² sin²θ)"
+    );
+    let f = printed(&d, "3.6-lagrange-equations", "F");
+    assert_eq!(f, "(7.2) F = m ω₀ (p\u{307}² + q\u{307}²) / (2 Q)");
+    // the printed forms, typed in, are the algebra's expressions
+    let sym = |s: &str| Expr::sym(Symbol::param(s));
+    let t = Expr::theta(&ThetaFn::tan_half_pow(2) * &ThetaFn::csc().pow(2));
+    let r_2 = Expr::monomial(hrg_algebra::Monomial::power(Symbol::param("R"), -2));
+    let h = |k| Expr::harmonic(hrg_algebra::Harmonic::Cos(k));
+    let sn = |k| Expr::harmonic(hrg_algebra::Harmonic::Sin(k));
+    let (p, qq) = (Expr::sym(Symbol::coord("p")), Expr::sym(Symbol::coord("q")));
+    let kappa1 = &(&t * &r_2).scale(&qi(6)) * &(&(&p * &h(2)) + &(&qq * &sn(2)));
+    let model = hrg_model::derive(2, 0.0).unwrap();
+    assert_eq!(kappa1, model.mode.strains.kappa1);
+    let dot = |c: &str| Expr::sym(Symbol::coord(c).derivative(hrg_algebra::Var::Time).unwrap());
+    let q_1 = Expr::monomial(hrg_algebra::Monomial::power(Symbol::param("Q"), -1));
+    let f_typed = &(&(&sym("m") * &Expr::sym(hrg_model::lagrange::omega0())) * &q_1)
+        .scale(&q(1, 2))
+        * &(&(&dot("p") * &dot("p")) + &(&dot("q") * &dot("q")));
+    assert_eq!(f_typed, model.motion.dissipation);
+}
+
+#[test]
+fn section4_forms_are_series_with_shared_coefficients() {
+    let d = hrg_derivations::section4::imperfect(
+        &Resonator::default(),
+        &hrg_docs::site::example_imperfections(),
+    )
+    .unwrap();
+    let id = "4.1-density-harmonics";
+    assert!(printed(&d, id, "ρ(φ)").starts_with("(1.1) ρ(φ) = ρ₀ [1 + ε₀ + a_1 cos φ + "));
+    assert_eq!(
+        printed(&d, id, "M_pp"),
+        "(1.2) M_pp = π R² h ρ₀ [(20 ln 2 - 37/3) (1 + ε₀) + (2 ln 2 - 5/6) a_4]"
+    );
+    assert_eq!(
+        printed(&d, id, "M_qq"),
+        "(1.4) M_qq = π R² h ρ₀ [(20 ln 2 - 37/3) (1 + ε₀) - (2 ln 2 - 5/6) a_4]"
+    );
+    assert_eq!(
+        printed(&d, id, "G_pq"),
+        "(1.5) G_pq = -π R² h ρ₀ (32 ln 2 - 64/3) (1 + ε₀)"
+    );
+    assert_eq!(
+        printed(&d, "4.2-characteristic-equation", "det(k I - ω² M)"),
+        "(4.1) det(k I - ω² M) = (m_pp m_qq - m_pq²) ω⁴ - k (m_pp + m_qq) ω² + k²"
+    );
+    // the printed M_pp, M_qq, typed in, are the algebra's entries exactly
+    let model = hrg_model::derive_imperfect(2, 0.0).unwrap();
+    let ln2 = Expr::sym(Symbol::ln2());
+    let i_m = &ln2.scale(&qi(20)) - &Expr::rational(q(37, 3));
+    let half_j = &ln2.scale(&qi(2)) - &Expr::rational(q(5, 6));
+    let eps0 = Expr::sym(hrg_model::density::eps0());
+    let a4 = Expr::sym(hrg_model::density::a(4));
+    let base = Expr::monomial(hrg_algebra::Monomial::from_pairs([
+        (Symbol::pi(), 1),
+        (Symbol::param("R"), 2),
+        (Symbol::param("h"), 1),
+        (hrg_model::density::rho0(), 1),
+    ]));
+    let one_eps = &Expr::int(1) + &eps0;
+    let m_pp = &base * &(&(&i_m * &one_eps) + &(&half_j * &a4));
+    let m_qq = &base * &(&(&i_m * &one_eps) - &(&half_j * &a4));
+    let entries = &model.kinetic.integrated.mass;
+    assert_eq!(entries[0][0], m_pp);
+    assert_eq!(entries[1][1], m_qq);
+}
+
+#[test]
+fn latex_and_text_never_juxtapose_a_logarithm_with_another_factor() {
+    // `20 ln 2 π R²` would read as the logarithm of a product: a logarithm with an undelimited
+    // argument followed by a factor is parenthesised in both styles
+    let term = Expr::monomial(hrg_algebra::Monomial::from_pairs([
+        (Symbol::ln2(), 1),
+        (Symbol::pi(), 1),
+        (Symbol::param("R"), 2),
+    ]))
+    .scale(&qi(20));
+    assert_eq!(render::expr(&term, Style::Text), "20 (ln 2) π R²");
+    assert_eq!(
+        render::expr(&term, Style::Latex),
+        "20\\,(\\ln 2)\\,\\pi\\,R^{2}"
+    );
+    // and in every rendering of the derivations: after `ln 2` only an operator, a closing
+    // delimiter or the end of the formula
+    for d in all_derivations() {
+        for (format, pat) in [(Format::Latex, "\\ln 2"), (Format::Text, "ln 2")] {
+            let out = hrg_derivations::render::derivation(&d, format);
+            for (i, _) in out.match_indices(pat) {
+                let after: String = out[i + pat.len()..].chars().take(8).collect();
+                let ok = after.is_empty()
+                    || [
+                        " +", " -", " ", ")", "\\right", "}", "\\tag", " \\qquad", ",", "\n",
+                    ]
+                    .iter()
+                    .any(|p| after.starts_with(p))
+                        && !after.starts_with(" (")
+                        && !after.starts_with("\\,")
+                        && !after.trim_start().starts_with(|c: char| c.is_alphabetic());
+                assert!(ok, "{format:?}: `{pat}` followed by `{after}`");
+            }
+        }
     }
 }

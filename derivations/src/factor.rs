@@ -207,8 +207,7 @@ pub fn common_factor(
                 .into_iter()
                 .filter_map(|(s, k)| {
                     let h = *here.get(&s)?;
-                    (h.signum() == k.signum())
-                        .then(|| (s, if k > 0 { k.min(h) } else { k.max(h) }))
+                    (h.signum() == k.signum()).then(|| (s, if k > 0 { k.min(h) } else { k.max(h) }))
                 })
                 .collect(),
         });
@@ -230,7 +229,7 @@ pub fn common_factor(
     // the rational content, when no term holds a number such as ln 2 or π
     let numbers = e.terms().any(|(m, _, _)| {
         m.factors()
-            .any(|(s, _)| matches!(s, Symbol::Const(_)) && monomial.exponent(s) == 0)
+            .any(|(s, k)| matches!(s, Symbol::Const(_)) && monomial.exponent(s) != k)
     });
     let scale = if numbers {
         qi(1)
@@ -248,14 +247,13 @@ pub fn common_factor(
         let per_term: Vec<Q> = fs
             .iter()
             .map(|f| {
-                let cs: Vec<Q> = f
-                    .p
-                    .coeffs()
-                    .iter()
-                    .chain(f.q.coeffs())
-                    .filter(|c| **c != qi(0))
-                    .cloned()
-                    .collect();
+                let cs: Vec<Q> =
+                    f.p.coeffs()
+                        .iter()
+                        .chain(f.q.coeffs())
+                        .filter(|c| **c != qi(0))
+                        .cloned()
+                        .collect();
                 rational_content(&cs)
             })
             .collect();

@@ -133,14 +133,22 @@ fn numeric_value(c: &Expr) -> Option<f64> {
 }
 
 /// `(flipped, ±c)`: a coefficient with the sign that a physicist writes in front of it. A
-/// number is written positive as a number (`5/6 - 2 ln 2` becomes `-(2 ln 2 - 5/6)`); any
+/// number is written positive as a number (`5/6 - 2 ln 2` becomes `-(2 ln 2 - 5/6)`), a
+/// function of `θ₀` positive at the closed pole (so that it reads as its `θ₀ = 0` form); any
 /// other coefficient is flipped when every printed term of it is negative.
 fn signed_coefficient(c: &Expr, style: Style, o: &Options) -> (bool, Expr) {
-    let negative = match numeric_value(c) {
+    // a function of θ₀ takes the sign of its value at the closed pole
+    let value =
+        numeric_value(c).or_else(|| hrg_algebra::at_closed_pole(c).and_then(|v| numeric_value(&v)));
+    let negative = match value {
         Some(v) => v < 0.0,
         None => arender::terms_with(c, style, o).iter().all(|(neg, _)| *neg),
     };
-    if negative { (true, -c) } else { (false, c.clone()) }
+    if negative {
+        (true, -c)
+    } else {
+        (false, c.clone())
+    }
 }
 
 fn paren(s: &str, style: Style) -> String {
@@ -314,12 +322,19 @@ pub fn factor_parts(c: &CommonFactor, style: Style) -> (String, Option<String>) 
             &Options::default(),
         );
         match (style, body.split_once(" / ")) {
-            (Style::Text, Some((n, d))) => (if n == "1" { String::new() } else { n.into() }, Some(d.into())),
+            (Style::Text, Some((n, d))) => (
+                if n == "1" { String::new() } else { n.into() },
+                Some(d.into()),
+            ),
             _ => (body, None),
         }
     };
     if let Some(f) = one_minus {
-        num = if num.is_empty() { f } else { format!("{num}{sep}{f}") };
+        num = if num.is_empty() {
+            f
+        } else {
+            format!("{num}{sep}{f}")
+        };
     }
     (num, den)
 }
@@ -354,7 +369,11 @@ fn factored_line(d: &Displayed, c: &CommonFactor, style: Style) -> String {
     let single = d.terms.len() == 1
         && !(style == Style::Text && inner.contains(" / "))
         && !inner.starts_with('-');
-    let body = if single { inner } else { enclose(&inner, style) };
+    let body = if single {
+        inner
+    } else {
+        enclose(&inner, style)
+    };
     let sign = if d.negative { "-" } else { "" };
     let sep = style.product_sep();
     match factor_parts(c, style) {

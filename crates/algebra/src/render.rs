@@ -365,10 +365,9 @@ pub fn collected(e: &Expr, pred: impl Fn(&Symbol) -> bool, style: Style, opts: &
                 let inner = join_terms(&inner);
                 match style {
                     Style::Text => format!("{} ({inner})", monomial(&common, style)),
-                    Style::Latex => format!(
-                        "{}\\,\\left({inner}\\right)",
-                        monomial(&common, style)
-                    ),
+                    Style::Latex => {
+                        format!("{}\\,\\left({inner}\\right)", monomial(&common, style))
+                    }
                 }
             };
             terms.push((
