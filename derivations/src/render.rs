@@ -376,6 +376,14 @@ fn factored_line(d: &Displayed, c: &CommonFactor, style: Style) -> String {
     };
     let sign = if d.negative { "-" } else { "" };
     let sep = style.product_sep();
+    if body == "1" {
+        // the factor is the whole expression (1 - ν came out of the last sum)
+        return match factor_parts(c, style) {
+            (n, None) => format!("{sign}{n}"),
+            (n, Some(den)) if n.is_empty() => format!("{sign}1 / {den}"),
+            (n, Some(den)) => format!("{sign}{n} / {den}"),
+        };
+    }
     match factor_parts(c, style) {
         (n, None) => format!("{sign}{n}{sep}{body}"),
         (n, Some(den)) if n.is_empty() => format!("{sign}{body} / {den}"),
