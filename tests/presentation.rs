@@ -451,8 +451,12 @@ fn latex_and_text_never_juxtapose_a_logarithm_with_another_factor() {
         "20\\,(\\ln 2)\\,\\pi\\,R^{2}"
     );
     // and in every rendering of the derivations: after `ln 2` only an operator, a closing
-    // delimiter or the end of the formula
+    // delimiter or the end of the formula; no fraction over a lone parenthesised factor
     for d in all_derivations() {
+        let latex = hrg_derivations::render::derivation(&d, Format::Latex);
+        for lone in ["}{(1 + \\cos \\theta_0)}", "}{(1 - \\cos \\theta_0)}"] {
+            assert!(!latex.contains(lone), "{lone}");
+        }
         for (format, pat) in [(Format::Latex, "\\ln 2"), (Format::Text, "ln 2")] {
             let out = hrg_derivations::render::derivation(&d, format);
             for (i, _) in out.match_indices(pat) {

@@ -230,7 +230,20 @@ pub fn term(
                     format!("{num_s} / {den_s}")
                 }
             }
-            Style::Latex => format!("\\frac{{{num_s}}}{{{den_s}}}"),
+            Style::Latex => {
+                // a lone parenthesised denominator needs no parentheses in a fraction:
+                // \frac{..}{1 + \cos\theta_0}, not \frac{..}{(1 + \cos\theta_0)}
+                let lone = den.len() == 1
+                    && den_s.starts_with('(')
+                    && den_s.ends_with(')')
+                    && !den_s[1..den_s.len() - 1].contains(['(', ')']);
+                let den_s = if lone {
+                    &den_s[1..den_s.len() - 1]
+                } else {
+                    &den_s[..]
+                };
+                format!("\\frac{{{num_s}}}{{{den_s}}}")
+            }
         }
     };
     (r.negative, body)
