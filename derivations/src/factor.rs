@@ -1,5 +1,8 @@
 //! Factoring for display: pulling the factors the physics predicts (`1 - ν`, `p² + q²`) out of
-//! an expanded expression, with an exact check that the product gives the expression back.
+//! an expanded expression ([`factorise`]), and the factor common to every term of a displayed
+//! sum ([`common_factor`]: `π R² h ρ₀`, `D/2`, `6 tan²(θ/2) / (R² sin²θ)`, `m ω₀ / (2 Q)`),
+//! each with an exact check that the product gives the expression back. The renderer applies
+//! [`common_factor`] to every displayed sum (`crate::render::displayed`).
 
 use hrg_algebra::fraction::rational_content;
 use hrg_algebra::trig::TrigForm;

@@ -2,7 +2,10 @@
 //! GitHub math (docs) and LaTeX.
 //!
 //! Floats print with [`SIGNIFICANT`] significant digits (`-0` prints as `0`); exact quantities
-//! print exactly. Long text equations wrap between top-level terms, so that a snapshot diff
+//! print exactly. Every displayed sum of two or more terms has its common factor in front
+//! ([`crate::factor::common_factor`], laid out by [`displayed`]): `κ₁ = 6 tan²(θ/2) (p cos 2φ +
+//! q sin 2φ) / (R² sin²θ)`, `F = m ω₀ (ṗ² + q̇²) / (2 Q)`; a series in the density amplitudes
+//! reads `ρ₀ [1 + ε₀ + ...]` with shared coefficients grouped ([`Grouping::Series`]). Long text equations wrap between top-level terms, so that a snapshot diff
 //! shows which term of which equation changed.
 
 use crate::factor::{CommonFactor, common_factor};
@@ -248,11 +251,10 @@ impl Displayed {
     /// The displayed product `± factor · rest` as an expression (equal to the expression
     /// displayed, by construction and by test).
     pub fn expr(&self) -> Expr {
-        let e = match &self.factor {
+        match &self.factor {
             Some(c) => &c.expr() * &self.rest,
             None => self.rest.clone(),
-        };
-        e
+        }
     }
 }
 
