@@ -316,15 +316,23 @@ fn every_displayed_sum_is_its_factor_times_the_rest_and_no_common_factor_is_left
     let mut factored = 0;
     for d in all_derivations() {
         for s in &d.steps {
+            // every displayed sum: the expressions and the matrix cells
+            let mut sums = Vec::new();
             for eq in &s.equations {
-                let Rhs::Expr {
-                    expr,
-                    grouping,
-                    integrated,
-                } = &eq.rhs
-                else {
-                    continue;
-                };
+                match &eq.rhs {
+                    Rhs::Expr {
+                        expr,
+                        grouping,
+                        integrated,
+                    } => sums.push((eq, expr, grouping, *integrated)),
+                    Rhs::Matrix(m, grouping) => {
+                        sums.extend(m.iter().flatten().map(|e| (eq, e, grouping, false)))
+                    }
+                    _ => {}
+                }
+            }
+            for (eq, expr, grouping, integrated) in sums {
+                let integrated = &integrated;
                 let shown = displayed(expr, grouping, Style::Text, *integrated);
                 // the factored form expands back to the algebra's expression, exactly
                 assert_eq!(shown.expr(), *expr, "{}: {}", s.id, eq.lhs.text);
@@ -409,6 +417,10 @@ fn section4_forms_are_series_with_shared_coefficients() {
     assert_eq!(
         printed(&d, id, "G_pq"),
         "(1.5) G_pq = -π R² h ρ₀ (32 ln 2 - 64/3) (1 + ε₀)"
+    );
+    assert!(
+        printed(&d, id, "M / (π ρ₀ h R²)")
+            .starts_with("(1.28) M / (π ρ₀ h R²) = [ I_m (1 + ε₀) + 1/2 J a_4 1/2 J b_4 ]")
     );
     assert_eq!(
         printed(&d, "4.2-characteristic-equation", "det(k I - ω² M)"),

@@ -523,10 +523,14 @@ fn rhs_text(rhs: &Rhs, lead: &str) -> String {
             wrap(lead, &vector_terms(components, basis, Style::Text))
         }
         Rhs::Product(fs) => format!("{lead}{}", product(fs, Style::Text)),
-        Rhs::Matrix(m) => {
+        Rhs::Matrix(m, g) => {
             let cells: Vec<Vec<String>> = m
                 .iter()
-                .map(|row| row.iter().map(|e| arender::expr(e, Style::Text)).collect())
+                .map(|row| {
+                    row.iter()
+                        .map(|e| displayed_line(e, g, Style::Text, false))
+                        .collect()
+                })
                 .collect();
             let cols = cells.first().map_or(0, |r| r.len());
             let widths: Vec<usize> = (0..cols)
@@ -679,12 +683,12 @@ pub fn rhs_latex(rhs: &Rhs) -> String {
             arender::join_terms(&vector_terms(components, basis, Style::Latex))
         }
         Rhs::Product(fs) => product(fs, Style::Latex),
-        Rhs::Matrix(m) => {
+        Rhs::Matrix(m, g) => {
             let rows: Vec<String> = m
                 .iter()
                 .map(|r| {
                     r.iter()
-                        .map(|e| arender::expr(e, Style::Latex))
+                        .map(|e| displayed_line(e, g, Style::Latex, false))
                         .collect::<Vec<_>>()
                         .join(" & ")
                 })

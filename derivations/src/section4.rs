@@ -272,7 +272,7 @@ pub fn steps(
                 .is_ok_and(|e| &e * &base == ke.integrated.mass[i][j])
         })
     });
-    s.eq_matrix("M / (π ρ₀ h R²)", "M/(\\pi\\rho_0 h R^2)", m_form)
+    s.eq_matrix_grouped("M / (π ρ₀ h R²)", "M/(\\pi\\rho_0 h R^2)", m_form, dens())
         .tag("mform");
     s.check(
         "M / (π ρ₀ h R²) with the closed forms of I_m and J gives M_pp, M_pq, M_qq above",

@@ -82,8 +82,8 @@ pub enum Rhs {
         /// Basis names (`e₁, e₂, m` or `x, y, z`).
         basis: Vec<Label>,
     },
-    /// A 2×2 (or larger) matrix.
-    Matrix(Vec<Vec<Expr>>),
+    /// A 2×2 (or larger) matrix, each cell displayed with the grouping.
+    Matrix(Vec<Vec<Expr>>, Grouping),
     /// A relation with no expression form (its parts are computed by the caller). Prefer
     /// [`Rhs::List`] for computed values and [`Rhs::Stated`] for a relation taken from a
     /// source: `tests/provenance.rs` rejects `Text` in the steps it checks.
@@ -399,10 +399,21 @@ impl Step {
 
     /// Adds `lhs = matrix`.
     pub fn eq_matrix(&mut self, text: &str, latex: &str, m: Vec<Vec<Expr>>) -> &mut Self {
+        self.eq_matrix_grouped(text, latex, m, Grouping::Plain)
+    }
+
+    /// Adds `lhs = matrix` with its cells grouped (e.g. as series in the density amplitudes).
+    pub fn eq_matrix_grouped(
+        &mut self,
+        text: &str,
+        latex: &str,
+        m: Vec<Vec<Expr>>,
+        grouping: Grouping,
+    ) -> &mut Self {
         self.equations.push(Equation {
             lhs: Label::new(text, latex),
             relation: "=",
-            rhs: Rhs::Matrix(m),
+            rhs: Rhs::Matrix(m, grouping),
         });
         self
     }
