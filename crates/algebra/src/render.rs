@@ -365,8 +365,16 @@ pub fn collected(e: &Expr, pred: impl Fn(&Symbol) -> bool, style: Style, opts: &
                 Style::Text => format!("({inner})"),
                 Style::Latex => format!("\\left({inner}\\right)"),
             };
-            // parameters in every term of the group come out: k (m_pp + m_qq) ω²
-            let common = common_parameters(rest);
+            // parameters in every term of a group of plain products come out:
+            // k (m_pp + m_qq) ω² (a group of fractions keeps its form)
+            let fractions = rest_terms
+                .iter()
+                .any(|(_, t)| t.contains(" / ") || t.contains("\\frac"));
+            let common = if fractions {
+                Monomial::one()
+            } else {
+                common_parameters(rest)
+            };
             let paren = if common.is_one() {
                 paren
             } else {
