@@ -69,14 +69,15 @@ fn set(s: &BTreeSet<u32>) -> Vec<Expr> {
     s.iter().map(|k| Expr::int(*k as i64)).collect()
 }
 
-/// The grouping of the §4 forms: common factors out, grouped by the density amplitudes.
+/// The grouping of the §4 forms: a series in the density amplitudes (the renderer pulls the
+/// common factor out).
 fn dens() -> Grouping {
     let mut v = vec![density::eps0()];
     for k in 1..=32 {
         v.push(density::a(k));
         v.push(density::b(k));
     }
-    Grouping::Factored(v)
+    Grouping::Series(v)
 }
 
 fn half_q() -> hrg_algebra::Q {
@@ -131,7 +132,7 @@ pub fn steps(
             }
         ),
     );
-    s.equation("ρ(φ)", "\\rho(\\varphi)", ke.density.clone());
+    s.eq_grouped("ρ(φ)", "\\rho(\\varphi)", ke.density.clone(), dens());
     let labels = [("p", "p"), ("q", "q")];
     for (i, (a, al)) in labels.iter().enumerate() {
         for (j, (b, bl)) in labels.iter().enumerate() {
@@ -271,7 +272,7 @@ pub fn steps(
                 .is_ok_and(|e| &e * &base == ke.integrated.mass[i][j])
         })
     });
-    s.eq_matrix("M / (π ρ₀ h R²)", "M/(\\pi\\rho_0 h R^2)", m_form)
+    s.eq_matrix_grouped("M / (π ρ₀ h R²)", "M/(\\pi\\rho_0 h R^2)", m_form, dens())
         .tag("mform");
     s.check(
         "M / (π ρ₀ h R²) with the closed forms of I_m and J gives M_pp, M_pq, M_qq above",

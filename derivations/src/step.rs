@@ -37,9 +37,13 @@ pub enum Grouping {
     Fields,
     /// Grouped by the given symbols.
     Symbols(Vec<Symbol>),
-    /// The constants and parameters common to every term factored out (`π R² h ρ₀ [...]`),
-    /// the rest grouped by the given symbols.
+    /// Grouped by the given symbols (the renderer pulls the common factor out of every
+    /// grouping; kept as the name of the groupings that were written for it).
     Factored(Vec<Symbol>),
+    /// A perturbation series in the given small amplitudes: the zeroth order first, the
+    /// amplitudes that share a coefficient grouped (`ρ₀ [1 + ε₀ + ...]`,
+    /// `(20 ln 2 - 37/3) (1 + ε₀)`).
+    Series(Vec<Symbol>),
 }
 
 impl Grouping {
@@ -49,7 +53,7 @@ impl Grouping {
             Grouping::Plain => false,
             Grouping::Coordinates => matches!(s, Symbol::Coord { .. } | Symbol::Rate { .. }),
             Grouping::Fields => matches!(s, Symbol::Field { .. } | Symbol::Profile { .. }),
-            Grouping::Symbols(v) | Grouping::Factored(v) => v.contains(s),
+            Grouping::Symbols(v) | Grouping::Factored(v) | Grouping::Series(v) => v.contains(s),
         }
     }
 }
@@ -78,8 +82,8 @@ pub enum Rhs {
         /// Basis names (`e₁, e₂, m` or `x, y, z`).
         basis: Vec<Label>,
     },
-    /// A 2×2 (or larger) matrix.
-    Matrix(Vec<Vec<Expr>>),
+    /// A 2×2 (or larger) matrix, each cell displayed with the grouping.
+    Matrix(Vec<Vec<Expr>>, Grouping),
     /// A relation with no expression form (its parts are computed by the caller). Prefer
     /// [`Rhs::List`] for computed values and [`Rhs::Stated`] for a relation taken from a
     /// source: `tests/provenance.rs` rejects `Text` in the steps it checks.
@@ -395,10 +399,21 @@ impl Step {
 
     /// Adds `lhs = matrix`.
     pub fn eq_matrix(&mut self, text: &str, latex: &str, m: Vec<Vec<Expr>>) -> &mut Self {
+        self.eq_matrix_grouped(text, latex, m, Grouping::Plain)
+    }
+
+    /// Adds `lhs = matrix` with its cells grouped (e.g. as series in the density amplitudes).
+    pub fn eq_matrix_grouped(
+        &mut self,
+        text: &str,
+        latex: &str,
+        m: Vec<Vec<Expr>>,
+        grouping: Grouping,
+    ) -> &mut Self {
         self.equations.push(Equation {
             lhs: Label::new(text, latex),
             relation: "=",
-            rhs: Rhs::Matrix(m),
+            rhs: Rhs::Matrix(m, grouping),
         });
         self
     }

@@ -234,7 +234,20 @@ pub fn term(
                     format!("{num_s} / {den_s}")
                 }
             }
-            Style::Latex => format!("\\frac{{{num_s}}}{{{den_s}}}"),
+            Style::Latex => {
+                // a lone parenthesised denominator needs no parentheses in a fraction:
+                // \frac{..}{1 + \cos\theta_0}, not \frac{..}{(1 + \cos\theta_0)}
+                let lone = den.len() == 1
+                    && den_s.starts_with('(')
+                    && den_s.ends_with(')')
+                    && !den_s[1..den_s.len() - 1].contains(['(', ')']);
+                let den_s = if lone {
+                    &den_s[1..den_s.len() - 1]
+                } else {
+                    &den_s[..]
+                };
+                format!("\\frac{{{num_s}}}{{{den_s}}}")
+            }
         }
     };
     (r.negative, body)
@@ -355,6 +368,35 @@ pub fn collected(e: &Expr, pred: impl Fn(&Symbol) -> bool, style: Style, opts: &
                 Style::Text => format!("({inner})"),
                 Style::Latex => format!("\\left({inner}\\right)"),
             };
+            // parameters in every term of a group of plain products come out:
+            // k (m_pp + m_qq) ω² (a group of fractions keeps its form)
+            let fractions = rest_terms
+                .iter()
+                .any(|(_, t)| t.contains(" / ") || t.contains("\\frac"));
+            let common = if fractions {
+                Monomial::one()
+            } else {
+                common_parameters(rest)
+            };
+            let paren = if common.is_one() {
+                paren
+            } else {
+                let inv = Monomial::from_pairs(common.factors().map(|(s, e)| (s.clone(), -e)));
+                let mut inner = terms_with(&rest.times_monomial(&inv), style, opts);
+                if all_negative {
+                    inner.iter_mut().for_each(|t| t.0 = !t.0);
+                } else if let Some(i) = inner.iter().position(|(neg, _)| !neg) {
+                    let t = inner.remove(i);
+                    inner.insert(0, t);
+                }
+                let inner = join_terms(&inner);
+                match style {
+                    Style::Text => format!("{} ({inner})", monomial(&common, style)),
+                    Style::Latex => {
+                        format!("{}\\,\\left({inner}\\right)", monomial(&common, style))
+                    }
+                }
+            };
             terms.push((
                 all_negative,
                 format!("{paren}{}{key_s}", style.product_sep()),
@@ -453,6 +495,27 @@ fn reading_key(m: &Monomial, with_other: bool) -> ReadingKey<'_> {
         other: Reverse(if with_other { other } else { 0 }),
         rate: (rate_dot, rate_power),
     }
+}
+
+/// The parameters (positive powers) common to every term of `e`: the factor that
+/// [`collected`] pulls out of a group's coefficient.
+fn common_parameters(e: &Expr) -> Monomial {
+    let mut it = e.terms();
+    let Some((first, _, _)) = it.next() else {
+        return Monomial::one();
+    };
+    let mut common: Vec<(Symbol, i32)> = first
+        .factors()
+        .filter(|(s, k)| *k > 0 && matches!(s, Symbol::Param(_)))
+        .map(|(s, k)| (s.clone(), k))
+        .collect();
+    for (m, _, _) in it {
+        common.retain_mut(|(s, k)| {
+            *k = (*k).min(m.exponent(s));
+            *k > 0
+        });
+    }
+    Monomial::from_pairs(common)
 }
 
 /// `A (1 - s) key` for a two-term group `A key - A s key` with a parameter `s` (`2 (1 - ν) χ²`).
