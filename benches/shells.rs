@@ -10,7 +10,10 @@
 //!   on `R, h`), while the shear-deformable basis follows `h/R` (rim stretch) and a new size
 //!   assembles new matrices, as does every new basis (timed with new pole angles);
 //!
-//! Reports the median and the minimum over repeated runs, wall clock in process.
+//! Reports the median and the minimum over repeated runs, wall clock in process. Arguments
+//! that do not start with `-` filter the benchmarks by name (all must occur), e.g.
+//! `cargo bench --bench shells -- "new size" shear` (for profiling one of them);
+//! `HRG_BENCH_ROUNDS=r` runs `r` rounds of one call each instead (e.g. under callgrind).
 
 use hrg_model::Resonator;
 use hrg_shells::models::default_basis_size;
@@ -18,7 +21,18 @@ use hrg_shells::{Model, ShellModel};
 use std::hint::black_box;
 use std::time::{Duration, Instant};
 
-fn measure<F: FnMut()>(name: &str, batch: usize, rounds: usize, mut f: F) -> Duration {
+fn measure<F: FnMut()>(name: &str, batch: usize, rounds: usize, mut f: F) -> Option<Duration> {
+    let filters: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| !a.starts_with('-'))
+        .collect();
+    if !filters.iter().all(|f| name.contains(f.as_str())) {
+        return None;
+    }
+    let (batch, rounds) = match std::env::var("HRG_BENCH_ROUNDS").map(|r| r.parse::<usize>()) {
+        Ok(Ok(r)) if r > 0 => (1, r),
+        _ => (batch, rounds),
+    };
     let mut samples = Vec::with_capacity(rounds);
     for _ in 0..rounds {
         let t = Instant::now();
@@ -33,7 +47,7 @@ fn measure<F: FnMut()>(name: &str, batch: usize, rounds: usize, mut f: F) -> Dur
         "{name:<58} median {:>12?}   min {:>12?}   ({rounds} rounds x {batch})",
         median, samples[0]
     );
-    median
+    Some(median)
 }
 
 fn main() {

@@ -129,21 +129,41 @@ fn monomial_value(m: &Monomial, env: &dyn Fn(&Symbol) -> Option<f64>) -> Result<
     Ok(v)
 }
 
+/// The Hessians `H_g` of the parameter groups of one functional in a basis, kept by blocks:
+/// for every ordered profile pair `(a, b)`, `a <= b`, that has terms, the `N_a × N_b` blocks
+/// `H_{g,ab}` of the groups `g` with terms in it, ascending in `g` (every other block of every
+/// `H_g` is zero, and the blocks `(b, a)` are the transposes). A diagonal block is read in its
+/// upper triangle only (the Hessians are exactly symmetric: the lower triangle is the mirror).
+#[derive(Clone, Debug)]
+struct GroupedHessian {
+    /// The unknowns: `Σ_a N_a`.
+    dim: usize,
+    /// The first unknown of each profile.
+    offsets: Vec<usize>,
+    /// `((a, b), [(g, H_{g,ab})])`.
+    pairs: Vec<((usize, usize), Vec<(usize, DMatrix<f64>)>)>,
+}
+
 /// The Ritz matrices of the parameter groups of the given functionals with the rule of `nodes`
-/// nodes: `out[F][g]` is the Hessian of `F_g` (module documentation of [`crate::functional`]).
+/// nodes: `out[F]` holds the Hessians of the groups `F_g` by blocks (module documentation of
+/// [`crate::functional`]).
 ///
 /// At each node the group is `Σ_{α,β} C_{αβ} P^α P^β` over the jets `α = (profile, order)`
 /// (`C` symmetric: a square `c P_α²` enters `C_{αα}` as `2c`, a product `c P_α P_β` as
 /// `C_{αβ} = C_{βα} = c`); with `Φ_a` the `(nodes · O) × N_a` matrix of the basis jets of
 /// profile `a` at the nodes (`O` jets per node) and `W_{ab}` the block-diagonal matrix of the
 /// weighted `C_{ab}` of the nodes, the block `(a, b)` of the Hessian is `Φ_aᵀ (W_{ab} Φ_b)`:
-/// one matrix product per profile `a` over all groups and blocks `b >= a` (nalgebra's GEMM).
+/// one matrix product (nalgebra's GEMM) per jet count `O` and per set of profiles with the same
+/// functions (`u, v, x, y` at a closed pole; every field at a clamped cut of the
+/// shear-deformable model), over all functionals, groups and blocks of those rows. Every
+/// entry of a product is the same dot product over the nodes whatever the other columns of
+/// the product are, so the grouping of the products does not change a bit of the result.
 fn assemble(
     forms: &[&QuadraticForm],
     basis: &Basis,
     profiles: usize,
     nodes: usize,
-) -> Result<Vec<Vec<DMatrix<f64>>>, ModelError> {
+) -> Result<Vec<GroupedHessian>, ModelError> {
     let sizes: Vec<usize> = (0..profiles).map(|p| basis.len(p)).collect();
     let offsets: Vec<usize> = sizes
         .iter()
@@ -154,11 +174,19 @@ fn assemble(
         })
         .collect();
     let dim: usize = sizes.iter().sum();
+    // The first profile with the same functions (whose jets stand for both).
+    let rep: Vec<usize> = (0..profiles)
+        .map(|p| basis.same_functions_as(p).unwrap_or(p))
+        .collect();
     let rule = GaussLegendre::new().rule(nodes)?;
-    // Φ_a for O = 2 and O = 3 jets per node (row q O + d, column k), written column-major as
-    // the basis is evaluated node by node, and the weight and t = tan(θ/2) of each node.
-    let mut phi2: Vec<Vec<f64>> = sizes.iter().map(|&n| vec![0.0; 2 * nodes * n]).collect();
-    let mut phi3: Vec<Vec<f64>> = sizes.iter().map(|&n| vec![0.0; 3 * nodes * n]).collect();
+    // The jets of the distinct profiles at the nodes, `[k][q][d]` (column k of Φ for O = 3),
+    // and the weight and t = tan(θ/2) of each node.
+    let mut jets: Vec<Vec<f64>> = vec![Vec::new(); profiles];
+    for p in 0..profiles {
+        if rep[p] == p {
+            jets[p] = vec![0.0; 3 * nodes * sizes[p]];
+        }
+    }
     let mut weights = Vec::with_capacity(nodes);
     let mut ts = Vec::with_capacity(nodes);
     let mut buf = Vec::new();
@@ -167,60 +195,44 @@ fn assemble(
         weights.push(w * dtheta);
         ts.push((0.5 * theta).tan());
         for p in 0..profiles {
-            if basis.same_functions_as(p).is_some() {
+            if rep[p] != p {
                 continue;
             }
             basis.eval(p, theta, &mut buf);
-            let (p2, p3) = (&mut phi2[p], &mut phi3[p]);
+            let col = 3 * nodes;
             for (k, jet) in buf.iter().enumerate() {
-                p2[k * 2 * nodes + 2 * q..k * 2 * nodes + 2 * q + 2].copy_from_slice(&jet[..2]);
-                p3[k * 3 * nodes + 3 * q..k * 3 * nodes + 3 * q + 3].copy_from_slice(jet);
+                jets[p][k * col + 3 * q..k * col + 3 * q + 3].copy_from_slice(jet);
             }
         }
     }
-    for p in 0..profiles {
-        if let Some(q) = basis.same_functions_as(p) {
-            phi2[p] = phi2[q].clone();
-            phi3[p] = phi3[q].clone();
-        }
-    }
-    let phi = |a: usize, o: usize| -> DMatrix<f64> {
-        let data = match o {
-            2 => phi2[a].clone(),
-            3 => phi3[a].clone(),
-            _ => {
-                let src = &phi3[a];
-                let mut d = Vec::with_capacity(nodes * o * sizes[a]);
-                for k in 0..sizes[a] {
-                    for q in 0..nodes {
-                        for dd in 0..o {
-                            d.push(if dd < 3 {
-                                src[k * 3 * nodes + 3 * q + dd]
-                            } else {
-                                0.0
-                            });
-                        }
-                    }
+    // Φ_p with O jets per node (row q O + d, column k), column-major; jets beyond the
+    // second derivative are zero.
+    let phi = |p: usize, o: usize| -> Vec<f64> {
+        let src = &jets[p];
+        let mut d = Vec::with_capacity(nodes * o * sizes[p]);
+        for k in 0..sizes[p] {
+            for q in 0..nodes {
+                for dd in 0..o {
+                    d.push(if dd < 3 {
+                        src[k * 3 * nodes + 3 * q + dd]
+                    } else {
+                        0.0
+                    });
                 }
-                d
             }
-        };
-        DMatrix::from_vec(nodes * o, sizes[a], data)
+        }
+        d
     };
-    let mut out: Vec<Vec<DMatrix<f64>>> = Vec::with_capacity(forms.len());
-    // Per functional: the groups, and per group and ordered profile pair the per-node C.
-    struct Blocks {
-        order: usize,
-        c: NodeBlocks,
-    }
     // The coefficient functions of all terms, each distinct one weighted at the nodes once:
     // `c_t(θ_q) w_q`, the same products for every term that shares the function.
     let mut distinct: Vec<&crate::functional::NumericThetaFn> = Vec::new();
     let mut weighted: Vec<Vec<f64>> = Vec::new();
     let mut all = Vec::with_capacity(forms.len());
+    let mut out: Vec<GroupedHessian> = Vec::with_capacity(forms.len());
     for f in forms {
-        let (groups, index) = parameter_groups(f);
-        let mut c: NodeBlocks = Vec::new();
+        let o = f.max_derivative as usize + 1;
+        let (_, index) = parameter_groups(f);
+        let mut c: Vec<((usize, usize, usize), Vec<f64>)> = Vec::new();
         for (t, &g) in f.terms.iter().zip(&index) {
             let u = match distinct.iter().position(|g| **g == t.numeric) {
                 Some(i) => i,
@@ -240,197 +252,256 @@ fn assemble(
             let pos = match c.iter().position(|(k, _)| *k == key) {
                 Some(i) => i,
                 None => {
-                    c.push((key, vec![[[0.0; 3]; 3]; nodes]));
+                    c.push((key, vec![0.0; nodes * o * o]));
                     c.len() - 1
                 }
             };
             let cq = &mut c[pos].1;
-            for (cn, &x) in cq.iter_mut().zip(&weighted[u]) {
+            for (cn, &x) in cq.chunks_exact_mut(o * o).zip(&weighted[u]) {
                 // C_{αβ} and C_{βα}, stored in the block of the ordered profile pair
                 if ia <= ib {
-                    cn[da][db] += x;
+                    cn[da * o + db] += x;
                 }
                 if ib <= ia {
-                    cn[db][da] += x;
+                    cn[db * o + da] += x;
                 }
             }
         }
-        out.push(vec![DMatrix::<f64>::zeros(dim, dim); groups.len()]);
-        all.push(Blocks {
-            order: f.max_derivative as usize + 1,
-            c,
+        all.push(Blocks { order: o, c });
+        out.push(GroupedHessian {
+            dim,
+            offsets: offsets.clone(),
+            pairs: Vec::new(),
         });
     }
     let mut orders: Vec<usize> = all.iter().map(|b| b.order).collect();
     orders.sort_unstable();
     orders.dedup();
-    // The weighted jets and the products, in buffers reused for every row profile.
-    let mut zbuf: Vec<f64> = Vec::new();
-    let mut hbuf: Vec<f64> = Vec::new();
-    for &o in &orders {
-        let phis: Vec<DMatrix<f64>> = (0..profiles).map(|a| phi(a, o)).collect();
-        for a in 0..profiles {
-            // The blocks (F, g, a, b) of this order and row profile, side by side.
-            let mut cols: Vec<(usize, usize, usize, usize)> = Vec::new(); // (F, g, b, column)
-            let mut width = 0;
-            for (fi, blk) in all.iter().enumerate() {
-                if blk.order != o {
-                    continue;
-                }
-                for ((g, ka, b), _) in &blk.c {
-                    if *ka == a {
-                        cols.push((fi, *g, *b, width));
-                        width += sizes[*b];
-                    }
-                }
-            }
-            if width == 0 {
-                continue;
-            }
-            // every entry of z is written below
-            zbuf.resize(nodes * o * width, 0.0);
-            let z = &mut zbuf[..nodes * o * width];
-            for &(fi, g, b, col) in &cols {
-                let cq = &all[fi]
-                    .c
-                    .iter()
-                    .find(|(k, _)| *k == (g, a, b))
-                    .expect("block listed above")
-                    .1;
-                let rows = nodes * o;
-                let pb = phis[b].as_slice();
-                // C of the nodes packed as o x o (row-major) per node, read once per column
-                let cc: Vec<f64> = cq
-                    .iter()
-                    .flat_map(|cn| (0..o).flat_map(move |i| (0..o).map(move |j| cn[i][j])))
-                    .collect();
-                let zs = &mut z[col * rows..(col + sizes[b]) * rows];
-                for (src, dst) in pb.chunks_exact(rows).zip(zs.chunks_exact_mut(rows)) {
-                    match o {
-                        // (the same sums in the same order, with the jet count known)
-                        1 => {
-                            for ((c, x), d) in cc.iter().zip(src).zip(dst.iter_mut()) {
-                                *d = c * x;
-                            }
-                        }
-                        2 => {
-                            for ((c, sq), dq) in cc
-                                .chunks_exact(4)
-                                .zip(src.chunks_exact(2))
-                                .zip(dst.chunks_exact_mut(2))
-                            {
-                                dq[0] = c[0] * sq[0] + c[1] * sq[1];
-                                dq[1] = c[2] * sq[0] + c[3] * sq[1];
-                            }
-                        }
-                        3 => {
-                            for ((c, sq), dq) in cc
-                                .chunks_exact(9)
-                                .zip(src.chunks_exact(3))
-                                .zip(dst.chunks_exact_mut(3))
-                            {
-                                dq[0] = c[0] * sq[0] + c[1] * sq[1] + c[2] * sq[2];
-                                dq[1] = c[3] * sq[0] + c[4] * sq[1] + c[5] * sq[2];
-                                dq[2] = c[6] * sq[0] + c[7] * sq[1] + c[8] * sq[2];
-                            }
-                        }
-                        _ => {
-                            for ((cn, sq), dq) in cq
-                                .iter()
-                                .zip(src.chunks_exact(o))
-                                .zip(dst.chunks_exact_mut(o))
-                            {
-                                for (i, di) in dq.iter_mut().enumerate() {
-                                    *di = cn[i].iter().zip(sq).map(|(c, x)| c * x).sum();
-                                }
-                            }
-                        }
-                    }
-                }
-            }
-            let z = nalgebra::DMatrixView::from_slice(z, nodes * o, width);
-            hbuf.resize(sizes[a] * width, 0.0);
-            let mut h = nalgebra::DMatrixViewMut::from_slice(
-                &mut hbuf[..sizes[a] * width],
-                sizes[a],
-                width,
-            );
-            phis[a].transpose().mul_to(&z, &mut h);
-            for &(fi, g, b, col) in &cols {
-                let m = &mut out[fi][g];
-                for s in 0..sizes[b] {
-                    for r in 0..sizes[a] {
-                        let v = h[(r, col + s)];
-                        if a == b {
-                            // the upper triangle, mirrored (exactly symmetric)
-                            if r <= s {
-                                m[(offsets[a] + r, offsets[b] + s)] = v;
-                                m[(offsets[b] + s, offsets[a] + r)] = v;
-                            }
-                        } else {
-                            m[(offsets[a] + r, offsets[b] + s)] = v;
-                            m[(offsets[b] + s, offsets[a] + r)] = v;
-                        }
-                    }
-                }
-            }
+    // The weighted jets and the products, in buffers of the thread reused for every product
+    // (and every assembly: no new pages to clear).
+    SCRATCH.with_borrow_mut(|(zbuf, hbuf)| {
+        products(
+            &all, &orders, &phi, &rep, &sizes, nodes, zbuf, hbuf, &mut out,
+        )
+    });
+    for h in &mut out {
+        for (_, blocks) in &mut h.pairs {
+            blocks.sort_by_key(|(g, _)| *g);
         }
     }
     Ok(out)
 }
 
-/// Per `(group, a, b)` (`a <= b` profiles) the symmetric jet matrix `C_{ab}` at every node,
-/// `[node][i][j]`, weights included.
-type NodeBlocks = Vec<((usize, usize, usize), Vec<[[f64; 3]; 3]>)>;
+thread_local! {
+    /// The buffers of [`products`].
+    static SCRATCH: RefCell<(Vec<f64>, Vec<f64>)> = const { RefCell::new((Vec::new(), Vec::new())) };
+}
 
-/// `Σ_g v_g H_g`.
-fn combine(groups: &[DMatrix<f64>], values: &[f64]) -> DMatrix<f64> {
-    let dim = groups.first().map_or(0, |g| g.nrows());
-    let mut h = DMatrix::<f64>::zeros(dim, dim);
-    for (g, v) in groups.iter().zip(values) {
-        if *v != 0.0 {
-            for (x, y) in h.as_mut_slice().iter_mut().zip(g.as_slice()) {
-                *x += v * y;
+/// Per functional: its jet count `O` and per (group, a, b) the weighted `C` of the nodes,
+/// packed `O × O` (row-major) per node.
+struct Blocks {
+    order: usize,
+    c: Vec<((usize, usize, usize), Vec<f64>)>,
+}
+
+/// The columns of one matrix product of [`assemble`] (at most; a block is never split): the
+/// weighted jets `W Φ_b` of a product stay in the cache between their computation and the
+/// product.
+pub const PRODUCT_WIDTH: usize = 96;
+
+/// The products `Φ_aᵀ (W Φ_b)` of [`assemble`], per jet count and row functions, in chunks of
+/// [`PRODUCT_WIDTH`] columns, into the blocks of `out`.
+#[allow(clippy::too_many_arguments)]
+fn products(
+    all: &[Blocks],
+    orders: &[usize],
+    phi: &dyn Fn(usize, usize) -> Vec<f64>,
+    rep: &[usize],
+    sizes: &[usize],
+    nodes: usize,
+    zbuf: &mut Vec<f64>,
+    hbuf: &mut Vec<f64>,
+    out: &mut [GroupedHessian],
+) {
+    let profiles = sizes.len();
+    for &o in orders {
+        let rows = nodes * o;
+        let phis: Vec<Vec<f64>> = (0..profiles)
+            .map(|p| if rep[p] == p { phi(p, o) } else { Vec::new() })
+            .collect();
+        for ra in (0..profiles).filter(|&p| rep[p] == p) {
+            // The blocks (F, block) of this order whose row profile has the functions of `ra`.
+            let blocks: Vec<(usize, usize)> = all
+                .iter()
+                .enumerate()
+                .filter(|(_, blk)| blk.order == o)
+                .flat_map(|(fi, blk)| {
+                    blk.c
+                        .iter()
+                        .enumerate()
+                        .filter(|(_, ((_, a, _), _))| rep[*a] == ra)
+                        .map(move |(bi, _)| (fi, bi))
+                })
+                .collect();
+            let na = sizes[ra];
+            // Φ_raᵀ as a view of Φ_ra (no copy: the product packs its operands anyway)
+            let pa = nalgebra::DMatrixView::from_slice_with_strides(&phis[ra], na, rows, rows, 1);
+            let mut next = 0;
+            while next < blocks.len() {
+                // the next blocks side by side, (F, index in F's blocks, column)
+                let mut cols: Vec<(usize, usize, usize)> = Vec::new();
+                let mut width = 0;
+                while let Some(&(fi, bi)) = blocks.get(next) {
+                    let nb = sizes[all[fi].c[bi].0.2];
+                    if width > 0 && width + nb > PRODUCT_WIDTH {
+                        break;
+                    }
+                    cols.push((fi, bi, width));
+                    width += nb;
+                    next += 1;
+                }
+                // every entry of z is written below
+                if zbuf.len() < rows * width {
+                    zbuf.resize(rows * width, 0.0);
+                }
+                let z = &mut zbuf[..rows * width];
+                for &(fi, bi, col) in &cols {
+                    let ((_, _, b), cc) = &all[fi].c[bi];
+                    let zs = &mut z[col * rows..(col + sizes[*b]) * rows];
+                    weigh_jets(o, cc, &phis[rep[*b]], zs, rows);
+                }
+                let z = nalgebra::DMatrixView::from_slice(z, rows, width);
+                if hbuf.len() < na * width {
+                    hbuf.resize(na * width, 0.0);
+                }
+                let mut h =
+                    nalgebra::DMatrixViewMut::from_slice(&mut hbuf[..na * width], na, width);
+                pa.mul_to(&z, &mut h);
+                let h = &hbuf[..na * width];
+                for &(fi, bi, col) in &cols {
+                    let ((g, a, b), _) = all[fi].c[bi];
+                    let block = DMatrix::from_column_slice(
+                        na,
+                        sizes[b],
+                        &h[col * na..(col + sizes[b]) * na],
+                    );
+                    let pairs = &mut out[fi].pairs;
+                    let pos = match pairs.iter().position(|(k, _)| *k == (a, b)) {
+                        Some(i) => i,
+                        None => {
+                            pairs.push(((a, b), Vec::new()));
+                            pairs.len() - 1
+                        }
+                    };
+                    pairs[pos].1.push((g, block));
+                }
             }
         }
     }
-    h
 }
 
-/// `Σ_g v_g F_g` (as [`combine`]) and, from the same pass, `max |Σ_g v_g (F_g - C_g)|` and
-/// `max |Σ_g v_g F_g|` for the quadrature check of the fine rule `F` against the coarse rule
-/// `C`; the matrices are exactly symmetric, so the upper triangle is computed and mirrored.
-fn combine_checked(
-    fine: &[DMatrix<f64>],
-    coarse: &[DMatrix<f64>],
-    values: &[f64],
-) -> (DMatrix<f64>, f64, f64) {
-    let dim = fine.first().map_or(0, |g| g.nrows());
-    let mut h = DMatrix::<f64>::zeros(dim, dim);
-    let (mut diff, mut max) = (0.0f64, 0.0f64);
-    let mut f = vec![0.0; dim];
-    let mut c = vec![0.0; dim];
-    for j in 0..dim {
-        let (f, c) = (&mut f[..=j], &mut c[..=j]);
-        f.fill(0.0);
-        c.fill(0.0);
-        for ((gf, gc), v) in fine.iter().zip(coarse).zip(values) {
-            if *v == 0.0 {
-                continue;
+/// `Z = W Φ_b` for one block: per node `q` and column, `Z_{q O + i} = Σ_j C_{ij}(q) Φ_{q O + j}`
+/// (`cc` the `O × O` matrices of the nodes, row-major; `pb` and `zs` column-major with `rows`
+/// rows).
+fn weigh_jets(o: usize, cc: &[f64], pb: &[f64], zs: &mut [f64], rows: usize) {
+    for (src, dst) in pb.chunks_exact(rows).zip(zs.chunks_exact_mut(rows)) {
+        match o {
+            // (the same sums in the same order, with the jet count known)
+            1 => {
+                for ((c, x), d) in cc.iter().zip(src).zip(dst.iter_mut()) {
+                    *d = c * x;
+                }
             }
-            let range = j * dim..j * dim + j + 1;
-            for (x, y) in f.iter_mut().zip(&gf.as_slice()[range.clone()]) {
-                *x += v * y;
+            2 => {
+                for ((c, sq), dq) in cc
+                    .chunks_exact(4)
+                    .zip(src.chunks_exact(2))
+                    .zip(dst.chunks_exact_mut(2))
+                {
+                    dq[0] = c[0] * sq[0] + c[1] * sq[1];
+                    dq[1] = c[2] * sq[0] + c[3] * sq[1];
+                }
             }
-            for (x, y) in c.iter_mut().zip(&gc.as_slice()[range]) {
-                *x += v * y;
+            3 => {
+                for ((c, sq), dq) in cc
+                    .chunks_exact(9)
+                    .zip(src.chunks_exact(3))
+                    .zip(dst.chunks_exact_mut(3))
+                {
+                    dq[0] = c[0] * sq[0] + c[1] * sq[1] + c[2] * sq[2];
+                    dq[1] = c[3] * sq[0] + c[4] * sq[1] + c[5] * sq[2];
+                    dq[2] = c[6] * sq[0] + c[7] * sq[1] + c[8] * sq[2];
+                }
+            }
+            _ => {
+                for ((cn, sq), dq) in cc
+                    .chunks_exact(o * o)
+                    .zip(src.chunks_exact(o))
+                    .zip(dst.chunks_exact_mut(o))
+                {
+                    for (i, di) in dq.iter_mut().enumerate() {
+                        *di = cn[i * o..(i + 1) * o]
+                            .iter()
+                            .zip(sq)
+                            .map(|(c, x)| c * x)
+                            .sum();
+                    }
+                }
             }
         }
-        for (i, (x, y)) in f.iter().zip(c.iter()).enumerate() {
-            diff = diff.max((x - y).abs());
-            max = max.max(x.abs());
-            h[(i, j)] = *x;
-            h[(j, i)] = *x;
+    }
+}
+
+/// `Σ_g v_g H_g` (as [`combine_checked`], without the check).
+fn combine(groups: &GroupedHessian, values: &[f64]) -> DMatrix<f64> {
+    combine_checked(groups, None, values).0
+}
+
+/// `Σ_g v_g F_g` and, from the same pass, `max |Σ_g v_g (F_g - C_g)|` and `max |Σ_g v_g F_g|`
+/// for the quadrature check of the fine rule `F` against the coarse rule `C` (zero without
+/// `C`); the matrices are exactly symmetric, so the upper triangle is computed and mirrored.
+/// Each entry is summed over the groups in ascending order, starting from zero (a group
+/// without terms in the block adds an exact zero, which is left out).
+fn combine_checked(
+    fine: &GroupedHessian,
+    coarse: Option<&GroupedHessian>,
+    values: &[f64],
+) -> (DMatrix<f64>, f64, f64) {
+    let dim = fine.dim;
+    let mut h = DMatrix::<f64>::zeros(dim, dim);
+    let (mut diff, mut max) = (0.0f64, 0.0f64);
+    for (pi, ((a, b), fb)) in fine.pairs.iter().enumerate() {
+        let cb = coarse.map(|c| {
+            let (key, blocks) = &c.pairs[pi];
+            assert_eq!(key, &(*a, *b), "the two rules have the same blocks");
+            blocks
+        });
+        let (oa, ob) = (fine.offsets[*a], fine.offsets[*b]);
+        let (na, nb) = fb.first().map_or((0, 0), |(_, m)| (m.nrows(), m.ncols()));
+        for s in 0..nb {
+            let top = if a == b { s + 1 } else { na };
+            for r in 0..top {
+                let mut x = 0.0;
+                for (g, m) in fb {
+                    let v = values[*g];
+                    if v != 0.0 {
+                        x += v * m[(r, s)];
+                    }
+                }
+                if let Some(cb) = cb {
+                    let mut y = 0.0;
+                    for (g, m) in cb {
+                        let v = values[*g];
+                        if v != 0.0 {
+                            y += v * m[(r, s)];
+                        }
+                    }
+                    diff = diff.max((x - y).abs());
+                }
+                max = max.max(x.abs());
+                h[(oa + r, ob + s)] = x;
+                h[(ob + s, oa + r)] = x;
+            }
         }
     }
     (h, diff, max)
@@ -723,7 +794,7 @@ pub struct Discretisation {
     basis: Basis,
     profiles: usize,
     /// `(nodes, [stiffness groups, mass groups])` of the successive rules.
-    levels: Vec<(usize, [Vec<DMatrix<f64>>; 2])>,
+    levels: Vec<(usize, [GroupedHessian; 2])>,
     /// What the adaptive quadrature of the mode's functionals needs at each of its points `s`
     /// (by the bits of `s`), for every material.
     points: RefCell<HashMap<u64, NodePoint>>,
@@ -774,8 +845,11 @@ impl Discretisation {
 
     fn add_level(&mut self, d: &EnergyDerivation, nodes: usize) -> Result<(), ModelError> {
         let mut m = assemble(&[&d.stiffness, &d.mass], &self.basis, self.profiles, nodes)?;
-        let mass = m.pop().unwrap_or_default();
-        let stiffness = m.pop().unwrap_or_default();
+        let (Some(mass), Some(stiffness)) = (m.pop(), m.pop()) else {
+            return Err(ModelError::Structure(
+                "no stiffness and mass matrices".into(),
+            ));
+        };
         self.levels.push((nodes, [stiffness, mass]));
         Ok(())
     }
@@ -812,8 +886,8 @@ impl Discretisation {
                 self.add_level(d, 2 * nodes)?;
             }
             let (coarse, fine) = (&self.levels[i - 1].1, &self.levels[i].1);
-            let (hk, dk, mk) = combine_checked(&fine[0], &coarse[0], &values[0]);
-            let (hm, dm, mm) = combine_checked(&fine[1], &coarse[1], &values[1]);
+            let (hk, dk, mk) = combine_checked(&fine[0], Some(&coarse[0]), &values[0]);
+            let (hm, dm, mm) = combine_checked(&fine[1], Some(&coarse[1]), &values[1]);
             let err = (dk / mk).max(dm / mm);
             if err <= QUADRATURE_TOLERANCE {
                 return Ok(([hk, hm], 2 * nodes, err));
