@@ -478,29 +478,47 @@ fn combine_checked(
         });
         let (oa, ob) = (fine.offsets[*a], fine.offsets[*b]);
         let (na, nb) = fb.first().map_or((0, 0), |(_, m)| (m.nrows(), m.ncols()));
+        // the groups with a non-zero value (in ascending order) and their blocks
+        fn nonzero<'m>(
+            blocks: &'m [(usize, DMatrix<f64>)],
+            values: &[f64],
+        ) -> Vec<(f64, &'m [f64])> {
+            blocks
+                .iter()
+                .filter(|(g, _)| values[*g] != 0.0)
+                .map(|(g, m)| (values[*g], m.as_slice()))
+                .collect()
+        }
+        let fb = nonzero(fb, values);
+        let cb = cb.map(|cb| nonzero(cb, values));
+        let (mut x, mut y) = (vec![0.0; na], vec![0.0; na]);
         for s in 0..nb {
+            // the column s of the block (its upper triangle for a diagonal block)
             let top = if a == b { s + 1 } else { na };
-            for r in 0..top {
-                let mut x = 0.0;
-                for (g, m) in fb {
-                    let v = values[*g];
-                    if v != 0.0 {
-                        x += v * m[(r, s)];
+            let col = s * na..s * na + top;
+            let x = &mut x[..top];
+            x.fill(0.0);
+            for (v, m) in &fb {
+                for (xi, mi) in x.iter_mut().zip(&m[col.clone()]) {
+                    *xi += v * mi;
+                }
+            }
+            if let Some(cb) = &cb {
+                let y = &mut y[..top];
+                y.fill(0.0);
+                for (v, m) in cb {
+                    for (yi, mi) in y.iter_mut().zip(&m[col.clone()]) {
+                        *yi += v * mi;
                     }
                 }
-                if let Some(cb) = cb {
-                    let mut y = 0.0;
-                    for (g, m) in cb {
-                        let v = values[*g];
-                        if v != 0.0 {
-                            y += v * m[(r, s)];
-                        }
-                    }
-                    diff = diff.max((x - y).abs());
+                for (xi, yi) in x.iter().zip(y.iter()) {
+                    diff = diff.max((xi - yi).abs());
                 }
-                max = max.max(x.abs());
-                h[(oa + r, ob + s)] = x;
-                h[(ob + s, oa + r)] = x;
+            }
+            for (r, xi) in x.iter().enumerate() {
+                max = max.max(xi.abs());
+                h[(oa + r, ob + s)] = *xi;
+                h[(ob + s, oa + r)] = *xi;
             }
         }
     }
@@ -916,9 +934,10 @@ impl Discretisation {
         );
         let scaled = |h: &DMatrix<f64>| {
             let mut out = h.clone();
-            for (j, col) in out.as_mut_slice().chunks_exact_mut(dim).enumerate() {
-                for (i, x) in col.iter_mut().enumerate() {
-                    *x = *x * scale[i] * scale[j];
+            let sc = scale.as_slice();
+            for (col, sj) in out.as_mut_slice().chunks_exact_mut(dim).zip(sc) {
+                for (x, si) in col.iter_mut().zip(sc) {
+                    *x = *x * si * sj;
                 }
             }
             out
