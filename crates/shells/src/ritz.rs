@@ -141,8 +141,11 @@ struct GroupedHessian {
     /// The first unknown of each profile.
     offsets: Vec<usize>,
     /// `((a, b), [(g, H_{g,ab})])`.
-    pairs: Vec<((usize, usize), Vec<(usize, DMatrix<f64>)>)>,
+    pairs: Vec<((usize, usize), GroupBlocks)>,
 }
+
+/// The blocks `(g, H_{g,ab})` of one profile pair, ascending in `g`.
+type GroupBlocks = Vec<(usize, DMatrix<f64>)>;
 
 /// The Ritz matrices of the parameter groups of the given functionals with the rule of `nodes`
 /// nodes: `out[F]` holds the Hessians of the groups `F_g` by blocks (module documentation of
