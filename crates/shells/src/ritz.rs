@@ -347,8 +347,10 @@ fn products(
                 })
                 .collect();
             let na = sizes[ra];
-            // Φ_raᵀ as a view of Φ_ra (no copy: the product packs its operands anyway)
-            let pa = nalgebra::DMatrixView::from_slice_with_strides(&phis[ra], na, rows, rows, 1);
+            // Φ_raᵀ, once per row functions (a contiguous copy: nalgebra's product of a
+            // transposed strided view is wrong for small matrices, which it multiplies column by
+            // column)
+            let pa = nalgebra::DMatrixView::from_slice(&phis[ra], rows, na).transpose();
             let mut next = 0;
             while next < blocks.len() {
                 // the next blocks side by side, (F, index in F's blocks, column)

@@ -51,6 +51,8 @@ fn block_assembly_matches_the_pointwise_functionals() {
     // the shear-deformable basis is stretched towards the rim (h/R), and at a clamped cut
     // every field has the same functions (one product for all row profiles)
     check(Model::ShearDeformable, &closed, 10);
+    // a basis of at most 5 functions, which nalgebra multiplies without its GEMM kernel
+    check(Model::ShearDeformable, &closed, 4);
     check(Model::ShearDeformable, &cut, 10);
     check(Model::KirchhoffLove, &closed, 10);
     check(
