@@ -7,6 +7,7 @@ mod cli;
 mod docs;
 mod docs_fe;
 mod fem;
+mod fixtures;
 mod gyro;
 mod presentation;
 mod process;

@@ -471,39 +471,11 @@ fn groups_follow_the_coordinates_and_their_derivatives() {
 // juxtaposition"): the rules of `hrg_derivations::factor::common_factor` and the series form of
 // the §4 quadratic forms, checked on every displayed equation of §3 and §4.
 
+use crate::fixtures::{harmonic_point_mass_and_rate as eps4, resonator};
 use hrg_derivations::render::{Format, displayed, step_text};
-use hrg_derivations::section4::Imperfections;
 use hrg_derivations::step::{Grouping, Rhs};
 use hrg_model::Resonator;
-use hrg_model::density::DensityHarmonic;
-use hrg_model::point_mass::PointMass;
 
-fn resonator(file: &str) -> Resonator {
-    let text = std::fs::read_to_string(format!(
-        "{}/tests/resonators/{file}.toml",
-        env!("CARGO_MANIFEST_DIR")
-    ))
-    .unwrap();
-    Resonator::from_toml(&text).unwrap()
-}
-
-fn eps4() -> Imperfections {
-    Imperfections {
-        harmonics: vec![DensityHarmonic {
-            order: 4,
-            amplitude: 1e-3,
-            phase_deg: 10.0,
-        }],
-        point_masses: vec![PointMass {
-            mass_kg: 1e-7,
-            theta_deg: 60.0,
-            phi_deg: 20.0,
-        }],
-        rate: 10.0,
-    }
-}
-
-/// §3 for the default, n = 3 and the 20° pole; §4 for the default and the 20° pole.
 fn all_derivations() -> Vec<hrg_derivations::Derivation> {
     let mut out = Vec::new();
     for r in [Resonator::default(), resonator("n3"), resonator("pole20")] {

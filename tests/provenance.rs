@@ -2,42 +2,24 @@
 //! stated with its source; every check the steps record passes; no line of the terminal output
 //! is longer than 100 columns; the docs mark the stated relations.
 
+use crate::fixtures::{harmonic_point_mass_and_rate, resonator};
 use hrg_derivations::Derivation;
 use hrg_derivations::render::{self, Format};
 use hrg_derivations::section4::Imperfections;
 use hrg_derivations::step::Rhs;
 use hrg_model::Resonator;
-use hrg_model::density::DensityHarmonic;
-use hrg_model::point_mass::PointMass;
 
 fn resonators() -> Vec<Resonator> {
     let mut v = vec![Resonator::default()];
     for f in ["n3", "pole20", "damped-thin"] {
-        let text = std::fs::read_to_string(format!(
-            "{}/tests/resonators/{f}.toml",
-            env!("CARGO_MANIFEST_DIR")
-        ))
-        .unwrap();
-        v.push(Resonator::from_toml(&text).unwrap());
+        v.push(resonator(f));
     }
     v
 }
 
 fn derivations() -> Vec<Derivation> {
     let mut out = Vec::new();
-    let imp = Imperfections {
-        harmonics: vec![DensityHarmonic {
-            order: 4,
-            amplitude: 1e-3,
-            phase_deg: 10.0,
-        }],
-        point_masses: vec![PointMass {
-            mass_kg: 1e-7,
-            theta_deg: 60.0,
-            phi_deg: 20.0,
-        }],
-        rate: 10.0,
-    };
+    let imp = harmonic_point_mass_and_rate();
     for r in resonators() {
         out.push(hrg_derivations::section3::ideal(&r).unwrap());
     }
