@@ -842,9 +842,11 @@ impl Discretisation {
     pub fn new(d: &EnergyDerivation, basis: &Basis) -> Result<Self, ModelError> {
         let np = d.profiles.len();
         let largest = (0..np).map(|p| basis.len(p)).max().unwrap_or(0);
-        // a stretched map needs about 64 nodes whatever the size (its exponential), a linear one N + 16
+        // a stretched map: twice the largest size, at least 48 nodes (its exponential needs about
+        // that many whatever the size; N + 16 with at least 64 made every rule of an N = 24 basis a
+        // third larger than the 1e-11 check needs); a linear map N + 16
         let nodes = if basis.stretch() > 0.0 {
-            (largest + 16).max(64)
+            (2 * largest).max(48)
         } else {
             largest + 16
         };
