@@ -293,8 +293,15 @@ pub fn terms_with(e: &Expr, style: Style, opts: &Options) -> Vec<(bool, String)>
 /// Moves the first positive term to the front when a short sum (at most three terms) opens with
 /// a negative one; a longer sum keeps its canonical order, which groups like terms.
 pub fn positive_first(terms: &mut Vec<(bool, String)>) {
-    if terms.len() <= 3
-        && terms.first().is_some_and(|(neg, _)| *neg)
+    if terms.len() <= 3 {
+        open_positive(terms);
+    }
+}
+
+/// Moves the first positive term of `terms` (if any) to the front: a bracket opens with a
+/// positive term, `(ω₀² - c Ω²)`.
+fn open_positive(terms: &mut Vec<(bool, String)>) {
+    if terms.first().is_some_and(|(neg, _)| *neg)
         && let Some(i) = terms.iter().position(|(neg, _)| !neg)
     {
         let t = terms.remove(i);
@@ -351,23 +358,6 @@ pub fn collected(e: &Expr, pred: impl Fn(&Symbol) -> bool, style: Style, opts: &
             let (m, h, c) = rest.terms().next().expect("one term");
             terms.push(term(&m.mul(key), h, c, style, opts));
         } else {
-            // a bracket opens with a positive term where there is one: (ω₀² - c Ω²); when
-            // every term is negative the sign goes outside: -(a + b) key
-            let mut rest_terms = rest_terms;
-            let all_negative = rest_terms.iter().all(|(neg, _)| *neg);
-            if all_negative {
-                for t in rest_terms.iter_mut() {
-                    t.0 = false;
-                }
-            } else if let Some(i) = rest_terms.iter().position(|(neg, _)| !neg) {
-                let t = rest_terms.remove(i);
-                rest_terms.insert(0, t);
-            }
-            let inner = join_terms(&rest_terms);
-            let paren = match style {
-                Style::Text => format!("({inner})"),
-                Style::Latex => format!("\\left({inner}\\right)"),
-            };
             // parameters in every term of a group of plain products come out:
             // k (m_pp + m_qq) ω² (a group of fractions keeps its form)
             let fractions = rest_terms
@@ -378,24 +368,30 @@ pub fn collected(e: &Expr, pred: impl Fn(&Symbol) -> bool, style: Style, opts: &
             } else {
                 common_parameters(rest)
             };
-            let paren = if common.is_one() {
-                paren
+            let mut inner = if common.is_one() {
+                rest_terms
             } else {
                 let inv = Monomial::from_pairs(common.factors().map(|(s, e)| (s.clone(), -e)));
-                let mut inner = terms_with(&rest.times_monomial(&inv), style, opts);
-                if all_negative {
-                    inner.iter_mut().for_each(|t| t.0 = !t.0);
-                } else if let Some(i) = inner.iter().position(|(neg, _)| !neg) {
-                    let t = inner.remove(i);
-                    inner.insert(0, t);
-                }
-                let inner = join_terms(&inner);
-                match style {
-                    Style::Text => format!("{} ({inner})", monomial(&common, style)),
-                    Style::Latex => {
-                        format!("{}\\,\\left({inner}\\right)", monomial(&common, style))
-                    }
-                }
+                terms_with(&rest.times_monomial(&inv), style, opts)
+            };
+            // a bracket opens with a positive term where there is one: (ω₀² - c Ω²); when
+            // every term is negative the sign goes outside: -(a + b) key (dividing by the
+            // positive parameters changes no sign)
+            let all_negative = inner.iter().all(|(neg, _)| *neg);
+            if all_negative {
+                inner.iter_mut().for_each(|t| t.0 = false);
+            } else {
+                open_positive(&mut inner);
+            }
+            let inner = join_terms(&inner);
+            let common = if common.is_one() {
+                String::new()
+            } else {
+                format!("{}{}", monomial(&common, style), style.product_sep())
+            };
+            let paren = match style {
+                Style::Text => format!("{common}({inner})"),
+                Style::Latex => format!("{common}\\left({inner}\\right)"),
             };
             terms.push((
                 all_negative,
