@@ -833,10 +833,40 @@ pub fn equation_latex(e: &Equation) -> String {
     )
 }
 
+/// The words of a prose paragraph, with a relation or operator sign (`=`, `≈`, `<`, `+`, `-`,
+/// `/`, ...) glued to the words on either side, so that a line never begins or ends with one
+/// (`a = b`, `U - V` stay on one line). A glued formula longer than `max` characters is left
+/// as separate words, breakable anywhere.
+fn prose_units(s: &str, max: usize) -> Vec<String> {
+    const SIGNS: [&str; 12] = ["=", "≈", "<", ">", "≤", "≥", "∝", "+", "-", "/", "×", "·"];
+    let mut units: Vec<Vec<&str>> = Vec::new();
+    let mut glue_next = false;
+    for word in s.split_whitespace() {
+        let sign = SIGNS.contains(&word);
+        match units.last_mut() {
+            Some(last) if sign || glue_next => last.push(word),
+            _ => units.push(vec![word]),
+        }
+        glue_next = sign;
+    }
+    units
+        .into_iter()
+        .flat_map(|u| {
+            let joined = u.join(" ");
+            if joined.chars().count() <= max {
+                vec![joined]
+            } else {
+                u.into_iter().map(str::to_string).collect()
+            }
+        })
+        .collect()
+}
+
 fn paragraph(s: &str, indent: &str) -> String {
     let mut lines = Vec::new();
     let mut line = String::new();
-    for word in s.split_whitespace() {
+    for word in prose_units(s, (WIDTH - indent.len()) / 2) {
+        let word = word.as_str();
         if !line.is_empty()
             && line.chars().count() + 1 + word.chars().count() > WIDTH - indent.len()
         {
@@ -1204,6 +1234,33 @@ mod tests {
         assert_eq!(float(7.67e10, 10), "7.670000000e10");
         assert_eq!(float(9.99999999999, 10), "10.00000000");
         assert_eq!(float(-9.99999999999, 10), "-10.00000000");
+    }
+
+    #[test]
+    fn prose_never_breaks_at_a_relation_sign() {
+        // every break position of a sentence with relations: no line starts or ends with `=`
+        let base = "The local frame is obtained by normalising and Rodrigues' formula ∂m/∂θ = \
+                    (A/R₁) e₁ gives the radii, and T = ½ ẋᵀ M ẋ + Ω ẋᵀ G x holds, with x ≈ y and S = U - V.";
+        for pad in 0..40 {
+            let text = format!("{} {base}", "w".repeat(pad + 1));
+            let out = paragraph(&text, "  ");
+            for line in out.lines() {
+                let t = line.trim();
+                assert!(
+                    !t.starts_with("= ")
+                        && !t.ends_with(" =")
+                        && !t.starts_with("≈")
+                        && !t.starts_with("- ")
+                        && !t.ends_with(" -"),
+                    "{out}"
+                );
+                assert!(line.chars().count() <= WIDTH, "{out}");
+            }
+            assert_eq!(
+                out.split_whitespace().collect::<Vec<_>>(),
+                text.split_whitespace().collect::<Vec<_>>()
+            );
+        }
     }
 
     #[test]

@@ -475,7 +475,7 @@ pub fn steps(
     );
     s.eq_grouped("det(k I - ω² M)", "\\det(kI - \\omega^2 M)", cp.clone(), Grouping::Symbols(vec![w.clone()]))
         .equation("B₂ (of ω⁴)", "B_2", qa.clone())
-        .eq_grouped("B₁ (of ω²)", "B_1", qb.clone(), Grouping::Symbols(vec![Symbol::param("k")]))
+        .equation("B₁ (of ω²)", "B_1", qb.clone())
         .equation("B₀", "B_0", qc.clone())
         .eq_grouped("B₁² - 4 B₂ B₀", "B_1^2 - 4 B_2 B_0", disc.clone(), Grouping::Symbols(vec![Symbol::param("k")]))
         .eq_grouped("(μ²/k²) det(k I - ω² M) at ω² = k/μ", "\\tfrac{\\mu^2}{k^2}\\det(kI - \\tfrac{k}{\\mu} M)", at_mu.clone(), Grouping::Symbols(vec![mu.clone()]))

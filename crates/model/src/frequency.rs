@@ -290,10 +290,18 @@ pub fn frequency_analysis(
         .subs(&upsilon_symbol(), &upsilon)
         .is_ok_and(|e| e == omega_squared)
         && !omega_squared_upsilon.symbols().contains(&precession());
+    // the roots in υ like (8.6): the shift -υ Ω is half the coefficient of w with K = υ / n,
+    // checked on the characteristic polynomial written in υ
+    let to_upsilon = |e: &Expr| {
+        e.subs(&precession(), &ups.scale(&hrg_algebra::q(1, n as i64)))
+            .map_err(|e| ModelError::Structure(e.to_string()))
+    };
+    let half_b_upsilon = to_upsilon(&half_b)?;
+    let characteristic_upsilon = to_upsilon(&characteristic)?;
     let om = Expr::sym(omega_symbol());
-    let roots = [&half_b + &om, &half_b - &om];
+    let roots = [&half_b_upsilon + &om, &half_b_upsilon - &om];
     let roots_checked = roots.iter().all(|r| {
-        characteristic.subs(&wsym, r).is_ok_and(|e| {
+        characteristic_upsilon.subs(&wsym, r).is_ok_and(|e| {
             let by = e.collect(|s| *s == omega_symbol());
             let get = |k: i32| {
                 by.get(&if k == 0 {
@@ -304,7 +312,9 @@ pub fn frequency_analysis(
                 .cloned()
                 .unwrap_or_default()
             };
-            by.len() <= 3 && get(1).is_zero() && (&(&get(2) * &omega_squared) + &get(0)).is_zero()
+            by.len() <= 3
+                && get(1).is_zero()
+                && (&(&get(2) * &omega_squared_upsilon) + &get(0)).is_zero()
         })
     });
     let azimuth_rate = (&upsilon * &Expr::sym(Symbol::rate())).scale(&hrg_algebra::q(-1, n as i64));
