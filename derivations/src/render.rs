@@ -75,7 +75,9 @@ pub fn num(x: f64) -> String {
 
 /// A step number with its own precision ([`crate::step::Number::digits`]) or the default.
 pub fn number_value(n: &crate::step::Number) -> String {
-    if n.digits == 0 {
+    if n.digits == crate::step::COUNT {
+        format!("{}", n.value as u64)
+    } else if n.digits == 0 {
         num(n.value)
     } else {
         float(n.value, n.digits)

@@ -72,11 +72,49 @@ fn density_step(d: &EnergyDerivation) -> Step {
             _ => format!("For a sphere the 3-D strains of the first-order field are (ε + z κ)/(1 + z/R) and γ_i/(1 + z/R) (Lamé factors (1 + z/R) R and (1 + z/R) R sin θ); the volume element (1 + z/R)² A B dz cancels these factors exactly, so the strain energy per unit area, integrated over z ∈ [-h/2, h/2] with plane stress (σ_zz = 0), is the Kirchhoff-Love one plus the transverse shear term S/2 (γ₁² + γ₂²), S = k_s G h, G = E/(2(1+ν)), k_s = 5/6 (Reissner's factor; {} used). No z/R term survives in the strain energy of a sphere. In the kinetic energy they do: ½ ∫ ρ |V(z)|² (1 + z/R)² dz with r + s = (R + z) m + s(z), integrated exactly, gives the rotary inertia of x, y and its couplings to u, v, w through z/R (all kept).", float(SHEAR_CORRECTION, 6)),
         },
     );
+    // the density split by its stiffness, as a physicist writes it: membrane (C), bending (D)
+    // and, for the shear-deformable model, transverse shear (S); the parts add up to the whole
+    let part = |name: &str| {
+        let p = hrg_algebra::Symbol::param(name);
+        d.density.filter(|m, _| m.exponent(&p) != 0)
+    };
+    let parts = [
+        ("W_m, membrane (C)", "W_m", part("C")),
+        ("W_b, bending (D)", "W_b", part("D")),
+        ("W_s, transverse shear (S)", "W_s", part("S")),
+    ];
+    // each part grouped by its strains, as §3 (step 3) writes W_m and W_b
+    let stiffness = ["C", "D", "S", "ν"].map(hrg_algebra::Symbol::param);
+    let strains: Vec<hrg_algebra::Symbol> = d
+        .density
+        .symbols()
+        .into_iter()
+        .filter(|s| !stiffness.contains(s))
+        .collect();
+    let mut sum = hrg_algebra::Expr::zero();
+    let mut names = Vec::new();
+    for (text, latex, e) in parts.iter().filter(|(_, _, e)| !e.is_zero()) {
+        s.eq_grouped(text, latex, e.clone(), Grouping::Factored(strains.clone()));
+        sum = &sum + e;
+        names.push(*latex);
+    }
+    let whole = names
+        .iter()
+        .map(|n| hrg_algebra::Expr::sym(hrg_algebra::Symbol::param(n)))
+        .fold(hrg_algebra::Expr::zero(), |a, b| &a + &b);
     s.eq_grouped(
         "Π density (per unit area)",
         "\\Pi\\ \\text{density}",
-        d.density.clone(),
+        whole,
         Grouping::Plain,
+    );
+    s.check(
+        &format!(
+            "{} add up to the energy density derived from the strains",
+            names.join(", ")
+        ),
+        sum == d.density,
+        "exact",
     );
     s
 }
@@ -207,19 +245,17 @@ fn ritz_step(m: &ShellModel, r: &Resonator, res: &ModelResult) -> Result<Step, M
         rows,
     );
     let sol = m.solve(r, top)?;
-    s.number("N", "N", top as f64, "", "functions per profile (default)")
-        .number(
+    s.count("N", "N", top, "functions per profile (default)")
+        .count(
             "unknowns",
             "\\text{unknowns}",
-            sol.dofs as f64,
-            "",
+            sol.dofs,
             "N × number of profiles",
         )
-        .number(
+        .count(
             "N_q",
             "N_q",
-            sol.quadrature_nodes as f64,
-            "",
+            sol.quadrature_nodes,
             "quadrature nodes of the accepted rule (agreement with the half rule below 1e-11)",
         );
     Ok(s)

@@ -138,6 +138,9 @@ pub struct Equation {
     pub rhs: Rhs,
 }
 
+/// [`Number::digits`] of a count: printed as an integer, not to significant digits.
+pub const COUNT: usize = usize::MAX;
+
 /// A number with its unit.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Number {
@@ -150,7 +153,8 @@ pub struct Number {
     /// What it is or how it was obtained.
     pub note: String,
     /// Significant digits to print (`0`: the renderer's default), fewer where the value is a
-    /// difference of nearly equal numbers and only these digits are platform-stable.
+    /// difference of nearly equal numbers and only these digits are platform-stable;
+    /// [`COUNT`] for an integer count.
     pub digits: usize,
 }
 
@@ -469,6 +473,15 @@ impl Step {
             note: note.into(),
             digits: 0,
         });
+        self
+    }
+
+    /// Adds a count (a basis size, a number of nodes), printed as the integer it is.
+    pub fn count(&mut self, text: &str, latex: &str, value: usize, note: &str) -> &mut Self {
+        self.number(text, latex, value as f64, "", note);
+        if let Some(n) = self.numbers.last_mut() {
+            n.digits = COUNT;
+        }
         self
     }
 
