@@ -302,6 +302,91 @@ pub fn common_factor(
     (&c.expr() * &rest == *e).then_some((c, rest))
 }
 
+/// `true` for the symbols that are scalars of a group's coefficient (parameters, named
+/// constants, the rate): what may multiply the common polynomial of [`common_polynomial`].
+fn scalar(s: &Symbol) -> bool {
+    matches!(s, Symbol::Param(_) | Symbol::Const(_) | Symbol::Rate { .. })
+}
+
+/// `e = s · P` with `s` one term free of the variables (a theta-function times parameters)
+/// and `P` a sum of at least two terms in the variables (coordinates, harmonics) with
+/// rational coefficients, made primitive: integer coefficients without a common divisor, the
+/// first term (canonical order) positive. `None` when `e` is no such product.
+fn scalar_times_primitive(e: &Expr) -> Option<(Expr, Expr)> {
+    if e.len() < 2 {
+        return None;
+    }
+    let mut it = e.terms();
+    let (m0, _, c0) = it.next()?;
+    let (s0, _) = m0.split(scalar);
+    let lead = c0.numerator().leading();
+    let mut parts: Vec<(Q, Monomial, Harmonic)> = Vec::new();
+    for (m, h, c) in e.terms() {
+        let (s, x) = m.split(scalar);
+        if s != s0 {
+            return None;
+        }
+        let ratio = &c.numerator().leading() / &lead;
+        if c0.scale(&ratio) != *c {
+            return None;
+        }
+        parts.push((ratio, x, h));
+    }
+    let ratios: Vec<Q> = parts.iter().map(|p| p.0.clone()).collect();
+    let content = rational_content(&ratios);
+    let content = if ratios[0] < qi(0) { -content } else { content };
+    let inv = &qi(1) / &content;
+    let p: Expr = parts
+        .into_iter()
+        .map(|(r, x, h)| Expr::term(ThetaFn::constant(&r * &inv), h, x))
+        .sum();
+    let s = Expr::term(c0.scale(&content), Harmonic::ONE, s0);
+    Some((s, p))
+}
+
+/// The polynomial common to every group of a grouped sum (issue 12, "factor common factors"):
+/// `e = P · Σ_k s_k key_k`, where `key_k` are the groups' keys in the symbols selected by
+/// `grouped`, each `s_k` is a scalar (a theta-function times parameters, the rate and
+/// rationals) and `P` a primitive polynomial of at least two terms in the other variables
+/// (coordinates, harmonics): `[(p cos 2φ + q sin 2φ) U′ + (p cos 2φ + q sin 2φ) W] / R` is
+/// `(p cos 2φ + q sin 2φ) (U′ + W) / R`. The sign of `P` makes most `s_k` positive (ties: the
+/// first group in the canonical order). Returns `(P, Σ s_k key_k)`, `None` when there are
+/// fewer than two groups or they share no such polynomial; the product is checked to give `e`
+/// exactly.
+pub fn common_polynomial(e: &Expr, grouped: &dyn Fn(&Symbol) -> bool) -> Option<(Expr, Expr)> {
+    let groups = e.collect(grouped);
+    if groups.len() < 2 {
+        return None;
+    }
+    let mut poly: Option<Expr> = None;
+    let mut scalars = Vec::with_capacity(groups.len());
+    for (key, rest) in &groups {
+        let (s, p) = scalar_times_primitive(rest)?;
+        match &poly {
+            None => poly = Some(p),
+            Some(q) if *q == p => {}
+            Some(_) => return None,
+        }
+        scalars.push((key.clone(), s));
+    }
+    let mut poly = poly?;
+    // most scalars positive (a scalar's sign as it prints)
+    let prints_negative = |s: &Expr| {
+        s.terms().all(|(m, h, c)| {
+            hrg_algebra::render::term(m, h, c, hrg_algebra::Style::Text, &Default::default()).0
+        })
+    };
+    let negative = scalars.iter().filter(|(_, s)| prints_negative(s)).count();
+    let flip = 2 * negative > scalars.len()
+        || (2 * negative == scalars.len() && prints_negative(&scalars[0].1));
+    let mut quotient: Expr = scalars.into_iter().map(|(k, s)| s.times_monomial(&k)).sum();
+    if flip {
+        poly = -&poly;
+        quotient = -&quotient;
+    }
+    (&poly * &quotient == *e).then_some((poly, quotient))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -8,7 +8,7 @@
 //! reads `ρ₀ [1 + ε₀ + ...]` with shared coefficients grouped ([`Grouping::Series`]). Long text equations wrap between top-level terms, so that a snapshot diff
 //! shows which term of which equation changed.
 
-use crate::factor::{CommonFactor, common_factor};
+use crate::factor::{CommonFactor, common_factor, common_polynomial};
 use crate::step::{Derivation, Equation, Grouping, Rhs, Step};
 use hrg_algebra::render::{self as arender, Options};
 use hrg_algebra::{Expr, Style, Symbol};
@@ -90,21 +90,52 @@ fn opts(integrated: bool) -> Options {
     }
 }
 
+/// `true` for a sum of `φ`-free terms of which two differ only in their numbers (`π`,
+/// `ln 2`): `9/8 π a_1 p̈ - 3 a_1 p̈`, which reads `(9/8 π - 3) a_1 p̈`.
+fn numbers_share_a_term(e: &Expr) -> bool {
+    let mut seen = std::collections::BTreeSet::new();
+    let mut shared = false;
+    for (m, h, _) in e.terms() {
+        if !h.is_one() {
+            return false;
+        }
+        let (_, rest) = m.split(|s| matches!(s, Symbol::Const(_)));
+        shared |= !rest.is_one() && !seen.insert(rest);
+    }
+    shared
+}
+
+/// The groups in which the rest of a displayed sum is printed: those of the grouping's
+/// symbols ([`arender::groups`]); for a plain sum, where numbers such as `π` and `ln 2` are
+/// coefficients, the groups of the other symbols when two terms differ only in their numbers
+/// (see [`numbers_share_a_term`]); none for a series (its own form) or another plain sum.
+pub fn display_groups(e: &Expr, grouping: &Grouping) -> Vec<arender::Group> {
+    match grouping {
+        Grouping::Series(_) => Vec::new(),
+        Grouping::Plain if numbers_share_a_term(e) => {
+            arender::groups(e, |s| !matches!(s, Symbol::Const(_)))
+        }
+        Grouping::Plain => Vec::new(),
+        g => arender::groups(e, |x| g.selects(x)),
+    }
+}
+
 /// The signed terms of `e` (a whole sum or the rest of a factored one) in the grouping's
-/// reading order.
+/// reading order: one per group of `groups` when there are groups.
 fn expr_terms(
     e: &Expr,
+    groups: &[arender::Group],
     grouping: &Grouping,
     style: Style,
     integrated: bool,
 ) -> Vec<(bool, String)> {
     let o = opts(integrated);
     match grouping {
-        Grouping::Plain => arender::terms_with(e, style, &o),
         Grouping::Series(v) => series_terms(e, &|x| v.contains(x), style, &o),
-        g => {
+        _ if groups.is_empty() => arender::terms_with(e, style, &o),
+        _ => {
             // One "term" per group, already signed inside.
-            let s = arender::collected(e, |x| g.selects(x), style, &o);
+            let s = arender::join_terms(&arender::render_groups(groups, style, &o));
             split_top_level(&s)
         }
     }
@@ -230,17 +261,23 @@ fn series_terms(
     out
 }
 
-/// A displayed sum: its common factor (see [`crate::factor::common_factor`]), whether a
-/// minus sign goes in front (every printed term of the rest is negative), the rest, and the
-/// signed terms of the rest in the grouping's reading order.
+/// A displayed sum: its common factor (see [`crate::factor::common_factor`]), the polynomial
+/// common to its groups (see [`crate::factor::common_polynomial`]), whether a minus sign goes
+/// in front (every printed term of the rest is negative), the rest, its groups and the signed
+/// terms of the rest in the grouping's reading order.
 #[derive(Clone, Debug)]
 pub struct Displayed {
     /// The common factor, if any.
     pub factor: Option<CommonFactor>,
+    /// The polynomial common to every group, if any (`p cos 2φ + q sin 2φ`).
+    pub polynomial: Option<Expr>,
     /// `true` when the minus sign is put in front of the factor.
     pub negative: bool,
-    /// What multiplies the factor (the whole expression when there is none).
+    /// What multiplies the factor and the polynomial (the whole expression when there is
+    /// neither).
     pub rest: Expr,
+    /// The groups in which the rest is printed (empty for a plain sum or a series).
+    pub groups: Vec<arender::Group>,
     /// The signed terms of the rest (signs relative to `negative`).
     pub terms: Vec<(bool, String)>,
     /// `true` for a perturbation series, always in brackets (`ρ₀ [1 + ε₀ + ...]`).
@@ -248,44 +285,92 @@ pub struct Displayed {
 }
 
 impl Displayed {
-    /// The displayed product `± factor · rest` as an expression (equal to the expression
-    /// displayed, by construction and by test).
+    /// The displayed product `± factor · polynomial · Σ groups` as an expression, built from
+    /// the parts that are printed (the groups when there are groups): equal to the expression
+    /// displayed, by construction and by test.
     pub fn expr(&self) -> Expr {
+        let rest = if self.groups.is_empty() {
+            self.rest.clone()
+        } else {
+            self.groups.iter().map(|g| g.expr()).sum()
+        };
+        let rest = match &self.polynomial {
+            Some(p) => p * &rest,
+            None => rest,
+        };
         match &self.factor {
-            Some(c) => &c.expr() * &self.rest,
-            None => self.rest.clone(),
+            Some(c) => &c.expr() * &rest,
+            None => rest,
         }
     }
 }
 
-/// How the renderer displays `e` with a grouping: every sum of two or more terms has its
-/// common factor pulled out in front.
+/// How the renderer displays `e` with a grouping: the polynomial common to the groups
+/// ([`crate::factor::common_polynomial`]) and the common factor of what is left
+/// ([`crate::factor::common_factor`]) in front, the rest in its groups
+/// ([`display_groups`]).
 pub fn displayed(e: &Expr, grouping: &Grouping, style: Style, integrated: bool) -> Displayed {
-    match common_factor(e, &|s| grouping.selects(s), integrated) {
-        Some((c, rest)) => {
-            let mut terms = expr_terms(&rest, grouping, style, integrated);
-            let negative = !terms.is_empty() && terms.iter().all(|(neg, _)| *neg);
-            if negative {
-                for t in terms.iter_mut() {
-                    t.0 = false;
-                }
+    let sel = |s: &Symbol| grouping.selects(s);
+    let (polynomial, base) = match grouping {
+        Grouping::Plain | Grouping::Series(_) => (None, e.clone()),
+        _ => match common_polynomial(e, &sel) {
+            Some((p, q)) => (Some(p), q),
+            None => (None, e.clone()),
+        },
+    };
+    let (factor, rest) = match common_factor(&base, &sel, integrated) {
+        Some((c, rest)) => (Some(c), rest),
+        None => (None, base),
+    };
+    let groups = display_groups(&rest, grouping);
+    let mut terms = expr_terms(&rest, &groups, grouping, style, integrated);
+    let negative = (factor.is_some() || polynomial.is_some())
+        && !terms.is_empty()
+        && terms.iter().all(|(neg, _)| *neg);
+    if negative {
+        for t in terms.iter_mut() {
+            t.0 = false;
+        }
+    }
+    Displayed {
+        factor,
+        polynomial,
+        negative,
+        rest,
+        groups,
+        terms,
+        series: matches!(grouping, Grouping::Series(_)),
+    }
+}
+
+/// What stands in front of the rest of a displayed sum as `(numerator, denominator)`: the
+/// common factor's parts ([`factor_parts`]) followed by the common polynomial in parentheses;
+/// `None` when there is neither.
+fn front(d: &Displayed, style: Style) -> Option<(String, Option<String>)> {
+    let (num, den) = match &d.factor {
+        Some(c) => factor_parts(c, style),
+        None if d.polynomial.is_none() => return None,
+        None => (String::new(), None),
+    };
+    let num = match &d.polynomial {
+        Some(p) => {
+            let mut t = arender::terms_with(p, style, &Options::default());
+            if t.first().is_some_and(|(neg, _)| *neg)
+                && let Some(i) = t.iter().position(|(neg, _)| !neg)
+            {
+                let first = t.remove(i);
+                t.insert(0, first);
             }
-            Displayed {
-                factor: Some(c),
-                negative,
-                rest,
-                terms,
-                series: matches!(grouping, Grouping::Series(_)),
+            let p = paren(&arender::join_terms(&t), style);
+            if num.is_empty() {
+                p
+            } else {
+                format!("{num}{}{p}", style.product_sep())
             }
         }
-        None => Displayed {
-            factor: None,
-            negative: false,
-            terms: expr_terms(e, grouping, style, integrated),
-            rest: e.clone(),
-            series: matches!(grouping, Grouping::Series(_)),
-        },
-    }
+        None => num,
+    };
+    Some((num, den))
 }
 
 /// A common factor as `(numerator, denominator)`: `D/2`, `π R² h ρ₀`, `Ē/2 (1 - ν)`,
@@ -356,7 +441,7 @@ fn enclose(inner: &str, style: Style) -> String {
 /// and a factor with a denominator goes around the rest, `m ω₀ (ṗ² + q̇²) / (2 Q)`, so that
 /// no reader takes the bracket into the denominator. LaTeX: `\frac{..}{..}\left(rest\right)`.
 /// A rest of one term needs no bracket: `-π R² h ρ₀ (32 ln 2 - 64/3) (1 + ε₀)`.
-fn factored_line(d: &Displayed, c: &CommonFactor, style: Style) -> String {
+fn factored_line(d: &Displayed, style: Style) -> String {
     let inner = arender::join_terms(&d.terms);
     let enclose = |s: &str, st: Style| {
         if d.series {
@@ -378,15 +463,17 @@ fn factored_line(d: &Displayed, c: &CommonFactor, style: Style) -> String {
     };
     let sign = if d.negative { "-" } else { "" };
     let sep = style.product_sep();
+    let parts = front(d, style).unwrap_or_default();
     if body == "1" {
         // the factor is the whole expression (1 - ν came out of the last sum)
-        return match factor_parts(c, style) {
+        return match parts {
             (n, None) => format!("{sign}{n}"),
             (n, Some(den)) if n.is_empty() => format!("{sign}1 / {den}"),
             (n, Some(den)) => format!("{sign}{n} / {den}"),
         };
     }
-    match factor_parts(c, style) {
+    match parts {
+        (n, None) if n.is_empty() => format!("{sign}{body}"),
         (n, None) => format!("{sign}{n}{sep}{body}"),
         (n, Some(den)) if n.is_empty() => format!("{sign}{body} / {den}"),
         (n, Some(den)) => format!("{sign}{n} {body} / {den}"),
@@ -396,38 +483,43 @@ fn factored_line(d: &Displayed, c: &CommonFactor, style: Style) -> String {
 /// A displayed sum in one line (LaTeX, or text before wrapping).
 fn displayed_line(e: &Expr, grouping: &Grouping, style: Style, integrated: bool) -> String {
     let d = displayed(e, grouping, style, integrated);
-    match &d.factor {
-        Some(c) => factored_line(&d, c, style),
-        None => arender::join_terms(&d.terms),
+    if d.factor.is_some() || d.polynomial.is_some() {
+        factored_line(&d, style)
+    } else {
+        arender::join_terms(&d.terms)
     }
 }
 
 /// A displayed sum as text after `lead`, wrapped at [`WIDTH`]: on one line when it fits, else
-/// the factor in front of a bracket whose terms wrap (`(N / D) [ ... ]` for a factor with a
-/// denominator).
+/// the factor in front of a bracket whose terms wrap. A denominator of the factor follows the
+/// bracket on one line and wrapped alike (`N [ ... ] / D`), so that no reader takes the
+/// bracket into the denominator.
 fn displayed_text(lead: &str, e: &Expr, grouping: &Grouping, integrated: bool) -> String {
     let d = displayed(e, grouping, Style::Text, integrated);
-    let Some(c) = &d.factor else {
+    let Some((n, den)) = front(&d, Style::Text) else {
         return wrap(lead, &d.terms);
     };
-    let one = format!("{lead}{}", factored_line(&d, c, Style::Text));
+    let one = format!("{lead}{}", factored_line(&d, Style::Text));
     if one.chars().count() <= WIDTH {
         return one;
     }
     let sign = if d.negative { "-" } else { "" };
-    let f = match factor_parts(c, Style::Text) {
-        (n, None) => n,
-        (n, Some(den)) if n.is_empty() => format!("1/{den}"),
-        (n, Some(den)) => format!("({n} / {den})"),
-    };
     let inner = arender::join_terms(&d.terms);
     let (open, close) = if d.series || enclose(&inner, Style::Text).starts_with('[') {
         ("[", "]")
     } else {
         ("(", ")")
     };
-    let body = wrap(&format!("{lead}{sign}{f} {open}"), &d.terms);
-    format!("{body}{close}")
+    let f = if n.is_empty() { n } else { format!("{n} ") };
+    // the closing bracket and the denominator go with the last term, so that they wrap with it
+    let mut terms = d.terms.clone();
+    if let Some(last) = terms.last_mut() {
+        last.1.push_str(close);
+        if let Some(den) = den {
+            last.1.push_str(&format!(" / {den}"));
+        }
+    }
+    wrap(&format!("{lead}{sign}{f}{open}"), &terms)
 }
 
 /// Splits a rendered sum at its top-level ` + ` / ` - ` (outside parentheses and braces).

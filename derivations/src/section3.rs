@@ -642,7 +642,8 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
     ] {
         integral_equations(&mut s, i);
     }
-    s.eq_grouped("T", "T", ke.symbolic.clone(), Grouping::Coordinates);
+    // grouped by the coordinates only, the rate in the coefficients: m_c Ω² (p² + q²)/2
+    s.eq_grouped("T", "T", ke.symbolic.clone(), coordinates_only());
     for i in [
         &ke.mass_integral,
         &ke.gyroscopic_integral,
@@ -687,7 +688,8 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         "L = T - Π",
         "L = T - \\Pi",
         mo.lagrangian.clone(),
-        Grouping::Coordinates,
+        // the rate in the coefficients: -(k - m_c Ω²) (p² + q²)/2
+        coordinates_only(),
     )
     .eq_grouped("F", "F", mo.dissipation.clone(), Grouping::Coordinates);
     for t in &mo.terms {

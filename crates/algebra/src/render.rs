@@ -337,70 +337,338 @@ pub fn expr_with(e: &Expr, style: Style, opts: &Options) -> String {
     join_terms(&terms_with(e, style, opts))
 }
 
-/// Renders `e` grouped by its factors in the symbols selected by `pred`:
-/// `(rest₁) key₁ + (rest₂) key₂ + ...`, e.g. the Lagrangian grouped by `ṗ², q̇², ṗ q, ...`.
-pub fn collected(e: &Expr, pred: impl Fn(&Symbol) -> bool, style: Style, opts: &Options) -> String {
-    let mut groups: Vec<(Monomial, Expr)> = e.collect(pred).into_iter().collect();
-    groups.sort_by(|a, b| reading_order(&a.0, &b.0));
-    let mut terms = Vec::new();
-    for (key, rest) in &groups {
-        let key_s = monomial(key, style);
-        let rest_terms = terms_with(rest, style, opts);
-        if key_s.is_empty() {
-            terms.extend(rest_terms);
+/// One group of a collected sum: `coefficient · shared · (±key₁ ± key₂ ...)`, the first key
+/// with the sign `+`. A group of one key is an ordinary group `coefficient · key`
+/// (`shared = 1`); several keys share a coefficient that is equal or opposite in each of them
+/// (`G Ω (ṗ q - p q̇)`, `m (ṗ² + q̇²)/2`), `shared` holding the factors of the keys that are
+/// not coordinates (the rate `Ω`, a density amplitude).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Group {
+    /// What multiplies the keys (free of the grouped symbols).
+    pub coefficient: Expr,
+    /// The factor common to the keys outside the bracket (`Ω` in `G Ω (ṗ q - p q̇)`).
+    pub shared: Monomial,
+    /// The keys with their signs (`true`: negative) relative to `coefficient · shared`.
+    pub keys: Vec<(bool, Monomial)>,
+}
+
+impl Group {
+    /// The group as an expression: `coefficient · shared · Σ ±key`.
+    pub fn expr(&self) -> Expr {
+        let keys: Expr = self
+            .keys
+            .iter()
+            .map(|(neg, k)| {
+                let e = Expr::monomial(k.clone());
+                if *neg { -e } else { e }
+            })
+            .sum();
+        &self.coefficient.times_monomial(&self.shared) * &keys
+    }
+}
+
+/// The groups of `e` by its factors in the symbols selected by `pred`, in the physicist's
+/// order of [`reading_order`], with the groups whose coefficients are equal or opposite
+/// combined into one (at the place of the first): for keys `shared · x_i` with the same
+/// non-coordinate factor `shared` and coordinate monomials `x_i ≠ 1`, and a coefficient other
+/// than `±1` (`ṗ² + q̇²` needs no common `1`). The sum of the groups' [`Group::expr`] is `e`.
+pub fn groups(e: &Expr, pred: impl Fn(&Symbol) -> bool) -> Vec<Group> {
+    let mut plain: Vec<(Monomial, Expr)> = e.collect(pred).into_iter().collect();
+    plain.sort_by(|a, b| reading_order(&a.0, &b.0));
+    let split = |key: &Monomial| key.split(|s| key_part(s) == KeyPart::Coordinate);
+    let mergeable = |key: &Monomial, c: &Expr| {
+        let unit = c
+            .as_rational()
+            .is_some_and(|r| r == Q::one() || r == -Q::one());
+        !split(key).0.is_one() && !unit
+    };
+    let mut taken = vec![false; plain.len()];
+    let mut out = Vec::with_capacity(plain.len());
+    for i in 0..plain.len() {
+        if taken[i] {
             continue;
         }
-        if let Some((neg, body)) = one_minus_group(rest, &key_s, style, opts) {
-            // a two-term group A - A s: A (1 - s) key
-            terms.push((neg, body));
-        } else if rest.len() == 1 {
-            // A single term: render it with its key as one term.
-            let (m, h, c) = rest.terms().next().expect("one term");
-            terms.push(term(&m.mul(key), h, c, style, opts));
-        } else {
-            // parameters in every term of a group of plain products come out:
-            // k (m_pp + m_qq) ω² (a group of fractions keeps its form)
-            let fractions = rest_terms
-                .iter()
-                .any(|(_, t)| t.contains(" / ") || t.contains("\\frac"));
-            let common = if fractions {
-                Monomial::one()
-            } else {
-                common_parameters(rest)
-            };
-            let mut inner = if common.is_one() {
-                rest_terms
-            } else {
-                let inv = Monomial::from_pairs(common.factors().map(|(s, e)| (s.clone(), -e)));
-                terms_with(&rest.times_monomial(&inv), style, opts)
-            };
-            // a bracket opens with a positive term where there is one: (ω₀² - c Ω²); when
-            // every term is negative the sign goes outside: -(a + b) key (dividing by the
-            // positive parameters changes no sign)
-            let all_negative = inner.iter().all(|(neg, _)| *neg);
-            if all_negative {
-                inner.iter_mut().for_each(|t| t.0 = false);
-            } else {
-                open_positive(&mut inner);
+        let (key, c) = &plain[i];
+        let (coords, shared) = split(key);
+        let mut keys = vec![(false, coords.clone())];
+        if mergeable(key, c) {
+            let minus = -c;
+            for j in i + 1..plain.len() {
+                let (kj, cj) = &plain[j];
+                let (xj, sj) = split(kj);
+                if taken[j] || sj != shared || xj.is_one() {
+                    continue;
+                }
+                if cj == c {
+                    keys.push((false, xj));
+                } else if *cj == minus {
+                    keys.push((true, xj));
+                } else {
+                    continue;
+                }
+                taken[j] = true;
             }
-            let inner = join_terms(&inner);
-            let common = if common.is_one() {
-                String::new()
+        }
+        out.push(if keys.len() == 1 {
+            Group {
+                coefficient: c.clone(),
+                shared: Monomial::one(),
+                keys: vec![(false, key.clone())],
+            }
+        } else {
+            Group {
+                coefficient: c.clone(),
+                shared,
+                keys,
+            }
+        });
+    }
+    out
+}
+
+/// Renders `e` grouped by its factors in the symbols selected by `pred`:
+/// `(rest₁) key₁ + (rest₂) key₂ + ...`, e.g. the Lagrangian grouped by `ṗ², q̇², ṗ q, ...`
+/// (the groups of [`groups`]).
+pub fn collected(e: &Expr, pred: impl Fn(&Symbol) -> bool, style: Style, opts: &Options) -> String {
+    join_terms(&render_groups(&groups(e, pred), style, opts))
+}
+
+/// The signed terms of a sum of [`Group`]s, one per group (a coordinate-free group gives the
+/// terms of its coefficient), a short sum opening with a positive term.
+pub fn render_groups(groups: &[Group], style: Style, opts: &Options) -> Vec<(bool, String)> {
+    let mut terms = Vec::new();
+    for g in groups {
+        if g.keys.len() > 1 {
+            terms.push(combined_group(g, style, opts));
+        } else {
+            let key = &g.keys[0].1;
+            let key_s = monomial(key, style);
+            if key_s.is_empty() {
+                terms.extend(terms_with(&g.coefficient, style, opts));
             } else {
-                format!("{}{}", monomial(&common, style), style.product_sep())
-            };
-            let paren = match style {
-                Style::Text => format!("{common}({inner})"),
-                Style::Latex => format!("{common}\\left({inner}\\right)"),
-            };
-            terms.push((
-                all_negative,
-                format!("{paren}{}{key_s}", style.product_sep()),
-            ));
+                terms.push(single_group(key, &key_s, &g.coefficient, style, opts));
+            }
         }
     }
     positive_first(&mut terms);
-    join_terms(&terms)
+    terms
+}
+
+/// `c key` for a group of one key `key` (rendered `key_s`) with coefficient `rest`.
+fn single_group(
+    key: &Monomial,
+    key_s: &str,
+    rest: &Expr,
+    style: Style,
+    opts: &Options,
+) -> (bool, String) {
+    if let Some(t) = one_minus_group(rest, key_s, style, opts) {
+        // a two-term group A - A s: A (1 - s) key
+        return t;
+    }
+    if rest.len() > 1
+        && let Some(v) = number_value(rest)
+        && v < 0.0
+    {
+        // a coefficient that is a number is written positive as a number, its sign in front:
+        // -(7/4 π - 29/6) b_1 p̈
+        let (neg, body) = single_group(key, key_s, &-rest, style, opts);
+        return (!neg, body);
+    }
+    if rest.len() == 1 {
+        // A single term: render it with its key as one term.
+        let (m, h, c) = rest.terms().next().expect("one term");
+        return term(&m.mul(key), h, c, style, opts);
+    }
+    let rest_terms = terms_with(rest, style, opts);
+    // parameters in every term of a group of plain products come out:
+    // k (m_pp + m_qq) ω² (a group of fractions keeps its form)
+    let fractions = rest_terms
+        .iter()
+        .any(|(_, t)| t.contains(" / ") || t.contains("\\frac"));
+    let common = if fractions {
+        Monomial::one()
+    } else {
+        common_parameters(rest)
+    };
+    let mut inner = if common.is_one() {
+        rest_terms
+    } else {
+        let inv = Monomial::from_pairs(common.factors().map(|(s, e)| (s.clone(), -e)));
+        terms_with(&rest.times_monomial(&inv), style, opts)
+    };
+    // a bracket opens with a positive term where there is one: (ω₀² - c Ω²); when every term
+    // is negative the sign goes outside: -(a + b) key (dividing by the positive parameters
+    // changes no sign)
+    let all_negative = inner.iter().all(|(neg, _)| *neg);
+    if all_negative {
+        inner.iter_mut().for_each(|t| t.0 = false);
+    } else {
+        open_positive(&mut inner);
+    }
+    let inner = join_terms(&inner);
+    let common = if common.is_one() {
+        String::new()
+    } else {
+        format!("{}{}", monomial(&common, style), style.product_sep())
+    };
+    (
+        all_negative,
+        format!(
+            "{common}{}{}{key_s}",
+            parenthesised(&inner, style),
+            style.product_sep()
+        ),
+    )
+}
+
+/// The value of `e` when it is a number of the closed-pole integrals (rationals, `π`, `ln 2`).
+fn number_value(e: &Expr) -> Option<f64> {
+    let numbers = e.terms().all(|(m, h, c)| {
+        h.is_one()
+            && c.as_constant().is_some()
+            && m.factors()
+                .all(|(s, _)| *s == Symbol::pi() || *s == Symbol::ln2())
+    });
+    if !numbers {
+        return None;
+    }
+    crate::integrate::value(e, crate::integrate::PoleAngle::CLOSED).ok()
+}
+
+fn parenthesised(s: &str, style: Style) -> String {
+    match style {
+        Style::Text => format!("({s})"),
+        Style::Latex => format!("\\left({s}\\right)"),
+    }
+}
+
+/// `true` when `s` is a sum at its top level (a ` + ` or ` - ` outside brackets).
+fn is_sum(s: &str) -> bool {
+    let mut depth = 0i32;
+    let b = s.as_bytes();
+    for (i, c) in b.iter().enumerate() {
+        match c {
+            b'(' | b'[' | b'{' => depth += 1,
+            b')' | b']' | b'}' => depth -= 1,
+            b' ' if depth == 0 && i + 2 < b.len() && matches!(b[i + 1], b'+' | b'-') => {
+                if b[i + 2] == b' ' {
+                    return true;
+                }
+            }
+            _ => {}
+        }
+    }
+    false
+}
+
+/// `true` when the coefficient `c` is written with a minus in front: a series in the rate
+/// (terms with different powers of `Ω`) takes the sign of its leading, lowest-order term
+/// (`-(k - m_c Ω²)`); any other sum is negative when every printed term is.
+fn prints_negative(c: &Expr, style: Style, opts: &Options) -> bool {
+    let rate = |m: &Monomial| m.exponent(&Symbol::rate());
+    let powers: std::collections::BTreeSet<i32> = c.terms().map(|(m, _, _)| rate(m)).collect();
+    if powers.len() > 1 {
+        let low = powers.first().copied().unwrap_or(0);
+        return c
+            .terms()
+            .filter(|(m, _, _)| rate(m) == low)
+            .all(|(m, h, f)| term(m, h, f, style, opts).0);
+    }
+    terms_with(c, style, opts).iter().all(|(neg, _)| *neg)
+}
+
+/// `± coefficient · shared · (±key₁ ± key₂ ...)` for a group of several keys: the coefficient
+/// written positive (see [`prints_negative`]) and the bracket opening with a positive key; a
+/// rational denominator of a coefficient free of `θ` follows the bracket, as the prose writes
+/// `k (p² + q²)/2`: `m (ṗ² + q̇²)/2`, `-(k - m_c Ω²) (p² + q²)/2`; a coefficient with a
+/// trigonometric part keeps its rational in front (`5/2 sin²θ tan⁴(θ/2) Ω² (p² + q²)`), and a
+/// denominator of symbols follows the bracket (`m ω₀ (ṗ² + q̇²) / (2 Q)`).
+fn combined_group(g: &Group, style: Style, opts: &Options) -> (bool, String) {
+    let sep = style.product_sep();
+    let flip = prints_negative(&g.coefficient, style, opts);
+    let c = if flip {
+        -&g.coefficient
+    } else {
+        g.coefficient.clone()
+    };
+    let mut keys: Vec<(bool, String)> = g
+        .keys
+        .iter()
+        .map(|(neg, k)| (neg ^ flip, monomial(k, style)))
+        .collect();
+    let negative = keys.iter().all(|(neg, _)| *neg);
+    if negative {
+        keys.iter_mut().for_each(|k| k.0 = false);
+    } else {
+        open_positive(&mut keys);
+    }
+    let bracket = parenthesised(&join_terms(&keys), style);
+    let constant: Option<Vec<Q>> = c
+        .terms()
+        .map(|(_, h, f)| if h.is_one() { f.as_constant() } else { None })
+        .collect();
+    let shared_s = monomial(&g.shared, style);
+    let body = if c.len() == 1 {
+        let (m, h, f) = c.terms().next().expect("one term");
+        let m = m.mul(&g.shared);
+        let den_free = m.factors().all(|(_, k)| k > 0);
+        match f.as_constant() {
+            Some(r) if h.is_one() && den_free && !r.denom().is_one() => {
+                let d = r.denom().clone();
+                let (_, b) = term(&m, h, &f.scale(&Q::from_integer(d.clone())), style, opts);
+                if b == "1" {
+                    format!("{bracket}/{d}")
+                } else {
+                    format!("{b}{sep}{bracket}/{d}")
+                }
+            }
+            _ => {
+                let (_, b) = term(&m, h, f, style, opts);
+                let b = if is_sum(&b) {
+                    parenthesised(&b, style)
+                } else {
+                    b
+                };
+                match (style, b.split_once(" / ")) {
+                    (Style::Text, Some((n, den))) if !n.contains('(') || n.ends_with(')') => {
+                        if n == "1" {
+                            format!("{bracket} / {den}")
+                        } else {
+                            format!("{n} {bracket} / {den}")
+                        }
+                    }
+                    _ => format!("{b}{sep}{bracket}"),
+                }
+            }
+        }
+    } else {
+        let (scale, rest) = match &constant {
+            Some(cs) => {
+                let r = crate::fraction::rational_content(cs);
+                (r.clone(), c.scale(&(Q::one() / r)))
+            }
+            None => (Q::one(), c.clone()),
+        };
+        let mut inner = terms_with(&rest, style, opts);
+        open_positive(&mut inner);
+        let mut parts = Vec::new();
+        if !scale.numer().is_one() {
+            parts.push(style.rational(&Q::from_integer(scale.numer().clone())));
+        }
+        parts.push(parenthesised(&join_terms(&inner), style));
+        if !shared_s.is_empty() {
+            parts.push(shared_s);
+        }
+        parts.push(bracket);
+        let s = parts.join(sep);
+        if scale.denom().is_one() {
+            s
+        } else {
+            format!("{s}/{}", scale.denom())
+        }
+    };
+    (negative, body)
 }
 
 /// What a factor of a group's key is for the reading order of [`reading_order`].
