@@ -135,10 +135,80 @@ fn expr_terms(
         _ if groups.is_empty() => arender::terms_with(e, style, &o),
         _ => {
             // One "term" per group, already signed inside.
-            let s = arender::join_terms(&arender::render_groups(groups, style, &o));
-            split_top_level(&s)
+            let mut terms: Vec<(bool, String)> = groups
+                .iter()
+                .flat_map(|g| group_terms(g, grouping, style, &o, integrated))
+                .collect();
+            arender::positive_first(&mut terms);
+            split_top_level(&arender::join_terms(&terms))
         }
     }
+}
+
+/// The signed terms of one group ([`arender::render_group`]); a group of one key whose
+/// coefficient is a sum of fractions has the coefficient's common factor in front
+/// ([`common_factor`]), as a displayed sum has: `2 ν (C cos θ + D cos θ / R²) U U′`,
+/// `-2 D (ν - 2) cos θ ... V W′ / (R² sin θ)`.
+fn group_terms(
+    g: &arender::Group,
+    grouping: &Grouping,
+    style: Style,
+    o: &Options,
+    integrated: bool,
+) -> Vec<(bool, String)> {
+    let plain = || arender::render_group(g, style, o);
+    let key = &g.keys[0].1;
+    if g.keys.len() > 1
+        || key.is_one()
+        || g.coefficient.len() < 2
+        || arender::is_one_minus_group(g, style, o)
+    {
+        return plain();
+    }
+    let fractions = arender::terms_with(&g.coefficient, style, o)
+        .iter()
+        .any(|(_, t)| t.contains(" / ") || t.contains("\\frac"));
+    if !fractions {
+        return plain();
+    }
+    let Some((c, inner)) = common_factor(&g.coefficient, &|s| grouping.selects(s), integrated)
+    else {
+        return plain();
+    };
+    let mut terms = arender::terms_with(&inner, style, o);
+    let negative = terms.iter().all(|(neg, _)| *neg);
+    if negative {
+        terms.iter_mut().for_each(|t| t.0 = false);
+    } else if terms.first().is_some_and(|(neg, _)| *neg)
+        && let Some(i) = terms.iter().position(|(neg, _)| !neg)
+    {
+        let first = terms.remove(i);
+        terms.insert(0, first);
+    }
+    let inner_s = arender::join_terms(&terms);
+    let inner_s = if terms.len() > 1 || (style == Style::Text && inner_s.contains(" / ")) {
+        paren(&inner_s, style)
+    } else {
+        inner_s
+    };
+    let sep = style.product_sep();
+    let key_s = arender::monomial(key, style);
+    let (n, den) = factor_parts(&c, style);
+    let front = if n.is_empty() || inner_s == "1" {
+        n
+    } else {
+        format!("{n}{sep}")
+    };
+    let inner_s = if inner_s == "1" {
+        String::new()
+    } else {
+        inner_s
+    };
+    let body = match den {
+        Some(d) => format!("{front}{inner_s} {key_s} / {d}"),
+        None => format!("{front}{inner_s}{sep}{key_s}"),
+    };
+    vec![(negative, body.replace("  ", " "))]
 }
 
 /// The value of a coefficient that is a number (rationals, `ln 2`, `π`), else `None`.

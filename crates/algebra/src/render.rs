@@ -436,22 +436,36 @@ pub fn collected(e: &Expr, pred: impl Fn(&Symbol) -> bool, style: Style, opts: &
 /// The signed terms of a sum of [`Group`]s, one per group (a coordinate-free group gives the
 /// terms of its coefficient), a short sum opening with a positive term.
 pub fn render_groups(groups: &[Group], style: Style, opts: &Options) -> Vec<(bool, String)> {
-    let mut terms = Vec::new();
-    for g in groups {
-        if g.keys.len() > 1 {
-            terms.push(combined_group(g, style, opts));
-        } else {
-            let key = &g.keys[0].1;
-            let key_s = monomial(key, style);
-            if key_s.is_empty() {
-                terms.extend(terms_with(&g.coefficient, style, opts));
-            } else {
-                terms.push(single_group(key, &key_s, &g.coefficient, style, opts));
-            }
-        }
-    }
+    let mut terms: Vec<(bool, String)> = groups
+        .iter()
+        .flat_map(|g| render_group(g, style, opts))
+        .collect();
     positive_first(&mut terms);
     terms
+}
+
+/// The signed terms of one [`Group`]: one term, or the terms of the coefficient of a
+/// coordinate-free group.
+pub fn render_group(g: &Group, style: Style, opts: &Options) -> Vec<(bool, String)> {
+    if g.keys.len() > 1 {
+        return vec![combined_group(g, style, opts)];
+    }
+    let key = &g.keys[0].1;
+    let key_s = monomial(key, style);
+    if key_s.is_empty() {
+        terms_with(&g.coefficient, style, opts)
+    } else {
+        vec![single_group(key, &key_s, &g.coefficient, style, opts)]
+    }
+}
+
+/// `true` when `g` is a group of one key whose coefficient is `A - A s` for a parameter `s`,
+/// printed `A (1 - s) key` ([`render_group`]).
+pub fn is_one_minus_group(g: &Group, style: Style, opts: &Options) -> bool {
+    g.keys.len() == 1 && {
+        let key_s = monomial(&g.keys[0].1, style);
+        one_minus_group(&g.coefficient, &key_s, style, opts).is_some()
+    }
 }
 
 /// `c key` for a group of one key `key` (rendered `key_s`) with coefficient `rest`.
@@ -650,11 +664,31 @@ fn combined_group(g: &Group, style: Style, opts: &Options) -> (bool, String) {
             }
             None => (Q::one(), c.clone()),
         };
+        // parameters in every term of a coefficient of plain products come out, as in a group
+        // of one key: h² (20 R² + 3 h²) (X² + Y²)/240
+        let fractions = terms_with(&rest, style, opts)
+            .iter()
+            .any(|(_, t)| t.contains(" / ") || t.contains("\\frac"));
+        let common = if fractions {
+            Monomial::one()
+        } else {
+            common_parameters(&rest)
+        };
+        let rest = if common.is_one() {
+            rest
+        } else {
+            rest.times_monomial(&Monomial::from_pairs(
+                common.factors().map(|(s, e)| (s.clone(), -e)),
+            ))
+        };
         let mut inner = terms_with(&rest, style, opts);
         open_positive(&mut inner);
         let mut parts = Vec::new();
         if !scale.numer().is_one() {
             parts.push(style.rational(&Q::from_integer(scale.numer().clone())));
+        }
+        if !common.is_one() {
+            parts.push(monomial(&common, style));
         }
         parts.push(parenthesised(&join_terms(&inner), style));
         if !shared_s.is_empty() {
