@@ -438,10 +438,10 @@ fn groups_follow_the_coordinates_and_their_derivatives() {
     let s3 = derivation(&hrg_derivations::section3::ideal(&r).unwrap(), Format::Text);
     // ṗ² before Ω ṗ q before p², p before q; ascending powers of the small rate Ω
     for line in [
-        "T = 1/2 m ṗ² + 1/2 m q̇² + G Ω ṗ q - G Ω p q̇ + 1/2 m_c Ω² p² + 1/2 m_c Ω² q²",
+        "T = m (ṗ² + q̇²)/2 + G Ω (ṗ q - p q̇) + m_c Ω² (p² + q²)/2",
         "∂L/∂q = G Ω ṗ - k q + m_c Ω² q",
         "equation for p: 0 = m p̈ + m ω₀ ṗ / Q + 2 G Ω q̇ + (k - m_c Ω²) p + G Ω̇ q",
-        "π R² h ρ sin θ [(-1/2 cos²θ + 2 cos θ + 3) tan⁴(θ/2) ṗ²",
+        "sin θ [(-1/2 cos²θ + 2 cos θ + 3) tan⁴(θ/2) (ṗ² + q̇²)",
     ] {
         assert!(s3.contains(line), "§3 lacks `{line}`");
     }
@@ -459,7 +459,7 @@ fn groups_follow_the_coordinates_and_their_derivatives() {
         Format::Text,
     );
     for line in [
-        "L = 1/2 m_pp ṗ² + m_pq ṗ q̇ + 1/2 m_qq q̇² + G Ω ṗ q - G Ω p q̇ + f_p Ω ṗ + f_q Ω q̇",
+        "L = 1/2 m_pp ṗ² + m_pq ṗ q̇ + 1/2 m_qq q̇² + G Ω (ṗ q - p q̇) + f_p Ω ṗ + f_q Ω q̇",
         "0 (p) = m_pp p̈ + m_pq q̈ + m ω₀ ṗ / Q + 2 G Ω q̇ + (k - C_pp Ω²) p",
     ] {
         assert!(s4.contains(line), "§4 lacks `{line}`");
@@ -769,4 +769,174 @@ fn long_first_terms_break_inside_the_term_not_at_the_relation() {
     }
     // the Kirchhoff-Love and shear-deformable stiffness integrands are the long first terms
     assert_eq!(long_first_terms, 2);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Grouping as a physicist writes (issue 12, Presentation: "group by coordinates and their
+// derivatives; factor common factors"): the polynomial common to every group comes out, groups
+// with equal or opposite coefficients combine, and every printed form expands back to the
+// algebra's expression.
+
+/// The right-hand side of equation `lhs` of step `id` as printed (without its number).
+fn printed_rhs(d: &hrg_derivations::Derivation, id: &str, lhs: &str) -> String {
+    let line = printed(d, id, lhs);
+    let (_, rhs) = line
+        .split_once(&format!(" {lhs} = "))
+        .unwrap_or_else(|| panic!("{id}: {line}"));
+    rhs.to_string()
+}
+
+#[test]
+fn separated_strains_show_the_mode_polynomial_once_for_every_n_and_pole() {
+    for (r, n) in [
+        (Resonator::default(), 2),
+        (resonator("n3"), 3),
+        (resonator("pole20"), 2),
+    ] {
+        let d = hrg_derivations::section3::ideal(&r).unwrap();
+        let id = "3.4-mode-function";
+        let (c, s) = (format!("cos {n}φ"), format!("sin {n}φ"));
+        assert_eq!(
+            printed(&d, id, "ε_α (separated form)"),
+            format!("(4.4) ε_α (separated form) = (p {c} + q {s}) (U′ + W) / R")
+        );
+        assert_eq!(
+            printed(&d, id, "ε_β (separated form)"),
+            format!(
+                "(4.5) ε_β (separated form) = (p {c} + q {s}) (cos θ U / sin θ + {n} V / sin θ \
+                 + W) / R"
+            )
+        );
+        assert_eq!(
+            printed(&d, id, "γ_αβ (separated form)"),
+            format!(
+                "(4.6) γ_αβ (separated form) = (q {c} - p {s}) ({n} U / sin θ + cos θ V / sin θ \
+                 - V′) / R"
+            )
+        );
+    }
+}
+
+#[test]
+fn kinetic_energy_and_lagrangian_combine_equal_and_opposite_coefficients() {
+    let (pd, qd) = ("p\u{307}", "q\u{307}");
+    for (r, n) in [
+        (Resonator::default(), 2u32),
+        (resonator("n3"), 3),
+        (resonator("pole20"), 2),
+    ] {
+        let d = hrg_derivations::section3::ideal(&r).unwrap();
+        let t = format!("m ({pd}² + {qd}²)/2 + G Ω ({pd} q - p {qd}) + m_c Ω² (p² + q²)/2");
+        assert_eq!(printed_rhs(&d, "3.5-kinetic-energy", "T"), t);
+        assert_eq!(
+            printed_rhs(&d, "3.6-lagrange-equations", "L = T - Π"),
+            format!("m ({pd}² + {qd}²)/2 + G Ω ({pd} q - p {qd}) - (k - m_c Ω²) (p² + q²)/2")
+        );
+        // (6.6): one coefficient for ṗ² + q̇², one for the Coriolis pair, one for p² + q²
+        let six = printed_rhs(&d, "3.5-kinetic-energy", "∫ ρ h |V|²/2 A B dφ");
+        let tan = format!("tan{}(θ/2)", render::superscript(2 * n as i64));
+        let gyro = format!("{} sin²θ {tan} Ω (p {qd} - {pd} q)", 2 * n);
+        let c = hrg_algebra::q((n * n + 1) as i64, 2);
+        let centrifugal = format!(
+            "{} sin²θ {tan} Ω² (p² + q²)",
+            hrg_algebra::rational::text(&c)
+        );
+        let tail = format!("{tan} ({pd}² + {qd}²) + {gyro} + {centrifugal} + R² sin²θ Ω²]");
+        assert!(six.ends_with(&tail), "{six}\nlacks the tail {tail}");
+        if n == 2 {
+            assert!(six.contains(&format!(
+                "[(-1/2 cos²θ + 2 cos θ + 3) tan⁴(θ/2) ({pd}² + {qd}²) + "
+            )));
+        }
+    }
+    // the same rule in LaTeX (and so in the Markdown of the docs)
+    let d = hrg_derivations::section3::ideal(&Resonator::default()).unwrap();
+    let latex = hrg_derivations::render::derivation(&d, Format::Latex);
+    assert!(latex.contains(
+        "T = m\\,\\left({\\dot{p}}^{2} + {\\dot{q}}^{2}\\right)/2 + G\\,\\Omega\\,\\left(\\dot{p}\\,q \
+         - p\\,\\dot{q}\\right) + m_c\\,\\Omega^{2}\\,\\left(p^{2} + q^{2}\\right)/2\\tag{6.13}"
+    ));
+    assert!(latex.contains(
+        "\\left(p\\,\\cos 2\\varphi + q\\,\\sin 2\\varphi\\right)\\,\\left(U' + W\\right)\\tag{4.4}"
+    ));
+    let md = hrg_derivations::render::derivation(&d, Format::Markdown);
+    assert!(md.contains("- \\left(k - m_c\\,\\Omega^{2}\\right)\\,\\left(p^{2} + q^{2}\\right)/2"));
+}
+
+#[test]
+fn numbers_are_coefficients_in_the_trim_loads_and_shells_factor_inside_groups() {
+    let r = Resonator::default();
+    let trim = hrg_derivations::balancing::balancing(&r, 20).unwrap();
+    // terms that differ only in π share one coefficient, written positive as a number
+    let fx = printed_rhs(&trim, "B.1-stem-load", "F_x");
+    assert!(
+        fx.contains("[(9/8 π - 3) a_1 p̈ + (3/8 π - 1) a_3 p̈"),
+        "{fx}"
+    );
+    let fy = printed_rhs(&trim, "B.1-stem-load", "F_y");
+    assert!(fy.contains("[-(9/8 π - 3) b_1 p̈ + "), "{fy}");
+    let kl = hrg_derivations::shells::derivation(&r, hrg_shells::Model::KirchhoffLove).unwrap();
+    let k = printed_rhs(&kl, "shells-kl-3-functionals", "k[P]: integrand");
+    for group in [
+        "+ 2 ν (C cos θ + D cos θ / R²) U U′",
+        "+ 4 ν (C + D / R²) U′ V",
+        "+ 1/2 sin θ (1 - ν) (C + D / R²) V′²",
+        "+ 4 D (1 - ν) V′ W′ / R²",
+    ] {
+        assert!(k.contains(group), "KL k[P] lacks `{group}`: {k}");
+    }
+}
+
+/// Every displayed sum of the derivations (§3 for n = 2, 3 and a 20° pole, §4, both shell
+/// models, the trim steps), in text and LaTeX: the product of the printed parts (common
+/// factor, common polynomial, the groups with their combined keys) is the algebra's
+/// expression exactly; the new forms occur (so that the check is not vacuous).
+#[test]
+fn every_printed_grouping_expands_back_to_the_expression() {
+    let r = Resonator::default();
+    let mut ds = all_derivations();
+    for model in [
+        hrg_shells::Model::KirchhoffLove,
+        hrg_shells::Model::ShearDeformable,
+    ] {
+        ds.push(hrg_derivations::shells::derivation(&r, model).unwrap());
+    }
+    ds.push(hrg_derivations::balancing::balancing(&r, 20).unwrap());
+    let (mut polynomials, mut combined, mut sums) = (0, 0, 0);
+    for d in &ds {
+        for s in &d.steps {
+            for eq in &s.equations {
+                let cells: Vec<(&Expr, &Grouping, bool)> = match &eq.rhs {
+                    Rhs::Expr {
+                        expr,
+                        grouping,
+                        integrated,
+                    } => vec![(expr, grouping, *integrated)],
+                    Rhs::Matrix(m, g) => m.iter().flatten().map(|e| (e, g, false)).collect(),
+                    _ => vec![],
+                };
+                for (e, g, integrated) in cells {
+                    for style in [Style::Text, Style::Latex] {
+                        let shown = displayed(e, g, style, integrated);
+                        assert_eq!(shown.expr(), *e, "{}: {}", s.id, eq.lhs.text);
+                        if !shown.groups.is_empty() {
+                            let sum: Expr = shown.groups.iter().map(|g| g.expr()).sum();
+                            assert_eq!(sum, shown.rest, "{}: {}", s.id, eq.lhs.text);
+                        }
+                        if let Some(p) = &shown.polynomial {
+                            assert!(p.len() >= 2, "{}: {}", s.id, eq.lhs.text);
+                        }
+                        if style == Style::Text {
+                            sums += 1;
+                            polynomials += shown.polynomial.is_some() as usize;
+                            combined += shown.groups.iter().filter(|g| g.keys.len() > 1).count();
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert!(sums > 300, "{sums}");
+    assert!(polynomials >= 20, "{polynomials} common polynomials");
+    assert!(combined >= 40, "{combined} combined groups");
 }
