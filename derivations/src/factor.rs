@@ -104,7 +104,7 @@ pub fn factorise(e: &Expr, candidates: &[Factor]) -> Option<Vec<Expr>> {
 ///   such as `ln 2` or `π` (so `20 ln 2 - 37/3` stays visible as a whole); for trigonometric
 ///   coefficients only the content that every term shows, or an integer content (no `1/2`
 ///   that would put `2`s into the other terms);
-/// - a bare rational is not a factor: there must be a symbol or a trigonometric part;
+/// - a bare rational is not a factor: there must be a symbol, a trigonometric part or `1 - ν`;
 /// - `1 - ν` when it divides what is left.
 ///
 /// Requirement: the factor times the rest is the sum exactly (checked by
@@ -278,11 +278,6 @@ pub fn common_factor(
         sin,
         one_minus: None,
     };
-    // a bare number in front of a bracket only moves fractions into the other terms
-    // (T = 1/2 (-2 G Ω p q̇ + ...)): a factor needs a symbol or a trigonometric part
-    if c.monomial.is_one() && !c.has_theta() {
-        return None;
-    }
     let inverse = CommonFactor {
         scale: &qi(1) / &c.scale,
         monomial: Monomial::from_pairs(c.monomial.factors().map(|(s, k)| (s.clone(), -k))),
@@ -298,6 +293,12 @@ pub fn common_factor(
     {
         rest = f[0].clone();
         c.one_minus = Some(nu);
+    }
+    // a bare number in front of a bracket only moves fractions into the other terms
+    // (T = 1/2 (-2 G Ω p q̇ + ...)): a factor needs a symbol, a trigonometric part or 1 - ν
+    // (-2 (1 - ν) (C + D / R²))
+    if c.monomial.is_one() && !c.has_theta() && c.one_minus.is_none() {
+        return None;
     }
     (&c.expr() * &rest == *e).then_some((c, rest))
 }
