@@ -5,8 +5,15 @@
 //! print exactly. Every displayed sum of two or more terms has its common factor in front
 //! ([`crate::factor::common_factor`], laid out by [`displayed`]): `κ₁ = 6 tan²(θ/2) (p cos 2φ +
 //! q sin 2φ) / (R² sin²θ)`, `F = m ω₀ (ṗ² + q̇²) / (2 Q)`; a series in the density amplitudes
-//! reads `ρ₀ [1 + ε₀ + ...]` with shared coefficients grouped ([`Grouping::Series`]). Long text equations wrap between top-level terms, so that a snapshot diff
-//! shows which term of which equation changed.
+//! reads `ρ₀ [1 + ε₀ + ...]` with shared coefficients grouped ([`Grouping::Series`]). A grouped
+//! sum has the polynomial common to all its groups in front ([`crate::factor::common_polynomial`]:
+//! `ε_α = (p cos 2φ + q sin 2φ) (U′ + W) / R`), groups with equal or opposite coefficients
+//! combined ([`hrg_algebra::render::groups`]: `T = m (ṗ² + q̇²)/2 + G Ω (ṗ q - p q̇) + ...`) and
+//! a group of fractions its own common factor in front (`2 ν (C cos θ + D cos θ / R²) U U′`); in
+//! a plain sum, terms that differ only in `π` or `ln 2` share a coefficient
+//! (`(9/8 π - 3) a_1 p̈`). A denominator of the factor in front follows the bracket, on one line
+//! and wrapped alike (`N [ ... ] / D`). Long text equations wrap between top-level terms, so
+//! that a snapshot diff shows which term of which equation changed.
 
 use crate::factor::{CommonFactor, common_factor, common_polynomial};
 use crate::step::{Derivation, Equation, Grouping, Rhs, Step};

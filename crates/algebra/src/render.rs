@@ -2,7 +2,8 @@
 //!
 //! Terms appear in the canonical order of [`Expr`], except that terms with coordinates (fields,
 //! profiles) and the groups of [`collected`] follow the physicist's order of [`reading_order`]
-//! (`p̈` before `ṗ` before `p`, `p` before `q`, ascending powers of the small rate `Ω`); each
+//! (`p̈` before `ṗ` before `p`, `p` before `q`, ascending powers of the small rate `Ω`), groups
+//! with equal or opposite coefficients combined ([`groups`]: `G Ω (ṗ q - p q̇)`); each
 //! term reads `coefficient(θ) · constants · parameters · Ω · coordinates · harmonic(φ)`, with
 //! the coefficient in the trigonometric form of [`crate::trig`] (polynomials in `cos θ` in
 //! descending powers). Exponents are superscripts in
