@@ -408,4 +408,27 @@ mod tests {
         let e2 = &d * &(&Expr::int(1) + &Expr::sym(nu));
         assert!(factorise(&e2, &f[..1]).is_none());
     }
+
+    #[test]
+    fn the_polynomial_common_to_every_group_comes_out() {
+        use hrg_algebra::Harmonic;
+        let (p, q) = (Expr::sym(Symbol::coord("p")), Expr::sym(Symbol::coord("q")));
+        let poly =
+            &(&q * &Expr::harmonic(Harmonic::Cos(2))) - &(&p * &Expr::harmonic(Harmonic::Sin(2)));
+        let (u, v) = (Symbol::profile("U"), Symbol::profile("V"));
+        let cot = Expr::theta(&ThetaFn::cos() * &ThetaFn::csc());
+        // (q cos 2φ - p sin 2φ) (2 U / sin θ + cos θ V / sin θ - V′) with V′ = a third key
+        let w = Symbol::profile("W");
+        let keys = &(&(&Expr::theta(ThetaFn::csc().scale(&qi(2))) * &Expr::sym(u))
+            + &(&cot * &Expr::sym(v)))
+            - &Expr::sym(w);
+        let e = &poly * &keys;
+        let profiles = |s: &Symbol| matches!(s, Symbol::Profile { .. });
+        let (got, rest) = common_polynomial(&e, &profiles).unwrap();
+        assert_eq!(got, poly, "the sign that makes most multipliers positive");
+        assert_eq!(rest, keys);
+        // groups that are not multiples of one polynomial: none
+        let other = &e + &(&p * &Expr::sym(Symbol::profile("X")));
+        assert!(common_polynomial(&other, &profiles).is_none());
+    }
 }

@@ -879,4 +879,29 @@ mod tests {
         assert_eq!(expr(&e, Style::Text), "-3/2 R²");
         assert_eq!(expr(&Expr::zero(), Style::Text), "0");
     }
+
+    #[test]
+    fn equal_and_opposite_coefficients_combine_and_expand_back() {
+        use crate::symbol::Var;
+        let (p, q) = (Symbol::coord("p"), Symbol::coord("q"));
+        let dot = |s: &Symbol| Expr::sym(s.derivative(Var::Time).unwrap());
+        let (ep, eq) = (Expr::sym(p.clone()), Expr::sym(q.clone()));
+        let m = Expr::sym(Symbol::param("m"));
+        let g = &Expr::sym(Symbol::param("G")) * &Expr::sym(Symbol::rate());
+        // T = 1/2 m (ṗ² + q̇²) + G Ω (ṗ q - p q̇)
+        let t = &(&m * &(&(&dot(&p) * &dot(&p)) + &(&dot(&q) * &dot(&q)))).scale(&crate::q(1, 2))
+            + &(&g * &(&(&dot(&p) * &eq) - &(&ep * &dot(&q))));
+        let coords = |s: &Symbol| matches!(s, Symbol::Coord { .. });
+        let gs = groups(&t, coords);
+        assert_eq!(gs.len(), 2);
+        assert!(gs.iter().all(|g| g.keys.len() == 2));
+        assert_eq!(gs.iter().map(|g| g.expr()).sum::<Expr>(), t);
+        assert_eq!(
+            collected(&t, coords, Style::Text, &Options::default()),
+            "m (p\u{307}² + q\u{307}²)/2 + G Ω (p\u{307} q - p q\u{307})"
+        );
+        // a coefficient ±1 does not combine: ṗ² + q̇² stays a sum of two groups
+        let plain = &(&dot(&p) * &dot(&p)) + &(&dot(&q) * &dot(&q));
+        assert!(groups(&plain, coords).iter().all(|g| g.keys.len() == 1));
+    }
 }
