@@ -566,10 +566,12 @@ fn is_sum(s: &str) -> bool {
         match c {
             b'(' | b'[' | b'{' => depth += 1,
             b')' | b']' | b'}' => depth -= 1,
-            b' ' if depth == 0 && i + 2 < b.len() && matches!(b[i + 1], b'+' | b'-') => {
-                if b[i + 2] == b' ' {
-                    return true;
-                }
+            b' ' if depth == 0
+                && i + 2 < b.len()
+                && matches!(b[i + 1], b'+' | b'-')
+                && b[i + 2] == b' ' =>
+            {
+                return true;
             }
             _ => {}
         }
