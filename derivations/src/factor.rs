@@ -104,7 +104,7 @@ pub fn factorise(e: &Expr, candidates: &[Factor]) -> Option<Vec<Expr>> {
 ///   such as `ln 2` or `π` (so `20 ln 2 - 37/3` stays visible as a whole); for trigonometric
 ///   coefficients only the content that every term shows, or an integer content (no `1/2`
 ///   that would put `2`s into the other terms);
-/// - a bare rational is not a factor: there must be a symbol or a trigonometric part;
+/// - a bare rational is not a factor: there must be a symbol, a trigonometric part or `1 - ν`;
 /// - `1 - ν` when it divides what is left.
 ///
 /// Requirement: the factor times the rest is the sum exactly (checked by
@@ -278,11 +278,6 @@ pub fn common_factor(
         sin,
         one_minus: None,
     };
-    // a bare number in front of a bracket only moves fractions into the other terms
-    // (T = 1/2 (-2 G Ω p q̇ + ...)): a factor needs a symbol or a trigonometric part
-    if c.monomial.is_one() && !c.has_theta() {
-        return None;
-    }
     let inverse = CommonFactor {
         scale: &qi(1) / &c.scale,
         monomial: Monomial::from_pairs(c.monomial.factors().map(|(s, k)| (s.clone(), -k))),
@@ -299,7 +294,98 @@ pub fn common_factor(
         rest = f[0].clone();
         c.one_minus = Some(nu);
     }
+    // a bare number in front of a bracket only moves fractions into the other terms
+    // (T = 1/2 (-2 G Ω p q̇ + ...)): a factor needs a symbol, a trigonometric part or 1 - ν
+    // (-2 (1 - ν) (C + D / R²))
+    if c.monomial.is_one() && !c.has_theta() && c.one_minus.is_none() {
+        return None;
+    }
     (&c.expr() * &rest == *e).then_some((c, rest))
+}
+
+/// `true` for the symbols that are scalars of a group's coefficient (parameters, named
+/// constants, the rate): what may multiply the common polynomial of [`common_polynomial`].
+fn scalar(s: &Symbol) -> bool {
+    matches!(s, Symbol::Param(_) | Symbol::Const(_) | Symbol::Rate { .. })
+}
+
+/// `e = s · P` with `s` one term free of the variables (a theta-function times parameters)
+/// and `P` a sum of at least two terms in the variables (coordinates, harmonics) with
+/// rational coefficients, made primitive: integer coefficients without a common divisor, the
+/// first term (canonical order) positive. `None` when `e` is no such product.
+fn scalar_times_primitive(e: &Expr) -> Option<(Expr, Expr)> {
+    if e.len() < 2 {
+        return None;
+    }
+    let mut it = e.terms();
+    let (m0, _, c0) = it.next()?;
+    let (s0, _) = m0.split(scalar);
+    let lead = c0.numerator().leading();
+    let mut parts: Vec<(Q, Monomial, Harmonic)> = Vec::new();
+    for (m, h, c) in e.terms() {
+        let (s, x) = m.split(scalar);
+        if s != s0 {
+            return None;
+        }
+        let ratio = &c.numerator().leading() / &lead;
+        if c0.scale(&ratio) != *c {
+            return None;
+        }
+        parts.push((ratio, x, h));
+    }
+    let ratios: Vec<Q> = parts.iter().map(|p| p.0.clone()).collect();
+    let content = rational_content(&ratios);
+    let content = if ratios[0] < qi(0) { -content } else { content };
+    let inv = &qi(1) / &content;
+    let p: Expr = parts
+        .into_iter()
+        .map(|(r, x, h)| Expr::term(ThetaFn::constant(&r * &inv), h, x))
+        .sum();
+    let s = Expr::term(c0.scale(&content), Harmonic::ONE, s0);
+    Some((s, p))
+}
+
+/// The polynomial common to every group of a grouped sum (issue 12, "factor common factors"):
+/// `e = P · Σ_k s_k key_k`, where `key_k` are the groups' keys in the symbols selected by
+/// `grouped`, each `s_k` is a scalar (a theta-function times parameters, the rate and
+/// rationals) and `P` a primitive polynomial of at least two terms in the other variables
+/// (coordinates, harmonics): `[(p cos 2φ + q sin 2φ) U′ + (p cos 2φ + q sin 2φ) W] / R` is
+/// `(p cos 2φ + q sin 2φ) (U′ + W) / R`. The sign of `P` makes most `s_k` positive (ties: the
+/// first group in the canonical order). Returns `(P, Σ s_k key_k)`, `None` when there are
+/// fewer than two groups or they share no such polynomial; the product is checked to give `e`
+/// exactly.
+pub fn common_polynomial(e: &Expr, grouped: &dyn Fn(&Symbol) -> bool) -> Option<(Expr, Expr)> {
+    let groups = e.collect(grouped);
+    if groups.len() < 2 {
+        return None;
+    }
+    let mut poly: Option<Expr> = None;
+    let mut scalars = Vec::with_capacity(groups.len());
+    for (key, rest) in &groups {
+        let (s, p) = scalar_times_primitive(rest)?;
+        match &poly {
+            None => poly = Some(p),
+            Some(q) if *q == p => {}
+            Some(_) => return None,
+        }
+        scalars.push((key.clone(), s));
+    }
+    let mut poly = poly?;
+    // most scalars positive (a scalar's sign as it prints)
+    let prints_negative = |s: &Expr| {
+        s.terms().all(|(m, h, c)| {
+            hrg_algebra::render::term(m, h, c, hrg_algebra::Style::Text, &Default::default()).0
+        })
+    };
+    let negative = scalars.iter().filter(|(_, s)| prints_negative(s)).count();
+    let flip = 2 * negative > scalars.len()
+        || (2 * negative == scalars.len() && prints_negative(&scalars[0].1));
+    let mut quotient: Expr = scalars.into_iter().map(|(k, s)| s.times_monomial(&k)).sum();
+    if flip {
+        poly = -&poly;
+        quotient = -&quotient;
+    }
+    (&poly * &quotient == *e).then_some((poly, quotient))
 }
 
 #[cfg(test)]
@@ -321,5 +407,28 @@ mod tests {
         // not divisible: D (1 + ν)
         let e2 = &d * &(&Expr::int(1) + &Expr::sym(nu));
         assert!(factorise(&e2, &f[..1]).is_none());
+    }
+
+    #[test]
+    fn the_polynomial_common_to_every_group_comes_out() {
+        use hrg_algebra::Harmonic;
+        let (p, q) = (Expr::sym(Symbol::coord("p")), Expr::sym(Symbol::coord("q")));
+        let poly =
+            &(&q * &Expr::harmonic(Harmonic::Cos(2))) - &(&p * &Expr::harmonic(Harmonic::Sin(2)));
+        let (u, v) = (Symbol::profile("U"), Symbol::profile("V"));
+        let cot = Expr::theta(&ThetaFn::cos() * &ThetaFn::csc());
+        // (q cos 2φ - p sin 2φ) (2 U / sin θ + cos θ V / sin θ - V′) with V′ = a third key
+        let w = Symbol::profile("W");
+        let keys = &(&(&Expr::theta(ThetaFn::csc().scale(&qi(2))) * &Expr::sym(u))
+            + &(&cot * &Expr::sym(v)))
+            - &Expr::sym(w);
+        let e = &poly * &keys;
+        let profiles = |s: &Symbol| matches!(s, Symbol::Profile { .. });
+        let (got, rest) = common_polynomial(&e, &profiles).unwrap();
+        assert_eq!(got, poly, "the sign that makes most multipliers positive");
+        assert_eq!(rest, keys);
+        // groups that are not multiples of one polynomial: none
+        let other = &e + &(&p * &Expr::sym(Symbol::profile("X")));
+        assert!(common_polynomial(&other, &profiles).is_none());
     }
 }
