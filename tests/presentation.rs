@@ -441,7 +441,7 @@ fn groups_follow_the_coordinates_and_their_derivatives() {
         "T = 1/2 m ṗ² + 1/2 m q̇² + G Ω ṗ q - G Ω p q̇ + 1/2 m_c Ω² p² + 1/2 m_c Ω² q²",
         "∂L/∂q = G Ω ṗ - k q + m_c Ω² q",
         "equation for p: 0 = m p̈ + m ω₀ ṗ / Q + 2 G Ω q̇ + (k - m_c Ω²) p + G Ω̇ q",
-        "π R² h ρ sin θ [(-1/2 cos²θ + 2 cos θ + 3) tan⁴(θ/2) ṗ²",
+        "π ρ h R² sin θ [(-1/2 cos²θ + 2 cos θ + 3) tan⁴(θ/2) ṗ²",
     ] {
         assert!(s3.contains(line), "§3 lacks `{line}`");
     }
@@ -643,15 +643,15 @@ fn section4_forms_are_series_with_shared_coefficients() {
     assert!(printed(&d, id, "ρ(φ)").starts_with("(1.1) ρ(φ) = ρ₀ [1 + ε₀ + a_1 cos φ + "));
     assert_eq!(
         printed(&d, id, "M_pp"),
-        "(1.2) M_pp = π R² h ρ₀ [(20 ln 2 - 37/3) (1 + ε₀) + (2 ln 2 - 5/6) a_4]"
+        "(1.2) M_pp = π ρ₀ h R² [(20 ln 2 - 37/3) (1 + ε₀) + (2 ln 2 - 5/6) a_4]"
     );
     assert_eq!(
         printed(&d, id, "M_qq"),
-        "(1.4) M_qq = π R² h ρ₀ [(20 ln 2 - 37/3) (1 + ε₀) - (2 ln 2 - 5/6) a_4]"
+        "(1.4) M_qq = π ρ₀ h R² [(20 ln 2 - 37/3) (1 + ε₀) - (2 ln 2 - 5/6) a_4]"
     );
     assert_eq!(
         printed(&d, id, "G_pq"),
-        "(1.5) G_pq = -π R² h ρ₀ (32 ln 2 - 64/3) (1 + ε₀)"
+        "(1.5) G_pq = -π ρ₀ h R² (32 ln 2 - 64/3) (1 + ε₀)"
     );
     assert!(
         printed(&d, id, "M / (π ρ₀ h R²)")
@@ -769,4 +769,164 @@ fn long_first_terms_break_inside_the_term_not_at_the_relation() {
     }
     // the Kirchhoff-Love and shear-deformable stiffness integrands are the long first terms
     assert_eq!(long_first_terms, 2);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The order of the factors of a product (issue 12, Presentation: "order as a physicist
+// writes"): the material (ρ, ρ₀, E, Ē, C, D), then the wall thickness h, then the radius R, in
+// every displayed product, numerator and denominator alike (`hrg_algebra::render::
+// reading_factors`), so that `π ρ₀ h R²` reads the same in (1.2) and in the label of (1.28).
+
+/// Where a factor stands in the physicist's order (material 0, thickness 1, radius 2); `None`
+/// for any other token.
+fn material_thickness_radius(token: &str) -> Option<u8> {
+    // the exponent does not matter: h³ is h, R⁴ is R
+    let base: String = token
+        .chars()
+        .filter(|c| !"⁰¹²³⁴⁵⁶⁷⁸⁹⁻".contains(*c))
+        .collect();
+    match base.as_str() {
+        "ρ" | "ρ₀" | "E" | "Ē" | "C" | "D" => Some(0),
+        "h" => Some(1),
+        "R" => Some(2),
+        _ => None,
+    }
+}
+
+/// The products (runs of juxtaposed factors) of a displayed formula, each as the ranks of its
+/// material, thickness and radius factors in the order printed. Text and LaTeX: a product ends
+/// at an operator, a relation, a delimiter or a comma; LaTeX is read after dropping exponents
+/// (`R^{2}`), `\,` and `\left`/`\right`, with `\rho`, `\rho_0`, `\bar{E}` spelled as in text.
+fn product_ranks(formula: &str, style: Style) -> Vec<Vec<u8>> {
+    let mut s = formula.to_string();
+    if style == Style::Latex {
+        for (from, to) in [
+            ("\\left", " "),
+            ("\\right", " "),
+            ("\\,", " "),
+            ("\\rho_0", " ρ₀ "),
+            ("\\rho", " ρ "),
+            ("\\bar{E}", " Ē "),
+        ] {
+            s = s.replace(from, to);
+        }
+        // drop exponents: ^{...} and ^x
+        let mut out = String::new();
+        let mut chars = s.chars().peekable();
+        while let Some(c) = chars.next() {
+            if c != '^' {
+                out.push(c);
+                continue;
+            }
+            if chars.peek() == Some(&'{') {
+                let mut depth = 0;
+                for d in chars.by_ref() {
+                    match d {
+                        '{' => depth += 1,
+                        '}' => depth -= 1,
+                        _ => {}
+                    }
+                    if depth == 0 {
+                        break;
+                    }
+                }
+            } else {
+                chars.next();
+            }
+        }
+        // a command starts a new factor: \pi\rho_0 is two
+        s = out.replace('\\', " \\");
+    }
+    s.split(|c: char| "+-=/()[]{},:;|&<>≤×·".contains(c))
+        .map(|run| {
+            run.split_whitespace()
+                .filter_map(material_thickness_radius)
+                .collect::<Vec<u8>>()
+        })
+        .filter(|r| !r.is_empty())
+        .collect()
+}
+
+/// The displayed formulas of a rendered derivation: text equation lines with their
+/// continuations, the numbers and checks (everything indented more than the prose); the
+/// LaTeX equations.
+fn displayed_formulas(out: &str, style: Style) -> Vec<String> {
+    match style {
+        Style::Text => out
+            .lines()
+            .filter(|l| {
+                l.starts_with("    ") || l.starts_with("  (") && l[3..].starts_with(char::is_numeric)
+            })
+            .map(str::to_string)
+            .collect(),
+        Style::Latex => {
+            let mut on = false;
+            let mut v = Vec::new();
+            for l in out.lines() {
+                if l.starts_with("\\begin{equation") {
+                    on = true;
+                } else if l.starts_with("\\end{equation") {
+                    on = false;
+                } else if on {
+                    v.push(l.to_string());
+                }
+            }
+            v
+        }
+    }
+}
+
+#[test]
+fn the_factor_order_parser_sees_the_old_order() {
+    // the orders printed before this rule, as the test must reject them
+    for (bad, style) in [
+        ("(6.6) ∫ ρ h |V|²/2 A B dφ = π R² h ρ sin θ [(-1/2 cos²θ", Style::Text),
+        ("(8.14) ω₀² = k/m = (D I_k / (I_m R⁴ h ρ)) (1 - ν)", Style::Text),
+        ("(3.8) ∫ W(z) dz (membrane part) = 1/4 h Ē [(1 - ν) γ_αβ²", Style::Text),
+        ("(1 + \\nu)\\,\\omega_0^2 = \\frac{E\\,h^{2}\\,\\Lambda}{R^{4}\\,\\rho}", Style::Latex),
+        ("M_{pp} = \\pi\\,R^{2}\\,h\\,\\rho_0\\,\\left[\\left(20", Style::Latex),
+    ] {
+        assert!(
+            product_ranks(bad, style)
+                .iter()
+                .any(|r| r.windows(2).any(|w| w[0] > w[1])),
+            "not flagged: {bad}"
+        );
+    }
+    // and accepts the new one, across operators and delimiters
+    for (good, style) in [
+        ("π ρ h R² sin θ [... + R² sin²θ Ω²]", Style::Text),
+        ("(D I_k / (ρ h R⁴ I_m)) (1 - ν), ω_ring² ρ R⁴ / (E h²)", Style::Text),
+        ("\\frac{E\\,h^{2}\\,\\Lambda}{\\rho\\,R^{4}} M/(\\pi\\rho_0 h R^2)", Style::Latex),
+    ] {
+        let ranks = product_ranks(good, style);
+        assert!(ranks.iter().any(|r| r.len() >= 2), "{good}: {ranks:?}");
+        assert!(
+            ranks.iter().all(|r| r.windows(2).all(|w| w[0] <= w[1])),
+            "{good}: {ranks:?}"
+        );
+    }
+}
+
+#[test]
+fn every_displayed_product_reads_material_then_thickness_then_radius() {
+    let mut checked = 0;
+    for d in all_derivations() {
+        for (format, style) in [(Format::Text, Style::Text), (Format::Latex, Style::Latex)] {
+            let out = hrg_derivations::render::derivation(&d, format);
+            for f in displayed_formulas(&out, style) {
+                for r in product_ranks(&f, style) {
+                    assert!(
+                        r.windows(2).all(|w| w[0] <= w[1]),
+                        "{format:?}: a product shows R before h or h before ρ (or E, D) in `{f}`"
+                    );
+                    if r.windows(2).any(|w| w[0] < w[1]) {
+                        checked += 1;
+                    }
+                }
+            }
+        }
+    }
+    // π ρ h R² (6.6), ρ h (6.3)-(6.5), ρ h R⁴ (8.14), ρ R⁴ (8.15), π ρ₀ h R² (§4 step 1), ...
+    assert!(checked > 100, "only {checked} products with two of ρ, h, R");
 }

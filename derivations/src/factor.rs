@@ -1,6 +1,6 @@
 //! Factoring for display: pulling the factors the physics predicts (`1 - ν`, `p² + q²`) out of
 //! an expanded expression ([`factorise`]), and the factor common to every term of a displayed
-//! sum ([`common_factor`]: `π R² h ρ₀`, `D/2`, `6 tan²(θ/2) / (R² sin²θ)`, `m ω₀ / (2 Q)`),
+//! sum ([`common_factor`]: `π ρ₀ h R²`, `D/2`, `6 tan²(θ/2) / (R² sin²θ)`, `m ω₀ / (2 Q)`),
 //! each with an exact check that the product gives the expression back. The renderer applies
 //! [`common_factor`] to every displayed sum (`crate::render::displayed`).
 

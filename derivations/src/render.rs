@@ -288,8 +288,8 @@ pub fn displayed(e: &Expr, grouping: &Grouping, style: Style, integrated: bool) 
     }
 }
 
-/// A common factor as `(numerator, denominator)`: `D/2`, `π R² h ρ₀`, `Ē/2 (1 - ν)`,
-/// `1/4 h Ē` without a denominator; `(m ω₀, 2 Q)` and `(6 tan²(θ/2), R² sin²θ)` (text) with
+/// A common factor as `(numerator, denominator)`: `D/2`, `π ρ₀ h R²`, `Ē/2 (1 - ν)`,
+/// `1/4 Ē h` without a denominator; `(m ω₀, 2 Q)` and `(6 tan²(θ/2), R² sin²θ)` (text) with
 /// one. In LaTeX the whole factor is the numerator (`\frac{m\,\omega_0}{2\,Q}`).
 pub fn factor_parts(c: &CommonFactor, style: Style) -> (String, Option<String>) {
     let sep = style.product_sep();
@@ -355,7 +355,7 @@ fn enclose(inner: &str, style: Style) -> String {
 /// The factored sum on one line. Text: `c (rest)`, `c [rest]` when the rest holds parentheses,
 /// and a factor with a denominator goes around the rest, `m ω₀ (ṗ² + q̇²) / (2 Q)`, so that
 /// no reader takes the bracket into the denominator. LaTeX: `\frac{..}{..}\left(rest\right)`.
-/// A rest of one term needs no bracket: `-π R² h ρ₀ (32 ln 2 - 64/3) (1 + ε₀)`.
+/// A rest of one term needs no bracket: `-π ρ₀ h R² (32 ln 2 - 64/3) (1 + ε₀)`.
 fn factored_line(d: &Displayed, c: &CommonFactor, style: Style) -> String {
     let inner = arender::join_terms(&d.terms);
     let enclose = |s: &str, st: Style| {

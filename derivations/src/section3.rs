@@ -130,7 +130,7 @@ pub(crate) fn coordinates_only() -> Grouping {
     )
 }
 
-/// The common factor out (`π R² h ρ [...]`), the rest grouped by the coordinates and the rate.
+/// The common factor out (`π ρ h R² [...]`), the rest grouped by the coordinates and the rate.
 fn factored_on_coordinates() -> Grouping {
     let mut v = Vec::new();
     for name in ["p", "q"] {
@@ -150,7 +150,7 @@ fn factored_on_coordinates() -> Grouping {
     Grouping::Factored(v)
 }
 
-/// The common factor out (`1/2 h ρ [...]`), the rest grouped by the displacement fields.
+/// The common factor out (`1/2 ρ h [...]`), the rest grouped by the displacement fields.
 fn factored_on_fields() -> Grouping {
     let mut v = Vec::new();
     for name in ["u", "v", "w"] {

@@ -3,7 +3,8 @@
 //! Terms appear in the canonical order of [`Expr`], except that terms with coordinates (fields,
 //! profiles) and the groups of [`collected`] follow the physicist's order of [`reading_order`]
 //! (`p̈` before `ṗ` before `p`, `p` before `q`, ascending powers of the small rate `Ω`); each
-//! term reads `coefficient(θ) · constants · parameters · Ω · coordinates · harmonic(φ)`, with
+//! term reads `coefficient(θ) · constants · parameters · Ω · coordinates · harmonic(φ)`, the
+//! parameters in the physicist's order of [`reading_factors`] (`π ρ h R² I_m`), with
 //! the coefficient in the trigonometric form of [`crate::trig`] (polynomials in `cos θ` in
 //! descending powers). Exponents are superscripts in
 //! text (`R²`, `R⁻²`) and `^{..}` in LaTeX. Equal expressions render identically.
@@ -80,9 +81,56 @@ pub fn superscript(n: i64) -> String {
     s
 }
 
-/// Renders a monomial (`ρ h R² ṗ`); empty for 1. Negative exponents print as such (`R⁻²`).
+/// Where a symbol stands in a displayed product (see [`reading_factors`]); a smaller rank
+/// reads first, equal ranks keep the canonical order.
+fn factor_rank(s: &Symbol) -> u8 {
+    match s {
+        Symbol::Const(_) => 0,
+        Symbol::Param(n) => match n.text.as_str() {
+            "ρ" | "ρ₀" | "E" | "Ē" | "C" | "D" => 1,
+            "h" => 2,
+            "R" => 3,
+            _ => 4,
+        },
+        Symbol::Density { .. } => 5,
+        Symbol::Rate { .. } => 6,
+        Symbol::Coord { .. } | Symbol::Field { .. } | Symbol::Profile { .. } => 7,
+    }
+}
+
+/// The factors of `m` in the order a physicist writes a product, for display only (the
+/// canonical order of [`Monomial`], which fixes the order of terms and hashing, is unchanged):
+///
+/// 1. named constants: `π`, `ln 2`, `θ₀` (among themselves as today, a logarithm followed by
+///    another factor parenthesised by [`monomial`]);
+/// 2. the material: `ρ`, `ρ₀`, `E`, `Ē`, then the rigidities `C = Ē h`, `D = Ē h³/12`;
+/// 3. the wall thickness `h`;
+/// 4. the radius `R`;
+/// 5. every other parameter in the canonical order (`I_k`, `I_m`, `J`, `K`, `Q`, `k`, `m`,
+///    `m_pp`, `Λ`, `ν`, `ω₀`, ...);
+/// 6. the density amplitudes `ε₀, a_k, b_k`; the rate `Ω`; coordinates, fields and profiles.
+///
+/// So the modal mass reads `π ρ h R² I_m` (the mass of the hemisphere `2 π ρ h R²` times a
+/// shape integral), the frequency `E h² Λ / (ρ R⁴)` and the stiffness `π D (1 - ν) I_k / R²`:
+/// the material first, then the geometry from the smallest length to the largest, then the
+/// dimensionless integrals and derived coefficients, as the paper and the textbooks (Rayleigh,
+/// Novozhilov, Soedel) write them, and the same product reads the same in a numerator, a
+/// denominator, a common factor and the prose. The ranks keep the reading of a term,
+/// `coefficient(θ) · constants · parameters · Ω · coordinates · harmonic(φ)`.
+pub fn reading_factors(m: &Monomial) -> Vec<(&Symbol, i32)> {
+    let mut f: Vec<(&Symbol, i32)> = m.factors().collect();
+    // stable: equal ranks keep the canonical order
+    f.sort_by_key(|(s, _)| factor_rank(s));
+    f
+}
+
+/// Renders a monomial (`ρ h R² ṗ`) in the order of [`reading_factors`]; empty for 1. Negative
+/// exponents print as such (`R⁻²`).
 pub fn monomial(m: &Monomial, style: Style) -> String {
-    let parts: Vec<(String, i32)> = m.factors().map(|(s, e)| (style.symbol(s), e)).collect();
+    let parts: Vec<(String, i32)> = reading_factors(m)
+        .into_iter()
+        .map(|(s, e)| (style.symbol(s), e))
+        .collect();
     factors(&parts, style)
 }
 
@@ -111,15 +159,17 @@ fn factors(parts: &[(String, i32)], style: Style) -> String {
 }
 
 /// Renders a monomial as `(numerator, denominator)`: the factors with positive exponents and
-/// those with negative ones (as positive powers).
+/// those with negative ones (as positive powers), each in the order of [`reading_factors`]
+/// (`E h²` over `ρ R⁴`).
 pub fn monomial_fraction(m: &Monomial, style: Style) -> (String, String) {
-    let pos: Vec<(String, i32)> = m
-        .factors()
+    let ordered = reading_factors(m);
+    let pos: Vec<(String, i32)> = ordered
+        .iter()
         .filter(|(_, e)| *e > 0)
-        .map(|(s, e)| (style.symbol(s), e))
+        .map(|(s, e)| (style.symbol(s), *e))
         .collect();
-    let neg: Vec<(String, i32)> = m
-        .factors()
+    let neg: Vec<(String, i32)> = ordered
+        .iter()
         .filter(|(_, e)| *e < 0)
         .map(|(s, e)| (style.symbol(s), -e))
         .collect();
@@ -575,5 +625,62 @@ mod tests {
         let e = (&r * &r).scale(&crate::rational::q(-3, 2));
         assert_eq!(expr(&e, Style::Text), "-3/2 R²");
         assert_eq!(expr(&Expr::zero(), Style::Text), "0");
+    }
+
+    #[test]
+    fn products_read_material_thickness_radius_then_the_rest() {
+        let p = |s: &str, e: i32| (Symbol::param(s), e);
+        let rho0 = Symbol::Param(crate::symbol::Name::new("ρ₀", "\\rho_0"));
+        let pd = Symbol::coord("p")
+            .derivative(crate::symbol::Var::Time)
+            .unwrap();
+        // the modal mass, with the rate and a coordinate: π ρ₀ h R² I_m Ω ṗ
+        let m = Monomial::from_pairs([
+            (Symbol::pi(), 1),
+            p("R", 2),
+            p("h", 1),
+            (rho0.clone(), 1),
+            p("I_m", 1),
+            (Symbol::rate(), 1),
+            (pd, 1),
+        ]);
+        // the canonical order is untouched (Latin capitals, lower case, Greek)
+        let canonical: Vec<String> = m.factors().map(|(s, _)| s.text()).collect();
+        assert_eq!(canonical[..4], ["π", "I_m", "R", "h"]);
+        assert_eq!(monomial(&m, Style::Text), "π ρ₀ h R² I_m Ω p\u{307}");
+        assert_eq!(
+            monomial(&m, Style::Latex),
+            "\\pi\\,\\rho_0\\,h\\,R^{2}\\,I_{m}\\,\\Omega\\,\\dot{p}"
+        );
+        // numerator and denominator each in the same order: E h² Λ / (ρ R⁴)
+        let w = Monomial::from_pairs([p("E", 1), p("h", 2), p("Λ", 1), p("ρ", -1), p("R", -4)]);
+        assert_eq!(
+            monomial_fraction(&w, Style::Text),
+            ("E h² Λ".to_string(), "ρ R⁴".to_string())
+        );
+        assert_eq!(expr(&Expr::monomial(w), Style::Text), "E h² Λ / (ρ R⁴)");
+        // the monomial of ω₀² = k/m: the rigidity first above, ρ h R⁴ I_m below
+        let k = Monomial::from_pairs([
+            p("D", 1),
+            p("I_k", 1),
+            p("I_m", -1),
+            p("R", -4),
+            p("h", -1),
+            p("ρ", -1),
+        ]);
+        let (num, den) = monomial_fraction(&k, Style::Text);
+        assert_eq!((num.as_str(), den.as_str()), ("D I_k", "ρ h R⁴ I_m"));
+        assert_eq!(
+            expr(&Expr::monomial(k), Style::Latex),
+            "\\frac{D\\,I_{k}}{\\rho\\,h\\,R^{4}\\,I_{m}}"
+        );
+        // Ē before h (the membrane rigidity C = Ē h), constants first, ln 2 parenthesised
+        let c = Monomial::from_pairs([p("h", 3), p("Ē", 1), (Symbol::ln2(), 1), (Symbol::pi(), 1)]);
+        assert_eq!(monomial(&c, Style::Text), "(ln 2) π Ē h³");
+        // equal expressions still render identically, whatever order they were built in
+        let a = &Expr::sym(Symbol::param("R")) * &Expr::sym(Symbol::param("ρ"));
+        let b = &Expr::sym(Symbol::param("ρ")) * &Expr::sym(Symbol::param("R"));
+        assert_eq!(expr(&a, Style::Text), "ρ R");
+        assert_eq!(expr(&a, Style::Text), expr(&b, Style::Text));
     }
 }

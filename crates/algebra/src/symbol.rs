@@ -3,7 +3,9 @@
 //! Generalised coordinates and their time derivatives (`p, ṗ, p̈`), the case rate (`Ω, Ω̇`),
 //! unknown displacement fields with their jets (`u, u_θ, w_θφ, u̇, ...`), time-independent
 //! physical parameters (`R, h, E, ν, ρ, D, C`, harmonic amplitudes) and named constants
-//! (`π, ln 2, θ₀`). The variant order fixes the canonical order of factors in a monomial.
+//! (`π, ln 2, θ₀`). The variant order fixes the canonical order of factors in a monomial (and so
+//! the order of terms); products are displayed in the physicist's order of
+//! `render::reading_factors` (`π ρ h R²`).
 
 use std::fmt;
 
