@@ -855,7 +855,8 @@ fn displayed_formulas(out: &str, style: Style) -> Vec<String> {
         Style::Text => out
             .lines()
             .filter(|l| {
-                l.starts_with("    ") || l.starts_with("  (") && l[3..].starts_with(char::is_numeric)
+                l.starts_with("    ")
+                    || (l.starts_with("  (") && l[3..].starts_with(char::is_numeric))
             })
             .map(str::to_string)
             .collect(),
@@ -880,11 +881,26 @@ fn displayed_formulas(out: &str, style: Style) -> Vec<String> {
 fn the_factor_order_parser_sees_the_old_order() {
     // the orders printed before this rule, as the test must reject them
     for (bad, style) in [
-        ("(6.6) ∫ ρ h |V|²/2 A B dφ = π R² h ρ sin θ [(-1/2 cos²θ", Style::Text),
-        ("(8.14) ω₀² = k/m = (D I_k / (I_m R⁴ h ρ)) (1 - ν)", Style::Text),
-        ("(3.8) ∫ W(z) dz (membrane part) = 1/4 h Ē [(1 - ν) γ_αβ²", Style::Text),
-        ("(1 + \\nu)\\,\\omega_0^2 = \\frac{E\\,h^{2}\\,\\Lambda}{R^{4}\\,\\rho}", Style::Latex),
-        ("M_{pp} = \\pi\\,R^{2}\\,h\\,\\rho_0\\,\\left[\\left(20", Style::Latex),
+        (
+            "(6.6) ∫ ρ h |V|²/2 A B dφ = π R² h ρ sin θ [(-1/2 cos²θ",
+            Style::Text,
+        ),
+        (
+            "(8.14) ω₀² = k/m = (D I_k / (I_m R⁴ h ρ)) (1 - ν)",
+            Style::Text,
+        ),
+        (
+            "(3.8) ∫ W(z) dz (membrane part) = 1/4 h Ē [(1 - ν) γ_αβ²",
+            Style::Text,
+        ),
+        (
+            "(1 + \\nu)\\,\\omega_0^2 = \\frac{E\\,h^{2}\\,\\Lambda}{R^{4}\\,\\rho}",
+            Style::Latex,
+        ),
+        (
+            "M_{pp} = \\pi\\,R^{2}\\,h\\,\\rho_0\\,\\left[\\left(20",
+            Style::Latex,
+        ),
     ] {
         assert!(
             product_ranks(bad, style)
@@ -896,8 +912,14 @@ fn the_factor_order_parser_sees_the_old_order() {
     // and accepts the new one, across operators and delimiters
     for (good, style) in [
         ("π ρ h R² sin θ [... + R² sin²θ Ω²]", Style::Text),
-        ("(D I_k / (ρ h R⁴ I_m)) (1 - ν), ω_ring² ρ R⁴ / (E h²)", Style::Text),
-        ("\\frac{E\\,h^{2}\\,\\Lambda}{\\rho\\,R^{4}} M/(\\pi\\rho_0 h R^2)", Style::Latex),
+        (
+            "(D I_k / (ρ h R⁴ I_m)) (1 - ν), ω_ring² ρ R⁴ / (E h²)",
+            Style::Text,
+        ),
+        (
+            "\\frac{E\\,h^{2}\\,\\Lambda}{\\rho\\,R^{4}} M/(\\pi\\rho_0 h R^2)",
+            Style::Latex,
+        ),
     ] {
         let ranks = product_ranks(good, style);
         assert!(ranks.iter().any(|r| r.len() >= 2), "{good}: {ranks:?}");
