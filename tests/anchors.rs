@@ -43,7 +43,7 @@ fn membrane_strains_of_the_rayleigh_mode_vanish_for_n_2_to_6() {
     let general = hrg_model::strains::kirchhoff_love(&g);
     for n in 2..=6 {
         let p = hrg_model::rayleigh::Profiles::rayleigh(n);
-        let s = general.substitute(&p.displacement(n)).unwrap();
+        let s = general.substitute(&p.fields(n)).unwrap();
         assert!(
             s.eps_alpha.is_zero() && s.eps_beta.is_zero() && s.gamma.is_zero(),
             "n = {n}"
@@ -52,11 +52,12 @@ fn membrane_strains_of_the_rayleigh_mode_vanish_for_n_2_to_6() {
         assert!(!s.kappa1.is_zero());
         assert_eq!(s.kappa2, -&s.kappa1);
         // A wrong sign on q cos nφ makes the q-mode extensional.
-        let mut wrong = p.displacement(n);
+        let mut wrong = p.fields(n);
         let (pp, qq) = hrg_model::rayleigh::coords();
         let s_n = Expr::harmonic(hrg_algebra::Harmonic::Sin(n));
         let c_n = Expr::harmonic(hrg_algebra::Harmonic::Cos(n));
-        wrong.v = &Expr::theta(p.v.clone()) * &(&(&pp * &s_n) + &(&qq * &c_n));
+        let v = &Expr::theta(p.v.clone()) * &(&(&pp * &s_n) + &(&qq * &c_n));
+        wrong.fields[1] = ("v".into(), v);
         assert!(!general.substitute(&wrong).unwrap().gamma.is_zero());
     }
 }
@@ -66,7 +67,7 @@ fn substitution_with_a_missing_field_is_an_error() {
     let g = hrg_model::geometry::sphere();
     let general = hrg_model::strains::kirchhoff_love(&g);
     let e = &general.eps_alpha + &Expr::sym(Symbol::field("x"));
-    let d = hrg_model::strains::Displacement::general();
+    let d = hrg_model::fields::Fields::general(&hrg_model::fields::MID_SURFACE);
     assert!(d.substitute_into(&e).is_err());
 }
 

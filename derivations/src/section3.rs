@@ -363,11 +363,11 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
             hrg_algebra::rational::text(&md.rim_values()[2])
         ),
     );
-    let sep = hrg_model::rayleigh::separated_unknown(n);
-    s.eq_grouped("u", "u", sep.u.clone(), Grouping::Fields)
+    let sep = hrg_model::rayleigh::separated_unknown(n).displacement();
+    s.eq_grouped("u", "u", sep.e1.clone(), Grouping::Fields)
         .tag("u")
-        .eq_grouped("v", "v", sep.v.clone(), Grouping::Fields)
-        .eq_grouped("w", "w", sep.w.clone(), Grouping::Fields)
+        .eq_grouped("v", "v", sep.e2.clone(), Grouping::Fields)
+        .eq_grouped("w", "w", sep.m.clone(), Grouping::Fields)
         .tag("w")
         .eq_grouped(
             "ε_α (separated form)",

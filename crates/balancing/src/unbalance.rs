@@ -154,9 +154,9 @@ fn prefactor(q: Quantity) -> Monomial {
 pub fn derive(n: u32, pole: PoleAngle) -> Result<UnbalanceDerivation, ModelError> {
     let kmax = 2 * n;
     let g = geometry::sphere();
-    let disp = Profiles::rayleigh(n).displacement(n);
-    let s: Cartesian =
-        [0, 1, 2].map(|i| &(&(&disp.u * &g.e1[i]) + &(&disp.v * &g.e2[i])) + &(&disp.w * &g.m[i]));
+    let disp = Profiles::rayleigh(n).fields(n).displacement();
+    let s: Cartesian = [0, 1, 2]
+        .map(|i| &(&(&disp.e1 * &g.e1[i]) + &(&disp.e2 * &g.e2[i])) + &(&disp.m * &g.m[i]));
     let acceleration = s
         .clone()
         .map(|c| c.derivative(Var::Time).derivative(Var::Time));

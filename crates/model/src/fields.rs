@@ -6,7 +6,7 @@
 //! are the symbols `f`, `f_θ`, `f_θφ`, `ḟ`, ... ([`Symbol::Field`]). A set of [`Fields`]
 //! assigns an expression to each name, and substituting it replaces every jet
 //! `∂^{i+j+k} f / ∂θ^i ∂φ^j ∂t^k` by that derivative of the assigned expression
-//! ([`substitute_jets`]).
+//! ([`Fields::substitute_into`]).
 //!
 //! Separated form for harmonic `n` with generalised coordinates `p(t), q(t)` and a meridian
 //! profile `F(θ)` (physics brief §3, paper §3.4, Eqs. (17)-(19)):
@@ -15,13 +15,26 @@
 //! the [`Pattern::Sine`] pattern (`v`, and a rotation in the parallel plane); the minus sign
 //! on `q cos nφ` makes the `q`-mode the `p`-mode turned by `π/(2n)`.
 //!
+//! The mid-surface displacement of a set of fields is `s = u e₁ + v e₂ + w m`
+//! ([`Fields::displacement`]; `u` meridional, `v` circumferential, `w` along the outward
+//! normal `m`), the vector the strains (step 2) and the velocity (step 6) are written with.
+//!
 //! Requirements. A jet of a field the set does not define is an error
 //! ([`AlgebraError::MissingField`]), never silently left in place.
 //!
 //! Reference. Novozhilov, *Thin shell theory*, §5; Soedel, *Vibrations of shells and plates*,
 //! ch. 2 (separation of variables for shells of revolution); physics brief `shared/physics.md`.
 
+use crate::geometry::Local;
 use hrg_algebra::{AlgebraError, Expr, Harmonic, Symbol, Var};
+
+/// The fields of the mid-surface displacement `u e₁ + v e₂ + w m`.
+pub const MID_SURFACE: [&str; 3] = ["u", "v", "w"];
+
+/// `u e₁ + v e₂ + w m` over the general (unknown) fields `u, v, w`.
+pub fn general_displacement() -> Local {
+    Fields::general(&MID_SURFACE).displacement()
+}
 
 /// The coordinates `p` and `q`.
 pub fn coords() -> (Expr, Expr) {
@@ -107,52 +120,52 @@ impl Fields {
         self.fields.iter().find(|(n, _)| n == name).map(|(_, e)| e)
     }
 
-    /// Replaces every field jet (`u_θ`, `x_φ`, `ẇ`, ...) in `e` by the corresponding
-    /// derivative of these fields ([`substitute_jets`]).
-    pub fn substitute_into(&self, e: &Expr) -> Result<Expr, AlgebraError> {
-        substitute_jets(e, &|name| self.get(name))
+    /// The mid-surface displacement `s = u e₁ + v e₂ + w m` of these fields (a component
+    /// whose field the set does not define is zero).
+    pub fn displacement(&self) -> Local {
+        let get = |n: &str| self.get(n).cloned().unwrap_or_default();
+        Local::new(get("u"), get("v"), get("w"))
     }
-}
 
-/// Replaces every field jet `f_{θ^i φ^j t^k}` in `e` by `∂^{i+j+k} F / ∂θ^i ∂φ^j ∂t^k`, where
-/// `F = field(f)` is the expression of the field named `f`. A jet of a field for which `field`
-/// gives `None` is an error ([`AlgebraError::MissingField`]) naming that jet.
-pub fn substitute_jets<'a>(
-    e: &Expr,
-    field: &dyn Fn(&str) -> Option<&'a Expr>,
-) -> Result<Expr, AlgebraError> {
-    for s in e.symbols() {
-        if let Symbol::Field { name, .. } = &s
-            && field(name).is_none()
-        {
-            return Err(AlgebraError::MissingField { field: s.text() });
-        }
-    }
-    e.substitute(&|s| {
-        let Symbol::Field {
-            name,
-            d_theta,
-            d_phi,
-            dt,
-        } = s
-        else {
-            return None;
-        };
-        let mut x = field(name)?.clone();
-        for (var, order) in [(Var::Theta, d_theta), (Var::Phi, d_phi), (Var::Time, dt)] {
-            for _ in 0..*order {
-                x = x.derivative(var);
+    /// Replaces every field jet `f_{θ^i φ^j t^k}` (`u_θ`, `x_φ`, `ẇ`, ...) in `e` by
+    /// `∂^{i+j+k} F / ∂θ^i ∂φ^j ∂t^k`, where `F` is the expression of the field named `f` in
+    /// this set. A jet of a field the set does not define is an error
+    /// ([`AlgebraError::MissingField`]) naming that jet.
+    pub fn substitute_into(&self, e: &Expr) -> Result<Expr, AlgebraError> {
+        for s in e.symbols() {
+            if let Symbol::Field { name, .. } = &s
+                && self.get(name).is_none()
+            {
+                return Err(AlgebraError::MissingField { field: s.text() });
             }
         }
-        Some(x)
-    })
+        e.substitute(&|s| {
+            let Symbol::Field {
+                name,
+                d_theta,
+                d_phi,
+                dt,
+            } = s
+            else {
+                return None;
+            };
+            let mut x = self.get(name)?.clone();
+            for (var, order) in [(Var::Theta, d_theta), (Var::Phi, d_phi), (Var::Time, dt)] {
+                for _ in 0..*order {
+                    x = x.derivative(var);
+                }
+            }
+            Some(x)
+        })
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::geometry::{inv_radius, sphere};
-    use crate::strains::{Displacement, Strains, kirchhoff_love};
+    use crate::rayleigh::Profiles;
+    use crate::strains::{Strains, kirchhoff_love};
     use hrg_algebra::{Harmonic, ThetaFn, q};
 
     fn th(f: ThetaFn) -> Expr {
@@ -236,17 +249,12 @@ mod tests {
                 fields.get("w").unwrap(),
             );
             let expected = hand_written(u, v, w);
-            let got = general.substitute_fields(&fields).unwrap();
+            let got = general.substitute(&fields).unwrap();
             assert_eq!(measures(&got), expected.each_ref());
             assert!(!got.is_inextensional());
-            // the same through the model's displacement route
-            let d = Displacement::of_fields(&fields);
-            assert_eq!(general.substitute(&d).unwrap(), got);
         }
         assert_eq!(
-            general
-                .substitute_fields(&Fields::general(&["u", "v", "w"]))
-                .unwrap(),
+            general.substitute(&Fields::general(&MID_SURFACE)).unwrap(),
             general
         );
     }
@@ -299,19 +307,65 @@ mod tests {
                 field: "w_θ".into()
             })
         );
-        // given profiles: the same form as the Rayleigh mode's separated displacement
-        let (a, b) = (th(ThetaFn::sin()), th(ThetaFn::cos()));
+        // the mid-surface displacement of these fields: u e₁ (no v, w)
+        let s = f.displacement();
+        assert_eq!((s.e1, s.e2.is_zero(), s.m.is_zero()), (u, true, true));
+        // given profiles: the same form as the Rayleigh mode's fields
+        let (a, b) = (ThetaFn::sin(), ThetaFn::cos());
         let given = Fields::separated(
             3,
             &[
-                ("u", a.clone(), Pattern::Cosine),
-                ("v", b.clone(), Pattern::Sine),
-                ("w", a.clone(), Pattern::Cosine),
+                ("u", th(a.clone()), Pattern::Cosine),
+                ("v", th(b.clone()), Pattern::Sine),
+                ("w", th(a.clone()), Pattern::Cosine),
             ],
         );
-        assert_eq!(
-            Displacement::of_fields(&given),
-            crate::rayleigh::separated(3, &a, &b, &a)
-        );
+        let mode = Profiles {
+            u: a.clone(),
+            v: b,
+            w: a,
+        };
+        assert_eq!(mode.fields(3), given);
+    }
+
+    /// The Rayleigh mode as [`Fields`] ([`Profiles::fields`]) gives the separated strains of
+    /// the physics brief written out by hand, for `n = 2` and `3`: the brief's §3 mode
+    /// `u = U (p cos nφ + q sin nφ)`, `v = V (p sin nφ - q cos nφ)`,
+    /// `w = W (p cos nφ + q sin nφ)` with `U = V = sin θ tan^n(θ/2)`,
+    /// `W = -(n + cos θ) tan^n(θ/2)`, put into the §2 relations of [`hand_written`]. The
+    /// membrane strains are exactly zero and the bending ones are not (`κ₂ = -κ₁ ≠ 0`).
+    #[test]
+    fn the_rayleigh_mode_as_fields_gives_the_hand_written_separated_strains() {
+        let general = kirchhoff_love(&sphere());
+        for n in [2u32, 3] {
+            let (p, qq) = (Expr::sym(Symbol::coord("p")), Expr::sym(Symbol::coord("q")));
+            let (c, s) = (
+                Expr::harmonic(Harmonic::Cos(n)),
+                Expr::harmonic(Harmonic::Sin(n)),
+            );
+            let tn = ThetaFn::tan_half_pow(n as i64);
+            let uv = th(&ThetaFn::sin() * &tn);
+            let w_profile = th(&(&ThetaFn::constant(q(-(n as i64), 1)) - &ThetaFn::cos()) * &tn);
+            let u = &uv * &(&(&p * &c) + &(&qq * &s));
+            let v = &uv * &(&(&p * &s) - &(&qq * &c));
+            let w = &w_profile * &(&(&p * &c) + &(&qq * &s));
+            let expected = hand_written(&u, &v, &w);
+
+            let mode = Profiles::rayleigh(n).fields(n);
+            assert_eq!(
+                [mode.get("u"), mode.get("v"), mode.get("w")],
+                [Some(&u), Some(&v), Some(&w)]
+            );
+            let got = general.substitute(&mode).unwrap();
+            assert_eq!(measures(&got), expected.each_ref(), "n = {n}");
+            assert!(expected[..3].iter().all(Expr::is_zero), "n = {n}");
+            assert!(
+                !expected[5].is_zero() && expected[6] == -&expected[5],
+                "n = {n}"
+            );
+            // the step-4 derivation keeps the same strains
+            let derived = crate::rayleigh::mode(&sphere(), n).unwrap();
+            assert_eq!(derived.strains, got);
+        }
     }
 }

@@ -11,9 +11,9 @@
 //! Reference: Goldstein, *Classical Mechanics*, §4.10 (Coriolis theorem); paper §3.5.
 
 use crate::error::ModelError;
+use crate::fields::{Fields, general_displacement};
 use crate::geometry::{Geometry, Local};
 use crate::integrals::NamedIntegral;
-use crate::strains::Displacement;
 use hrg_algebra::{Expr, Monomial, Name, PoleAngle, Symbol, ThetaFn, q, qi};
 use std::collections::BTreeMap;
 
@@ -40,11 +40,11 @@ pub struct Velocity {
     pub density_parts: [Expr; 3],
 }
 
-/// The velocity of a point of the mid-surface, over the fields of `d`, with density `rho`.
-pub fn velocity(g: &Geometry, d: &Displacement, rho: &Expr) -> Velocity {
-    let s = Local::new(d.u.clone(), d.v.clone(), d.w.clone());
+/// The velocity of a point of the mid-surface displaced by `s = u e1 + v e2 + w m` (e.g.
+/// [`general_displacement`]), with density `rho`.
+pub fn velocity(g: &Geometry, s: &Local, rho: &Expr) -> Velocity {
     let relative = s.d_dt();
-    let r_plus_s = g.position_local().add(&s);
+    let r_plus_s = g.position_local().add(s);
     let transport = g.axis_local.cross(&r_plus_s).scale(&rate());
     let absolute = relative.add(&transport);
     let h = Expr::sym(Symbol::param("h"));
@@ -133,14 +133,15 @@ pub fn centrifugal_symbol() -> Symbol {
     Symbol::Param(Name::new("m_c", "m_c"))
 }
 
-/// Step 6 for a uniform resonator.
+/// Step 6 for a uniform resonator, with the mode's fields `disp` (e.g. the Rayleigh mode,
+/// [`crate::rayleigh::Profiles::fields`]).
 pub fn kinetic_energy(
     g: &Geometry,
-    disp: &Displacement,
+    disp: &Fields,
     pole: PoleAngle,
 ) -> Result<KineticEnergy, ModelError> {
     let rho = Expr::sym(density());
-    let general = velocity(g, &Displacement::general(), &rho);
+    let general = velocity(g, &general_displacement(), &rho);
     let total_general: Expr = general.density_parts.iter().cloned().sum();
     let area = &g.lame_a * &g.lame_b;
     let density_mode = &disp.substitute_into(&total_general)? * &area;

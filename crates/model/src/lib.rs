@@ -110,7 +110,7 @@ pub fn derive(n: u32, pole_angle_deg: f64) -> Result<IdealDerivation, ModelError
         ));
     }
     let mode_energy = deformation_energy::mode_energy(&geometry, &deformation, &mode, pole)?;
-    let disp = mode.regular.displacement(n);
+    let disp = mode.regular.fields(n);
     let kinetic = kinetic_energy::kinetic_energy(&geometry, &disp, pole)?;
     let motion = lagrange::motion_equations(&kinetic.symbolic, n)?;
     let frequency = frequency::frequency_analysis(
@@ -157,7 +157,7 @@ pub struct ImperfectDerivation {
 pub fn derive_imperfect(n: u32, pole_angle_deg: f64) -> Result<ImperfectDerivation, ModelError> {
     let pole = checked_pole(n, pole_angle_deg)?;
     let g = geometry::sphere();
-    let disp = rayleigh::Profiles::rayleigh(n).displacement(n);
+    let disp = rayleigh::Profiles::rayleigh(n).fields(n);
     let kinetic = mass_nonuniformity::kinetic(&g, &disp, n, 2 * n + 2, pole)?;
     let integrals = split_integrals::split_integrals(&kinetic, pole)?;
     let point_mass = point_mass::point_mass_forms(&g, &disp)?;

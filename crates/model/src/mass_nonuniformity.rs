@@ -11,9 +11,9 @@
 
 use crate::density;
 use crate::error::ModelError;
+use crate::fields::{Fields, general_displacement};
 use crate::geometry::Geometry;
 use crate::kinetic_energy::velocity;
-use crate::strains::Displacement;
 use hrg_algebra::{Expr, Monomial, PoleAngle, Symbol, qi};
 use std::collections::BTreeSet;
 
@@ -181,9 +181,9 @@ fn union(ms: &[&Expr]) -> BTreeSet<u32> {
 /// is linear in the density, so it is formed once with `ρ₀` and each harmonic's part is its
 /// φ-moment, `a_k ∫ cos kφ (…) dφ` (orthogonality, term by term), instead of expanding the
 /// product with the whole density (the same expression, about ten times faster).
-pub fn phi_integrated(g: &Geometry, disp: &Displacement, kmax: u32) -> Result<Expr, ModelError> {
+pub fn phi_integrated(g: &Geometry, disp: &Fields, kmax: u32) -> Result<Expr, ModelError> {
     use hrg_algebra::Harmonic;
-    let v = velocity(g, &Displacement::general(), &Expr::sym(density::rho0()));
+    let v = velocity(g, &general_displacement(), &Expr::sym(density::rho0()));
     let total: Expr = v.density_parts.iter().cloned().sum();
     let area = &g.lame_a * &g.lame_b;
     let uniform = &disp.substitute_into(&total)? * &area;
@@ -200,7 +200,7 @@ pub fn phi_integrated(g: &Geometry, disp: &Displacement, kmax: u32) -> Result<Ex
 /// Derives the kinetic energy with density harmonics `0 ..= kmax` for mode `n`.
 pub fn kinetic(
     g: &Geometry,
-    disp: &Displacement,
+    disp: &Fields,
     n: u32,
     kmax: u32,
     pole: PoleAngle,
@@ -266,10 +266,10 @@ mod phi_moment_tests {
     fn moments_equal_the_direct_product() {
         let g = crate::geometry::sphere();
         let n = 2;
-        let disp = crate::rayleigh::Profiles::rayleigh(n).displacement(n);
+        let disp = crate::rayleigh::Profiles::rayleigh(n).fields(n);
         let kmax = 2 * n + 2;
         let rho = density::symbolic(kmax);
-        let v = velocity(&g, &Displacement::general(), &rho);
+        let v = velocity(&g, &general_displacement(), &rho);
         let total: Expr = v.density_parts.iter().cloned().sum();
         let area = &g.lame_a * &g.lame_b;
         let direct = (&disp.substitute_into(&total).unwrap() * &area).integrate_phi();

@@ -6,10 +6,10 @@
 //! centrifugal) are those of a unit mass evaluated at the point.
 
 use crate::error::ModelError;
+use crate::fields::{Fields, general_displacement};
 use crate::geometry::Geometry;
 use crate::mass_nonuniformity::KineticForms;
 use crate::resonator::Resonator;
-use crate::strains::Displacement;
 use hrg_algebra::{Expr, Monomial, Symbol};
 use nalgebra::Matrix2;
 use serde::Serialize;
@@ -98,9 +98,9 @@ pub struct PointMassForms {
 }
 
 /// Derives `½ |V(θ, φ)|²` of the mode (unit mass), the kinetic energy of a point mass.
-pub fn point_mass_forms(g: &Geometry, disp: &Displacement) -> Result<PointMassForms, ModelError> {
+pub fn point_mass_forms(g: &Geometry, disp: &Fields) -> Result<PointMassForms, ModelError> {
     let unit = Expr::int(1);
-    let v = crate::kinetic_energy::velocity(g, &Displacement::general(), &unit);
+    let v = crate::kinetic_energy::velocity(g, &general_displacement(), &unit);
     let total: Expr = v.density_parts.iter().cloned().sum();
     // velocity() gives ½ ρ h |V|²; with ρ = 1 remove h.
     let t = disp

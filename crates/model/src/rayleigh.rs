@@ -1,8 +1,9 @@
 //! Step 4. The inextensional (Rayleigh) mode function of order `n` (paper §3.4, Eqs. (17)-(19)).
 //!
-//! Separated form, with generalised coordinates `p(t), q(t)`:
+//! Separated form (Eq. (17)), with generalised coordinates `p(t), q(t)`:
 //! `u = U(θ)(p cos nφ + q sin nφ)`, `v = V(θ)(p sin nφ - q cos nφ)`,
-//! `w = W(θ)(p cos nφ + q sin nφ)`.
+//! `w = W(θ)(p cos nφ + q sin nφ)`: the [`Fields::separated`] form of the fields `u, v, w`
+//! with the patterns [`PATTERNS`].
 //! Setting the membrane strains to zero gives three ODEs,
 //! `U' + W = 0`, `n V + U cos θ + W sin θ = 0`, `V' - V cot θ - n U / sin θ = 0`, whose general
 //! solution is `U = sin θ [C1 tan^n(θ/2) + C2 cot^n(θ/2)]`,
@@ -11,30 +12,24 @@
 //! `U = V = sin θ tan^n(θ/2)`, `W = -(n + cos θ) tan^n(θ/2)`, with rim values `U = V = 1`,
 //! `W = -n`. Reference: Rayleigh, *Theory of Sound* §234-235; physics brief §3.
 
+use crate::fields::{Fields, Pattern};
 use crate::geometry::Geometry;
-use crate::strains::{Displacement, Strains, kirchhoff_love};
+use crate::strains::{Strains, kirchhoff_love};
 use hrg_algebra::{AlgebraError, Expr, Harmonic, Monomial, Symbol, ThetaFn, qi};
 
-pub use crate::fields::{coords, patterns};
+pub use crate::fields::coords;
 
-/// The separated form with the given meridian profiles.
-pub fn separated(n: u32, u: &Expr, v: &Expr, w: &Expr) -> Displacement {
-    let (a, b) = patterns(n);
-    Displacement {
-        u: u * &a,
-        v: v * &b,
-        w: w * &a,
-    }
-}
+/// The circumferential patterns of the mode's fields (Eq. (17)): `u` and `w` follow
+/// `p cos nφ + q sin nφ`, `v` follows `p sin nφ - q cos nφ`.
+pub const PATTERNS: [(&str, Pattern); 3] = [
+    ("u", Pattern::Cosine),
+    ("v", Pattern::Sine),
+    ("w", Pattern::Cosine),
+];
 
-/// The separated form with unknown profiles `U(θ), V(θ), W(θ)`.
-pub fn separated_unknown(n: u32) -> Displacement {
-    separated(
-        n,
-        &Expr::sym(Symbol::profile("U")),
-        &Expr::sym(Symbol::profile("V")),
-        &Expr::sym(Symbol::profile("W")),
-    )
+/// The separated form (Eq. (17)) with unknown profiles `U(θ), V(θ), W(θ)`.
+pub fn separated_unknown(n: u32) -> Fields {
+    Fields::separated_unknown(n, &PATTERNS)
 }
 
 /// The three ODEs on `U, V, W` that the inextensional hypothesis imposes: the coefficients of
@@ -105,32 +100,43 @@ impl Profiles {
 
     /// Substitutes the profiles (and their derivatives) for `U, V, W` in `e`.
     pub fn substitute_into(&self, e: &Expr) -> Result<Expr, AlgebraError> {
-        e.substitute(&|s| match s {
-            Symbol::Profile { name, d_theta } => {
-                let mut f = match name.as_str() {
-                    "U" => self.u.clone(),
-                    "V" => self.v.clone(),
-                    "W" => self.w.clone(),
-                    _ => return None,
-                };
-                for _ in 0..*d_theta {
-                    f = f.d_theta();
-                }
-                Some(Expr::theta(f))
-            }
+        substitute_profiles(e, &|name| match name {
+            "U" => Some(&self.u),
+            "V" => Some(&self.v),
+            "W" => Some(&self.w),
             _ => None,
         })
     }
 
-    /// The displacement field of the mode.
-    pub fn displacement(&self, n: u32) -> Displacement {
-        separated(
-            n,
-            &Expr::theta(self.u.clone()),
-            &Expr::theta(self.v.clone()),
-            &Expr::theta(self.w.clone()),
-        )
+    /// The mode's fields (Eq. (17)): `u = U(θ)(p cos nφ + q sin nφ)`,
+    /// `v = V(θ)(p sin nφ - q cos nφ)`, `w = W(θ)(p cos nφ + q sin nφ)` with these profiles.
+    pub fn fields(&self, n: u32) -> Fields {
+        let profiles = [&self.u, &self.v, &self.w];
+        let fields: Vec<(&str, Expr, Pattern)> = PATTERNS
+            .iter()
+            .zip(profiles)
+            .map(|(&(name, pattern), f)| (name, Expr::theta(f.clone()), pattern))
+            .collect();
+        Fields::separated(n, &fields)
     }
+}
+
+/// Replaces every profile symbol `F^{(k)}(θ)` in `e` by the `k`-th derivative of
+/// `profile(F)`; profiles for which `profile` gives `None` stay in place.
+fn substitute_profiles<'a>(
+    e: &Expr,
+    profile: &dyn Fn(&str) -> Option<&'a ThetaFn>,
+) -> Result<Expr, AlgebraError> {
+    e.substitute(&|s| match s {
+        Symbol::Profile { name, d_theta } => {
+            let mut f = profile(name)?.clone();
+            for _ in 0..*d_theta {
+                f = f.d_theta();
+            }
+            Some(Expr::theta(f))
+        }
+        _ => None,
+    })
 }
 
 /// Everything step 4 establishes.
@@ -166,7 +172,7 @@ pub fn mode(g: &Geometry, n: u32) -> Result<Mode, AlgebraError> {
     };
     let regular_residuals = res(&regular)?;
     let singular_residuals = res(&singular)?;
-    let strains = kirchhoff_love(g).substitute(&regular.displacement(n))?;
+    let strains = kirchhoff_love(g).substitute(&regular.fields(n))?;
     Ok(Mode {
         n,
         odes,
@@ -251,18 +257,8 @@ pub fn decouple(odes: &InextensionalOdes, n: u32) -> Result<Decoupling, AlgebraE
     };
     let sum_solution = &ThetaFn::sin() * &ThetaFn::tan_half_pow(n as i64);
     let difference_solution = &ThetaFn::sin() * &ThetaFn::tan_half_pow(-(n as i64));
-    let solve = |e: &Expr, name: &str, f: &ThetaFn| {
-        e.substitute(&|s| match s {
-            Symbol::Profile { name: m, d_theta } if m == name => {
-                let mut g = f.clone();
-                for _ in 0..*d_theta {
-                    g = g.d_theta();
-                }
-                Some(Expr::theta(g))
-            }
-            _ => None,
-        })
-    };
+    let solve =
+        |e: &Expr, name: &str, f: &ThetaFn| substitute_profiles(e, &|m| (m == name).then_some(f));
     let checked = !has(&sum, "D")
         && !has(&difference, "S")
         && solve(&sum, "S", &sum_solution)?.is_zero()

@@ -8,9 +8,11 @@
 //! `K = 2/(n² + 1)`, `ω² = E h² n² (n² - 1)² / (12 ρ R⁴ (n² + 1))`.
 
 use crate::error::ModelError;
+use crate::fields::general_displacement;
 use crate::geometry::Geometry;
 use crate::kinetic_energy::{by_coordinates, density, velocity};
-use crate::strains::{Displacement, kirchhoff_love};
+use crate::rayleigh::Profiles;
+use crate::strains::kirchhoff_love;
 use hrg_algebra::{Expr, Fraction, Monomial, PoleAngle, Symbol, ThetaFn, qi};
 
 /// What the ring comparison establishes.
@@ -66,10 +68,14 @@ impl RingModel {
 
 /// Derives the ring model for mode `n`.
 pub fn ring(g: &Geometry, n: u32) -> Result<RingModel, ModelError> {
-    let zero = Expr::zero();
-    let disp = crate::rayleigh::separated(n, &zero, &Expr::int(1), &Expr::int(-(n as i64)));
+    let profiles = Profiles {
+        u: ThetaFn::zero(),
+        v: ThetaFn::one(),
+        w: ThetaFn::constant(qi(-(n as i64))),
+    };
+    let disp = profiles.fields(n);
     let rho = Expr::sym(density());
-    let vel = velocity(g, &Displacement::general(), &rho);
+    let vel = velocity(g, &general_displacement(), &rho);
     let total: Expr = vel.density_parts.iter().cloned().sum();
     // per unit length: ρ A instead of ρ h, arc element R dφ
     let t_density = at_rim(&disp.substitute_into(&total)?)?;

@@ -16,9 +16,9 @@
 //! are those of a field of rotations `(β_α, β_β)` ([`curvatures`]): of the Kirchhoff-Love
 //! rotations here, of independent rotations in a shear-deformable shell.
 
-use crate::fields::{Fields, substitute_jets};
-use crate::geometry::Geometry;
-use hrg_algebra::{AlgebraError, Expr, Symbol, ThetaFn, Var, q};
+use crate::fields::{Fields, general_displacement};
+use crate::geometry::{Geometry, Local};
+use hrg_algebra::{AlgebraError, Expr, ThetaFn, Var, q};
 
 /// The six strain measures and the two rotations.
 #[derive(Clone, Debug, PartialEq)]
@@ -43,59 +43,9 @@ pub struct Strains {
     pub chi: Expr,
 }
 
-/// The displacement of the mid-surface: `u e1 + v e2 + w m`.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Displacement {
-    /// Meridional component `u`.
-    pub u: Expr,
-    /// Circumferential component `v`.
-    pub v: Expr,
-    /// Normal component `w` (outward).
-    pub w: Expr,
-}
-
-impl Displacement {
-    /// General fields `u, v, w` (jets of unknown functions of `θ, φ, t`).
-    pub fn general() -> Self {
-        Displacement {
-            u: Expr::sym(Symbol::field("u")),
-            v: Expr::sym(Symbol::field("v")),
-            w: Expr::sym(Symbol::field("w")),
-        }
-    }
-
-    fn field(&self, name: &str) -> Option<&Expr> {
-        match name {
-            "u" => Some(&self.u),
-            "v" => Some(&self.v),
-            "w" => Some(&self.w),
-            _ => None,
-        }
-    }
-
-    /// The mid-surface displacement of a set of fields: its `u, v, w` (zero where a field is
-    /// not defined).
-    pub fn of_fields(f: &Fields) -> Self {
-        let get = |n: &str| f.get(n).cloned().unwrap_or_default();
-        Displacement {
-            u: get("u"),
-            v: get("v"),
-            w: get("w"),
-        }
-    }
-
-    /// Replaces every field jet (`u_θ`, `w_θφ`, `u̇`, ...) in `e` by the corresponding
-    /// derivative of this displacement ([`substitute_jets`]). A jet of a field this
-    /// displacement does not define is an error.
-    pub fn substitute_into(&self, e: &Expr) -> Result<Expr, AlgebraError> {
-        substitute_jets(e, &|name| self.field(name))
-    }
-}
-
 /// Kirchhoff-Love relations of the spherical shell, over general `u, v, w`.
 pub fn kirchhoff_love(g: &Geometry) -> Strains {
-    let d = Displacement::general();
-    kirchhoff_love_of(g, &d)
+    kirchhoff_love_of(g, &general_displacement())
 }
 
 fn th(f: ThetaFn) -> Expr {
@@ -146,14 +96,15 @@ fn curvatures_in(g: &Geometry, m: &Metric, r_alpha: &Expr, r_beta: &Expr) -> [Ex
     [kappa1, kappa2, tau]
 }
 
-/// The relations of the module documentation, applied to a given displacement.
-pub fn kirchhoff_love_of(g: &Geometry, d: &Displacement) -> Strains {
+/// The relations of the module documentation, applied to the displacement
+/// `s = u e1 + v e2 + w m`.
+fn kirchhoff_love_of(g: &Geometry, s: &Local) -> Strains {
     let m = Metric::of(g);
     let (a, b) = (&g.lame_a, &g.lame_b);
     let (inv_a, inv_b, inv_ab) = (&m.inv_a, &m.inv_b, &m.inv_ab);
     let dth = |e: &Expr| e.derivative(Var::Theta);
     let dph = |e: &Expr| e.derivative(Var::Phi);
-    let (u, v, w) = (&d.u, &d.v, &d.w);
+    let (u, v, w) = (&s.e1, &s.e2, &s.m);
     let eps_alpha = &(&(inv_a * &dth(u)) + &(&(v * inv_ab) * &m.da_db)) + &(w * &g.inv_r1);
     let eps_beta = &(&(inv_b * &dph(v)) + &(&(u * inv_ab) * &m.db_da)) + &(w * &g.inv_r2);
     let gamma = &(&(a * inv_b) * &dph(&(u * inv_a))) + &(&(b * inv_a) * &dth(&(v * inv_b)));
@@ -175,14 +126,9 @@ pub fn kirchhoff_love_of(g: &Geometry, d: &Displacement) -> Strains {
 }
 
 impl Strains {
-    /// Substitutes a displacement into every strain measure.
-    pub fn substitute(&self, d: &Displacement) -> Result<Strains, AlgebraError> {
-        self.map(&|e| d.substitute_into(e))
-    }
-
-    /// Substitutes a set of fields (e.g. a separated form, [`Fields::separated`]) into every
-    /// strain measure.
-    pub fn substitute_fields(&self, f: &Fields) -> Result<Strains, AlgebraError> {
+    /// Substitutes a set of fields (e.g. a separated form, [`Fields::separated`], or the
+    /// Rayleigh mode, [`crate::rayleigh::Profiles::fields`]) into every strain measure.
+    pub fn substitute(&self, f: &Fields) -> Result<Strains, AlgebraError> {
         self.map(&|e| f.substitute_into(e))
     }
 

@@ -38,7 +38,7 @@ use crate::functional::QuadraticForm;
 use hrg_algebra::{Expr, Harmonic, Monomial, Name, Q, Symbol, ThetaFn, q, qi};
 use hrg_model::deformation_energy::{deformation_energy, integrate_thickness, strain_symbols};
 use hrg_model::density;
-use hrg_model::geometry::{Geometry, inv_radius, sphere};
+use hrg_model::geometry::{Geometry, Local, inv_radius, sphere};
 use hrg_model::kinetic_energy::velocity;
 use hrg_model::mass_nonuniformity::KineticForms;
 use hrg_model::{ModelError, strains};
@@ -236,18 +236,18 @@ fn kinetic_density(model: Model, g: &Geometry, rho: &Expr) -> Expr {
     let general = Fields::general(model.field_names());
     match model {
         Model::Inextensional | Model::KirchhoffLove => {
-            let v = velocity(g, &strains::Displacement::of_fields(&general), rho);
+            let v = velocity(g, &general.displacement(), rho);
             v.density_parts.iter().cloned().sum()
         }
         Model::ShearDeformable => {
             let zz = Expr::sym(z());
             let f = |n: &str| general.get(n).cloned().unwrap_or_default();
-            let d = strains::Displacement {
-                u: &f("u") + &(&zz * &f("x")),
-                v: &f("v") + &(&zz * &f("y")),
+            let d = Local::new(
+                &f("u") + &(&zz * &f("x")),
+                &f("v") + &(&zz * &f("y")),
                 // r + s = R m + s(z) + z m: the point at height z sits at (R + z) m.
-                w: &f("w") + &zz,
-            };
+                &f("w") + &zz,
+            );
             let v = velocity(g, &d, rho);
             let per_volume: Expr = v.density_parts.iter().cloned().sum();
             let per_volume = per_volume.times_monomial(&Monomial::power(Symbol::param("h"), -1));
