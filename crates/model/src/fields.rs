@@ -31,9 +31,11 @@ use hrg_algebra::{AlgebraError, Expr, Harmonic, Symbol, Var};
 /// The fields of the mid-surface displacement `u e₁ + v e₂ + w m`.
 pub const MID_SURFACE: [&str; 3] = ["u", "v", "w"];
 
-/// `u e₁ + v e₂ + w m` over the general (unknown) fields `u, v, w`.
+/// `u e₁ + v e₂ + w m` over the general (unknown) fields `u, v, w` (the displacement of
+/// [`Fields::general`] of [`MID_SURFACE`]).
 pub fn general_displacement() -> Local {
-    Fields::general(&MID_SURFACE).displacement()
+    let [u, v, w] = MID_SURFACE.map(|name| Expr::sym(Symbol::field(name)));
+    Local::new(u, v, w)
 }
 
 /// The coordinates `p` and `q`.
@@ -256,6 +258,10 @@ mod tests {
         assert_eq!(
             general.substitute(&Fields::general(&MID_SURFACE)).unwrap(),
             general
+        );
+        assert_eq!(
+            Fields::general(&MID_SURFACE).displacement(),
+            general_displacement()
         );
     }
 

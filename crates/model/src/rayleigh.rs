@@ -112,11 +112,10 @@ impl Profiles {
     /// `v = V(θ)(p sin nφ - q cos nφ)`, `w = W(θ)(p cos nφ + q sin nφ)` with these profiles.
     pub fn fields(&self, n: u32) -> Fields {
         let profiles = [&self.u, &self.v, &self.w];
-        let fields: Vec<(&str, Expr, Pattern)> = PATTERNS
-            .iter()
-            .zip(profiles)
-            .map(|(&(name, pattern), f)| (name, Expr::theta(f.clone()), pattern))
-            .collect();
+        let fields = [0, 1, 2].map(|i| {
+            let (name, pattern) = PATTERNS[i];
+            (name, Expr::theta(profiles[i].clone()), pattern)
+        });
         Fields::separated(n, &fields)
     }
 }
