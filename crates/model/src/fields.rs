@@ -229,11 +229,6 @@ mod tests {
     #[test]
     fn substitution_reproduces_the_hand_written_kirchhoff_love_strains() {
         let general = kirchhoff_love(&sphere());
-        let uvw = [
-            ("u", Pattern::Cosine),
-            ("v", Pattern::Sine),
-            ("w", Pattern::Cosine),
-        ];
         let (tn, s, c) = (ThetaFn::tan_half_pow(3), ThetaFn::sin(), ThetaFn::cos());
         let concrete = [
             ("u", th(&s * &tn), Pattern::Cosine),
@@ -241,9 +236,9 @@ mod tests {
             ("w", th(&c * &c), Pattern::Cosine),
         ];
         for fields in [
-            Fields::separated_unknown(2, &uvw),
+            Fields::separated_unknown(2, &crate::rayleigh::PATTERNS),
             Fields::separated(3, &concrete),
-            Fields::general(&["u", "v", "w"]),
+            Fields::general(&MID_SURFACE),
         ] {
             let (u, v, w) = (
                 fields.get("u").unwrap(),
