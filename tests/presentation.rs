@@ -386,7 +386,7 @@ fn omega_squared_reads_with_upsilon_and_equals_the_eigenvalue_route() {
             .find(|l| l.trim_start().starts_with("(8.6)"))
             .expect("(8.6)");
         assert!(
-            line.ends_with("= (coefficient of w / 2)² + P(0) = ω₀² + (υ² - c) Ω²"),
+            line.ends_with("= (coefficient of λ / 2)² + P(0) = ω₀² + (υ² - c) Ω²"),
             "n = {n}: {line}"
         );
         // the value: ω² of (8.6) against the eigenvalues of the state matrix of

@@ -107,3 +107,26 @@ fn the_main_job_is_the_two_derivations() {
     let (_, none) = hrg_derivations::main_job::main_job(&r, &Imperfections::default()).unwrap();
     assert!(none.is_none());
 }
+
+#[test]
+fn every_reference_to_an_equation_is_resolved_in_every_format() {
+    // prose, labels, notes and checks cite equations as `(#name)`; every format must print
+    // the number `(S.k)` instead (the LaTeX checks once printed `(\#sum)`)
+    let mut resolved = 0;
+    for d in derivations() {
+        for format in [Format::Text, Format::Markdown, Format::Latex] {
+            let out = render::derivation(&d, format);
+            assert!(
+                !out.contains("(#") && !out.contains("(\\#"),
+                "{format:?}: unresolved reference in\n{}",
+                out.lines()
+                    .filter(|l| l.contains("(#") || l.contains("(\\#"))
+                    .collect::<Vec<_>>()
+                    .join("\n")
+            );
+            resolved += out.matches("(4.11)").count();
+        }
+    }
+    // the checks of step 4 cite (4.11)-(4.14) in each format: the test sees them
+    assert!(resolved > 0);
+}

@@ -900,7 +900,9 @@ pub fn equation_number(step_index: usize, k: usize) -> String {
 }
 
 fn equation_text(e: &Equation, number: &str) -> String {
-    let lead = format!("  {number:<7} {} {} ", e.lhs.text, e.relation);
+    // a colon follows its label directly (`harmonics in M: k ∈ {0, 4}`)
+    let space = if e.relation == ":" { "" } else { " " };
+    let lead = format!("  {number:<7} {}{space}{} ", e.lhs.text, e.relation);
     rhs_text(&e.rhs, &lead)
 }
 
@@ -1288,7 +1290,7 @@ pub fn step_latex(s: &Step, index: usize) -> String {
     ));
     for (k, e) in s.equations.iter().enumerate() {
         let note = equation_note(e)
-            .map(|n| format!("\\quad\\text{{[{}]}}", tex_text(&n)))
+            .map(|n| format!("\\quad\\text{{[{}]}}", tex_text(&s.resolve(index, &n))))
             .unwrap_or_default();
         out.push_str(&format!(
             "\\begin{{equation*}}\n{}{note}\\tag{{{index}.{}}}\n\\end{{equation*}}\n",
@@ -1302,7 +1304,7 @@ pub fn step_latex(s: &Step, index: usize) -> String {
             let note = if n.note.is_empty() {
                 String::new()
             } else {
-                format!(" ({})", tex_text(&n.note))
+                format!(" ({})", tex_text(&s.resolve(index, &n.note)))
             };
             out.push_str(&format!(
                 "\\item ${}$ = {} {}{note}\n",
@@ -1337,7 +1339,7 @@ pub fn step_latex(s: &Step, index: usize) -> String {
             out.push_str(&format!(
                 "\\item {} {}\n",
                 check_mark(c),
-                tex_text(&check_body(c))
+                tex_text(&s.resolve(index, &check_body(c)))
             ));
         }
         out.push_str("\\end{itemize}\n");

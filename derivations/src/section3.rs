@@ -349,12 +349,13 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
 
     // Step 4. Mode function.
     let md = &d.mode;
+    let sup_n = arender::superscript(n as i64);
     let mut s = Step::new(
         "3.4-mode-function",
         &format!("The mode function of order n = {n} (Rayleigh's inextensional mode)"),
         "paper §3.4 (its Eq. (17)); Rayleigh, The Theory of Sound (1894), §234-235",
         &format!(
-            "The displacement is separated into meridian profiles U(θ), V(θ), W(θ) and the generalised coordinates p(t), q(t) (#u)-(#w); the minus sign on q cos {n}φ in v makes the q-mode inextensional too. Substituting the separated form into the general membrane strains of step 2 and equating the coefficients to zero gives three ODEs (#ode1)-(#ode3). They are solved, not guessed: ODE 1 gives W = -U′; eliminating W gives (#elim), and adding and subtracting ODE 3 decouples S = U + V and D = U - V into the first-order equations (#sum) and (#diff), solved by (#ssol) and (#dsol) since d/dθ ln tan(θ/2) = 1/sin θ. So (U, V) = C₁ (U₁, V₁) + C₂ (U₂, V₂) with W = -U′. The D branch, cot^{n}(θ/2), is singular at the pole (→ ∞ as θ → 0), so the regular branch C₂ = 0 is kept, with C₁ = 1 (the amplitude goes into p, q): Rayleigh's functions{}. Both branches are substituted back into the ODEs and the mode into the general strains: the residuals below are computed, not asserted. Normalisation: U(π/2) = 1, so p and q are the rim meridional amplitude in metres; the rim radial amplitude is W(π/2) = {} times it (step 9 gives the modal mass and stiffness for that amplitude too).",
+            "The displacement is separated into meridian profiles U(θ), V(θ), W(θ) and the generalised coordinates p(t), q(t) (#u)-(#w); the minus sign on q cos {n}φ in v makes the q-mode inextensional too. Substituting the separated form into the general membrane strains of step 2 and equating the coefficients to zero gives three ODEs (#ode1)-(#ode3). They are solved, not guessed: ODE 1 gives W = -U′; eliminating W gives (#elim), and adding and subtracting ODE 3 decouples S = U + V and D = U - V into the first-order equations (#sum) and (#diff), solved by (#ssol) and (#dsol) since d/dθ ln tan(θ/2) = 1/sin θ. So (U, V) = C₁ (U₁, V₁) + C₂ (U₂, V₂) with W = -U′. The D branch, cot{sup_n}(θ/2), is singular at the pole (→ ∞ as θ → 0), so the regular branch C₂ = 0 is kept, with C₁ = 1 (the amplitude goes into p, q): Rayleigh's functions{}. Both branches are substituted back into the ODEs and the mode into the general strains: the residuals below are computed, not asserted. Normalisation: U(π/2) = 1, so p and q are the rim meridional amplitude in metres; the rim radial amplitude is W(π/2) = {} times it (step 9 gives the modal mass and stiffness for that amplitude too).",
             if r.pole_angle_deg > 0.0 {
                 ", as the paper does. Assumption: with a stem cut-out at θ₀ the singular branch would be admissible, but the pole angle is a cut with no boundary condition at θ₀; the stem only shortens the meridian integrals, so K(θ₀) and f₀(θ₀) reflect shortened integrals, not a clamped stem"
             } else {
@@ -417,14 +418,14 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         )
         .tag("elim")
         .eq_grouped(
-            "(#elim) + ODE 3, S = U + V, D = U - V",
+            "(#elim) + ODE 3 (S := U + V)",
             "\\text{ODE}_1 - \\text{ODE}_2 + \\text{ODE}_3",
             dc.sum.clone(),
             Grouping::Fields,
         )
         .tag("sum")
         .eq_grouped(
-            "(#elim) - ODE 3",
+            "(#elim) - ODE 3 (D := U - V)",
             "\\text{ODE}_1 - \\text{ODE}_2 - \\text{ODE}_3",
             dc.difference.clone(),
             Grouping::Fields,
@@ -597,7 +598,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         "3.5-kinetic-energy",
         "Kinetic energy in the case frame (Coriolis theorem)",
         "paper §3.5; Goldstein, Classical Mechanics §4.10",
-        "The case turns at Ω(t) about z. The absolute velocity of a mid-surface point is its velocity relative to the case plus the transport velocity, V = ds/dt + Ω z × (r + s), all on the body-fixed local frame. |V|² splits by the power of Ω into the relative part, the Coriolis and transport part and the centrifugal part. With the mode substituted and φ integrated exactly, the terms linear in p, q vanish and T takes the form below; the coordinate-free rest is the rigid rotation energy, which does not enter the equations. The θ-integrals define the modal mass m, the gyroscopic coefficient G and the centrifugal coefficient m_c.",
+        "The case turns at Ω(t) about z. The absolute velocity of a mid-surface point is its velocity relative to the case plus the transport velocity, V = ds/dt + Ω z × (r + s), all on the body-fixed local frame. |V|² splits by the power of Ω into the relative part, the Coriolis and transport part and the centrifugal part. With the mode substituted and φ integrated exactly, the terms linear in p, q vanish and T takes the form below; the coordinate-free rest is the rigid rotation energy, which does not enter the equations. The θ-integrals define the modal mass m, the gyroscopic coefficient G and the centrifugal coefficient m_c. Assumption: the mass ρ h per area sits on the mid-surface (no rotary inertia of the wall, the velocity constant through the thickness); the shear-deformable shell model (hrg derive --model shear-deformable) keeps the rotary inertia.",
     );
     s.eq_vector(
         "ds/dt",
@@ -748,7 +749,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         "Natural frequency and precession factor",
         "paper §3.7 (its Eqs. (35) and (44))",
         &format!(
-            "For a constant rate Ω and without damping, Ω̇ and ω₀/Q drop out of the equations of step 7 and Ω² stays: (#p) and (#q). The coefficient of Ω q̇ in (#p) is the negative of that of Ω ṗ in (#q), which defines υ (#ups), so with Z = p + j q the pair is the one complex equation (#z), derived from the two and checked: its real and imaginary parts give (#p) and (#q) back. The trial solution Z = e^(j w t) gives the characteristic polynomial (#char); completing the square gives its roots (#roots) with ω² in (#omega): the Coriolis term raises the frequency by υ² Ω² and the centrifugal (spin-softening) term lowers it by c Ω², both of the same order. The paper, neglecting Ω², keeps the first and drops the second (ω = √(ω₀² + υ² Ω²)); here both are kept, and the §4 eigenvalues at Ω = 10 rad/s confirm (#omega). So Z is (#zsol): Z turns at -υ Ω in the complex plane. A standing wave with antinode at ϑ has (p, q) ∝ (cos {n}ϑ, sin {n}ϑ), so ϑ = arg(Z)/{n} (#arg), and the wave turns at (#rate) on the body: it lags the case, turning at (1 - K) Ω in inertial space; for a slowly varying Ω, (#theta). K, Λ, ω₀² and c follow in closed form from the θ-integrals; ω₀² in the material constants (#material), with D = E h³/(12 (1 - ν²)), is checked against k/m. The identity c = (n² + 1) K / 2 is checked exactly{}. Assumption: spin softening only; the centrifugal prestress, which stiffens a spinning shell at order ρ R² Ω², is not modelled (the case turns slowly, |Ω| ≤ ω₀/10).",
+            "For a constant rate Ω and without damping, Ω̇ and ω₀/Q drop out of the equations of step 7 and Ω² stays: (#p) and (#q). The coefficient of Ω q̇ in (#p) is the negative of that of Ω ṗ in (#q), which defines υ (#ups), so with Z = p + j q the pair is the one complex equation (#z), derived from the two and checked: its real and imaginary parts give (#p) and (#q) back. The trial solution Z = e^(j λ t) gives the characteristic polynomial (#char); completing the square gives its roots (#roots) with ω² in (#omega): the Coriolis term raises the frequency by υ² Ω² and the centrifugal (spin-softening) term lowers it by c Ω², both of the same order. The paper, neglecting Ω², keeps the first and drops the second (ω = √(ω₀² + υ² Ω²)); here both are kept, and the §4 eigenvalues at Ω = 10 rad/s confirm (#omega). So Z is (#zsol): Z turns at -υ Ω in the complex plane. A standing wave with antinode at ϑ has (p, q) ∝ (cos {n}ϑ, sin {n}ϑ), so ϑ = arg(Z)/{n} (#arg), and the wave turns at (#rate) on the body: it lags the case, turning at (1 - K) Ω in inertial space; for a slowly varying Ω, (#theta). K, Λ, ω₀² and c follow in closed form from the θ-integrals; ω₀² in the material constants (#material), with D = E h³/(12 (1 - ν²)), is checked against k/m. The identity c = (n² + 1) K / 2 is checked exactly{}. Assumption: spin softening only; the centrifugal prestress, which stiffens a spinning shell at order ρ R² Ω², is not modelled (the case turns slowly, |Ω| ≤ ω₀/10).",
             if fr.centrifugal_identity {
                 " and holds"
             } else {
@@ -790,21 +791,21 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
     )
     .tag("z")
     .eq_grouped(
-        "P(w), from Z = e^(j w t)",
-        "P(w)",
+        "P(λ), (8.4) at Z = e^(j λ t) divided by Z",
+        "P(\\lambda)",
         fr.characteristic.clone(),
         ws,
     )
     .tag("char")
     .eq_grouped(
-        "ω² = (coefficient of w / 2)² + P(0)",
+        "ω² = (coefficient of λ / 2)² + P(0)",
         "\\omega^2",
         fr.omega_squared_upsilon.clone(),
         Grouping::Symbols(vec![Symbol::rate()]),
     )
     .tag("omega")
     .eq_list(
-        ("w₁, w₂", "w_1, w_2"),
+        ("λ₁, λ₂", "\\lambda_1, \\lambda_2"),
         "=",
         ("", ""),
         fr.roots.to_vec(),
@@ -824,11 +825,11 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         "=",
         (
             format!(
-                "D₁ exp(j w₁ t) + D₂ exp(j w₂ t) = exp({}) [D₁ exp(j ω t) + D₂ exp(-j ω t)]",
+                "D₁ exp(j λ₁ t) + D₂ exp(j λ₂ t) = exp({}) [D₁ exp(j ω t) + D₂ exp(-j ω t)]",
                 signed_j(&shift, "t")
             ),
             format!(
-                "D_1 e^{{j w_1 t}} + D_2 e^{{j w_2 t}} = e^{{{}}}\\left[D_1 e^{{j\\omega t}} + D_2 e^{{-j\\omega t}}\\right]",
+                "D_1 e^{{j \\lambda_1 t}} + D_2 e^{{j \\lambda_2 t}} = e^{{{}}}\\left[D_1 e^{{j\\omega t}} + D_2 e^{{-j\\omega t}}\\right]",
                 signed_j(&shift_l, "t")
             ),
         ),
@@ -869,12 +870,12 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         "exact, j² = -1",
     )
     .check(
-        "(8.6) is (coefficient of w / 2)² + P(0) of (8.5) with K = υ / n, υ from (8.3)",
+        "(8.6) is (coefficient of λ / 2)² + P(0) of (8.5) with K = υ / n, υ from (8.3)",
         fr.omega_squared_upsilon_checked,
         "exact, substituted back",
     )
     .check(
-        "P(w₁) = P(w₂) = 0 with ω² from (8.6)",
+        "P(λ₁) = P(λ₂) = 0 with ω² from (8.6)",
         fr.roots_checked,
         "exact",
     )

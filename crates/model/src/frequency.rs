@@ -3,8 +3,8 @@
 //! For constant `Ω` and without damping the equations per unit mass read
 //! `p̈ - 2υ Ω q̇ + (ω₀² - c Ω²) p = 0`, `q̈ + 2υ Ω ṗ + (ω₀² - c Ω²) q = 0` with `υ = n K`.
 //! With `Z = p + j q`: `Z̈ + 2 j υ Ω Ż + (ω₀² - c Ω²) Z = 0` (derived here from the two real
-//! equations, its real and imaginary parts checked). `Z = e^(j w t)` gives the characteristic
-//! polynomial `P(w) = -w² - 2 υ Ω w + ω₀² - c Ω² = -(w + υ Ω)² + ω²` with
+//! equations, its real and imaginary parts checked). `Z = e^(j λ t)` gives the characteristic
+//! polynomial `P(λ) = -λ² - 2 υ Ω λ + ω₀² - c Ω² = -(λ + υ Ω)² + ω²` with
 //! `ω² = ω₀² + (υ² - c) Ω²` (both `Ω²` terms kept; the paper's `ω = √(ω₀² + υ² Ω²)` drops the
 //! centrifugal one), so `Z = e^(-j υ Ω t) [D1 e^(j ω t) + D2 e^(-j ω t)]`.
 //! `Z` turns at `-υ Ω` in the complex plane, so the standing wave turns at `-υ Ω / n = -K Ω`
@@ -50,18 +50,18 @@ pub struct FrequencyAnalysis {
     /// The real and imaginary parts of `complex_equation` with `Z = p + j q` are the two real
     /// equations (checked exactly, `j² = -1`).
     pub complex_equation_checked: bool,
-    /// `P(w) = e^(-j w t) (complex equation at Z = e^(j w t))`, a real polynomial in `w`.
+    /// `P(λ) = e^(-j λ t) (complex equation at Z = e^(j λ t))`, a real polynomial in `λ`.
     pub characteristic: Expr,
-    /// `ω² = (coefficient of w / 2)² + P(0)`: `ω₀² + (υ² - c) Ω²`.
+    /// `ω² = (coefficient of λ / 2)² + P(0)`: `ω₀² + (υ² - c) Ω²`.
     pub omega_squared: Expr,
     /// [`Self::omega_squared`] written with the Bryan coefficient `υ = n K` of
     /// [`Self::upsilon`]: `K` replaced by `υ / n` (exact), `ω₀² + (υ² - c) Ω²`.
     pub omega_squared_upsilon: Expr,
     /// `omega_squared_upsilon` with `υ = n K` substituted back is `omega_squared` (exact).
     pub omega_squared_upsilon_checked: bool,
-    /// The roots `w₁,₂ = -υ Ω ± ω` of `P`.
+    /// The roots `λ₁,₂ = -υ Ω ± ω` of `P`.
     pub roots: [Expr; 2],
-    /// `P(w₁) = P(w₂) = 0` with `ω²` from [`Self::omega_squared`] (checked exactly).
+    /// `P(λ₁) = P(λ₂) = 0` with `ω²` from [`Self::omega_squared`] (checked exactly).
     pub roots_checked: bool,
     /// `dϑ/dt = -(υ/n) Ω`: the azimuth rate of the standing wave on the body.
     pub azimuth_rate: Expr,
@@ -85,9 +85,9 @@ pub fn complex_coordinate(dt: u8) -> Symbol {
     }
 }
 
-/// `w`, the angular frequency of a trial solution `Z = e^(j w t)`.
+/// `λ`, the angular frequency of a trial solution `Z = e^(j λ t)`.
 pub fn trial_frequency() -> Symbol {
-    Symbol::param("w")
+    Symbol::Param(hrg_algebra::Name::new("λ", "\\lambda"))
 }
 
 /// `ω`, the angular frequency of the standing wave in the rotating frame.
@@ -245,7 +245,7 @@ pub fn frequency_analysis(
         .collect();
     let (complex_equation, complex_equation_checked) =
         complex_form(&constant_rate[0], &constant_rate[1]);
-    // Z = e^(j w t): Z -> 1, Ż -> j w, Z̈ -> -w² (the common factor e^(j w t) divided out).
+    // Z = e^(j λ t): Z -> 1, Ż -> j λ, Z̈ -> -λ² (the common factor e^(j λ t) divided out).
     let w = Expr::sym(trial_frequency());
     let j = Expr::sym(imaginary_unit());
     let trial = complex_equation
@@ -276,7 +276,7 @@ pub fn frequency_analysis(
         .unwrap_or_default()
     };
     if wc(2) != Expr::int(-1) {
-        return Err(ModelError::Structure("P(w) is not monic in -w²".into()));
+        return Err(ModelError::Structure("P(λ) is not monic in -λ²".into()));
     }
     // -w² + b w + c0 = -(w - b/2)² + (b/2)² + c0
     let half_b = wc(1).scale(&hrg_algebra::q(1, 2));
@@ -290,7 +290,7 @@ pub fn frequency_analysis(
         .subs(&upsilon_symbol(), &upsilon)
         .is_ok_and(|e| e == omega_squared)
         && !omega_squared_upsilon.symbols().contains(&precession());
-    // the roots in υ like (8.6): the shift -υ Ω is half the coefficient of w with K = υ / n,
+    // the roots in υ like (8.6): the shift -υ Ω is half the coefficient of λ with K = υ / n,
     // checked on the characteristic polynomial written in υ
     let to_upsilon = |e: &Expr| {
         e.subs(&precession(), &ups.scale(&hrg_algebra::q(1, n as i64)))
