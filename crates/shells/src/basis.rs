@@ -264,37 +264,82 @@ impl Basis {
                     out.push([f[0].eval(theta), f[1].eval(theta), f[2].eval(theta)]);
                 }
             }
-            Basis::Legendre {
-                size,
-                edge,
-                exponents,
-                ..
-            } => {
-                let size = *size;
-                let e = exponents[p];
-                let s = edge_factor(*edge, e, theta);
-                let [xi, c, c2] = self.coordinate(theta);
-                // (P_k, P_k', P_k'') in ξ by the three-term recurrence and its derivatives:
-                // P_{k+1} = ((2k+1) ξ P_k - k P_{k-1})/(k+1), P'_{k+1} = P'_{k-1} + (2k+1) P_k.
-                let (mut prev, mut cur) = ([0.0; 3], [1.0, 0.0, 0.0]);
-                for k in 0..size {
-                    let (l, lt, ltt) = (cur[0], cur[1] * c, cur[2] * c * c + cur[1] * c2);
-                    out.push([
-                        s[0] * l,
-                        s[1] * l + s[0] * lt,
-                        s[2] * l + 2.0 * s[1] * lt + s[0] * ltt,
-                    ]);
-                    let kk = k as f64;
-                    let next = [
-                        ((2.0 * kk + 1.0) * xi * cur[0] - kk * prev[0]) / (kk + 1.0),
-                        prev[1] + (2.0 * kk + 1.0) * cur[0],
-                        prev[2] + (2.0 * kk + 1.0) * cur[1],
-                    ];
-                    prev = cur;
-                    cur = next;
+            Basis::Legendre { .. } => {
+                let mut legendre = Vec::new();
+                self.legendre_jets(theta, &mut legendre);
+                self.edge_times(p, theta, &legendre, out);
+            }
+        }
+    }
+
+    /// The values of every profile at `θ`, profile 0 first (`out[offset_p + k][d]`), each
+    /// exactly as [`Basis::eval`] gives them; the Legendre jets in `θ` are computed once for
+    /// all profiles and a profile with the functions of an earlier one
+    /// ([`Basis::same_functions_as`]) is copied.
+    pub fn eval_all(&self, profiles: usize, theta: f64, out: &mut Vec<[f64; 3]>) {
+        out.clear();
+        let mut buf = Vec::new();
+        let mut offsets = Vec::with_capacity(profiles);
+        let mut legendre = Vec::new();
+        if let Basis::Legendre { .. } = self {
+            self.legendre_jets(theta, &mut legendre);
+        }
+        for p in 0..profiles {
+            offsets.push(out.len());
+            match self.same_functions_as(p) {
+                Some(q) => out.extend_from_within(offsets[q]..offsets[q] + self.len(q)),
+                None => {
+                    match self {
+                        Basis::Legendre { .. } => self.edge_times(p, theta, &legendre, &mut buf),
+                        Basis::Profiles { .. } => self.eval(p, theta, &mut buf),
+                    }
+                    out.extend_from_slice(&buf);
                 }
             }
         }
+    }
+
+    /// `(L_k, dL_k/dθ, d²L_k/dθ²)` of the Legendre polynomials `L_k(ξ(θ))`, `k < size`, by the
+    /// three-term recurrence and its derivatives (empty for a [`Basis::Profiles`]):
+    /// `P_{k+1} = ((2k+1) ξ P_k - k P_{k-1})/(k+1)`, `P'_{k+1} = P'_{k-1} + (2k+1) P_k`.
+    pub fn legendre_jets(&self, theta: f64, out: &mut Vec<[f64; 3]>) {
+        out.clear();
+        let Basis::Legendre { size, .. } = self else {
+            return;
+        };
+        let [xi, c, c2] = self.coordinate(theta);
+        let (mut prev, mut cur) = ([0.0; 3], [1.0, 0.0, 0.0]);
+        for k in 0..*size {
+            out.push([cur[0], cur[1] * c, cur[2] * c * c + cur[1] * c2]);
+            let kk = k as f64;
+            let next = [
+                ((2.0 * kk + 1.0) * xi * cur[0] - kk * prev[0]) / (kk + 1.0),
+                prev[1] + (2.0 * kk + 1.0) * cur[0],
+                prev[2] + (2.0 * kk + 1.0) * cur[1],
+            ];
+            prev = cur;
+            cur = next;
+        }
+    }
+
+    /// `φ_k = s_p L_k` and its `θ`-derivatives from the Legendre jets of
+    /// [`Basis::legendre_jets`] (Leibniz rule; nothing for a [`Basis::Profiles`]).
+    pub fn edge_times(&self, p: usize, theta: f64, legendre: &[[f64; 3]], out: &mut Vec<[f64; 3]>) {
+        out.clear();
+        let Basis::Legendre {
+            edge, exponents, ..
+        } = self
+        else {
+            return;
+        };
+        let s = edge_factor(*edge, exponents[p], theta);
+        out.extend(legendre.iter().map(|&[l, lt, ltt]| {
+            [
+                s[0] * l,
+                s[1] * l + s[0] * lt,
+                s[2] * l + 2.0 * s[1] * lt + s[0] * ltt,
+            ]
+        }));
     }
 }
 

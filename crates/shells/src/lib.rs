@@ -20,6 +20,7 @@
 //! 1973); physics brief `shared/physics.md`.
 
 pub mod basis;
+pub mod eigen;
 pub mod energy;
 pub mod fields;
 pub mod functional;

@@ -5,12 +5,14 @@
 //! [`crate::energy`] is `F = ½ xᵀ H_F x` ([`crate::functional`]). Stationarity of
 //! `½ ω² m[x] - ½ k[x]` gives `H_k x = ω² H_m x`; the lowest eigenpair is the flexural mode of
 //! harmonic `n`. The matrices are integrated by the `N`-node Gauss-Legendre rule of
-//! `hrg-quadrature` on `[θ0, π/2]`, `N = (basis size) + 16` (at least 64 for a stretched map), compared with the `2N`-node
+//! `hrg-quadrature` on `[θ0, π/2]`, `N = (basis size) + 16` (a stretched map: twice the basis
+//! size, at least 48), compared with the `2N`-node
 //! rule and `N` doubled until the two agree to `1e-11` (relative, max-norm) — the
 //! N-against-2N check of `hrg_quadrature::integrate`, applied to the matrices. The eigenproblem
-//! is solved by a Cholesky factor of the (Jacobi-scaled) stiffness, `L⁻¹ H_m L⁻ᵀ y = ω⁻² y`
-//! (nalgebra `SymmetricEigen`, the largest `ω⁻²`), two steps of inverse iteration and the
-//! Rayleigh quotient `ω² = xᵀ H_k x / xᵀ H_m x` (second-order accurate in the vector).
+//! is solved for its lowest eigenpair only ([`crate::eigen`]): a Cholesky factor of the
+//! (Jacobi-scaled) stiffness, inverse iteration `x ← H_k⁻¹ H_m x` to a unit-vector change of
+//! `1e-11`, and the Rayleigh quotient `ω² = xᵀ H_k x / xᵀ H_m x` (second-order accurate in the
+//! vector).
 //! The mode is normalised by `U(π/2) = 1`, as the paper's; then `k = ½ xᵀ H_k x`,
 //! `m = ½ xᵀ H_m x`, `G = ½ xᵀ H_G x`, `K = -G/(n m)`, `c_n = J_a/m`.
 //!
@@ -23,13 +25,14 @@
 //! problem* (1998) §15 (reduction of `K x = λ M x` by Cholesky), §4 (Rayleigh quotient).
 
 use crate::basis::{Basis, Edge};
+use crate::eigen::{Cholesky, dot, lowest_mode, mat_vec};
 use crate::energy::{EnergyDerivation, SHEAR_CORRECTION, shear_stiffness};
 use crate::functional::QuadraticForm;
 use hrg_algebra::{Monomial, Symbol};
 use hrg_model::deformation_energy::{bending_stiffness, membrane_stiffness};
 use hrg_model::{ModelError, Resonator, density};
 use hrg_quadrature::GaussLegendre;
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DMatrix;
 use std::cell::RefCell;
 use std::collections::HashMap;
 use std::f64::consts::{FRAC_PI_2, PI};
@@ -193,15 +196,21 @@ fn assemble(
     let mut weights = Vec::with_capacity(nodes);
     let mut ts = Vec::with_capacity(nodes);
     let mut buf = Vec::new();
+    let mut legendre = Vec::new();
     for (q, &(xi, w)) in rule.iter().enumerate() {
         let (theta, dtheta) = basis.theta_of(xi);
         weights.push(w * dtheta);
         ts.push((0.5 * theta).tan());
+        // the Legendre jets once per node for every profile (the same values as Basis::eval)
+        basis.legendre_jets(theta, &mut legendre);
         for p in 0..profiles {
             if rep[p] != p {
                 continue;
             }
-            basis.eval(p, theta, &mut buf);
+            match basis {
+                Basis::Legendre { .. } => basis.edge_times(p, theta, &legendre, &mut buf),
+                Basis::Profiles { .. } => basis.eval(p, theta, &mut buf),
+            }
             let col = 3 * nodes;
             for (k, jet) in buf.iter().enumerate() {
                 jets[p][k * col + 3 * q..k * col + 3 * q + 3].copy_from_slice(jet);
@@ -699,63 +708,6 @@ impl RitzSolution {
     }
 }
 
-/// The lowest eigenvector of `K x = λ M x` (`K = L Lᵀ` given) by inverse iteration,
-/// `x ← K⁻¹ M x`, until the unit vector changes by less than [`INVERSE_ITERATION_TOLERANCE`]
-/// or stagnates at its round-off floor below [`STAGNATION_LEVEL`]; the start vector `K⁻¹ M 1` has a component along every
-/// mode in practice, and the result is checked against nalgebra's dense `SymmetricEigen` in
-/// the tests.
-pub fn lowest_mode(
-    chol: &nalgebra::Cholesky<f64, nalgebra::Dyn>,
-    k: &DMatrix<f64>,
-    m: &DMatrix<f64>,
-) -> Result<DVector<f64>, ModelError> {
-    let dim = k.nrows();
-    let mut x = DVector::from_element(dim, 1.0);
-    let _ = k;
-    let mut previous = f64::INFINITY;
-    let mut stalled = 0;
-    for _ in 0..MAX_INVERSE_ITERATIONS {
-        let rhs = m * &x;
-        let mut y = chol.solve(&rhs);
-        let nrm = y.norm();
-        if !(nrm.is_finite() && nrm > 0.0) {
-            break;
-        }
-        y /= nrm;
-        if y.dot(&x) < 0.0 {
-            y = -y;
-        }
-        let change = (&y - &x).norm();
-        x = y;
-        if change <= INVERSE_ITERATION_TOLERANCE {
-            return Ok(x);
-        }
-        // Round-off floor: the change no longer decreases although it is small.
-        if change < STAGNATION_LEVEL && change > 0.5 * previous {
-            stalled += 1;
-            if stalled >= 3 {
-                return Ok(x);
-            }
-        } else {
-            stalled = 0;
-        }
-        previous = change;
-    }
-    Err(ModelError::Structure(
-        "inverse iteration for the lowest Ritz mode did not converge".into(),
-    ))
-}
-
-/// Below this change of the unit vector, an iteration that no longer halves the change has
-/// reached the round-off floor of the (ill-conditioned, large) Ritz problem and is accepted.
-pub const STAGNATION_LEVEL: f64 = 1e-7;
-
-/// The change of the unit eigenvector between two inverse iterations that is accepted.
-pub const INVERSE_ITERATION_TOLERANCE: f64 = 1e-11;
-
-/// The most inverse iterations tried.
-pub const MAX_INVERSE_ITERATIONS: usize = 1000;
-
 /// Solves the Ritz problem of a derivation for a resonator in a basis (a fresh
 /// [`Discretisation`]: the matrices of the basis are assembled and used once).
 pub fn solve(
@@ -932,29 +884,25 @@ impl Discretisation {
         let ([hk, hm], nodes, quadrature_error) = self.matrices(d, r)?;
         let dim = hk.nrows();
         // Jacobi scaling by the stiffness diagonal.
-        let scale = DVector::from_iterator(
-            dim,
-            (0..dim).map(|i| {
+        let scale: Vec<f64> = (0..dim)
+            .map(|i| {
                 let k = hk[(i, i)];
                 if k > 0.0 { 1.0 / k.sqrt() } else { 1.0 }
-            }),
-        );
+            })
+            .collect();
         let scaled = |h: &DMatrix<f64>| {
-            let mut out = h.clone();
-            let sc = scale.as_slice();
-            for (col, sj) in out.as_mut_slice().chunks_exact_mut(dim).zip(sc) {
-                for (x, si) in col.iter_mut().zip(sc) {
+            let mut out = h.as_slice().to_vec();
+            for (col, sj) in out.chunks_exact_mut(dim).zip(&scale) {
+                for (x, si) in col.iter_mut().zip(&scale) {
                     *x = *x * si * sj;
                 }
             }
             out
         };
-        let sk = scaled(&hk);
-        let sm = scaled(&hm);
-        let chol = sk.clone().cholesky().ok_or_else(|| {
+        let chol = Cholesky::new(scaled(&hk), dim).ok_or_else(|| {
             ModelError::Structure("the Ritz stiffness matrix is not positive definite".into())
         })?;
-        let x = lowest_mode(&chol, &sk, &sm)?;
+        let x = lowest_mode(&chol, &scaled(&hm))?;
         // Back to the unscaled unknowns, normalised by U(π/2) = 1.
         let mut coef: Vec<f64> = (0..dim).map(|i| x[i] * scale[i]).collect();
         let mut buf = Vec::new();
@@ -968,8 +916,11 @@ impl Discretisation {
         for c in &mut coef {
             *c /= u_rim;
         }
-        let xv = DVector::from_vec(coef.clone());
-        let quad = |h: &DMatrix<f64>| 0.5 * xv.dot(&(h * &xv));
+        let mut hx = vec![0.0; dim];
+        let mut quad = |h: &DMatrix<f64>| {
+            mat_vec(h.as_slice(), &coef, &mut hx);
+            0.5 * dot(&coef, &hx)
+        };
         let k = quad(&hk);
         let m = quad(&hm);
         let w2 = k / m;
@@ -1004,66 +955,72 @@ impl Discretisation {
             &d.centrifugal_split,
         ];
         let points = &self.points;
-        // The profiles of the mode at s from the stored basis jets (the same sums as
-        // Mode::profile_at), once per point for the four functionals.
-        let profiles: RefCell<HashMap<u64, Vec<[f64; 3]>>> = RefCell::new(HashMap::new());
-        let sum_at = |fi: usize, values: &[f64], s: f64, abs: bool| {
-            let mut memo = points.borrow_mut();
-            let point = memo.entry(s.to_bits()).or_insert_with(|| {
-                let (theta, dtheta) = basis.theta_of(s);
-                let tt = (0.5 * theta).tan();
-                let mut jets = Vec::new();
-                let mut buf = Vec::new();
-                let mut offsets = Vec::with_capacity(np);
-                for p in 0..np {
-                    offsets.push(jets.len());
-                    match basis.same_functions_as(p) {
-                        Some(q) => jets.extend_from_within(offsets[q]..offsets[q] + basis.len(q)),
-                        None => {
-                            basis.eval(p, theta, &mut buf);
-                            jets.extend_from_slice(&buf);
+        let values = forms
+            .iter()
+            .map(|f| f.parameter_values(&env))
+            .collect::<Result<Vec<_>, _>>()?;
+        // The integrands of the four functionals at a point s (signed and absolute sums,
+        // `[2 fi]` and `[2 fi + 1]`), from the stored basis jets (the same sums as
+        // Mode::profile_at and Mode::functional), computed once per point for the four
+        // adaptive quadratures and their scales; kept sorted by the bits of s.
+        let sums: RefCell<Vec<(u64, [f64; 8])>> = RefCell::new(Vec::new());
+        let sum_at = |fi: usize, s: f64, abs: bool| {
+            let key = s.to_bits();
+            let mut memo = sums.borrow_mut();
+            let i = match memo.binary_search_by_key(&key, |e| e.0) {
+                Ok(i) => i,
+                Err(i) => {
+                    let mut pmemo = points.borrow_mut();
+                    let point = pmemo.entry(key).or_insert_with(|| {
+                        let (theta, dtheta) = basis.theta_of(s);
+                        let tt = (0.5 * theta).tan();
+                        let mut jets = Vec::new();
+                        basis.eval_all(np, theta, &mut jets);
+                        let coefficients = forms
+                            .iter()
+                            .map(|f| f.terms.iter().map(|t| t.numeric.eval_t(tt)).collect())
+                            .collect();
+                        NodePoint {
+                            dtheta,
+                            jets,
+                            coefficients,
+                        }
+                    });
+                    let mut p = Vec::with_capacity(np);
+                    let mut off = 0;
+                    for q in 0..np {
+                        let mut v = [0.0; 3];
+                        for (k, b) in point.jets[off..off + basis.len(q)].iter().enumerate() {
+                            for dd in 0..3 {
+                                v[dd] += coef[off + k] * b[dd];
+                            }
+                        }
+                        off += basis.len(q);
+                        p.push(v);
+                    }
+                    let mut out = [0.0; 8];
+                    for (fi, f) in forms.iter().enumerate() {
+                        for abs in [false, true] {
+                            out[2 * fi + abs as usize] = term_sum(
+                                f.terms
+                                    .iter()
+                                    .zip(&values[fi])
+                                    .zip(&point.coefficients[fi])
+                                    .map(|((t, v), c)| {
+                                        v * c * p[t.a.0][t.a.1 as usize] * p[t.b.0][t.b.1 as usize]
+                                    }),
+                                abs,
+                            ) * point.dtheta;
                         }
                     }
+                    memo.insert(i, (key, out));
+                    i
                 }
-                let coefficients = forms
-                    .iter()
-                    .map(|f| f.terms.iter().map(|t| t.numeric.eval_t(tt)).collect())
-                    .collect();
-                NodePoint {
-                    dtheta,
-                    jets,
-                    coefficients,
-                }
-            });
-            let mut pmemo = profiles.borrow_mut();
-            let p = pmemo.entry(s.to_bits()).or_insert_with(|| {
-                let mut out = Vec::with_capacity(np);
-                let mut off = 0;
-                for q in 0..np {
-                    let mut v = [0.0; 3];
-                    for (k, b) in point.jets[off..off + basis.len(q)].iter().enumerate() {
-                        for dd in 0..3 {
-                            v[dd] += coef[off + k] * b[dd];
-                        }
-                    }
-                    off += basis.len(q);
-                    out.push(v);
-                }
-                out
-            });
-            term_sum(
-                forms[fi]
-                    .terms
-                    .iter()
-                    .zip(values)
-                    .zip(&point.coefficients[fi])
-                    .map(|((t, v), c)| v * c * p[t.a.0][t.a.1 as usize] * p[t.b.0][t.b.1 as usize]),
-                abs,
-            ) * point.dtheta
+            };
+            memo[i].1[2 * fi + abs as usize]
         };
         let scalar = |fi: usize| -> Result<f64, ModelError> {
-            let values = forms[fi].parameter_values(&env)?;
-            Ok(functional_at(&|s, abs| sum_at(fi, &values, s, abs))?.value)
+            Ok(functional_at(&|s, abs| sum_at(fi, s, abs))?.value)
         };
         let g = scalar(0)?;
         let mc = scalar(1)?;
