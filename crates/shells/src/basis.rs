@@ -278,9 +278,11 @@ impl Basis {
     /// ([`Basis::same_functions_as`]) is copied.
     pub fn eval_all(&self, profiles: usize, theta: f64, out: &mut Vec<[f64; 3]>) {
         out.clear();
-        let mut buf = Vec::new();
+        let largest = (0..profiles).map(|p| self.len(p)).max().unwrap_or(0);
+        out.reserve((0..profiles).map(|p| self.len(p)).sum());
+        let mut buf = Vec::with_capacity(largest);
         let mut offsets = Vec::with_capacity(profiles);
-        let mut legendre = Vec::new();
+        let mut legendre = Vec::with_capacity(largest);
         if let Basis::Legendre { .. } = self {
             self.legendre_jets(theta, &mut legendre);
         }

@@ -30,30 +30,61 @@ pub struct Cholesky {
 impl Cholesky {
     /// `A = L Lᵀ` for the column-major `n × n` matrix `a` (its lower triangle), or `None` when
     /// a pivot is not positive and finite (`A` not positive definite).
+    ///
+    /// Blocked by [`CHOLESKY_BLOCK`] columns: within a block column the outer-product algorithm
+    /// of the module documentation (the diagonal block and the panel below it), then the
+    /// trailing matrix updated by the panel at once, `A₂₂ -= L₂₁ L₂₁ᵀ`, one matrix product
+    /// (nalgebra's GEMM; it also updates the strict upper triangle, which is never read).
     pub fn new(mut a: Vec<f64>, n: usize) -> Option<Self> {
         assert_eq!(a.len(), n * n, "a square matrix");
-        for j in 0..n {
-            let (left, right) = a.split_at_mut((j + 1) * n);
-            let col_j = &mut left[j * n..];
-            let d = col_j[j];
-            if !(d > 0.0 && d.is_finite()) {
-                return None;
-            }
-            let d = d.sqrt();
-            col_j[j] = d;
-            for x in &mut col_j[j + 1..] {
-                *x /= d;
-            }
-            let col_j = &left[j * n..];
-            for (k, col_k) in (j + 1..n).zip(right.chunks_exact_mut(n)) {
-                let f = col_j[k];
-                if f == 0.0 {
-                    continue;
+        let mut j0 = 0;
+        while j0 < n {
+            let j1 = (j0 + CHOLESKY_BLOCK).min(n);
+            for j in j0..j1 {
+                let (left, right) = a.split_at_mut((j + 1) * n);
+                let col_j = &mut left[j * n..];
+                let d = col_j[j];
+                if !(d > 0.0 && d.is_finite()) {
+                    return None;
                 }
-                for (x, l) in col_k[k..].iter_mut().zip(&col_j[k..]) {
-                    *x -= f * l;
+                let d = d.sqrt();
+                col_j[j] = d;
+                for x in &mut col_j[j + 1..] {
+                    *x /= d;
+                }
+                let col_j = &left[j * n..];
+                for (k, col_k) in (j + 1..j1).zip(right.chunks_exact_mut(n)) {
+                    let f = col_j[k];
+                    if f == 0.0 {
+                        continue;
+                    }
+                    for (x, l) in col_k[k..].iter_mut().zip(&col_j[k..]) {
+                        *x -= f * l;
+                    }
                 }
             }
+            if j1 < n {
+                let m = n - j1;
+                let (left, right) = a.split_at_mut(j1 * n);
+                // L₂₁: rows j1.., columns j0..j1
+                let panel = nalgebra::DMatrixView::from_slice_with_strides(
+                    &left[j0 * n + j1..],
+                    m,
+                    j1 - j0,
+                    1,
+                    n,
+                );
+                let panel_t = panel.transpose();
+                let mut trailing = nalgebra::DMatrixViewMut::from_slice_with_strides_mut(
+                    &mut right[j1..],
+                    m,
+                    m,
+                    1,
+                    n,
+                );
+                trailing.gemm(-1.0, &panel, &panel_t, 1.0);
+            }
+            j0 = j1;
         }
         Some(Cholesky { n, l: a })
     }
@@ -165,6 +196,9 @@ pub fn lowest_mode(chol: &Cholesky, m: &[f64]) -> Result<Vec<f64>, ModelError> {
         "inverse iteration for the lowest Ritz mode did not converge".into(),
     ))
 }
+
+/// The columns of a block of [`Cholesky::new`].
+pub const CHOLESKY_BLOCK: usize = 32;
 
 /// Below this change of the unit vector, an iteration that no longer halves the change has
 /// reached the round-off floor of the (ill-conditioned, large) Ritz problem and is accepted.

@@ -25,7 +25,7 @@
 //! problem* (1998) §15 (reduction of `K x = λ M x` by Cholesky), §4 (Rayleigh quotient).
 
 use crate::basis::{Basis, Edge};
-use crate::eigen::{Cholesky, dot, lowest_mode, mat_vec};
+use crate::eigen::{Cholesky, lowest_mode};
 use crate::energy::{EnergyDerivation, SHEAR_CORRECTION, shear_stiffness};
 use crate::functional::QuadraticForm;
 use hrg_algebra::{Monomial, Symbol};
@@ -244,7 +244,7 @@ fn assemble(
     for f in forms {
         let o = f.max_derivative as usize + 1;
         let (_, index) = parameter_groups(f);
-        let mut c: Vec<((usize, usize, usize), Vec<f64>)> = Vec::new();
+        let mut c: Vec<((usize, usize, usize), Vec<f64>, u32)> = Vec::new();
         for (t, &g) in f.terms.iter().zip(&index) {
             let u = match distinct.iter().position(|g| **g == t.numeric) {
                 Some(i) => i,
@@ -261,13 +261,20 @@ fn assemble(
             };
             let (ia, da, ib, db) = (t.a.0, t.a.1 as usize, t.b.0, t.b.1 as usize);
             let key = (g, ia.min(ib), ia.max(ib));
-            let pos = match c.iter().position(|(k, _)| *k == key) {
+            let pos = match c.iter().position(|(k, _, _)| *k == key) {
                 Some(i) => i,
                 None => {
-                    c.push((key, vec![0.0; nodes * o * o]));
+                    c.push((key, vec![0.0; nodes * o * o], 0));
                     c.len() - 1
                 }
             };
+            // the row jets of the block that the term fills
+            if ia <= ib {
+                c[pos].2 |= 1 << da;
+            }
+            if ib <= ia {
+                c[pos].2 |= 1 << db;
+            }
             let cq = &mut c[pos].1;
             for (cn, &x) in cq.chunks_exact_mut(o * o).zip(&weighted[u]) {
                 // C_{αβ} and C_{βα}, stored in the block of the ordered profile pair
@@ -310,10 +317,11 @@ thread_local! {
 }
 
 /// Per functional: its jet count `O` and per (group, a, b) the weighted `C` of the nodes,
-/// packed `O × O` (row-major) per node.
+/// packed `O × O` (row-major) per node, and the set of its rows `i` with a term (bit `i`; the
+/// other rows of `C` are zero at every node).
 struct Blocks {
     order: usize,
-    c: Vec<((usize, usize, usize), Vec<f64>)>,
+    c: Vec<((usize, usize, usize), Vec<f64>, u32)>,
 }
 
 /// The columns of one matrix product of [`assemble`] (at most; a block is never split): the
@@ -321,8 +329,11 @@ struct Blocks {
 /// product.
 pub const PRODUCT_WIDTH: usize = 96;
 
-/// The products `Φ_aᵀ (W Φ_b)` of [`assemble`], per jet count and row functions, in chunks of
-/// [`PRODUCT_WIDTH`] columns, into the blocks of `out`.
+/// The products `Φ_aᵀ (W Φ_b)` of [`assemble`], per jet count, row functions and set of row
+/// jets with terms (a block whose `C` has no term in row `i` multiplies only the other jets of
+/// `Φ_a`: for the shear-deformable stiffness 42 instead of 58 rows per node over its blocks,
+/// for Kirchhoff-Love 44 instead of 72), in chunks of [`PRODUCT_WIDTH`] columns, into the
+/// blocks of `out`.
 #[allow(clippy::too_many_arguments)]
 fn products(
     all: &[Blocks],
@@ -351,82 +362,103 @@ fn products(
                     blk.c
                         .iter()
                         .enumerate()
-                        .filter(|(_, ((_, a, _), _))| rep[*a] == ra)
+                        .filter(|(_, ((_, a, _), _, _))| rep[*a] == ra)
                         .map(move |(bi, _)| (fi, bi))
                 })
                 .collect();
+            let mut masks: Vec<u32> = blocks.iter().map(|&(fi, bi)| all[fi].c[bi].2).collect();
+            masks.sort_unstable();
+            masks.dedup();
             let na = sizes[ra];
-            // Φ_raᵀ, once per row functions (a contiguous copy: nalgebra's product of a
-            // transposed strided view is wrong for small matrices, which it multiplies column by
-            // column)
-            let pa = nalgebra::DMatrixView::from_slice(&phis[ra], rows, na).transpose();
-            let mut next = 0;
-            while next < blocks.len() {
-                // the next blocks side by side, (F, index in F's blocks, column)
-                let mut cols: Vec<(usize, usize, usize)> = Vec::new();
-                let mut width = 0;
-                while let Some(&(fi, bi)) = blocks.get(next) {
-                    let nb = sizes[all[fi].c[bi].0.2];
-                    if width > 0 && width + nb > PRODUCT_WIDTH {
-                        break;
+            // Per set of row jets: the rows of Φ_ra of those jets only (the other rows of W Φ_b
+            // are zero; dropping them drops exact zeros from each dot product over the nodes)
+            for mask in masks {
+                let jets: Vec<usize> = (0..o).filter(|d| mask & (1 << d) != 0).collect();
+                let rows_m = nodes * jets.len();
+                let blocks: Vec<(usize, usize)> = blocks
+                    .iter()
+                    .copied()
+                    .filter(|&(fi, bi)| all[fi].c[bi].2 == mask)
+                    .collect();
+                // Φ_raᵀ of these jets, once per row functions and jets (a contiguous copy:
+                // nalgebra's product of a transposed strided view is wrong for small matrices,
+                // which it multiplies column by column)
+                let mut pa_m = Vec::with_capacity(rows_m * na);
+                for col in phis[ra].chunks_exact(rows) {
+                    for node in col.chunks_exact(o) {
+                        pa_m.extend(jets.iter().map(|&d| node[d]));
                     }
-                    cols.push((fi, bi, width));
-                    width += nb;
-                    next += 1;
                 }
-                // every entry of z is written below
-                if zbuf.len() < rows * width {
-                    zbuf.resize(rows * width, 0.0);
-                }
-                let z = &mut zbuf[..rows * width];
-                for &(fi, bi, col) in &cols {
-                    let ((_, _, b), cc) = &all[fi].c[bi];
-                    let zs = &mut z[col * rows..(col + sizes[*b]) * rows];
-                    weigh_jets(o, cc, &phis[rep[*b]], zs, rows);
-                }
-                let z = nalgebra::DMatrixView::from_slice(z, rows, width);
-                if hbuf.len() < na * width {
-                    hbuf.resize(na * width, 0.0);
-                }
-                let mut h =
-                    nalgebra::DMatrixViewMut::from_slice(&mut hbuf[..na * width], na, width);
-                pa.mul_to(&z, &mut h);
-                let h = &hbuf[..na * width];
-                for &(fi, bi, col) in &cols {
-                    let ((g, a, b), _) = all[fi].c[bi];
-                    let block = DMatrix::from_column_slice(
-                        na,
-                        sizes[b],
-                        &h[col * na..(col + sizes[b]) * na],
-                    );
-                    let pairs = &mut out[fi].pairs;
-                    let pos = match pairs.iter().position(|(k, _)| *k == (a, b)) {
-                        Some(i) => i,
-                        None => {
-                            pairs.push(((a, b), Vec::new()));
-                            pairs.len() - 1
+                let pa = nalgebra::DMatrixView::from_slice(&pa_m, rows_m, na).transpose();
+                let mut next = 0;
+                while next < blocks.len() {
+                    // the next blocks side by side, (F, index in F's blocks, column)
+                    let mut cols: Vec<(usize, usize, usize)> = Vec::new();
+                    let mut width = 0;
+                    while let Some(&(fi, bi)) = blocks.get(next) {
+                        let nb = sizes[all[fi].c[bi].0.2];
+                        if width > 0 && width + nb > PRODUCT_WIDTH {
+                            break;
                         }
-                    };
-                    pairs[pos].1.push((g, block));
+                        cols.push((fi, bi, width));
+                        width += nb;
+                        next += 1;
+                    }
+                    // every entry of z is written below
+                    if zbuf.len() < rows_m * width {
+                        zbuf.resize(rows_m * width, 0.0);
+                    }
+                    let z = &mut zbuf[..rows_m * width];
+                    for &(fi, bi, col) in &cols {
+                        let ((_, _, b), cc, _) = &all[fi].c[bi];
+                        let zs = &mut z[col * rows_m..(col + sizes[*b]) * rows_m];
+                        weigh_jets(o, &jets, cc, &phis[rep[*b]], zs, rows);
+                    }
+                    let z = nalgebra::DMatrixView::from_slice(z, rows_m, width);
+                    if hbuf.len() < na * width {
+                        hbuf.resize(na * width, 0.0);
+                    }
+                    let mut h =
+                        nalgebra::DMatrixViewMut::from_slice(&mut hbuf[..na * width], na, width);
+                    pa.mul_to(&z, &mut h);
+                    let h = &hbuf[..na * width];
+                    for &(fi, bi, col) in &cols {
+                        let ((g, a, b), _, _) = all[fi].c[bi];
+                        let block = DMatrix::from_column_slice(
+                            na,
+                            sizes[b],
+                            &h[col * na..(col + sizes[b]) * na],
+                        );
+                        let pairs = &mut out[fi].pairs;
+                        let pos = match pairs.iter().position(|(k, _)| *k == (a, b)) {
+                            Some(i) => i,
+                            None => {
+                                pairs.push(((a, b), Vec::new()));
+                                pairs.len() - 1
+                            }
+                        };
+                        pairs[pos].1.push((g, block));
+                    }
                 }
             }
         }
     }
 }
 
-/// `Z = W Φ_b` for one block: per node `q` and column, `Z_{q O + i} = Σ_j C_{ij}(q) Φ_{q O + j}`
-/// (`cc` the `O × O` matrices of the nodes, row-major; `pb` and `zs` column-major with `rows`
-/// rows).
-fn weigh_jets(o: usize, cc: &[f64], pb: &[f64], zs: &mut [f64], rows: usize) {
-    for (src, dst) in pb.chunks_exact(rows).zip(zs.chunks_exact_mut(rows)) {
-        match o {
+/// `Z = W Φ_b` for one block, the rows of the jets `jets` only: per node `q` and column,
+/// `Z_{q |J| + r} = Σ_j C_{J_r j}(q) Φ_{q O + j}` (`cc` the `O × O` matrices of the nodes,
+/// row-major; `pb` column-major with `rows = nodes · O` rows, `zs` with `nodes · |J|`).
+fn weigh_jets(o: usize, jets: &[usize], cc: &[f64], pb: &[f64], zs: &mut [f64], rows: usize) {
+    let rows_m = rows / o * jets.len();
+    for (src, dst) in pb.chunks_exact(rows).zip(zs.chunks_exact_mut(rows_m)) {
+        match (o, jets) {
             // (the same sums in the same order, with the jet count known)
-            1 => {
+            (1, _) => {
                 for ((c, x), d) in cc.iter().zip(src).zip(dst.iter_mut()) {
                     *d = c * x;
                 }
             }
-            2 => {
+            (2, [0, 1]) => {
                 for ((c, sq), dq) in cc
                     .chunks_exact(4)
                     .zip(src.chunks_exact(2))
@@ -436,7 +468,12 @@ fn weigh_jets(o: usize, cc: &[f64], pb: &[f64], zs: &mut [f64], rows: usize) {
                     dq[1] = c[2] * sq[0] + c[3] * sq[1];
                 }
             }
-            3 => {
+            (2, &[i]) => {
+                for ((c, sq), dq) in cc.chunks_exact(4).zip(src.chunks_exact(2)).zip(dst) {
+                    *dq = c[2 * i] * sq[0] + c[2 * i + 1] * sq[1];
+                }
+            }
+            (3, [0, 1, 2]) => {
                 for ((c, sq), dq) in cc
                     .chunks_exact(9)
                     .zip(src.chunks_exact(3))
@@ -447,18 +484,24 @@ fn weigh_jets(o: usize, cc: &[f64], pb: &[f64], zs: &mut [f64], rows: usize) {
                     dq[2] = c[6] * sq[0] + c[7] * sq[1] + c[8] * sq[2];
                 }
             }
+            (3, &[i]) => {
+                for ((c, sq), dq) in cc.chunks_exact(9).zip(src.chunks_exact(3)).zip(dst) {
+                    *dq = c[3 * i] * sq[0] + c[3 * i + 1] * sq[1] + c[3 * i + 2] * sq[2];
+                }
+            }
             _ => {
                 for ((cn, sq), dq) in cc
                     .chunks_exact(o * o)
                     .zip(src.chunks_exact(o))
-                    .zip(dst.chunks_exact_mut(o))
+                    .zip(dst.chunks_exact_mut(jets.len()))
                 {
-                    for (i, di) in dq.iter_mut().enumerate() {
-                        *di = cn[i * o..(i + 1) * o]
-                            .iter()
-                            .zip(sq)
-                            .map(|(c, x)| c * x)
-                            .sum();
+                    for (&i, di) in jets.iter().zip(dq.iter_mut()) {
+                        let row = &cn[i * o..(i + 1) * o];
+                        let mut acc = row[0] * sq[0];
+                        for (c, x) in row[1..].iter().zip(&sq[1..]) {
+                            acc += c * x;
+                        }
+                        *di = acc;
                     }
                 }
             }
@@ -916,11 +959,8 @@ impl Discretisation {
         for c in &mut coef {
             *c /= u_rim;
         }
-        let mut hx = vec![0.0; dim];
-        let mut quad = |h: &DMatrix<f64>| {
-            mat_vec(h.as_slice(), &coef, &mut hx);
-            0.5 * dot(&coef, &hx)
-        };
+        let xv = nalgebra::DVector::from_column_slice(&coef);
+        let quad = |h: &DMatrix<f64>| 0.5 * xv.dot(&(h * &xv));
         let k = quad(&hk);
         let m = quad(&hm);
         let w2 = k / m;

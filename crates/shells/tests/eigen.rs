@@ -40,35 +40,33 @@ fn cholesky_and_solve_match_nalgebra() {
         let n = k.nrows();
         let ours = Cholesky::new(k.as_slice().to_vec(), n).unwrap();
         let theirs = k.clone().cholesky().unwrap();
-        let l = theirs.l();
-        let lmax = l.amax();
-        for j in 0..n {
-            for i in 0..n {
-                assert!(
-                    (ours.l(i, j) - l[(i, j)]).abs() <= 1e-13 * lmax,
-                    "{model:?}: L[{i},{j}] {} against {}",
-                    ours.l(i, j),
-                    l[(i, j)]
-                );
-            }
-        }
+        // the backward error max|L Lᵀ - A| / max|A| (entrywise comparison of the factors is
+        // not a test: the trailing pivots of these ill-conditioned matrices carry the rounding
+        // of all earlier steps, ~1e-11 relative), against nalgebra's
+        let ol = DMatrix::from_fn(n, n, |i, j| ours.l(i, j));
+        let backward = |l: &DMatrix<f64>| (l * l.transpose() - &k).amax() / k.amax();
+        let (b_ours, b_theirs) = (backward(&ol), backward(&theirs.l()));
+        assert!(
+            b_ours < 1e-14 && b_ours < 4.0 * b_theirs + 1e-16,
+            "{model:?}: backward error {b_ours:e}, nalgebra's {b_theirs:e}"
+        );
         // a solve, and the residual of A x = b
         let b = DVector::from_iterator(n, (0..n).map(|i| (0.7 + i as f64).cos()));
         let mut x = b.as_slice().to_vec();
         ours.solve_in_place(&mut x);
         let reference = theirs.solve(&b);
-        let scale = reference.amax();
-        for i in 0..n {
-            assert!(
-                (x[i] - reference[i]).abs() <= 1e-10 * scale,
-                "{model:?}: x[{i}]"
-            );
-        }
+        // backward stable: the residual max|A x - b| against max|A| max|x| (the forward error
+        // is that times the condition number, ~1e10 here), and against nalgebra's
         let mut ax = vec![0.0; n];
         mat_vec(k.as_slice(), &x, &mut ax);
-        for i in 0..n {
-            assert!((ax[i] - b[i]).abs() <= 1e-12 * k.amax() * scale);
-        }
+        let ours_res = (0..n).map(|i| (ax[i] - b[i]).abs()).fold(0.0, f64::max);
+        let theirs_res = (&k * &reference - &b).amax();
+        let xmax = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        assert!(
+            ours_res < 1e-14 * k.amax() * xmax && ours_res < 4.0 * theirs_res + 1e-300,
+            "{model:?}: residual {ours_res:e}, nalgebra's {theirs_res:e}, scale {:e}",
+            k.amax() * xmax
+        );
     }
     // not positive definite
     let a = DMatrix::from_row_slice(2, 2, &[1.0, 2.0, 2.0, 1.0]);
