@@ -123,6 +123,16 @@ impl Basis {
         self
     }
 
+    /// The same basis with `size` functions per profile (a Legendre basis; a
+    /// [`Basis::Profiles`] is returned unchanged).
+    pub fn with_size(&self, size: usize) -> Self {
+        let mut b = self.clone();
+        if let Basis::Legendre { size: s, .. } = &mut b {
+            *s = size;
+        }
+        b
+    }
+
     /// The stretching `γ` towards the cut (0: none).
     pub fn cut_stretch(&self) -> f64 {
         match self {

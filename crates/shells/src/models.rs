@@ -124,7 +124,12 @@ impl ShellModel {
             .unwrap_or_else(std::sync::PoisonError::into_inner);
         let disc = match cache.iter().position(|c| *c.basis() == basis) {
             Some(i) => cache.remove(i),
-            None => ritz::Discretisation::new(&self.derivation, &basis)?,
+            // the leading part of a cached larger basis on the same rule (bit for bit the
+            // assembly of this basis), or a new assembly
+            None => match cache.iter().find_map(|c| c.truncated(&basis)) {
+                Some(d) => d,
+                None => ritz::Discretisation::new(&self.derivation, &basis)?,
+            },
         };
         cache.insert(0, disc);
         cache.truncate(DISCRETISATION_CACHE);
@@ -145,7 +150,9 @@ impl ShellModel {
     /// convergence estimate `|f(size) - f(size - 4)| / f(size)` is below [`CONVERGENCE_TARGET`]
     /// (very thin shells need more functions for their rim layer). The estimate is computed
     /// afresh for every resonator, from the stored matrices of both sizes when the bases are
-    /// cached.
+    /// cached; the `size - 4` matrices are the leading part of the `size` ones when both have
+    /// the same first rule ([`ritz::Discretisation::truncated`], bit for bit a fresh assembly),
+    /// and are assembled otherwise.
     pub fn result(&self, r: &Resonator) -> Result<ModelResult, ModelError> {
         let mut size = default_basis_size(self.derivation.model);
         loop {

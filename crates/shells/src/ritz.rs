@@ -244,7 +244,7 @@ fn assemble(
     for f in forms {
         let o = f.max_derivative as usize + 1;
         let (_, index) = parameter_groups(f);
-        let mut c: Vec<((usize, usize, usize), Vec<f64>, u32)> = Vec::new();
+        let mut c: Vec<WeightedBlock> = Vec::new();
         for (t, &g) in f.terms.iter().zip(&index) {
             let u = match distinct.iter().position(|g| **g == t.numeric) {
                 Some(i) => i,
@@ -321,8 +321,11 @@ thread_local! {
 /// other rows of `C` are zero at every node).
 struct Blocks {
     order: usize,
-    c: Vec<((usize, usize, usize), Vec<f64>, u32)>,
+    c: Vec<WeightedBlock>,
 }
+
+/// `((g, a, b), C of the nodes, row jets with a term)` of one block.
+type WeightedBlock = ((usize, usize, usize), Vec<f64>, u32);
 
 /// The columns of one matrix product of [`assemble`] (at most; a block is never split): the
 /// weighted jets `W Φ_b` of a product stay in the cache between their computation and the
@@ -836,15 +839,7 @@ impl Discretisation {
     /// Assembles the grouped matrices of a derivation in a basis on the first two rules.
     pub fn new(d: &EnergyDerivation, basis: &Basis) -> Result<Self, ModelError> {
         let np = d.profiles.len();
-        let largest = (0..np).map(|p| basis.len(p)).max().unwrap_or(0);
-        // a stretched map: twice the largest size, at least 48 nodes (its exponential needs about
-        // that many whatever the size; N + 16 with at least 64 made every rule of an N = 24 basis a
-        // third larger than the 1e-11 check needs); a linear map N + 16
-        let nodes = if basis.stretch() > 0.0 {
-            (2 * largest).max(48)
-        } else {
-            largest + 16
-        };
+        let nodes = first_rule(basis, np);
         let mut disc = Discretisation {
             basis: basis.clone(),
             profiles: np,
@@ -861,6 +856,64 @@ impl Discretisation {
     /// The basis.
     pub fn basis(&self) -> &Basis {
         &self.basis
+    }
+
+    /// The discretisation of a smaller basis with the same map and the same first rule, from
+    /// the matrices of this one, or `None` when `basis` is not such a basis.
+    ///
+    /// A Legendre basis of `N' < N` functions per profile is the first `N'` functions of each
+    /// profile of the `N`-function basis (the same edge factors, map and recurrence), so on the
+    /// same rule every Hessian block of the smaller basis is the leading `N'_a × N'_b` part of
+    /// the larger one's, entry for entry the same dot product over the nodes (the block
+    /// products do not depend on the other columns): the result is bit for bit the assembly
+    /// of the smaller basis. Its quadrature check and eigenproblem are its own; the basis
+    /// convergence estimate `|f(N) - f(N-4)|` of [`crate::ShellModel::result`] uses this when
+    /// both sizes have the same first rule (the shear-deformable default `N = 24` and `20`: 48
+    /// nodes).
+    pub fn truncated(&self, basis: &Basis) -> Option<Discretisation> {
+        let np = self.profiles;
+        let sizes: Vec<usize> = (0..np).map(|p| basis.len(p)).collect();
+        if *basis != self.basis.with_size(sizes[0])
+            || (0..np).any(|p| sizes[p] > self.basis.len(p))
+            || first_rule(basis, np) != self.levels[0].0
+        {
+            return None;
+        }
+        let offsets: Vec<usize> = sizes
+            .iter()
+            .scan(0, |acc, n| {
+                let o = *acc;
+                *acc += n;
+                Some(o)
+            })
+            .collect();
+        let cut = |h: &GroupedHessian| GroupedHessian {
+            dim: sizes.iter().sum(),
+            offsets: offsets.clone(),
+            pairs: h
+                .pairs
+                .iter()
+                .map(|&((a, b), ref blocks)| {
+                    let blocks = blocks
+                        .iter()
+                        .map(|(g, m)| (*g, m.view((0, 0), (sizes[a], sizes[b])).into_owned()))
+                        .collect();
+                    ((a, b), blocks)
+                })
+                .collect(),
+        };
+        Some(Discretisation {
+            basis: basis.clone(),
+            profiles: np,
+            levels: self
+                .levels
+                .iter()
+                .map(|(nodes, [k, m])| (*nodes, [cut(k), cut(m)]))
+                .collect(),
+            points: RefCell::new(HashMap::new()),
+            model: self.model,
+            n: self.n,
+        })
     }
 
     fn add_level(&mut self, d: &EnergyDerivation, nodes: usize) -> Result<(), ModelError> {
@@ -934,11 +987,9 @@ impl Discretisation {
             })
             .collect();
         let scaled = |h: &DMatrix<f64>| {
-            let mut out = h.as_slice().to_vec();
-            for (col, sj) in out.chunks_exact_mut(dim).zip(&scale) {
-                for (x, si) in col.iter_mut().zip(&scale) {
-                    *x = *x * si * sj;
-                }
+            let mut out = Vec::with_capacity(dim * dim);
+            for (col, sj) in h.as_slice().chunks_exact(dim).zip(&scale) {
+                out.extend(col.iter().zip(&scale).map(|(x, si)| x * si * sj));
             }
             out
         };
@@ -1004,6 +1055,24 @@ impl Discretisation {
         // Mode::profile_at and Mode::functional), computed once per point for the four
         // adaptive quadratures and their scales; kept sorted by the bits of s.
         let sums: RefCell<Vec<(u64, [f64; 8])>> = RefCell::new(Vec::new());
+        // the distinct coefficient functions of the four functionals' terms, each evaluated
+        // once per point
+        let mut distinct: Vec<&crate::functional::NumericThetaFn> = Vec::new();
+        let term_fn: Vec<Vec<usize>> = forms
+            .iter()
+            .map(|f| {
+                f.terms
+                    .iter()
+                    .map(|t| match distinct.iter().position(|g| **g == t.numeric) {
+                        Some(i) => i,
+                        None => {
+                            distinct.push(&t.numeric);
+                            distinct.len() - 1
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
         let sum_at = |fi: usize, s: f64, abs: bool| {
             let key = s.to_bits();
             let mut memo = sums.borrow_mut();
@@ -1016,9 +1085,10 @@ impl Discretisation {
                         let tt = (0.5 * theta).tan();
                         let mut jets = Vec::new();
                         basis.eval_all(np, theta, &mut jets);
-                        let coefficients = forms
+                        let values: Vec<f64> = distinct.iter().map(|c| c.eval_t(tt)).collect();
+                        let coefficients = term_fn
                             .iter()
-                            .map(|f| f.terms.iter().map(|t| t.numeric.eval_t(tt)).collect())
+                            .map(|ix| ix.iter().map(|&i| values[i]).collect())
                             .collect();
                         NodePoint {
                             dtheta,
@@ -1088,6 +1158,19 @@ impl Discretisation {
             basis: basis.clone(),
             profiles: np,
         })
+    }
+}
+
+/// The node count of the first rule of a discretisation: for a stretched map twice the largest
+/// basis size, at least 48 (its exponential needs about that many whatever the size; `N + 16`
+/// with at least 64 made every rule of an `N = 24` basis a third larger than the `1e-11` check
+/// needs); for a linear map `N + 16`.
+fn first_rule(basis: &Basis, profiles: usize) -> usize {
+    let largest = (0..profiles).map(|p| basis.len(p)).max().unwrap_or(0);
+    if basis.stretch() > 0.0 {
+        (2 * largest).max(48)
+    } else {
+        largest + 16
     }
 }
 

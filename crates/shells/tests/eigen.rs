@@ -56,7 +56,7 @@ fn cholesky_and_solve_match_nalgebra() {
         ours.solve_in_place(&mut x);
         let reference = theirs.solve(&b);
         // backward stable: the residual max|A x - b| against max|A| max|x| (the forward error
-        // is that times the condition number, ~1e10 here), and against nalgebra's
+        // is that times the condition number), and against nalgebra's
         let mut ax = vec![0.0; n];
         mat_vec(k.as_slice(), &x, &mut ax);
         let ours_res = (0..n).map(|i| (ax[i] - b[i]).abs()).fold(0.0, f64::max);
