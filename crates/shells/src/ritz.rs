@@ -220,18 +220,13 @@ fn assemble(
     // Φ_p with O jets per node (row q O + d, column k), column-major; jets beyond the
     // second derivative are zero.
     let phi = |p: usize, o: usize| -> Vec<f64> {
-        let src = &jets[p];
-        let mut d = Vec::with_capacity(nodes * o * sizes[p]);
-        for k in 0..sizes[p] {
-            for q in 0..nodes {
-                for dd in 0..o {
-                    d.push(if dd < 3 {
-                        src[k * 3 * nodes + 3 * q + dd]
-                    } else {
-                        0.0
-                    });
-                }
-            }
+        if o == 3 {
+            return jets[p].clone();
+        }
+        let mut d = vec![0.0; nodes * o * sizes[p]];
+        for (dst, src) in d.chunks_exact_mut(o).zip(jets[p].chunks_exact(3)) {
+            let m = o.min(3);
+            dst[..m].copy_from_slice(&src[..m]);
         }
         d
     };
