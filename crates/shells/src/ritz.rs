@@ -652,7 +652,7 @@ fn functional_at(
 ) -> Result<hrg_quadrature::Estimate, ModelError> {
     let integrand = |s: f64| sum_at(s, false);
     let opts = hrg_quadrature::Options {
-        initial_nodes: FUNCTIONAL_NODES,
+        initial_nodes: 32,
         tolerance: hrg_quadrature::Tolerance {
             relative: 1e-13,
             absolute: 0.0,
@@ -673,7 +673,7 @@ fn functional_at(
 /// A magnitude for the absolute tolerance of a functional that may vanish: the integral of
 /// the absolute values of its terms on a coarse rule.
 fn functional_scale(sum_at: &dyn Fn(f64, bool) -> f64) -> f64 {
-    let Ok(rule) = GaussLegendre::new().rule(FUNCTIONAL_NODES) else {
+    let Ok(rule) = GaussLegendre::new().rule(32) else {
         return 0.0;
     };
     rule.iter().map(|&(s, w)| sum_at(s, true) * w).sum()
@@ -819,90 +819,6 @@ pub struct Discretisation {
     n: u32,
 }
 
-/// The functionals of the mode: `G, m_c, J_a, J_c`.
-fn modal_forms(d: &EnergyDerivation) -> [&QuadraticForm; 4] {
-    [
-        &d.gyroscopic,
-        &d.centrifugal,
-        &d.split,
-        &d.centrifugal_split,
-    ]
-}
-
-/// The distinct coefficient functions of the terms of `forms` and, per functional, the index
-/// of each term's function (each distinct function is evaluated once per point).
-#[allow(clippy::type_complexity)]
-fn modal_coefficients<'f>(
-    forms: &[&'f QuadraticForm],
-) -> (Vec<&'f crate::functional::NumericThetaFn>, Vec<Vec<usize>>) {
-    let mut distinct: Vec<&crate::functional::NumericThetaFn> = Vec::new();
-    let term_fn = forms
-        .iter()
-        .map(|f| {
-            f.terms
-                .iter()
-                .map(|t| match distinct.iter().position(|g| **g == t.numeric) {
-                    Some(i) => i,
-                    None => {
-                        distinct.push(&t.numeric);
-                        distinct.len() - 1
-                    }
-                })
-                .collect()
-        })
-        .collect();
-    (distinct, term_fn)
-}
-
-/// The basis jets of every profile and the coefficients of the modal functionals' terms at the
-/// point `s` of the basis variable.
-fn node_point(
-    basis: &Basis,
-    profiles: usize,
-    distinct: &[&crate::functional::NumericThetaFn],
-    term_fn: &[Vec<usize>],
-    s: f64,
-) -> NodePoint {
-    let (theta, dtheta) = basis.theta_of(s);
-    let tt = (0.5 * theta).tan();
-    let mut jets = Vec::new();
-    basis.eval_all(profiles, theta, &mut jets);
-    let values: Vec<f64> = distinct.iter().map(|c| c.eval_t(tt)).collect();
-    let coefficients = term_fn
-        .iter()
-        .map(|ix| ix.iter().map(|&i| values[i]).collect())
-        .collect();
-    NodePoint {
-        dtheta,
-        jets,
-        coefficients,
-    }
-}
-
-/// The points of the first two rules of the modal functionals' quadrature ([`functional_at`]:
-/// `FUNCTIONAL_NODES` and twice as many nodes, whatever the mode), keyed by the bits of `s`.
-fn first_points(
-    d: &EnergyDerivation,
-    basis: &Basis,
-    profiles: usize,
-) -> Result<Vec<(u64, NodePoint)>, ModelError> {
-    let forms = modal_forms(d);
-    let (distinct, term_fn) = modal_coefficients(&forms);
-    let mut out = Vec::new();
-    for nodes in [FUNCTIONAL_NODES, 2 * FUNCTIONAL_NODES] {
-        for &(s, _) in GaussLegendre::new().rule(nodes)?.iter() {
-            out.push((
-                s.to_bits(),
-                node_point(basis, profiles, &distinct, &term_fn, s),
-            ));
-        }
-    }
-    Ok(out)
-}
-
-/// The first rule of the adaptive quadrature of the modal functionals (and of their scale).
-const FUNCTIONAL_NODES: usize = 32;
-
 /// The basis jets and the meridian coefficients at one quadrature point.
 #[derive(Debug)]
 struct NodePoint {
@@ -927,26 +843,8 @@ impl Discretisation {
             model: d.model,
             n: d.n,
         };
-        // The two rules are independent: the coarse one on a second thread (this machine has
-        // two cores), with the basis at the first points of the modal functionals' quadrature
-        // (about the work of the fine rule in all); every level and point is computed by the
-        // same code whatever the thread, so the numbers do not depend on it.
-        let forms = [&d.stiffness, &d.mass];
-        let (coarse, fine) = std::thread::scope(|scope| {
-            let coarse = scope.spawn(|| {
-                let c = assemble(&forms, basis, np, nodes);
-                (c, first_points(d, basis, np))
-            });
-            let fine = assemble(&forms, basis, np, 2 * nodes);
-            match coarse.join() {
-                Ok(c) => (c, fine),
-                Err(panic) => std::panic::resume_unwind(panic),
-            }
-        });
-        let (coarse, points) = coarse;
-        disc.push_level(nodes, coarse?)?;
-        disc.push_level(2 * nodes, fine?)?;
-        disc.points.get_mut().extend(points?);
+        disc.add_level(d, nodes)?;
+        disc.add_level(d, 2 * nodes)?;
         Ok(disc)
     }
 
@@ -1014,11 +912,7 @@ impl Discretisation {
     }
 
     fn add_level(&mut self, d: &EnergyDerivation, nodes: usize) -> Result<(), ModelError> {
-        let m = assemble(&[&d.stiffness, &d.mass], &self.basis, self.profiles, nodes)?;
-        self.push_level(nodes, m)
-    }
-
-    fn push_level(&mut self, nodes: usize, mut m: Vec<GroupedHessian>) -> Result<(), ModelError> {
+        let mut m = assemble(&[&d.stiffness, &d.mass], &self.basis, self.profiles, nodes)?;
         let (Some(mass), Some(stiffness)) = (m.pop(), m.pop()) else {
             return Err(ModelError::Structure(
                 "no stiffness and mass matrices".into(),
@@ -1140,7 +1034,12 @@ impl Discretisation {
         let table = ParameterTable::new(r);
         let env = |s: &Symbol| table.get(s);
         let basis = &self.basis;
-        let forms = modal_forms(d);
+        let forms = [
+            &d.gyroscopic,
+            &d.centrifugal,
+            &d.split,
+            &d.centrifugal_split,
+        ];
         let points = &self.points;
         let values = forms
             .iter()
@@ -1151,7 +1050,24 @@ impl Discretisation {
         // Mode::profile_at and Mode::functional), computed once per point for the four
         // adaptive quadratures and their scales; kept sorted by the bits of s.
         let sums: RefCell<Vec<(u64, [f64; 8])>> = RefCell::new(Vec::new());
-        let (distinct, term_fn) = modal_coefficients(&forms);
+        // the distinct coefficient functions of the four functionals' terms, each evaluated
+        // once per point
+        let mut distinct: Vec<&crate::functional::NumericThetaFn> = Vec::new();
+        let term_fn: Vec<Vec<usize>> = forms
+            .iter()
+            .map(|f| {
+                f.terms
+                    .iter()
+                    .map(|t| match distinct.iter().position(|g| **g == t.numeric) {
+                        Some(i) => i,
+                        None => {
+                            distinct.push(&t.numeric);
+                            distinct.len() - 1
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
         let sum_at = |fi: usize, s: f64, abs: bool| {
             let key = s.to_bits();
             let mut memo = sums.borrow_mut();
@@ -1159,9 +1075,22 @@ impl Discretisation {
                 Ok(i) => i,
                 Err(i) => {
                     let mut pmemo = points.borrow_mut();
-                    let point = pmemo
-                        .entry(key)
-                        .or_insert_with(|| node_point(basis, np, &distinct, &term_fn, s));
+                    let point = pmemo.entry(key).or_insert_with(|| {
+                        let (theta, dtheta) = basis.theta_of(s);
+                        let tt = (0.5 * theta).tan();
+                        let mut jets = Vec::new();
+                        basis.eval_all(np, theta, &mut jets);
+                        let values: Vec<f64> = distinct.iter().map(|c| c.eval_t(tt)).collect();
+                        let coefficients = term_fn
+                            .iter()
+                            .map(|ix| ix.iter().map(|&i| values[i]).collect())
+                            .collect();
+                        NodePoint {
+                            dtheta,
+                            jets,
+                            coefficients,
+                        }
+                    });
                     let mut p = Vec::with_capacity(np);
                     let mut off = 0;
                     for q in 0..np {
