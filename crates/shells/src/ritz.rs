@@ -487,6 +487,16 @@ fn weigh_jets(o: usize, jets: &[usize], cc: &[f64], pb: &[f64], zs: &mut [f64], 
                     *dq = c[3 * i] * sq[0] + c[3 * i + 1] * sq[1] + c[3 * i + 2] * sq[2];
                 }
             }
+            (3, &[i, j]) => {
+                for ((c, sq), dq) in cc
+                    .chunks_exact(9)
+                    .zip(src.chunks_exact(3))
+                    .zip(dst.chunks_exact_mut(2))
+                {
+                    dq[0] = c[3 * i] * sq[0] + c[3 * i + 1] * sq[1] + c[3 * i + 2] * sq[2];
+                    dq[1] = c[3 * j] * sq[0] + c[3 * j + 1] * sq[1] + c[3 * j + 2] * sq[2];
+                }
+            }
             _ => {
                 for ((cn, sq), dq) in cc
                     .chunks_exact(o * o)
