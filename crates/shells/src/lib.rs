@@ -9,7 +9,8 @@
 //! [`basis`] gives Legendre bases in a mapped meridian variable that respect the regularity
 //! of a closed pole or a clamped cut and leave the rim free; [`ritz`] assembles the Ritz
 //! matrices by Gauss-Legendre quadrature (with an N-against-2N convergence check), solves the
-//! generalized symmetric eigenproblem with nalgebra and evaluates the frequency, the modal
+//! generalized symmetric eigenproblem for its lowest eigenpair ([`eigen`]: a Cholesky factor
+//! and inverse iteration, checked against nalgebra) and evaluates the frequency, the modal
 //! mass, the precession factor `K` and the split coefficient `c_n` of the Ritz mode.
 //!
 //! Requirements. Every identification of a form is an exact check; the Ritz results carry
