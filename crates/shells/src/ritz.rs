@@ -5,12 +5,14 @@
 //! [`crate::energy`] is `F = ½ xᵀ H_F x` ([`crate::functional`]). Stationarity of
 //! `½ ω² m[x] - ½ k[x]` gives `H_k x = ω² H_m x`; the lowest eigenpair is the flexural mode of
 //! harmonic `n`. The matrices are integrated by the `N`-node Gauss-Legendre rule of
-//! `hrg-quadrature` on `[θ0, π/2]`, `N = (basis size) + 16` (at least 64 for a stretched map), compared with the `2N`-node
+//! `hrg-quadrature` on `[θ0, π/2]`, `N = (basis size) + 16` (a stretched map: twice the basis
+//! size, at least 48), compared with the `2N`-node
 //! rule and `N` doubled until the two agree to `1e-11` (relative, max-norm) — the
 //! N-against-2N check of `hrg_quadrature::integrate`, applied to the matrices. The eigenproblem
-//! is solved by a Cholesky factor of the (Jacobi-scaled) stiffness, `L⁻¹ H_m L⁻ᵀ y = ω⁻² y`
-//! (nalgebra `SymmetricEigen`, the largest `ω⁻²`), two steps of inverse iteration and the
-//! Rayleigh quotient `ω² = xᵀ H_k x / xᵀ H_m x` (second-order accurate in the vector).
+//! is solved for its lowest eigenpair only ([`crate::eigen`]): a Cholesky factor of the
+//! (Jacobi-scaled) stiffness, inverse iteration `x ← H_k⁻¹ H_m x` to a unit-vector change of
+//! `1e-11`, and the Rayleigh quotient `ω² = xᵀ H_k x / xᵀ H_m x` (second-order accurate in the
+//! vector).
 //! The mode is normalised by `U(π/2) = 1`, as the paper's; then `k = ½ xᵀ H_k x`,
 //! `m = ½ xᵀ H_m x`, `G = ½ xᵀ H_G x`, `K = -G/(n m)`, `c_n = J_a/m`.
 //!
@@ -23,13 +25,14 @@
 //! problem* (1998) §15 (reduction of `K x = λ M x` by Cholesky), §4 (Rayleigh quotient).
 
 use crate::basis::{Basis, Edge};
+use crate::eigen::{Cholesky, lowest_mode};
 use crate::energy::{EnergyDerivation, SHEAR_CORRECTION, shear_stiffness};
 use crate::functional::QuadraticForm;
 use hrg_algebra::{Monomial, Symbol};
 use hrg_model::deformation_energy::{bending_stiffness, membrane_stiffness};
 use hrg_model::{ModelError, Resonator, density};
 use hrg_quadrature::GaussLegendre;
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DMatrix;
 use std::cell::RefCell;
 use std::collections::HashMap;
 use std::f64::consts::{FRAC_PI_2, PI};
@@ -193,15 +196,21 @@ fn assemble(
     let mut weights = Vec::with_capacity(nodes);
     let mut ts = Vec::with_capacity(nodes);
     let mut buf = Vec::new();
+    let mut legendre = Vec::new();
     for (q, &(xi, w)) in rule.iter().enumerate() {
         let (theta, dtheta) = basis.theta_of(xi);
         weights.push(w * dtheta);
         ts.push((0.5 * theta).tan());
+        // the Legendre jets once per node for every profile (the same values as Basis::eval)
+        basis.legendre_jets(theta, &mut legendre);
         for p in 0..profiles {
             if rep[p] != p {
                 continue;
             }
-            basis.eval(p, theta, &mut buf);
+            match basis {
+                Basis::Legendre { .. } => basis.edge_times(p, theta, &legendre, &mut buf),
+                Basis::Profiles { .. } => basis.eval(p, theta, &mut buf),
+            }
             let col = 3 * nodes;
             for (k, jet) in buf.iter().enumerate() {
                 jets[p][k * col + 3 * q..k * col + 3 * q + 3].copy_from_slice(jet);
@@ -211,18 +220,13 @@ fn assemble(
     // Φ_p with O jets per node (row q O + d, column k), column-major; jets beyond the
     // second derivative are zero.
     let phi = |p: usize, o: usize| -> Vec<f64> {
-        let src = &jets[p];
-        let mut d = Vec::with_capacity(nodes * o * sizes[p]);
-        for k in 0..sizes[p] {
-            for q in 0..nodes {
-                for dd in 0..o {
-                    d.push(if dd < 3 {
-                        src[k * 3 * nodes + 3 * q + dd]
-                    } else {
-                        0.0
-                    });
-                }
-            }
+        if o == 3 {
+            return jets[p].clone();
+        }
+        let mut d = vec![0.0; nodes * o * sizes[p]];
+        for (dst, src) in d.chunks_exact_mut(o).zip(jets[p].chunks_exact(3)) {
+            let m = o.min(3);
+            dst[..m].copy_from_slice(&src[..m]);
         }
         d
     };
@@ -235,7 +239,7 @@ fn assemble(
     for f in forms {
         let o = f.max_derivative as usize + 1;
         let (_, index) = parameter_groups(f);
-        let mut c: Vec<((usize, usize, usize), Vec<f64>)> = Vec::new();
+        let mut c: Vec<WeightedBlock> = Vec::new();
         for (t, &g) in f.terms.iter().zip(&index) {
             let u = match distinct.iter().position(|g| **g == t.numeric) {
                 Some(i) => i,
@@ -252,13 +256,20 @@ fn assemble(
             };
             let (ia, da, ib, db) = (t.a.0, t.a.1 as usize, t.b.0, t.b.1 as usize);
             let key = (g, ia.min(ib), ia.max(ib));
-            let pos = match c.iter().position(|(k, _)| *k == key) {
+            let pos = match c.iter().position(|(k, _, _)| *k == key) {
                 Some(i) => i,
                 None => {
-                    c.push((key, vec![0.0; nodes * o * o]));
+                    c.push((key, vec![0.0; nodes * o * o], 0));
                     c.len() - 1
                 }
             };
+            // the row jets of the block that the term fills
+            if ia <= ib {
+                c[pos].2 |= 1 << da;
+            }
+            if ib <= ia {
+                c[pos].2 |= 1 << db;
+            }
             let cq = &mut c[pos].1;
             for (cn, &x) in cq.chunks_exact_mut(o * o).zip(&weighted[u]) {
                 // C_{αβ} and C_{βα}, stored in the block of the ordered profile pair
@@ -301,19 +312,26 @@ thread_local! {
 }
 
 /// Per functional: its jet count `O` and per (group, a, b) the weighted `C` of the nodes,
-/// packed `O × O` (row-major) per node.
+/// packed `O × O` (row-major) per node, and the set of its rows `i` with a term (bit `i`; the
+/// other rows of `C` are zero at every node).
 struct Blocks {
     order: usize,
-    c: Vec<((usize, usize, usize), Vec<f64>)>,
+    c: Vec<WeightedBlock>,
 }
+
+/// `((g, a, b), C of the nodes, row jets with a term)` of one block.
+type WeightedBlock = ((usize, usize, usize), Vec<f64>, u32);
 
 /// The columns of one matrix product of [`assemble`] (at most; a block is never split): the
 /// weighted jets `W Φ_b` of a product stay in the cache between their computation and the
 /// product.
 pub const PRODUCT_WIDTH: usize = 96;
 
-/// The products `Φ_aᵀ (W Φ_b)` of [`assemble`], per jet count and row functions, in chunks of
-/// [`PRODUCT_WIDTH`] columns, into the blocks of `out`.
+/// The products `Φ_aᵀ (W Φ_b)` of [`assemble`], per jet count, row functions and set of row
+/// jets with terms (a block whose `C` has no term in row `i` multiplies only the other jets of
+/// `Φ_a`: for the shear-deformable stiffness 42 instead of 58 rows per node over its blocks,
+/// for Kirchhoff-Love 44 instead of 72), in chunks of [`PRODUCT_WIDTH`] columns, into the
+/// blocks of `out`.
 #[allow(clippy::too_many_arguments)]
 fn products(
     all: &[Blocks],
@@ -342,82 +360,103 @@ fn products(
                     blk.c
                         .iter()
                         .enumerate()
-                        .filter(|(_, ((_, a, _), _))| rep[*a] == ra)
+                        .filter(|(_, ((_, a, _), _, _))| rep[*a] == ra)
                         .map(move |(bi, _)| (fi, bi))
                 })
                 .collect();
+            let mut masks: Vec<u32> = blocks.iter().map(|&(fi, bi)| all[fi].c[bi].2).collect();
+            masks.sort_unstable();
+            masks.dedup();
             let na = sizes[ra];
-            // Φ_raᵀ, once per row functions (a contiguous copy: nalgebra's product of a
-            // transposed strided view is wrong for small matrices, which it multiplies column by
-            // column)
-            let pa = nalgebra::DMatrixView::from_slice(&phis[ra], rows, na).transpose();
-            let mut next = 0;
-            while next < blocks.len() {
-                // the next blocks side by side, (F, index in F's blocks, column)
-                let mut cols: Vec<(usize, usize, usize)> = Vec::new();
-                let mut width = 0;
-                while let Some(&(fi, bi)) = blocks.get(next) {
-                    let nb = sizes[all[fi].c[bi].0.2];
-                    if width > 0 && width + nb > PRODUCT_WIDTH {
-                        break;
+            // Per set of row jets: the rows of Φ_ra of those jets only (the other rows of W Φ_b
+            // are zero; dropping them drops exact zeros from each dot product over the nodes)
+            for mask in masks {
+                let jets: Vec<usize> = (0..o).filter(|d| mask & (1 << d) != 0).collect();
+                let rows_m = nodes * jets.len();
+                let blocks: Vec<(usize, usize)> = blocks
+                    .iter()
+                    .copied()
+                    .filter(|&(fi, bi)| all[fi].c[bi].2 == mask)
+                    .collect();
+                // Φ_raᵀ of these jets, once per row functions and jets (a contiguous copy:
+                // nalgebra's product of a transposed strided view is wrong for small matrices,
+                // which it multiplies column by column)
+                let mut pa_m = Vec::with_capacity(rows_m * na);
+                for col in phis[ra].chunks_exact(rows) {
+                    for node in col.chunks_exact(o) {
+                        pa_m.extend(jets.iter().map(|&d| node[d]));
                     }
-                    cols.push((fi, bi, width));
-                    width += nb;
-                    next += 1;
                 }
-                // every entry of z is written below
-                if zbuf.len() < rows * width {
-                    zbuf.resize(rows * width, 0.0);
-                }
-                let z = &mut zbuf[..rows * width];
-                for &(fi, bi, col) in &cols {
-                    let ((_, _, b), cc) = &all[fi].c[bi];
-                    let zs = &mut z[col * rows..(col + sizes[*b]) * rows];
-                    weigh_jets(o, cc, &phis[rep[*b]], zs, rows);
-                }
-                let z = nalgebra::DMatrixView::from_slice(z, rows, width);
-                if hbuf.len() < na * width {
-                    hbuf.resize(na * width, 0.0);
-                }
-                let mut h =
-                    nalgebra::DMatrixViewMut::from_slice(&mut hbuf[..na * width], na, width);
-                pa.mul_to(&z, &mut h);
-                let h = &hbuf[..na * width];
-                for &(fi, bi, col) in &cols {
-                    let ((g, a, b), _) = all[fi].c[bi];
-                    let block = DMatrix::from_column_slice(
-                        na,
-                        sizes[b],
-                        &h[col * na..(col + sizes[b]) * na],
-                    );
-                    let pairs = &mut out[fi].pairs;
-                    let pos = match pairs.iter().position(|(k, _)| *k == (a, b)) {
-                        Some(i) => i,
-                        None => {
-                            pairs.push(((a, b), Vec::new()));
-                            pairs.len() - 1
+                let pa = nalgebra::DMatrixView::from_slice(&pa_m, rows_m, na).transpose();
+                let mut next = 0;
+                while next < blocks.len() {
+                    // the next blocks side by side, (F, index in F's blocks, column)
+                    let mut cols: Vec<(usize, usize, usize)> = Vec::new();
+                    let mut width = 0;
+                    while let Some(&(fi, bi)) = blocks.get(next) {
+                        let nb = sizes[all[fi].c[bi].0.2];
+                        if width > 0 && width + nb > PRODUCT_WIDTH {
+                            break;
                         }
-                    };
-                    pairs[pos].1.push((g, block));
+                        cols.push((fi, bi, width));
+                        width += nb;
+                        next += 1;
+                    }
+                    // every entry of z is written below
+                    if zbuf.len() < rows_m * width {
+                        zbuf.resize(rows_m * width, 0.0);
+                    }
+                    let z = &mut zbuf[..rows_m * width];
+                    for &(fi, bi, col) in &cols {
+                        let ((_, _, b), cc, _) = &all[fi].c[bi];
+                        let zs = &mut z[col * rows_m..(col + sizes[*b]) * rows_m];
+                        weigh_jets(o, &jets, cc, &phis[rep[*b]], zs, rows);
+                    }
+                    let z = nalgebra::DMatrixView::from_slice(z, rows_m, width);
+                    if hbuf.len() < na * width {
+                        hbuf.resize(na * width, 0.0);
+                    }
+                    let mut h =
+                        nalgebra::DMatrixViewMut::from_slice(&mut hbuf[..na * width], na, width);
+                    pa.mul_to(&z, &mut h);
+                    let h = &hbuf[..na * width];
+                    for &(fi, bi, col) in &cols {
+                        let ((g, a, b), _, _) = all[fi].c[bi];
+                        let block = DMatrix::from_column_slice(
+                            na,
+                            sizes[b],
+                            &h[col * na..(col + sizes[b]) * na],
+                        );
+                        let pairs = &mut out[fi].pairs;
+                        let pos = match pairs.iter().position(|(k, _)| *k == (a, b)) {
+                            Some(i) => i,
+                            None => {
+                                pairs.push(((a, b), Vec::new()));
+                                pairs.len() - 1
+                            }
+                        };
+                        pairs[pos].1.push((g, block));
+                    }
                 }
             }
         }
     }
 }
 
-/// `Z = W Φ_b` for one block: per node `q` and column, `Z_{q O + i} = Σ_j C_{ij}(q) Φ_{q O + j}`
-/// (`cc` the `O × O` matrices of the nodes, row-major; `pb` and `zs` column-major with `rows`
-/// rows).
-fn weigh_jets(o: usize, cc: &[f64], pb: &[f64], zs: &mut [f64], rows: usize) {
-    for (src, dst) in pb.chunks_exact(rows).zip(zs.chunks_exact_mut(rows)) {
-        match o {
+/// `Z = W Φ_b` for one block, the rows of the jets `jets` only: per node `q` and column,
+/// `Z_{q |J| + r} = Σ_j C_{J_r j}(q) Φ_{q O + j}` (`cc` the `O × O` matrices of the nodes,
+/// row-major; `pb` column-major with `rows = nodes · O` rows, `zs` with `nodes · |J|`).
+fn weigh_jets(o: usize, jets: &[usize], cc: &[f64], pb: &[f64], zs: &mut [f64], rows: usize) {
+    let rows_m = rows / o * jets.len();
+    for (src, dst) in pb.chunks_exact(rows).zip(zs.chunks_exact_mut(rows_m)) {
+        match (o, jets) {
             // (the same sums in the same order, with the jet count known)
-            1 => {
+            (1, _) => {
                 for ((c, x), d) in cc.iter().zip(src).zip(dst.iter_mut()) {
                     *d = c * x;
                 }
             }
-            2 => {
+            (2, [0, 1]) => {
                 for ((c, sq), dq) in cc
                     .chunks_exact(4)
                     .zip(src.chunks_exact(2))
@@ -427,7 +466,12 @@ fn weigh_jets(o: usize, cc: &[f64], pb: &[f64], zs: &mut [f64], rows: usize) {
                     dq[1] = c[2] * sq[0] + c[3] * sq[1];
                 }
             }
-            3 => {
+            (2, &[i]) => {
+                for ((c, sq), dq) in cc.chunks_exact(4).zip(src.chunks_exact(2)).zip(dst) {
+                    *dq = c[2 * i] * sq[0] + c[2 * i + 1] * sq[1];
+                }
+            }
+            (3, [0, 1, 2]) => {
                 for ((c, sq), dq) in cc
                     .chunks_exact(9)
                     .zip(src.chunks_exact(3))
@@ -438,18 +482,34 @@ fn weigh_jets(o: usize, cc: &[f64], pb: &[f64], zs: &mut [f64], rows: usize) {
                     dq[2] = c[6] * sq[0] + c[7] * sq[1] + c[8] * sq[2];
                 }
             }
+            (3, &[i]) => {
+                for ((c, sq), dq) in cc.chunks_exact(9).zip(src.chunks_exact(3)).zip(dst) {
+                    *dq = c[3 * i] * sq[0] + c[3 * i + 1] * sq[1] + c[3 * i + 2] * sq[2];
+                }
+            }
+            (3, &[i, j]) => {
+                for ((c, sq), dq) in cc
+                    .chunks_exact(9)
+                    .zip(src.chunks_exact(3))
+                    .zip(dst.chunks_exact_mut(2))
+                {
+                    dq[0] = c[3 * i] * sq[0] + c[3 * i + 1] * sq[1] + c[3 * i + 2] * sq[2];
+                    dq[1] = c[3 * j] * sq[0] + c[3 * j + 1] * sq[1] + c[3 * j + 2] * sq[2];
+                }
+            }
             _ => {
                 for ((cn, sq), dq) in cc
                     .chunks_exact(o * o)
                     .zip(src.chunks_exact(o))
-                    .zip(dst.chunks_exact_mut(o))
+                    .zip(dst.chunks_exact_mut(jets.len()))
                 {
-                    for (i, di) in dq.iter_mut().enumerate() {
-                        *di = cn[i * o..(i + 1) * o]
-                            .iter()
-                            .zip(sq)
-                            .map(|(c, x)| c * x)
-                            .sum();
+                    for (&i, di) in jets.iter().zip(dq.iter_mut()) {
+                        let row = &cn[i * o..(i + 1) * o];
+                        let mut acc = row[0] * sq[0];
+                        for (c, x) in row[1..].iter().zip(&sq[1..]) {
+                            acc += c * x;
+                        }
+                        *di = acc;
                     }
                 }
             }
@@ -699,63 +759,6 @@ impl RitzSolution {
     }
 }
 
-/// The lowest eigenvector of `K x = λ M x` (`K = L Lᵀ` given) by inverse iteration,
-/// `x ← K⁻¹ M x`, until the unit vector changes by less than [`INVERSE_ITERATION_TOLERANCE`]
-/// or stagnates at its round-off floor below [`STAGNATION_LEVEL`]; the start vector `K⁻¹ M 1` has a component along every
-/// mode in practice, and the result is checked against nalgebra's dense `SymmetricEigen` in
-/// the tests.
-pub fn lowest_mode(
-    chol: &nalgebra::Cholesky<f64, nalgebra::Dyn>,
-    k: &DMatrix<f64>,
-    m: &DMatrix<f64>,
-) -> Result<DVector<f64>, ModelError> {
-    let dim = k.nrows();
-    let mut x = DVector::from_element(dim, 1.0);
-    let _ = k;
-    let mut previous = f64::INFINITY;
-    let mut stalled = 0;
-    for _ in 0..MAX_INVERSE_ITERATIONS {
-        let rhs = m * &x;
-        let mut y = chol.solve(&rhs);
-        let nrm = y.norm();
-        if !(nrm.is_finite() && nrm > 0.0) {
-            break;
-        }
-        y /= nrm;
-        if y.dot(&x) < 0.0 {
-            y = -y;
-        }
-        let change = (&y - &x).norm();
-        x = y;
-        if change <= INVERSE_ITERATION_TOLERANCE {
-            return Ok(x);
-        }
-        // Round-off floor: the change no longer decreases although it is small.
-        if change < STAGNATION_LEVEL && change > 0.5 * previous {
-            stalled += 1;
-            if stalled >= 3 {
-                return Ok(x);
-            }
-        } else {
-            stalled = 0;
-        }
-        previous = change;
-    }
-    Err(ModelError::Structure(
-        "inverse iteration for the lowest Ritz mode did not converge".into(),
-    ))
-}
-
-/// Below this change of the unit vector, an iteration that no longer halves the change has
-/// reached the round-off floor of the (ill-conditioned, large) Ritz problem and is accepted.
-pub const STAGNATION_LEVEL: f64 = 1e-7;
-
-/// The change of the unit eigenvector between two inverse iterations that is accepted.
-pub const INVERSE_ITERATION_TOLERANCE: f64 = 1e-11;
-
-/// The most inverse iterations tried.
-pub const MAX_INVERSE_ITERATIONS: usize = 1000;
-
 /// Solves the Ritz problem of a derivation for a resonator in a basis (a fresh
 /// [`Discretisation`]: the matrices of the basis are assembled and used once).
 pub fn solve(
@@ -841,15 +844,7 @@ impl Discretisation {
     /// Assembles the grouped matrices of a derivation in a basis on the first two rules.
     pub fn new(d: &EnergyDerivation, basis: &Basis) -> Result<Self, ModelError> {
         let np = d.profiles.len();
-        let largest = (0..np).map(|p| basis.len(p)).max().unwrap_or(0);
-        // a stretched map: twice the largest size, at least 48 nodes (its exponential needs about
-        // that many whatever the size; N + 16 with at least 64 made every rule of an N = 24 basis a
-        // third larger than the 1e-11 check needs); a linear map N + 16
-        let nodes = if basis.stretch() > 0.0 {
-            (2 * largest).max(48)
-        } else {
-            largest + 16
-        };
+        let nodes = first_rule(basis, np);
         let mut disc = Discretisation {
             basis: basis.clone(),
             profiles: np,
@@ -866,6 +861,64 @@ impl Discretisation {
     /// The basis.
     pub fn basis(&self) -> &Basis {
         &self.basis
+    }
+
+    /// The discretisation of a smaller basis with the same map and the same first rule, from
+    /// the matrices of this one, or `None` when `basis` is not such a basis.
+    ///
+    /// A Legendre basis of `N' < N` functions per profile is the first `N'` functions of each
+    /// profile of the `N`-function basis (the same edge factors, map and recurrence), so on the
+    /// same rule every Hessian block of the smaller basis is the leading `N'_a × N'_b` part of
+    /// the larger one's, entry for entry the same dot product over the nodes (the block
+    /// products do not depend on the other columns): the result is bit for bit the assembly
+    /// of the smaller basis. Its quadrature check and eigenproblem are its own; the basis
+    /// convergence estimate `|f(N) - f(N-4)|` of [`crate::ShellModel::result`] uses this when
+    /// both sizes have the same first rule (the shear-deformable default `N = 24` and `20`: 48
+    /// nodes).
+    pub fn truncated(&self, basis: &Basis) -> Option<Discretisation> {
+        let np = self.profiles;
+        let sizes: Vec<usize> = (0..np).map(|p| basis.len(p)).collect();
+        if *basis != self.basis.with_size(sizes[0])
+            || (0..np).any(|p| sizes[p] > self.basis.len(p))
+            || first_rule(basis, np) != self.levels[0].0
+        {
+            return None;
+        }
+        let offsets: Vec<usize> = sizes
+            .iter()
+            .scan(0, |acc, n| {
+                let o = *acc;
+                *acc += n;
+                Some(o)
+            })
+            .collect();
+        let cut = |h: &GroupedHessian| GroupedHessian {
+            dim: sizes.iter().sum(),
+            offsets: offsets.clone(),
+            pairs: h
+                .pairs
+                .iter()
+                .map(|&((a, b), ref blocks)| {
+                    let blocks = blocks
+                        .iter()
+                        .map(|(g, m)| (*g, m.view((0, 0), (sizes[a], sizes[b])).into_owned()))
+                        .collect();
+                    ((a, b), blocks)
+                })
+                .collect(),
+        };
+        Some(Discretisation {
+            basis: basis.clone(),
+            profiles: np,
+            levels: self
+                .levels
+                .iter()
+                .map(|(nodes, [k, m])| (*nodes, [cut(k), cut(m)]))
+                .collect(),
+            points: RefCell::new(HashMap::new()),
+            model: self.model,
+            n: self.n,
+        })
     }
 
     fn add_level(&mut self, d: &EnergyDerivation, nodes: usize) -> Result<(), ModelError> {
@@ -932,29 +985,23 @@ impl Discretisation {
         let ([hk, hm], nodes, quadrature_error) = self.matrices(d, r)?;
         let dim = hk.nrows();
         // Jacobi scaling by the stiffness diagonal.
-        let scale = DVector::from_iterator(
-            dim,
-            (0..dim).map(|i| {
+        let scale: Vec<f64> = (0..dim)
+            .map(|i| {
                 let k = hk[(i, i)];
                 if k > 0.0 { 1.0 / k.sqrt() } else { 1.0 }
-            }),
-        );
+            })
+            .collect();
         let scaled = |h: &DMatrix<f64>| {
-            let mut out = h.clone();
-            let sc = scale.as_slice();
-            for (col, sj) in out.as_mut_slice().chunks_exact_mut(dim).zip(sc) {
-                for (x, si) in col.iter_mut().zip(sc) {
-                    *x = *x * si * sj;
-                }
+            let mut out = Vec::with_capacity(dim * dim);
+            for (col, sj) in h.as_slice().chunks_exact(dim).zip(&scale) {
+                out.extend(col.iter().zip(&scale).map(|(x, si)| x * si * sj));
             }
             out
         };
-        let sk = scaled(&hk);
-        let sm = scaled(&hm);
-        let chol = sk.clone().cholesky().ok_or_else(|| {
+        let chol = Cholesky::new(scaled(&hk), dim).ok_or_else(|| {
             ModelError::Structure("the Ritz stiffness matrix is not positive definite".into())
         })?;
-        let x = lowest_mode(&chol, &sk, &sm)?;
+        let x = lowest_mode(&chol, &scaled(&hm))?;
         // Back to the unscaled unknowns, normalised by U(π/2) = 1.
         let mut coef: Vec<f64> = (0..dim).map(|i| x[i] * scale[i]).collect();
         let mut buf = Vec::new();
@@ -968,7 +1015,7 @@ impl Discretisation {
         for c in &mut coef {
             *c /= u_rim;
         }
-        let xv = DVector::from_vec(coef.clone());
+        let xv = nalgebra::DVector::from_column_slice(&coef);
         let quad = |h: &DMatrix<f64>| 0.5 * xv.dot(&(h * &xv));
         let k = quad(&hk);
         let m = quad(&hm);
@@ -1004,66 +1051,91 @@ impl Discretisation {
             &d.centrifugal_split,
         ];
         let points = &self.points;
-        // The profiles of the mode at s from the stored basis jets (the same sums as
-        // Mode::profile_at), once per point for the four functionals.
-        let profiles: RefCell<HashMap<u64, Vec<[f64; 3]>>> = RefCell::new(HashMap::new());
-        let sum_at = |fi: usize, values: &[f64], s: f64, abs: bool| {
-            let mut memo = points.borrow_mut();
-            let point = memo.entry(s.to_bits()).or_insert_with(|| {
-                let (theta, dtheta) = basis.theta_of(s);
-                let tt = (0.5 * theta).tan();
-                let mut jets = Vec::new();
-                let mut buf = Vec::new();
-                let mut offsets = Vec::with_capacity(np);
-                for p in 0..np {
-                    offsets.push(jets.len());
-                    match basis.same_functions_as(p) {
-                        Some(q) => jets.extend_from_within(offsets[q]..offsets[q] + basis.len(q)),
+        let values = forms
+            .iter()
+            .map(|f| f.parameter_values(&env))
+            .collect::<Result<Vec<_>, _>>()?;
+        // The integrands of the four functionals at a point s (signed and absolute sums,
+        // `[2 fi]` and `[2 fi + 1]`), from the stored basis jets (the same sums as
+        // Mode::profile_at and Mode::functional), computed once per point for the four
+        // adaptive quadratures and their scales; kept sorted by the bits of s.
+        let sums: RefCell<Vec<(u64, [f64; 8])>> = RefCell::new(Vec::new());
+        // the distinct coefficient functions of the four functionals' terms, each evaluated
+        // once per point
+        let mut distinct: Vec<&crate::functional::NumericThetaFn> = Vec::new();
+        let term_fn: Vec<Vec<usize>> = forms
+            .iter()
+            .map(|f| {
+                f.terms
+                    .iter()
+                    .map(|t| match distinct.iter().position(|g| **g == t.numeric) {
+                        Some(i) => i,
                         None => {
-                            basis.eval(p, theta, &mut buf);
-                            jets.extend_from_slice(&buf);
+                            distinct.push(&t.numeric);
+                            distinct.len() - 1
+                        }
+                    })
+                    .collect()
+            })
+            .collect();
+        let sum_at = |fi: usize, s: f64, abs: bool| {
+            let key = s.to_bits();
+            let mut memo = sums.borrow_mut();
+            let i = match memo.binary_search_by_key(&key, |e| e.0) {
+                Ok(i) => i,
+                Err(i) => {
+                    let mut pmemo = points.borrow_mut();
+                    let point = pmemo.entry(key).or_insert_with(|| {
+                        let (theta, dtheta) = basis.theta_of(s);
+                        let tt = (0.5 * theta).tan();
+                        let mut jets = Vec::new();
+                        basis.eval_all(np, theta, &mut jets);
+                        let values: Vec<f64> = distinct.iter().map(|c| c.eval_t(tt)).collect();
+                        let coefficients = term_fn
+                            .iter()
+                            .map(|ix| ix.iter().map(|&i| values[i]).collect())
+                            .collect();
+                        NodePoint {
+                            dtheta,
+                            jets,
+                            coefficients,
+                        }
+                    });
+                    let mut p = Vec::with_capacity(np);
+                    let mut off = 0;
+                    for q in 0..np {
+                        let mut v = [0.0; 3];
+                        for (k, b) in point.jets[off..off + basis.len(q)].iter().enumerate() {
+                            for dd in 0..3 {
+                                v[dd] += coef[off + k] * b[dd];
+                            }
+                        }
+                        off += basis.len(q);
+                        p.push(v);
+                    }
+                    let mut out = [0.0; 8];
+                    for (fi, f) in forms.iter().enumerate() {
+                        for abs in [false, true] {
+                            out[2 * fi + abs as usize] = term_sum(
+                                f.terms
+                                    .iter()
+                                    .zip(&values[fi])
+                                    .zip(&point.coefficients[fi])
+                                    .map(|((t, v), c)| {
+                                        v * c * p[t.a.0][t.a.1 as usize] * p[t.b.0][t.b.1 as usize]
+                                    }),
+                                abs,
+                            ) * point.dtheta;
                         }
                     }
+                    memo.insert(i, (key, out));
+                    i
                 }
-                let coefficients = forms
-                    .iter()
-                    .map(|f| f.terms.iter().map(|t| t.numeric.eval_t(tt)).collect())
-                    .collect();
-                NodePoint {
-                    dtheta,
-                    jets,
-                    coefficients,
-                }
-            });
-            let mut pmemo = profiles.borrow_mut();
-            let p = pmemo.entry(s.to_bits()).or_insert_with(|| {
-                let mut out = Vec::with_capacity(np);
-                let mut off = 0;
-                for q in 0..np {
-                    let mut v = [0.0; 3];
-                    for (k, b) in point.jets[off..off + basis.len(q)].iter().enumerate() {
-                        for dd in 0..3 {
-                            v[dd] += coef[off + k] * b[dd];
-                        }
-                    }
-                    off += basis.len(q);
-                    out.push(v);
-                }
-                out
-            });
-            term_sum(
-                forms[fi]
-                    .terms
-                    .iter()
-                    .zip(values)
-                    .zip(&point.coefficients[fi])
-                    .map(|((t, v), c)| v * c * p[t.a.0][t.a.1 as usize] * p[t.b.0][t.b.1 as usize]),
-                abs,
-            ) * point.dtheta
+            };
+            memo[i].1[2 * fi + abs as usize]
         };
         let scalar = |fi: usize| -> Result<f64, ModelError> {
-            let values = forms[fi].parameter_values(&env)?;
-            Ok(functional_at(&|s, abs| sum_at(fi, &values, s, abs))?.value)
+            Ok(functional_at(&|s, abs| sum_at(fi, s, abs))?.value)
         };
         let g = scalar(0)?;
         let mc = scalar(1)?;
@@ -1091,6 +1163,19 @@ impl Discretisation {
             basis: basis.clone(),
             profiles: np,
         })
+    }
+}
+
+/// The node count of the first rule of a discretisation: for a stretched map twice the largest
+/// basis size, at least 48 (its exponential needs about that many whatever the size; `N + 16`
+/// with at least 64 made every rule of an `N = 24` basis a third larger than the `1e-11` check
+/// needs); for a linear map `N + 16`.
+fn first_rule(basis: &Basis, profiles: usize) -> usize {
+    let largest = (0..profiles).map(|p| basis.len(p)).max().unwrap_or(0);
+    if basis.stretch() > 0.0 {
+        (2 * largest).max(48)
+    } else {
+        largest + 16
     }
 }
 
