@@ -791,7 +791,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
     )
     .tag("z")
     .eq_grouped(
-        "P(λ), (8.4) at Z = e^(j λ t) divided by Z",
+        "P(λ) := [(8.4) at Z = e^(j λ t)] / Z",
         "P(\\lambda)",
         fr.characteristic.clone(),
         ws,
