@@ -1012,14 +1012,14 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         "m_w = m/W(\\pi/2)^2",
         res.modal_mass_kg / (w_rim * w_rim),
         "kg",
-        "modal mass for the rim radial amplitude as coordinate",
+        "modal mass, rim radial amplitude as coordinate",
     )
     .number(
         "k_w = k / W(π/2)²",
         "k_w = k/W(\\pi/2)^2",
         res.modal_stiffness_n_per_m / (w_rim * w_rim),
         "N/m",
-        "modal stiffness for the rim radial amplitude (same ω₀)",
+        "modal stiffness, rim radial amplitude as coordinate; same ω₀",
     );
     let (fsym, fm) = (
         Expr::sym(Symbol::Param(hrg_algebra::Name::new("f", "f"))),

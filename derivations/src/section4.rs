@@ -286,7 +286,7 @@ pub fn steps(
             i.value(),
             "",
             &format!(
-                "quadrature, {} nodes; exact {}",
+                "Gauss-Legendre, {} nodes; closed form {}",
                 i.quadrature.nodes,
                 num(i.exact_value)
             ),
@@ -478,7 +478,7 @@ pub fn steps(
         .equation("B₁ (of ω²)", "B_1", qb.clone())
         .equation("B₀", "B_0", qc.clone())
         .eq_grouped("B₁² - 4 B₂ B₀", "B_1^2 - 4 B_2 B_0", disc.clone(), Grouping::Symbols(vec![Symbol::param("k")]))
-        .eq_grouped("(μ²/k²) det(k I - ω² M) at ω² = k/μ", "\\tfrac{\\mu^2}{k^2}\\det(kI - \\tfrac{k}{\\mu} M)", at_mu.clone(), Grouping::Symbols(vec![mu.clone()]))
+        .eq_grouped("(μ²/k²) det(k I - (k/μ) M)", "\\tfrac{\\mu^2}{k^2}\\det(kI - \\tfrac{k}{\\mu} M)", at_mu.clone(), Grouping::Symbols(vec![mu.clone()]))
         .tag("atmu")
         .eq_grouped("det(μ I - M)", "\\det(\\mu I - M)", det_mu.clone(), Grouping::Symbols(vec![mu.clone()]))
         .tag("detmu")
@@ -589,11 +589,16 @@ pub fn steps(
         "With rotation and damping: eigenvalues of the full state matrix",
         "paper §3.6 with §4.1",
         &format!(
-            "The full equations M ẍ + (Ω (G - Gᵀ) + D) ẋ + (k I - Ω² C + Ω̇ G) x = Ω² g - Ω̇ f (step 2), with D = (ω₀/Q) m I; here Ω is constant, so Ω̇ = 0. For constant Ω the forcing only shifts the equilibrium; the eigenvalues of the state matrix show how the mass split and the rotation-induced split (≈ 2 n K Ω / 2π in frequency) combine: they add in quadrature, √(Δf_mass² + Δf_rot²), to first order. Rate Ω = {} rad/s{}.",
+            "The full equations M ẍ + (Ω (G - Gᵀ) + D) ẋ + (k I - Ω² C + Ω̇ G) x = Ω² g - Ω̇ f (step 2), with D = (ω₀/Q) m I; here Ω is constant, so Ω̇ = 0. For constant Ω the forcing only shifts the equilibrium; the eigenvalues of the state matrix show how the mass split and the rotation-induced split (≈ 2 n K Ω / 2π in frequency) combine: they add in quadrature, √(Δf_mass² + Δf_rot²), to first order. Rate Ω = {} rad/s{}.{}",
             input(rate),
             match r.quality_factor {
                 Some(qf) => format!(", Q = {}", input(qf)),
                 None => ", no damping".into(),
+            },
+            if rate == 0.0 && r.quality_factor.is_none() {
+                " With neither, the state matrix is that of step 3 and only the mass split remains below; --rate and --quality-factor add the rotation and the damping."
+            } else {
+                ""
             }
         ),
     );
@@ -668,7 +673,10 @@ pub fn steps(
                     sigma,
                     1e-11 * im.abs(),
                     "1/s",
-                    "decay rate -Re λ of the lower/higher mode; 0 below round-off",
+                    &format!(
+                        "decay rate -Re λ of the {} mode; 0 below round-off",
+                        if i == 0 { "lower" } else { "higher" }
+                    ),
                 );
             }
         }

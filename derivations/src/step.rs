@@ -501,7 +501,9 @@ impl Step {
         let digits = if value == 0.0 || resolution <= 0.0 {
             0
         } else {
-            let d = value.abs().log10().floor() - resolution.log10().floor();
+            // the last printed digit is no finer than the resolution (1.76337923 with a resolution
+            // of 5.8e-8 would print a digit below it): its decade rounded up
+            let d = value.abs().log10().floor() - resolution.log10().ceil();
             (d.max(2.0) as usize + 1).min(crate::render::SIGNIFICANT)
         };
         if let Some(n) = self.numbers.last_mut() {
