@@ -13,16 +13,9 @@ use hrg_model::density::{self, DensityHarmonic};
 use hrg_model::{ModelError, Resonator};
 use std::collections::BTreeSet;
 
-fn set(s: &BTreeSet<u32>) -> (String, String) {
-    if s.is_empty() {
-        return ("none".into(), "\\text{none}".into());
-    }
-    let list = s
-        .iter()
-        .map(|k| k.to_string())
-        .collect::<Vec<_>>()
-        .join(", ");
-    (format!("k ∈ {{{list}}}"), format!("k \\in \\{{{list}\\}}"))
+/// The harmonic orders of a set, as computed values for [`Step::eq_list`] (`none` when empty).
+fn harmonics(s: &BTreeSet<u32>) -> Vec<hrg_algebra::Expr> {
+    s.iter().map(|&k| hrg_algebra::Expr::int(k as i64)).collect()
 }
 
 /// `x`, or 0 when it is round-off: `|x| <= 10⁻¹² scale` (keeps snapshots to stable digits).
@@ -111,25 +104,33 @@ fn stem_load_step(d: &UnbalanceDerivation, b: &Balancer, r: &Resonator) -> Step 
         }
     }
     let sv = &d.survival;
-    s.relation(
+    s.eq_list(
         ("harmonics in F_x, F_y", "\\text{harmonics in } F_x, F_y"),
         ":",
-        set(&sv.transverse_force),
+        ("k ∈ ", "k \\in "),
+        harmonics(&sv.transverse_force),
+        ("{", "}"),
     )
-    .relation(
+    .eq_list(
         ("harmonics in F_z", "\\text{harmonics in } F_z"),
         ":",
-        set(&sv.axial_force),
+        ("k ∈ ", "k \\in "),
+        harmonics(&sv.axial_force),
+        ("{", "}"),
     )
-    .relation(
+    .eq_list(
         ("harmonics in M_x, M_y", "\\text{harmonics in } M_x, M_y"),
         ":",
-        set(&sv.transverse_moment),
+        ("k ∈ ", "k \\in "),
+        harmonics(&sv.transverse_moment),
+        ("{", "}"),
     )
-    .relation(
+    .eq_list(
         ("harmonics in M_z", "\\text{harmonics in } M_z"),
         ":",
-        set(&sv.axial_moment),
+        ("k ∈ ", "k \\in "),
+        harmonics(&sv.axial_moment),
+        ("{", "}"),
     );
     // numbers: the load of a unit harmonic (ε_k = 1 at phase 0), for the resonator in hand
     let worst = d
@@ -137,29 +138,13 @@ fn stem_load_step(d: &UnbalanceDerivation, b: &Balancer, r: &Resonator) -> Step 
         .iter()
         .map(|t| t.integral.relative_discrepancy())
         .fold(0.0, f64::max);
-    s.relation(
-        (
-            "quadrature against exact",
-            "\\text{quadrature against exact}",
+    s.check(
+        &format!(
+            "all {} θ-integrals by quadrature equal their closed forms",
+            d.terms.len()
         ),
-        ":",
-        if worst < 1e-12 {
-            (
-                format!(
-                    "all {} θ-integrals agree to < 1e-12 (relative)",
-                    d.terms.len()
-                ),
-                format!(
-                    "\\text{{all {} integrals agree to}} < 10^{{-12}}",
-                    d.terms.len()
-                ),
-            )
-        } else {
-            (
-                format!("they DISAGREE by {worst:e}"),
-                format!("\\text{{they DISAGREE by {worst:e}}}"),
-            )
-        },
+        worst < 1e-12,
+        "relative difference < 1e-12",
     );
     for k in 1..2 * n {
         let u = b.unbalance.of_harmonics(

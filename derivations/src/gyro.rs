@@ -71,8 +71,10 @@ fn latex_text(t: &str) -> String {
     format!("\\text{{{esc}}}")
 }
 
+/// `lhs = value` for a computed value (a matrix, a set of orders, a simulated figure) printed
+/// by this module.
 fn rel(s: &mut Step, lhs: &str, latex: &str, text: String) {
-    s.relation((lhs, latex), "=", (text.clone(), latex_text(&text)));
+    s.rendered((lhs, latex), "=", (text.clone(), latex_text(&text)));
 }
 
 fn checked(ok: bool) -> &'static str {
@@ -223,11 +225,12 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
             "The dissipation is taken proportional to the local kinetic energy of the relative motion, F = ½ ∫ β(φ) ρ₀ h₀ |ṡ|² dA, β(φ) = β₀ + β_{k2n} cos {k2n}(φ - θ_τ) (1/s). Its forms are those of the mass matrix (step 4.1) with the density harmonics replaced by β, so only β₀ and β_{k2n} enter: D = m [β₀ 1 + c_{n} β_{k2n} R({k2n}θ_τ)], R(χ) = [[cos χ, sin χ], [sin χ, -cos χ]], m the modal mass. Lynch's parameters: 2/τ = β₀ = ω₀/Q, Δ(1/τ) = 1/τ₁ - 1/τ₂ = c_{n} β_{k2n}, and θ_τ, the body axis of the more damped mode τ₁. Both decay rates must be non-negative, |Δ(1/τ)| ≤ 2/τ."
         ),
     );
-    rel(
-        &mut s,
-        "D / m",
-        "D/m",
-        format!("β₀ 1 + c_{n} β_{k2n} R({k2n}θ_τ)"),
+    let dm = format!("β₀ 1 + c_{n} β_{k2n} R({k2n}θ_τ)");
+    s.stated(
+        ("D / m", "D/m"),
+        "=",
+        (dm.clone(), latex_text(&dm)),
+        "the mass-matrix forms of step 4.1 with the density harmonics replaced by β",
     );
     s.number("2/τ = ω₀/Q", "2/\\tau", 2.0 * l.inv_tau_per_s, "1/s", "");
     if let Some(d) = imp.damping_anisotropy {
@@ -346,9 +349,9 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
         )
     };
     let (fe_t, fe_l) = fix(render_averaging(&av.projections[0]));
-    s.relation(("F_e = e·F", "F_e"), "=", (fe_t, fe_l));
+    s.rendered(("F_e = e·F", "F_e"), "=", (fe_t, fe_l));
     for ((t, la), e) in names.iter().zip(&av.averaged) {
-        s.relation(
+        s.rendered(
             (&format!("⟨{t}⟩ (general B, P, f)"), la),
             "=",
             fix(render_averaging(e)),
@@ -361,18 +364,21 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
         "δ̇ = -(a q Δ(1/τ)/(a² - q²)) sin 2n(ϑ - θ_τ) - (Δω/2) ((a² + q²)/(a² - q²)) cos 2n(ϑ - θ_ω)",
     ];
     for (i, f) in lynch_forms.iter().enumerate() {
-        s.relation(
+        s.stated(
             (
                 &format!("Lynch form {}", i + 1),
                 &format!("\\text{{Lynch form {}}}", i + 1),
             ),
             ":",
-            (
-                format!("{f}  {}", checked(av.lynch_forms_hold)),
-                latex_text(f),
-            ),
+            (f.to_string(), latex_text(f)),
+            "Lynch's averaged equations (IEEE Std 1431 Annex B) in this derivation's conventions",
         );
     }
+    s.check(
+        "the averages above with Lynch's B and P substituted are Lynch forms 1-4",
+        av.lynch_forms_hold,
+        "exact",
+    );
     let theta0 = 0.0f64;
     s.number(
         "K Ω",

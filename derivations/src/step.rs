@@ -88,6 +88,10 @@ pub enum Rhs {
     /// [`Rhs::List`] for computed values and [`Rhs::Stated`] for a relation taken from a
     /// source: `tests/provenance.rs` rejects `Text` in the steps it checks.
     Text(Label),
+    /// A value of the algebra in a form the generic renderers do not cover (the averaged
+    /// gyroscope equations, functions of the pattern angle), printed by its own renderer from
+    /// the computed expression; computed, unlike [`Rhs::Text`].
+    Rendered(Label),
     /// A relation stated rather than derived by the algebra, with its source (a textbook, the
     /// paper, or the computed equations it is read from); rendered with `[stated: source]`.
     Stated {
@@ -418,6 +422,24 @@ impl Step {
             lhs: Label::new(text, latex),
             relation: "=",
             rhs: Rhs::Matrix(m, grouping),
+        });
+        self
+    }
+
+    /// Adds `lhs = rhs` for a computed value that its own renderer printed ([`Rhs::Rendered`]).
+    pub fn rendered(
+        &mut self,
+        lhs: (&str, &str),
+        relation: &'static str,
+        rhs: (String, String),
+    ) -> &mut Self {
+        self.equations.push(Equation {
+            lhs: Label::new(lhs.0, lhs.1),
+            relation,
+            rhs: Rhs::Rendered(Label {
+                text: rhs.0,
+                latex: rhs.1,
+            }),
         });
         self
     }
