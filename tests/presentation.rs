@@ -880,8 +880,9 @@ fn numbers_are_coefficients_in_the_trim_loads_and_shells_factor_inside_groups() 
     for group in [
         "+ 2 ν (C cos θ + D cos θ / R²) U U′",
         "+ 4 ν (C + D / R²) U′ V",
-        "+ 1/2 sin θ (1 - ν) (C + D / R²) V′²",
-        "+ 4 D (1 - ν) V′ W′ / R²",
+        "+ 1/2 (1 - ν) sin θ (C + D / R²) V′²",
+        "+ 4 (1 - ν) D V′ W′ / R²",
+        "- 4 (1 - ν) D cos θ V′ W / (R² sin θ)",
     ] {
         assert!(k.contains(group), "KL k[P] lacks `{group}`: {k}");
     }
@@ -1121,4 +1122,50 @@ fn every_displayed_product_reads_material_then_thickness_then_radius() {
     }
     // π ρ h R² (6.6), ρ h (6.3)-(6.5), ρ h R⁴ (8.14), ρ R⁴ (8.15), π ρ₀ h R² (§4 step 1), ...
     assert!(checked > 100, "only {checked} products with two of ρ, h, R");
+}
+
+// ---------------------------------------------------------------------------------------------
+// One order for a product with bracket factors (issue 12, "order and factor as a physicist
+// writes"): the number, the constants, the factors with a constant term (`(1 - ν)`), the
+// symbols, the sums (`(p² + q²)`), over one denominator; never a quotient followed by brackets.
+
+#[test]
+fn bracket_factors_follow_the_number_and_precede_the_symbols_over_one_denominator() {
+    for (r, n) in [
+        (Resonator::default(), 2u32),
+        (resonator("n3"), 3),
+        (resonator("pole20"), 2),
+    ] {
+        let d = hrg_derivations::section3::ideal(&r).unwrap();
+        // 72 π = 2 n² (n² - 1)² π (step 5 φ-integral), tan^{2n}(θ/2)
+        let c = (2 * n * n * (n * n - 1) * (n * n - 1)) as i64;
+        let tan = format!("tan{}(θ/2)", render::superscript(2 * n as i64));
+        assert_eq!(
+            printed_rhs(
+                &d,
+                "3.4-mode-deformation-energy",
+                "∫ (bending density) A B dφ"
+            ),
+            format!("{c} π (1 - ν) D {tan} (p² + q²) / (R² sin³θ)")
+        );
+        assert_eq!(
+            printed_rhs(&d, "3.4-mode-deformation-energy", "Π"),
+            "π (1 - ν) D I_k (p² + q²) / (2 R²)"
+        );
+        assert_eq!(
+            printed_rhs(&d, "3.7-frequency-and-precession", "ω₀² = k/m"),
+            "(1 - ν) D I_k / (ρ h R⁴ I_m)"
+        );
+        let latex = hrg_derivations::render::derivation(&d, Format::Latex);
+        assert!(latex.contains(
+            "\\Pi = \\frac{\\pi\\,\\left(1 - \\nu\\right)\\,D\\,I_{k}\\,\\left(p^{2} + q^{2}\\right)}\
+             {2\\,R^{2}}\\tag{5.11}"
+        ));
+        assert!(latex.contains(
+            "k/m = \\frac{\\left(1 - \\nu\\right)\\,D\\,I_{k}}{\\rho\\,h\\,R^{4}\\,I_{m}}\\tag{8.14}"
+        ));
+        // no quotient in parentheses followed by a bracket, anywhere in the derivation
+        let text = hrg_derivations::render::derivation(&d, Format::Text);
+        assert!(!text.contains(")) (1 - ν)"), "{n}");
+    }
 }

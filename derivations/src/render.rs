@@ -457,7 +457,7 @@ fn front(d: &Displayed, style: Style) -> Option<(String, Option<String>)> {
 /// one. In LaTeX the whole factor is the numerator (`\frac{m\,\omega_0}{2\,Q}`).
 pub fn factor_parts(c: &CommonFactor, style: Style) -> (String, Option<String>) {
     let sep = style.product_sep();
-    let one_minus = c
+    let mut one_minus = c
         .one_minus
         .as_ref()
         .map(|s| format!("(1 - {})", style.symbol(s)));
@@ -480,12 +480,16 @@ pub fn factor_parts(c: &CommonFactor, style: Style) -> (String, Option<String>) 
         };
         (s, None)
     } else {
-        let (_, body) = arender::term(
+        // `(1 - ν)` after the number and the constants, as in a product ([`product`])
+        let brackets: Vec<String> = one_minus.take().into_iter().collect();
+        let (_, body) = arender::term_with_factors(
             &c.monomial,
             hrg_algebra::Harmonic::ONE,
             &c.theta(),
             style,
             &Options::default(),
+            &brackets,
+            &[],
         );
         match (style, body.split_once(" / ")) {
             (Style::Text, Some((n, d))) => (
@@ -819,21 +823,34 @@ fn vector_terms(
     }
 }
 
-/// A product of factors: each factor with more than one term in parentheses.
+/// A product of factors as a physicist writes it, when the first factor is one term: the
+/// number, the constants, the factors with a constant term (`(1 - ν)`), the symbols, then the
+/// other sums (`(p² + q²)`), over one denominator
+/// ([`hrg_algebra::render::term_with_factors`]): `π (1 - ν) D I_k (p² + q²) / (2 R²)`. Else
+/// each factor with more than one term in parentheses, side by side.
 fn product(fs: &[Expr], style: Style) -> String {
+    let o = Options::default();
+    if let Some(((m, h, c), rest)) = fs.first().and_then(|f| {
+        let mut t = f.terms();
+        let first = t.next()?;
+        t.next().is_none().then_some((first, &fs[1..]))
+    }) && !rest.is_empty()
+        && rest.iter().all(|f| f.len() > 1)
+    {
+        let has_constant = |f: &Expr| {
+            f.terms()
+                .any(|(m, h, c)| m.is_one() && h.is_one() && c.as_constant().is_some())
+        };
+        let sum = |f: &Expr| paren(&product_factor(f, style), style);
+        let brackets: Vec<String> = rest.iter().filter(|f| has_constant(f)).map(sum).collect();
+        let sums: Vec<String> = rest.iter().filter(|f| !has_constant(f)).map(sum).collect();
+        let (neg, body) = arender::term_with_factors(m, h, c, style, &o, &brackets, &sums);
+        return if neg { format!("-{body}") } else { body };
+    }
     let parts: Vec<String> = fs
         .iter()
         .map(|f| {
-            let mut terms = arender::terms_with(f, style, &Options::default());
-            // a factor such as 1 + ν reads with its positive constant first (terms_with puts
-            // the constant last unless it is the only positive term, which then leads: 1 - ν)
-            let has_constant = f
-                .terms()
-                .any(|(m, h, c)| m.is_one() && h.is_one() && c.as_constant().is_some());
-            if has_constant && terms.len() > 1 && terms.last().is_some_and(|(neg, _)| !neg) {
-                terms.rotate_right(1);
-            }
-            let s = arender::join_terms(&terms);
+            let s = product_factor(f, style);
             // a quotient is wrapped too, so that "a / b (1 - ν)" cannot be misread
             if f.len() > 1 || (style == Style::Text && s.contains(" / ") && fs.len() > 1) {
                 match style {
@@ -846,6 +863,20 @@ fn product(fs: &[Expr], style: Style) -> String {
         })
         .collect();
     parts.join(style.product_sep())
+}
+
+/// One factor of a product, unbracketed: a factor such as `1 + ν` reads with its positive
+/// constant first ([`arender::terms_with`] puts the constant last unless it is the only
+/// positive term, which then leads: `1 - ν`).
+fn product_factor(f: &Expr, style: Style) -> String {
+    let mut terms = arender::terms_with(f, style, &Options::default());
+    let has_constant = f
+        .terms()
+        .any(|(m, h, c)| m.is_one() && h.is_one() && c.as_constant().is_some());
+    if has_constant && terms.len() > 1 && terms.last().is_some_and(|(neg, _)| !neg) {
+        terms.rotate_right(1);
+    }
+    arender::join_terms(&terms)
 }
 
 /// The LaTeX of a right-hand side.

@@ -112,7 +112,7 @@ fn factor_rank(s: &Symbol) -> u8 {
 /// 6. the density amplitudes `ε₀, a_k, b_k`; the rate `Ω`; coordinates, fields and profiles.
 ///
 /// So the modal mass reads `π ρ h R² I_m` (the mass of the hemisphere `2 π ρ h R²` times a
-/// shape integral), the frequency `E h² Λ / (ρ R⁴)` and the stiffness `π D (1 - ν) I_k / R²`:
+/// shape integral), the frequency `E h² Λ / (ρ R⁴)` and the stiffness `π (1 - ν) D I_k / R²`:
 /// the material first, then the geometry from the smallest length to the largest, then the
 /// dimensionless integrals and derived coefficients, as the paper and the textbooks (Rayleigh,
 /// Novozhilov, Soedel) write them, and the same product reads the same in a numerator, a
@@ -211,6 +211,24 @@ pub fn term(
     style: Style,
     opts: &Options,
 ) -> (bool, String) {
+    term_with_factors(m, h, c, style, opts, &[], &[])
+}
+
+/// Renders the product of one term `c(θ) · H(φ) · monomial` with already rendered factors
+/// (each in its parentheses) as [`term`] does, on one fraction line, in the order a physicist
+/// writes a product: the rational, the named constants (`π`), the `brackets` (factors with a
+/// constant term, `(1 - ν)`), the parameters, the trigonometric factors, the coordinates, the
+/// harmonic, then the `sums` (`(p² + q²)`), all over one denominator:
+/// `72 π (1 - ν) D tan⁴(θ/2) (p² + q²) / (R² sin³θ)`. With no extra factor it is [`term`].
+pub fn term_with_factors(
+    m: &Monomial,
+    h: crate::fourier::Harmonic,
+    c: &crate::theta::ThetaFn,
+    style: Style,
+    opts: &Options,
+    brackets: &[String],
+    sums: &[String],
+) -> (bool, String) {
     let r = trig::render(c, style, &opts.angle);
     let (statics, dynamics) = m.split(|s| {
         matches!(
@@ -218,7 +236,30 @@ pub fn term(
             Symbol::Const(_) | Symbol::Param(_) | Symbol::Density { .. }
         )
     });
-    let (mono_num, mono_den) = monomial_fraction(&statics, style);
+    let (mono_num, mono_den) = if brackets.is_empty() {
+        monomial_fraction(&statics, style)
+    } else {
+        // the brackets go between the constants and the parameters: `π (1 - ν) D`
+        let (consts, params) = statics.split(|s| matches!(s, Symbol::Const(_)));
+        let (cn, cd) = monomial_fraction(&consts, style);
+        let (pn, pd) = monomial_fraction(&params, style);
+        // a lone logarithm followed by a bracket is parenthesised (`(ln 2) (1 - ν)`)
+        let cn = if cn.contains(' ') && !cn.contains('(') && !cn.contains('{') {
+            format!("({cn})")
+        } else {
+            cn
+        };
+        let nonempty = |v: Vec<String>| {
+            v.into_iter()
+                .filter(|s| !s.is_empty())
+                .collect::<Vec<_>>()
+                .join(style.product_sep())
+        };
+        let mut top = vec![cn];
+        top.extend(brackets.iter().cloned());
+        top.push(pn);
+        (nonempty(top), nonempty(vec![cd, pd]))
+    };
     let (dyn_num, dyn_den) = monomial_fraction(&dynamics, style);
     let mono_den = [mono_den, dyn_den]
         .into_iter()
@@ -257,10 +298,15 @@ pub fn term(
     if !harm.is_empty() {
         num.push(harm);
     }
+    num.extend(sums.iter().cloned());
     if num.is_empty() {
         num.push("1".into());
     }
-    if let (Some(bare), true) = (&r.bare_sum, num.len() == 1 && !has_den && !r.negative) {
+    let extra = !brackets.is_empty() || !sums.is_empty();
+    if let (Some(bare), true) = (
+        &r.bare_sum,
+        num.len() == 1 && !has_den && !r.negative && !extra,
+    ) {
         // a lone positive sum needs no parentheses (a negated one keeps them: -(a - b))
         num = vec![bare.clone()];
     }
@@ -955,6 +1001,34 @@ mod tests {
         // a coefficient ±1 does not combine: ṗ² + q̇² stays a sum of two groups
         let plain = &(&dot(&p) * &dot(&p)) + &(&dot(&q) * &dot(&q));
         assert!(groups(&plain, coords).iter().all(|g| g.keys.len() == 1));
+    }
+
+    #[test]
+    fn bracket_factors_stand_after_the_constants_and_sums_before_the_denominator() {
+        let p = |s: &str, e: i32| (Symbol::param(s), e);
+        // Π = π (1 - ν) D I_k (p² + q²) / (2 R²)
+        let m = Monomial::from_pairs([(Symbol::pi(), 1), p("D", 1), p("I_k", 1), p("R", -2)]);
+        let half = ThetaFn::constant(crate::q(1, 2));
+        let (b, s) = (["(1 - ν)".to_string()], ["(p² + q²)".to_string()]);
+        let o = Options::default();
+        let (neg, t) = term_with_factors(&m, Harmonic::ONE, &half, Style::Text, &o, &b, &s);
+        assert!(!neg);
+        assert_eq!(t, "π (1 - ν) D I_k (p² + q²) / (2 R²)");
+        // no constant: the bracket leads; no bracket: exactly `term`
+        let k = Monomial::from_pairs([p("D", 1), p("ρ", -1)]);
+        let one = ThetaFn::one();
+        let (_, t) = term_with_factors(&k, Harmonic::ONE, &one, Style::Text, &o, &b, &[]);
+        assert_eq!(t, "(1 - ν) D / ρ");
+        for st in [Style::Text, Style::Latex] {
+            assert_eq!(
+                term_with_factors(&m, Harmonic::ONE, &half, st, &o, &[], &[]),
+                term(&m, Harmonic::ONE, &half, st, &o)
+            );
+        }
+        // a logarithm before a bracket is parenthesised: (ln 2) (1 - ν) D
+        let l = Monomial::from_pairs([(Symbol::ln2(), 1), p("D", 1)]);
+        let (_, t) = term_with_factors(&l, Harmonic::ONE, &one, Style::Text, &o, &b, &[]);
+        assert_eq!(t, "(ln 2) (1 - ν) D");
     }
 
     #[test]
