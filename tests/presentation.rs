@@ -1169,3 +1169,22 @@ fn bracket_factors_follow_the_number_and_precede_the_symbols_over_one_denominato
         assert!(!text.contains(")) (1 - ν)"), "{n}");
     }
 }
+
+/// A number's integer content comes out when it leaves a bare `1` (`2 - 2 ln 2 = 2 (1 - ln 2)`),
+/// and only then: the §4 closed forms such as `20 ln 2 - 37/3` (content 1/3) stay whole.
+#[test]
+fn a_numeric_coefficient_shows_an_integer_content_that_leaves_a_bare_one() {
+    let r = Resonator::default();
+    let trim = hrg_derivations::balancing::balancing(&r, 20).unwrap();
+    assert_eq!(
+        printed_rhs(&trim, "B.1-stem-load", "F_z"),
+        "π ρ₀ h R² [2 (1 - ln 2) a_2 p̈ + 2 (1 - ln 2) b_2 q̈]"
+    );
+    for d in all_derivations() {
+        let text = hrg_derivations::render::derivation(&d, Format::Text);
+        assert!(!text.contains("(2 - 2 ln 2)"), "{}", d.title);
+    }
+    let closed = hrg_derivations::section4::imperfect(&r, &eps4()).unwrap();
+    let text = hrg_derivations::render::derivation(&closed, Format::Text);
+    assert!(text.contains("(20 ln 2 - 37/3)"), "{text}");
+}

@@ -14,7 +14,7 @@ use crate::expr::{Expr, Monomial};
 use crate::rational::{self, Q};
 use crate::symbol::Symbol;
 use crate::trig::{self, Angle};
-use num_traits::One;
+use num_traits::{One, Signed};
 use std::cmp::Reverse;
 
 /// Output style.
@@ -591,6 +591,11 @@ fn single_group(
         let (m, h, c) = rest.terms().next().expect("one term");
         return term(&m.mul(key), h, c, style, opts);
     }
+    if let Some((content, inner)) = integer_content(rest) {
+        // 2 (1 - ln 2) a_2 p̈ for (2 - 2 ln 2) a_2 p̈
+        let (neg, body) = single_group(key, key_s, &inner, style, opts);
+        return (neg, format!("{content}{}{body}", style.product_sep()));
+    }
     let rest_terms = terms_with(rest, style, opts);
     // parameters in every term of a group of plain products come out:
     // k (m_pp + m_qq) ω² (a group of fractions keeps its form)
@@ -631,6 +636,27 @@ fn single_group(
             style.product_sep()
         ),
     )
+}
+
+/// `(c, e / c)` for a number `e` of two or more terms (rationals, `π`, `ln 2`) whose rational
+/// content `c` is an integer above 1 equal to the magnitude of one of its coefficients, so
+/// that the bracket left holds a bare `1`, `π` or `ln 2`: `2 - 2 ln 2 = 2 (1 - ln 2)`. Any
+/// other content stays inside (`12 ln 2 - 8`, `20 ln 2 - 37/3`, `48 ln 2 - 32` read as the
+/// paper's closed forms do, and a fractional content such as `1/3` would put `3`s into the
+/// other terms). Exact: `c · (e / c) = e`.
+fn integer_content(e: &Expr) -> Option<(String, Expr)> {
+    if e.len() < 2 || number_value(e).is_none() {
+        return None;
+    }
+    let cs: Vec<Q> = e.terms().filter_map(|(_, _, c)| c.as_constant()).collect();
+    let content = crate::fraction::rational_content(cs.iter());
+    let is_one_coefficient = cs.iter().any(|c| c.abs() == content);
+    if !content.is_integer() || content <= Q::one() || !is_one_coefficient {
+        return None;
+    }
+    let inner = e.scale(&content.recip());
+    debug_assert_eq!(inner.scale(&content), *e);
+    Some((content.to_string(), inner))
 }
 
 /// The value of `e` when it is a number of the closed-pole integrals (rationals, `π`, `ln 2`).
@@ -1001,6 +1027,30 @@ mod tests {
         // a coefficient ±1 does not combine: ṗ² + q̇² stays a sum of two groups
         let plain = &(&dot(&p) * &dot(&p)) + &(&dot(&q) * &dot(&q));
         assert!(groups(&plain, coords).iter().all(|g| g.keys.len() == 1));
+    }
+
+    #[test]
+    fn an_integer_content_leaving_a_bare_one_comes_out_of_a_number() {
+        let ln2 = Expr::sym(Symbol::ln2());
+        let p = Expr::sym(Symbol::coord("p"));
+        let coords = |s: &Symbol| matches!(s, Symbol::Coord { .. });
+        let show = |c: &Expr| collected(&(c * &p), coords, Style::Text, &Options::default());
+        // 2 - 2 ln 2 = 2 (1 - ln 2), exactly
+        let two = &Expr::int(2) - &ln2.scale(&crate::qi(2));
+        assert_eq!(show(&two), "2 (1 - ln 2) p");
+        let (c, inner) = integer_content(&two).unwrap();
+        assert_eq!((c.as_str(), inner.scale(&crate::qi(2))), ("2", two.clone()));
+        assert_eq!(
+            collected(&(&two * &p), coords, Style::Latex, &Options::default()),
+            r"2\,\left(1 - \ln 2\right)\,p"
+        );
+        // negative: the sign in front, then the content
+        assert_eq!(show(&-&two), "-2 (1 - ln 2) p");
+        // contents that leave no bare 1 stay inside: 12 ln 2 - 8, 20 ln 2 - 37/3
+        let twelve = &ln2.scale(&crate::qi(12)) - &Expr::int(8);
+        assert_eq!(show(&twelve), "(12 ln 2 - 8) p");
+        let twenty = &ln2.scale(&crate::qi(20)) - &Expr::rational(crate::q(37, 3));
+        assert_eq!(show(&twenty), "(20 ln 2 - 37/3) p");
     }
 
     #[test]
