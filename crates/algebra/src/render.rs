@@ -14,7 +14,7 @@ use crate::expr::{Expr, Monomial};
 use crate::rational::{self, Q};
 use crate::symbol::Symbol;
 use crate::trig::{self, Angle};
-use num_traits::One;
+use num_traits::{One, Signed};
 use std::cmp::Reverse;
 
 /// Output style.
@@ -112,7 +112,7 @@ fn factor_rank(s: &Symbol) -> u8 {
 /// 6. the density amplitudes `ε₀, a_k, b_k`; the rate `Ω`; coordinates, fields and profiles.
 ///
 /// So the modal mass reads `π ρ h R² I_m` (the mass of the hemisphere `2 π ρ h R²` times a
-/// shape integral), the frequency `E h² Λ / (ρ R⁴)` and the stiffness `π D (1 - ν) I_k / R²`:
+/// shape integral), the frequency `E h² Λ / (ρ R⁴)` and the stiffness `π (1 - ν) D I_k / R²`:
 /// the material first, then the geometry from the smallest length to the largest, then the
 /// dimensionless integrals and derived coefficients, as the paper and the textbooks (Rayleigh,
 /// Novozhilov, Soedel) write them, and the same product reads the same in a numerator, a
@@ -211,6 +211,24 @@ pub fn term(
     style: Style,
     opts: &Options,
 ) -> (bool, String) {
+    term_with_factors(m, h, c, style, opts, &[], &[])
+}
+
+/// Renders the product of one term `c(θ) · H(φ) · monomial` with already rendered factors
+/// (each in its parentheses) as [`term`] does, on one fraction line, in the order a physicist
+/// writes a product: the rational, the named constants (`π`), the `brackets` (factors with a
+/// constant term, `(1 - ν)`), the parameters, the trigonometric factors, the coordinates, the
+/// harmonic, then the `sums` (`(p² + q²)`), all over one denominator:
+/// `72 π (1 - ν) D tan⁴(θ/2) (p² + q²) / (R² sin³θ)`. With no extra factor it is [`term`].
+pub fn term_with_factors(
+    m: &Monomial,
+    h: crate::fourier::Harmonic,
+    c: &crate::theta::ThetaFn,
+    style: Style,
+    opts: &Options,
+    brackets: &[String],
+    sums: &[String],
+) -> (bool, String) {
     let r = trig::render(c, style, &opts.angle);
     let (statics, dynamics) = m.split(|s| {
         matches!(
@@ -218,7 +236,30 @@ pub fn term(
             Symbol::Const(_) | Symbol::Param(_) | Symbol::Density { .. }
         )
     });
-    let (mono_num, mono_den) = monomial_fraction(&statics, style);
+    let (mono_num, mono_den) = if brackets.is_empty() {
+        monomial_fraction(&statics, style)
+    } else {
+        // the brackets go between the constants and the parameters: `π (1 - ν) D`
+        let (consts, params) = statics.split(|s| matches!(s, Symbol::Const(_)));
+        let (cn, cd) = monomial_fraction(&consts, style);
+        let (pn, pd) = monomial_fraction(&params, style);
+        // a lone logarithm followed by a bracket is parenthesised (`(ln 2) (1 - ν)`)
+        let cn = if cn.contains(' ') && !cn.contains('(') && !cn.contains('{') {
+            format!("({cn})")
+        } else {
+            cn
+        };
+        let nonempty = |v: Vec<String>| {
+            v.into_iter()
+                .filter(|s| !s.is_empty())
+                .collect::<Vec<_>>()
+                .join(style.product_sep())
+        };
+        let mut top = vec![cn];
+        top.extend(brackets.iter().cloned());
+        top.push(pn);
+        (nonempty(top), nonempty(vec![cd, pd]))
+    };
     let (dyn_num, dyn_den) = monomial_fraction(&dynamics, style);
     let mono_den = [mono_den, dyn_den]
         .into_iter()
@@ -257,10 +298,15 @@ pub fn term(
     if !harm.is_empty() {
         num.push(harm);
     }
+    num.extend(sums.iter().cloned());
     if num.is_empty() {
         num.push("1".into());
     }
-    if let (Some(bare), true) = (&r.bare_sum, num.len() == 1 && !has_den && !r.negative) {
+    let extra = !brackets.is_empty() || !sums.is_empty();
+    if let (Some(bare), true) = (
+        &r.bare_sum,
+        num.len() == 1 && !has_den && !r.negative && !extra,
+    ) {
         // a lone positive sum needs no parentheses (a negated one keeps them: -(a - b))
         num = vec![bare.clone()];
     }
@@ -545,6 +591,11 @@ fn single_group(
         let (m, h, c) = rest.terms().next().expect("one term");
         return term(&m.mul(key), h, c, style, opts);
     }
+    if let Some((content, inner)) = integer_content(rest) {
+        // 2 (1 - ln 2) a_2 p̈ for (2 - 2 ln 2) a_2 p̈
+        let (neg, body) = single_group(key, key_s, &inner, style, opts);
+        return (neg, format!("{content}{}{body}", style.product_sep()));
+    }
     let rest_terms = terms_with(rest, style, opts);
     // parameters in every term of a group of plain products come out:
     // k (m_pp + m_qq) ω² (a group of fractions keeps its form)
@@ -585,6 +636,27 @@ fn single_group(
             style.product_sep()
         ),
     )
+}
+
+/// `(c, e / c)` for a number `e` of two or more terms (rationals, `π`, `ln 2`) whose rational
+/// content `c` is an integer above 1 equal to the magnitude of one of its coefficients, so
+/// that the bracket left holds a bare `1`, `π` or `ln 2`: `2 - 2 ln 2 = 2 (1 - ln 2)`. Any
+/// other content stays inside (`12 ln 2 - 8`, `20 ln 2 - 37/3`, `48 ln 2 - 32` read as the
+/// paper's closed forms do, and a fractional content such as `1/3` would put `3`s into the
+/// other terms). Exact: `c · (e / c) = e`.
+fn integer_content(e: &Expr) -> Option<(String, Expr)> {
+    if e.len() < 2 || number_value(e).is_none() {
+        return None;
+    }
+    let cs: Vec<Q> = e.terms().filter_map(|(_, _, c)| c.as_constant()).collect();
+    let content = crate::fraction::rational_content(cs.iter());
+    let is_one_coefficient = cs.iter().any(|c| c.abs() == content);
+    if !content.is_integer() || content <= Q::one() || !is_one_coefficient {
+        return None;
+    }
+    let inner = e.scale(&content.recip());
+    debug_assert_eq!(inner.scale(&content), *e);
+    Some((content.to_string(), inner))
 }
 
 /// The value of `e` when it is a number of the closed-pole integrals (rationals, `π`, `ln 2`).
@@ -955,6 +1027,58 @@ mod tests {
         // a coefficient ±1 does not combine: ṗ² + q̇² stays a sum of two groups
         let plain = &(&dot(&p) * &dot(&p)) + &(&dot(&q) * &dot(&q));
         assert!(groups(&plain, coords).iter().all(|g| g.keys.len() == 1));
+    }
+
+    #[test]
+    fn an_integer_content_leaving_a_bare_one_comes_out_of_a_number() {
+        let ln2 = Expr::sym(Symbol::ln2());
+        let p = Expr::sym(Symbol::coord("p"));
+        let coords = |s: &Symbol| matches!(s, Symbol::Coord { .. });
+        let show = |c: &Expr| collected(&(c * &p), coords, Style::Text, &Options::default());
+        // 2 - 2 ln 2 = 2 (1 - ln 2), exactly
+        let two = &Expr::int(2) - &ln2.scale(&crate::qi(2));
+        assert_eq!(show(&two), "2 (1 - ln 2) p");
+        let (c, inner) = integer_content(&two).unwrap();
+        assert_eq!((c.as_str(), inner.scale(&crate::qi(2))), ("2", two.clone()));
+        assert_eq!(
+            collected(&(&two * &p), coords, Style::Latex, &Options::default()),
+            r"2\,\left(1 - \ln 2\right)\,p"
+        );
+        // negative: the sign in front, then the content
+        assert_eq!(show(&-&two), "-2 (1 - ln 2) p");
+        // contents that leave no bare 1 stay inside: 12 ln 2 - 8, 20 ln 2 - 37/3
+        let twelve = &ln2.scale(&crate::qi(12)) - &Expr::int(8);
+        assert_eq!(show(&twelve), "(12 ln 2 - 8) p");
+        let twenty = &ln2.scale(&crate::qi(20)) - &Expr::rational(crate::q(37, 3));
+        assert_eq!(show(&twenty), "(20 ln 2 - 37/3) p");
+    }
+
+    #[test]
+    fn bracket_factors_stand_after_the_constants_and_sums_before_the_denominator() {
+        let p = |s: &str, e: i32| (Symbol::param(s), e);
+        // Π = π (1 - ν) D I_k (p² + q²) / (2 R²)
+        let m = Monomial::from_pairs([(Symbol::pi(), 1), p("D", 1), p("I_k", 1), p("R", -2)]);
+        let half = ThetaFn::constant(crate::q(1, 2));
+        let (b, s) = (["(1 - ν)".to_string()], ["(p² + q²)".to_string()]);
+        let o = Options::default();
+        let (neg, t) = term_with_factors(&m, Harmonic::ONE, &half, Style::Text, &o, &b, &s);
+        assert!(!neg);
+        assert_eq!(t, "π (1 - ν) D I_k (p² + q²) / (2 R²)");
+        // no constant: the bracket leads; no bracket: exactly `term`
+        let k = Monomial::from_pairs([p("D", 1), p("ρ", -1)]);
+        let one = ThetaFn::one();
+        let (_, t) = term_with_factors(&k, Harmonic::ONE, &one, Style::Text, &o, &b, &[]);
+        assert_eq!(t, "(1 - ν) D / ρ");
+        for st in [Style::Text, Style::Latex] {
+            assert_eq!(
+                term_with_factors(&m, Harmonic::ONE, &half, st, &o, &[], &[]),
+                term(&m, Harmonic::ONE, &half, st, &o)
+            );
+        }
+        // a logarithm before a bracket is parenthesised: (ln 2) (1 - ν) D
+        let l = Monomial::from_pairs([(Symbol::ln2(), 1), p("D", 1)]);
+        let (_, t) = term_with_factors(&l, Harmonic::ONE, &one, Style::Text, &o, &b, &[]);
+        assert_eq!(t, "(ln 2) (1 - ν) D");
     }
 
     #[test]
