@@ -10,7 +10,8 @@
 //! A value that does not parse (`0x10`, `1,5`, an empty value, `2.5` for an integer) gets the
 //! expected form from the option's type and the allowed range from its help text, which
 //! follows one layout: `MEANING [SYMBOL] in UNIT; allowed range RANGE[; default VALUE]` (the
-//! part `allowed range RANGE` is what [`parse_error`] quotes).
+//! part `allowed range RANGE` is what [`parse_error`] quotes), e.g.
+//! `invalid --mode = 2.5: not an integer; allowed range is an integer 2 <= mode <= 12`.
 
 use crate::cli::{CliError, input_error};
 use clap::error::{ContextKind, ContextValue, ErrorKind};
@@ -104,16 +105,21 @@ pub fn allowed_range(arg: &clap::Arg) -> Option<String> {
         .map(|r| r.trim_end_matches('.').to_string())
 }
 
-/// The expected form of a value of `arg`, from its type.
-fn expected_form(arg: &clap::Arg) -> &'static str {
+/// What kind of number `arg` takes, from its type.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Kind {
+    Decimal,
+    Integer,
+    Whole,
+    Other,
+}
+
+fn kind(arg: &clap::Arg) -> Kind {
     let t = arg.get_value_parser().type_id();
     if t == TypeId::of::<f64>() || t == TypeId::of::<f32>() {
-        "a decimal number such as 0.015, -1.5e-3 or .5, without comma or hexadecimal"
-    } else if [TypeId::of::<i64>(), TypeId::of::<i32>()]
-        .iter()
-        .any(|x| t == *x)
-    {
-        "an integer such as 3"
+        Kind::Decimal
+    } else if [TypeId::of::<i64>(), TypeId::of::<i32>()].iter().any(|x| t == *x) {
+        Kind::Integer
     } else if [
         TypeId::of::<u64>(),
         TypeId::of::<u32>(),
@@ -122,9 +128,28 @@ fn expected_form(arg: &clap::Arg) -> &'static str {
     .iter()
     .any(|x| t == *x)
     {
-        "a whole number such as 0 or 42"
+        Kind::Whole
     } else {
-        "a value"
+        Kind::Other
+    }
+}
+
+/// Why `value` is not a value of `arg`, in words that also say what to write: `not an
+/// integer` for `2.5` given to `--mode` (as the resonator file says for `mode = 3.0`), `not a
+/// decimal number such as 0.015` for `1,5` given to `--radius`. Short, so that the whole
+/// message with the allowed range stays within one line of 100 columns.
+fn reason(arg: &clap::Arg, value: &str, cause: &str) -> &'static str {
+    if value.trim().is_empty() {
+        return "empty value";
+    }
+    if cause.contains("too large") || cause.contains("too small") {
+        return "out of range";
+    }
+    match kind(arg) {
+        Kind::Decimal => "not a decimal number such as 0.015",
+        Kind::Integer => "not an integer",
+        Kind::Whole => "not a whole number",
+        Kind::Other => "not a valid value",
     }
 }
 
@@ -159,17 +184,12 @@ pub fn parse_error(cmd: &clap::Command, path: &[String], e: &clap::Error) -> Cli
             let cause = std::error::Error::source(e)
                 .map(|s| s.to_string())
                 .unwrap_or_default();
-            let what = if value.trim().is_empty() {
-                "empty value"
-            } else if cause.contains("too large") || cause.contains("too small") {
-                "out of range"
+            let shown = if value.trim().is_empty() {
+                "''".to_string()
             } else {
-                "not a valid number"
+                value.clone()
             };
-            let mut msg = format!(
-                "invalid --{long} = '{value}': {what} (expected {})",
-                expected_form(arg)
-            );
+            let mut msg = format!("invalid --{long} = {shown}: {}", reason(arg, &value, &cause));
             if let Some(range) = allowed_range(arg) {
                 msg.push_str(&format!("; allowed range is {range}"));
             }

@@ -29,6 +29,61 @@ pub struct Cli {
     pub resonator: ResonatorArgs,
 }
 
+/// The width of every help text and of every line `hrg` prints (issue 12): help is wrapped at
+/// this many columns whatever the terminal, so that it is the same everywhere.
+pub const TERMINAL_WIDTH: usize = 100;
+
+/// The clap command of [`Cli`] with the one help layout of every command: wrapped at
+/// [`TERMINAL_WIDTH`] columns, each option's help on the line below it, one blank line between
+/// options (every command gets a long `--help`, so that `docs` and `fem`, whose options have
+/// one-paragraph help, are laid out as the others are), and one style for the default: the
+/// help text ends in `; default VALUE` (clap's own `[default: VALUE]` is not shown; where the
+/// text does not state the default, clap's default value is appended in that style).
+pub fn command() -> clap::Command {
+    fn with_default(arg: clap::Arg) -> clap::Arg {
+        let defaults: Vec<String> = arg
+            .get_default_values()
+            .iter()
+            .map(|v| v.to_string_lossy().into_owned())
+            .collect();
+        if defaults.is_empty() || arg.is_hide_default_value_set() {
+            return arg;
+        }
+        let default = format!("; default {}", defaults.join(","));
+        let help = arg.get_help().map(ToString::to_string).unwrap_or_default();
+        let long = arg.get_long_help().map(ToString::to_string);
+        let mut arg = arg.hide_default_value(true);
+        if !help.contains("; default ") {
+            arg = arg.help(format!("{help}{default}"));
+        }
+        if let Some(long) = long.filter(|l| !l.contains("; default ")) {
+            arg = arg.long_help(format!("{}{default}", long.trim_end()));
+        }
+        arg
+    }
+    fn layout(cmd: clap::Command) -> clap::Command {
+        let about = cmd.get_about().cloned();
+        let mut cmd = cmd
+            .term_width(TERMINAL_WIDTH)
+            .max_term_width(TERMINAL_WIDTH)
+            .mut_args(with_default);
+        if cmd.get_long_about().is_none()
+            && let Some(a) = about
+        {
+            cmd = cmd.long_about(a);
+        }
+        let names: Vec<String> = cmd
+            .get_subcommands()
+            .map(|c| c.get_name().to_string())
+            .collect();
+        for name in names {
+            cmd = cmd.mut_subcommand(name, layout);
+        }
+        cmd
+    }
+    layout(<Cli as clap::CommandFactory>::command())
+}
+
 /// The commands.
 #[derive(Subcommand, Debug)]
 pub enum Command {
@@ -43,7 +98,7 @@ pub enum Command {
         /// Output format
         #[arg(long, value_enum, default_value_t = FormatArg::Text)]
         format: FormatArg,
-        /// Shell model whose steps to show (default: the paper's inextensional model).
+        /// Shell model whose steps to show; default inextensional (the paper's)
         #[arg(long, value_enum)]
         model: Option<ModelArg>,
     },
@@ -58,13 +113,13 @@ pub enum Command {
         /// Print one JSON object
         #[arg(long)]
         json: bool,
-        /// Shell model whose mass-matrix forms, K and stiffness to use (default inextensional).
+        /// Shell model whose mass-matrix forms, K and stiffness to use; default inextensional
         #[arg(long, value_enum)]
         model: Option<ModelArg>,
     },
     /// Regenerates the documentation (Markdown, SVG figures with CSV, offline HTML) from the steps.
     Docs {
-        /// Output directory DIR (checked first, then written as a complete tree or not at all)
+        /// Output directory (checked first, then written as a complete tree or not at all)
         #[arg(long, value_name = "DIR", default_value = "docs")]
         out: PathBuf,
     },
@@ -89,7 +144,7 @@ pub enum Command {
         /// Number of histogram bins; allowed range 1 <= COUNT <= 10000
         #[arg(long, value_name = "COUNT", default_value_t = 30)]
         bins: usize,
-        /// Number of threads; allowed range 0 <= COUNT <= 256 (0: all cores)
+        /// Number of threads (0: all cores); allowed range 0 <= COUNT <= 256
         #[arg(long, value_name = "COUNT", default_value_t = 0)]
         threads: usize,
         /// Also write the histogram as CSV to FILE (a regular file is replaced atomically; a
@@ -99,7 +154,7 @@ pub enum Command {
         /// Print one JSON object instead of the histogram
         #[arg(long)]
         json: bool,
-        /// Shell model whose split coefficient to use (default inextensional).
+        /// Shell model whose split coefficient to use; default inextensional
         #[arg(long, value_enum)]
         model: Option<ModelArg>,
     },
@@ -114,7 +169,7 @@ pub enum Command {
         /// Stem and fillets.
         #[command(flatten)]
         stem: crate::fem::StemArgs,
-        /// Relative error to refine to, 1e-9 <= REL <= 1e-2.
+        /// Relative error to refine to; allowed range 1e-9 <= REL <= 1e-2
         #[arg(
             long,
             value_name = "REL",
@@ -158,7 +213,7 @@ pub enum Command {
         /// Print one JSON object
         #[arg(long)]
         json: bool,
-        /// Shell model: inextensional (default, the paper's), kirchhoff-love, shear-deformable, or all side by side.
+        /// Shell model, or all side by side; default inextensional (the paper's)
         #[arg(long, value_enum)]
         model: Option<ModelArg>,
     },
@@ -205,7 +260,7 @@ pub struct ResonatorArgs {
     /// Pole (stem) angle θ₀ in degrees; allowed range 0 <= θ₀ <= 80; default 0
     #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
     pub pole_angle_deg: Option<f64>,
-    /// Mode number n (no unit); allowed range an integer 2 <= n <= 12; default 2
+    /// Mode number (no unit); allowed range an integer 2 <= mode <= 12; default 2
     #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub mode: Option<i64>,
     /// Quality factor Q (no unit); allowed range 1 <= Q <= 1e12; default none (no damping)
@@ -257,7 +312,7 @@ fn numbers(
     }
     if parts.len() < min || parts.len() > max {
         return Err(input_error(format!(
-            "invalid {option} = '{text}': expected {form}"
+            "invalid {option} = {text}: expected {form}"
         )));
     }
     parts
@@ -265,7 +320,7 @@ fn numbers(
         .map(|p| {
             p.parse::<f64>().map_err(|_| {
                 input_error(format!(
-                    "invalid {option} = '{text}': '{p}' is not a number (expected {form})"
+                    "invalid {option} = {text}: '{p}' is not a number (expected {form})"
                 ))
             })
         })
@@ -283,10 +338,8 @@ pub fn reduce_degrees(x: f64) -> f64 {
     }
 }
 
-const HARMONIC_FORM: &str =
-    "K,AMP[,PHASE_DEG] with an integer 0 <= K <= 1000, |AMP| <= 0.1 and a finite PHASE_DEG";
-const POINT_MASS_FORM: &str =
-    "KG,THETA_DEG,PHI_DEG with KG != 0, θ₀ <= THETA_DEG <= 90 and a finite PHI_DEG";
+const HARMONIC_FORM: &str = "K,AMP[,PHASE_DEG], 0 <= K <= 1000, |AMP| <= 0.1";
+const POINT_MASS_FORM: &str = "KG,THETA_DEG,PHI_DEG, KG != 0, θ₀ <= THETA_DEG <= 90";
 
 impl ImperfectionArgs {
     /// Parses and validates the imperfections for a resonator. Angles are reduced modulo 360°.
@@ -297,7 +350,7 @@ impl ImperfectionArgs {
             let k = v[0];
             if !(k.is_finite() && k >= 0.0 && k.fract() == 0.0 && k <= 1000.0) {
                 return Err(input_error(format!(
-                    "invalid --mass-harmonic = '{h}': allowed range is an integer harmonic index 0 <= k <= 1000"
+                    "invalid --mass-harmonic = {h}: allowed range is an integer harmonic index 0 <= k <= 1000"
                 )));
             }
             harmonics.push(DensityHarmonic {
@@ -352,10 +405,11 @@ impl From<ModelError> for CliError {
                 value,
                 allowed,
             } => CliError {
+                // the option is named once, as the user writes it (its field name with
+                // underscores would only repeat it)
                 message: format!(
-                    "invalid {} ({}) = {value}: allowed range is {allowed}",
-                    option_name(&field),
-                    field
+                    "invalid {} = {value}: allowed range is {allowed}",
+                    option_name(&field)
                 ),
                 status: 2,
             },
@@ -403,6 +457,56 @@ impl LabelledResonator {
             (None, Some(d)) => Some(format!("Resonator: {d}")),
             (None, None) => None,
         }
+    }
+
+    /// The header of every command's text output: [`LabelledResonator::label`] wrapped at
+    /// [`TERMINAL_WIDTH`] columns (continuation lines indented by two spaces), one line each,
+    /// or nothing when the file neither names nor describes the resonator.
+    pub fn header(&self) -> String {
+        self.label()
+            .map(|l| wrap(&l, TERMINAL_WIDTH, "  "))
+            .unwrap_or_default()
+    }
+}
+
+/// The width of `s` on a terminal in columns: one per character, none for combining marks
+/// (U+0300-U+036F, U+20D0-U+20FF).
+pub fn columns(s: &str) -> usize {
+    s.chars()
+        .filter(|c| !matches!(*c as u32, 0x300..=0x36f | 0x20d0..=0x20ff))
+        .count()
+}
+
+/// `text` broken at spaces into lines of at most `width` columns (a single word longer than
+/// that stays whole), continuation lines starting with `indent`; every line ends in `\n`.
+/// The leading spaces of `text` are kept.
+pub fn wrap(text: &str, width: usize, indent: &str) -> String {
+    let mut out = String::new();
+    let body = text.trim_start_matches(' ');
+    let mut line = text[..text.len() - body.len()].to_string();
+    let mut start = true;
+    for word in body.split(' ').filter(|w| !w.is_empty()) {
+        if !start && columns(&line) + 1 + columns(word) > width {
+            out.push_str(&line);
+            out.push('\n');
+            line = indent.to_string();
+        } else if !start {
+            line.push(' ');
+        }
+        line.push_str(word);
+        start = false;
+    }
+    if !start {
+        out.push_str(&line);
+        out.push('\n');
+    }
+    out
+}
+
+impl LabelledResonator {
+    /// [`LabelledResonator::header`] in front of `text` (the text output of a command).
+    pub fn headed(&self, text: String) -> String {
+        self.header() + &text
     }
 }
 
@@ -572,7 +676,8 @@ fn with_label(out: String, label: Option<String>, format: FormatArg) -> String {
         return out;
     };
     let line = match format {
-        FormatArg::Text | FormatArg::Markdown => label,
+        FormatArg::Text => wrap(&label, TERMINAL_WIDTH, "  ").trim_end().to_string(),
+        FormatArg::Markdown => label,
         FormatArg::Latex => {
             let escaped: String = label
                 .chars()
@@ -721,7 +826,9 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
                 }
                 merged.resonator = Some(f.clone());
             }
-            crate::fem::fem(&merged, stem, *tolerance, *json)
+            let l = merged.resolve_labelled()?;
+            let out = crate::fem::fem(&merged, stem, *tolerance, *json)?;
+            Ok(if *json { out } else { l.headed(out) })
         }
         Some(Command::Gyro {
             resonator,
@@ -729,7 +836,9 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
             gyro,
         }) => {
             let merged = merge(&cli.resonator, resonator);
-            crate::gyro::gyro(&merged.resolve()?, imperfections, gyro)
+            let l = merged.resolve_labelled()?;
+            let out = crate::gyro::gyro(&l.resonator, imperfections, gyro)?;
+            Ok(if gyro.json { out } else { l.headed(out) })
         }
         Some(Command::Trim {
             resonator,
@@ -737,7 +846,15 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
             trim,
         }) => {
             let merged = merge(&cli.resonator, resonator);
-            crate::trim::trim(&merged.resolve()?, imperfections, trim)
+            let l = merged.resolve_labelled()?;
+            let out = crate::trim::trim(&l.resonator, imperfections, trim)?;
+            Ok(if trim.json {
+                out
+            } else if trim.steps {
+                with_label(out, l.label(), FormatArg::Text)
+            } else {
+                l.headed(out)
+            })
         }
         Some(Command::Frequency {
             resonator,
@@ -851,14 +968,11 @@ fn frequency(
     if let (Some(ms), Some(m)) = (&models, model)
         && m != ModelArg::Inextensional
     {
-        return Ok(crate::models::text(&r, ms));
+        return Ok(l.headed(crate::models::text(&r, ms)));
     }
     let doc = crate::output::frequency(&d, &r, &res);
     let mut s = String::new();
-    if let Some(label) = l.label() {
-        s.push_str(&label);
-        s.push('\n');
-    }
+    s.push_str(&l.header());
     s.push_str(&format!(
         "Ideal resonator, mode n = {}, pole angle {}°\n",
         r.mode,

@@ -12,19 +12,19 @@ use serde::Serialize;
 /// with underscores).
 #[derive(clap::Args, Debug, Clone, Default)]
 pub struct StemArgs {
-    /// Stem radius r_s, m, 0 <= r_s < R - h/2 (default 0: no stem).
+    /// Stem radius r_s in m; allowed range 0 <= r_s < R - h/2; default 0 (no stem)
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub stem_radius: Option<f64>,
-    /// Length of the stem inside the bowl, from the inner pole point down, m (default 0).
+    /// Length of the stem inside the bowl, from the inner pole point down, in m; default 0
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub stem_inner_length: Option<f64>,
-    /// Length of the stem outside the bowl, from the outer pole point up, m (default 0).
+    /// Length of the stem outside the bowl, from the outer pole point up, in m; default 0
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub stem_outer_length: Option<f64>,
-    /// Fillet radius at the inner stem-shell corner, m (default 0: sharp).
+    /// Fillet radius at the inner stem-shell corner in m; default 0 (sharp)
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub inner_fillet_radius: Option<f64>,
-    /// Fillet radius at the outer stem-shell corner, m (default 0: sharp).
+    /// Fillet radius at the outer stem-shell corner in m; default 0 (sharp)
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub outer_fillet_radius: Option<f64>,
 }
@@ -210,7 +210,7 @@ fn text(a: &Analysis, r: &hrg_model::Resonator, st: &Stem) -> String {
         with_error(&a.precession_factor)
     ));
     s.push_str(&format!(
-        "  split coefficient Δf/(f ε) {}  (per unit amplitude of the {}th density harmonic)\n",
+        "  split coefficient Δf/(f ε) {}  (ε: amplitude of the {}th density harmonic)\n",
         with_error(&a.split_coefficient),
         2 * r.mode
     ));

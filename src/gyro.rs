@@ -17,23 +17,23 @@ use std::path::{Path, PathBuf};
 /// The options of `hrg gyro` beyond the resonator and the imperfections.
 #[derive(clap::Args, Debug, Clone, Default)]
 pub struct GyroArgs {
-    /// A thickness harmonic η_k cos k(φ - ψ_k): order k >= 0, relative amplitude |η_k| < 1,
-    /// phase ψ_k in degrees (default 0). Repeatable.
+    /// Thickness harmonic η_k cos k(φ - ψ_k), repeatable; allowed range an integer K >= 0,
+    /// relative amplitude |AMP| < 1, any finite PHASE_DEG; default phase 0
     #[arg(
         long = "thickness-harmonic",
         value_name = "K,AMP[,PHASE_DEG]",
         allow_hyphen_values = true
     )]
     pub thickness_harmonic: Vec<String>,
-    /// Damping anisotropy Δ(1/τ) = 1/τ₁ - 1/τ₂ (1/s) and the body axis θ_τ of τ₁ (degrees);
-    /// needs --quality-factor, |Δ(1/τ)| <= ω₀/Q.
+    /// Damping anisotropy Δ(1/τ) = 1/τ₁ - 1/τ₂ in 1/s and the body axis θ_τ of τ₁ in degrees
+    /// (needs --quality-factor); allowed range |Δ(1/τ)| <= ω₀/Q
     #[arg(
         long = "damping-anisotropy",
         value_name = "DELTA_INV_TAU_PER_S,AXIS_DEG",
         allow_hyphen_values = true
     )]
     pub damping_anisotropy: Option<String>,
-    /// Input rate profile: CSV rows time_s,rate_rad_s (linear between rows); instead of --rate.
+    /// Input rate profile: CSV rows time_s,rate_rad_s (linear between rows); instead of --rate
     #[arg(
         long = "rate-profile",
         value_name = "FILE.csv",
@@ -43,7 +43,7 @@ pub struct GyroArgs {
     /// Mode of operation.
     #[arg(long, value_enum, default_value_t = OperationArg::WholeAngle)]
     pub operation: OperationArg,
-    /// Initial (whole-angle) or held (force-to-rebalance) pattern angle on the body, degrees.
+    /// Initial (whole-angle) or held (force-to-rebalance) pattern angle on the body in degrees
     #[arg(
         long,
         value_name = "DEG",
@@ -51,7 +51,7 @@ pub struct GyroArgs {
         allow_negative_numbers = true
     )]
     pub initial_angle_deg: f64,
-    /// Simulated time, s, 0 < S <= 3600.
+    /// Simulated time in s; allowed range 0 < S <= 3600
     #[arg(
         long,
         value_name = "S",
@@ -59,7 +59,8 @@ pub struct GyroArgs {
         allow_negative_numbers = true
     )]
     pub duration: f64,
-    /// RK4 steps per period of the resonance, 8 <= N <= 4096 (rounded down to a multiple of 4).
+    /// RK4 steps per period of the resonance (rounded down to a multiple of 4); allowed range
+    /// an integer 8 <= N <= 4096
     #[arg(
         long,
         value_name = "N",
@@ -478,7 +479,7 @@ fn text(rep: &Report, d: &GyroJson, r: &Resonator, duration: f64, csv: Option<&P
                 float(d.duration_s, 6)
             ),
             Integrator::Exponential => format!(
-                "exact propagator, 4 controller updates per period ({} s)",
+                "exact propagator, 4 updates per period ({} s)",
                 float(d.duration_s, 6)
             ),
         },

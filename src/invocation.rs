@@ -8,7 +8,7 @@
 
 use crate::cli::{Cli, run};
 use clap::error::ErrorKind;
-use clap::{CommandFactory, FromArgMatches};
+use clap::FromArgMatches;
 use std::ffi::OsString;
 
 /// What an invocation prints and returns.
@@ -44,7 +44,7 @@ where
     I: IntoIterator<Item = T>,
     T: Into<OsString>,
 {
-    let mut cmd = Cli::command();
+    let mut cmd = crate::cli::command();
     cmd.build();
     let (args, path) =
         crate::arguments::normalise(&cmd, args.into_iter().map(Into::into).collect());
@@ -56,7 +56,13 @@ where
         if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
             Outcome {
                 status: 0,
-                stdout: e.render().to_string(),
+                // clap indents the blank line between paragraphs of a help text
+                stdout: e
+                    .render()
+                    .to_string()
+                    .lines()
+                    .map(|l| format!("{}\n", l.trim_end()))
+                    .collect(),
                 stderr: String::new(),
             }
         } else {

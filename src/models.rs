@@ -129,7 +129,7 @@ pub fn text(r: &Resonator, results: &[ModelResult]) -> String {
         edge_note(r)
     ));
     s.push_str(&format!(
-        "  {:<18} {:>16} {:>14} {:>14} {:>16} {:>6} {:>10}\n",
+        "  {:<18} {:>13} {:>14} {:>14} {:>16} {:>6} {:>10}\n",
         "model",
         "f₀ (Hz)",
         "K",
@@ -148,7 +148,7 @@ pub fn text(r: &Resonator, results: &[ModelResult]) -> String {
             None => String::new(),
         };
         s.push_str(&format!(
-            "  {:<18} {:>16} {:>14} {:>14} {:>16} {:>6} {:>10}\n",
+            "  {:<18} {:>13} {:>14} {:>14} {:>16} {:>6} {:>10}\n",
             res.model.cli_name(),
             num(res.natural_frequency_hz),
             num(res.precession_factor),
@@ -158,7 +158,10 @@ pub fn text(r: &Resonator, results: &[ModelResult]) -> String {
             rel
         ));
     }
-    s.push_str("  (basis: Ritz functions per profile, 1 for Rayleigh's function; Δf/f₀ relative to the inextensional model)\n");
+    s.push_str(
+        "  (basis: Ritz functions per profile, 1 for Rayleigh's function;\n   \
+         Δf/f₀ relative to the inextensional model)\n",
+    );
     let ritz: Vec<String> = results
         .iter()
         .filter(|res| res.basis_size > 1)
@@ -172,9 +175,13 @@ pub fn text(r: &Resonator, results: &[ModelResult]) -> String {
         })
         .collect();
     if !ritz.is_empty() {
-        s.push_str(&format!(
-            "  (error estimate of the Ritz frequencies, |f(N) - f(N-4)|/f: {})\n",
-            ritz.join(", ")
+        s.push_str(&crate::cli::wrap(
+            &format!(
+                "  (error estimate of the Ritz frequencies, |f(N) - f(N-4)|/f: {})",
+                ritz.join(", ")
+            ),
+            crate::cli::TERMINAL_WIDTH,
+            "   ",
         ));
     }
     s

@@ -172,7 +172,7 @@ pub fn split_labelled(
         s.push('\n');
         return Ok(s);
     }
-    let mut s = l.label().map(|x| x + "\n").unwrap_or_default();
+    let mut s = l.header();
     s += &format!(
         "Imperfect resonator, mode n = {}, pole angle {}°\n",
         r.mode,
@@ -337,14 +337,15 @@ fn montecarlo_text(
         s.push('\n');
         return Ok(s);
     }
-    let mut s = l.label().map(|x| x + "\n").unwrap_or_default();
+    let mut s = l.header();
     s += &format!(
-        "Monte Carlo: {} resonators, mode n = {}, harmonics k = 0..{} with amplitudes uniform in [0, {}] and phases uniform in [0°, 360°/k), seed {}\n",
+        "Monte Carlo: {} resonators, mode n = {}, seed {}\n  \
+         harmonics k = 0..{}: relative amplitudes ε_k uniform in [0, {}], phases in [0°, 360°/k)\n",
         summary.samples,
         r.mode,
+        c.seed,
         c.kmax,
         render::input(c.max_amplitude),
-        c.seed
     );
     s.push_str(&format!(
         "  split Δf: mean {} Hz, std {} Hz, min {} Hz, max {} Hz\n  median {} Hz, 90% {} Hz, 99% {} Hz\n",

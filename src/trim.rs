@@ -15,53 +15,53 @@ use std::path::{Path, PathBuf};
 /// The options of `hrg trim`.
 #[derive(Args, Debug, Clone, Default)]
 pub struct TrimArgs {
-    /// Measured frequency split Δf, Hz (>= 0), identified as the equivalent 2n-th harmonic
-    /// (with --measured-axis-deg; instead of --mass-harmonic/--point-mass).
+    /// Measured frequency split Δf in Hz, identified as the equivalent 2n-th harmonic (with
+    /// --measured-axis-deg; instead of --mass-harmonic/--point-mass); allowed range Δf >= 0
     #[arg(long, value_name = "HZ", allow_negative_numbers = true)]
     pub measured_split_hz: Option<f64>,
-    /// Measured azimuth of an antinode of the lower-frequency mode, degrees.
+    /// Measured azimuth of an antinode of the lower-frequency mode in degrees; allowed range any finite value
     #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
     pub measured_axis_deg: Option<f64>,
-    /// Number of removal sites, equally spaced in azimuth, 2n <= N <= 10000 (default 8n).
+    /// Number of removal sites, equally spaced in azimuth; allowed range 2n <= N <= 10000; default 8n
     #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub sites: Option<i64>,
-    /// Latitude of the sites, degrees from the pole, θ₀ <= θ <= 90 (default 90: the rim).
+    /// Latitude θ of the sites in degrees from the pole; allowed range θ₀ <= θ <= 90; default 90 (the rim)
     #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
     pub site_theta_deg: Option<f64>,
-    /// Azimuth of the first site, degrees (default 0).
+    /// Azimuth of the first site in degrees; allowed range any finite value; default 0
     #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
     pub site_phase_deg: Option<f64>,
-    /// Sites from a file: one `THETA_DEG,PHI_DEG` per line (`#` comments); replaces --sites.
+    /// Sites from a file: one `THETA_DEG,PHI_DEG` per line (`#` comments); replaces --sites
     #[arg(long, value_name = "FILE")]
     pub sites_file: Option<PathBuf>,
-    /// Largest removal per site, kg, 0 < KG <= a site's share of the shell (default: that share).
+    /// Largest removal per site in kg; allowed range 0 < KG <= a site's share of the shell; default that share
     #[arg(long, value_name = "KG", allow_negative_numbers = true)]
     pub max_removal: Option<f64>,
-    /// Harmonics 1 .. 2n-1 whose unbalance (stem force and moment) is cancelled too, e.g. 1,2,3.
+    /// Harmonics whose unbalance (stem force and moment) is cancelled too, e.g. 1,2,3; allowed range 1 .. 2n-1
     #[arg(long, value_name = "LIST", allow_hyphen_values = true)]
     pub harmonics: Option<String>,
-    /// Simulate K measure-plan-remove cycles, 1 <= K <= 100.
+    /// Simulate K measure-plan-remove cycles; allowed range 1 <= K <= 100
     #[arg(long, value_name = "K", allow_negative_numbers = true)]
     pub iterate: Option<i64>,
-    /// Standard deviation of each component of a measured anisotropy (split), Hz (default 0).
+    /// Standard deviation of each component of a measured anisotropy (split) in Hz; allowed range >= 0; default 0
     #[arg(long, value_name = "HZ", allow_negative_numbers = true)]
     pub measurement_noise_hz: Option<f64>,
-    /// Relative standard deviation of each removal, 0 <= REL <= 1 (default 0).
+    /// Relative standard deviation of each removal; allowed range 0 <= REL <= 1; default 0
     #[arg(long, value_name = "REL", allow_negative_numbers = true)]
     pub removal_error: Option<f64>,
-    /// Seed of the random generator (default 1).
+    /// Seed of the random generator; allowed range 0 <= N <= 18446744073709551615; default 1
     #[arg(long, value_name = "N")]
     pub seed: Option<u64>,
-    /// Monte Carlo yield study over M resonators with a random 2n-th harmonic (with --iterate).
+    /// Monte Carlo yield study over M resonators with a random 2n-th harmonic (with --iterate)
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub samples: Option<i64>,
-    /// Yield target: a resonator passes with a split below this, Hz (default 0.01).
+    /// Yield target: a resonator passes with a split below this, in Hz; default 0.01
     #[arg(long, value_name = "HZ", allow_negative_numbers = true)]
     pub target_split_hz: Option<f64>,
-    /// Yield study: ε_2n uniform in [0, A] (default 1e-4).
+    /// Yield study: relative amplitude ε_2n uniform in [0, A]; default 1e-4
     #[arg(long, value_name = "A", allow_negative_numbers = true)]
     pub max_amplitude: Option<f64>,
-    /// Threads of the yield study (0: all cores).
+    /// Threads of the yield study (0: all cores); allowed range 0 <= T <= 256
     #[arg(long, value_name = "T", default_value_t = 0)]
     pub threads: usize,
     /// Print the derivation steps of mass balancing (B.1-B.5) for the resonator instead.
@@ -553,7 +553,7 @@ fn plan_text(
         p.sites_at_limit
     ));
     s.push_str(&format!(
-        "  split Δf                     {} Hz before, {} Hz after (recomputed from scratch)\n",
+        "  split Δf: before, after      {} Hz, {} Hz (after: recomputed from scratch)\n",
         num(p.before.split.frequency_split_hz),
         num(p.after.split.frequency_split_hz)
     ));

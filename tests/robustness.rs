@@ -607,7 +607,11 @@ fn errors_blame_what_was_given() {
         e.contains("key mode") && e.contains("not an integer") && e.contains("2 <= mode <= 12"),
         "{e}"
     );
-    refused(&["frequency", "--mode", "2.5"], "2 <= n <= 12");
+    let e = refused(&["frequency", "--mode", "2.5"], "--mode");
+    assert_eq!(
+        e,
+        "hrg: invalid --mode = 2.5: not an integer; allowed range is an integer 2 <= mode <= 12\n"
+    );
 }
 
 #[test]
@@ -795,13 +799,13 @@ fn resonator_files_are_bounded_regular_files() {
 fn parse_errors_state_the_form_and_the_range() {
     // 8.
     for (v, what) in [
-        ("0x10", "not a valid number"),
-        ("1,5", "not a valid number"),
+        ("0x10", "not a decimal number"),
+        ("1,5", "not a decimal number"),
         ("", "empty"),
     ] {
         let e = refused(&["frequency", "--radius", v], "--radius");
         assert!(
-            e.contains(what) && e.contains("decimal number") && e.contains("1e-4 <= R <= 10"),
+            e.contains(what) && e.contains("1e-4 <= R <= 10"),
             "{e}"
         );
     }
