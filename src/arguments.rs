@@ -118,7 +118,10 @@ fn kind(arg: &clap::Arg) -> Kind {
     let t = arg.get_value_parser().type_id();
     if t == TypeId::of::<f64>() || t == TypeId::of::<f32>() {
         Kind::Decimal
-    } else if [TypeId::of::<i64>(), TypeId::of::<i32>()].iter().any(|x| t == *x) {
+    } else if [TypeId::of::<i64>(), TypeId::of::<i32>()]
+        .iter()
+        .any(|x| t == *x)
+    {
         Kind::Integer
     } else if [
         TypeId::of::<u64>(),
@@ -189,7 +192,10 @@ pub fn parse_error(cmd: &clap::Command, path: &[String], e: &clap::Error) -> Cli
             } else {
                 value.clone()
             };
-            let mut msg = format!("invalid --{long} = {shown}: {}", reason(arg, &value, &cause));
+            let mut msg = format!(
+                "invalid --{long} = {shown}: {}",
+                reason(arg, &value, &cause)
+            );
             if let Some(range) = allowed_range(arg) {
                 msg.push_str(&format!("; allowed range is {range}"));
             }

@@ -479,25 +479,27 @@ pub fn columns(s: &str) -> usize {
 
 /// `text` broken at spaces into lines of at most `width` columns (a single word longer than
 /// that stays whole), continuation lines starting with `indent`; every line ends in `\n`.
-/// The leading spaces of `text` are kept.
+/// Runs of spaces (leading ones, column alignment) are kept.
 pub fn wrap(text: &str, width: usize, indent: &str) -> String {
     let mut out = String::new();
-    let body = text.trim_start_matches(' ');
-    let mut line = text[..text.len() - body.len()].to_string();
-    let mut start = true;
-    for word in body.split(' ').filter(|w| !w.is_empty()) {
-        if !start && columns(&line) + 1 + columns(word) > width {
-            out.push_str(&line);
+    let mut line = String::new();
+    for (i, word) in text.split(' ').enumerate() {
+        if i == 0 {
+            line.push_str(word);
+        } else if !word.is_empty()
+            && !line.trim().is_empty()
+            && columns(&line) + 1 + columns(word) > width
+        {
+            out.push_str(line.trim_end());
             out.push('\n');
-            line = indent.to_string();
-        } else if !start {
+            line = format!("{indent}{word}");
+        } else {
             line.push(' ');
+            line.push_str(word);
         }
-        line.push_str(word);
-        start = false;
     }
-    if !start {
-        out.push_str(&line);
+    if !line.trim().is_empty() {
+        out.push_str(line.trim_end());
         out.push('\n');
     }
     out

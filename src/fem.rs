@@ -173,21 +173,7 @@ fn text(a: &Analysis, r: &hrg_model::Resonator, st: &Stem) -> String {
     let fin = a.finest();
     let mut s = String::new();
     let stem_text = if st.is_present() {
-        let corner = |rf: f64| {
-            if rf > 0.0 {
-                format!("fillet {rf} m")
-            } else {
-                "sharp".to_string()
-            }
-        };
-        format!(
-            "stem r_s = {} m, inside {} m ({}), outside {} m ({})",
-            st.radius,
-            st.inner_length,
-            corner(st.inner_fillet_radius),
-            st.outer_length,
-            corner(st.outer_fillet_radius)
-        )
+        "with its stem".to_string()
     } else if r.pole_angle_deg > 0.0 {
         format!("clamped cut at θ₀ = {}°", r.pole_angle_deg)
     } else {
@@ -197,6 +183,25 @@ fn text(a: &Analysis, r: &hrg_model::Resonator, st: &Stem) -> String {
         "3-D axisymmetric solid FE, harmonic n = {}, {stem_text}\n",
         r.mode
     ));
+    if st.is_present() {
+        let corner = |rf: f64| {
+            if rf > 0.0 {
+                format!("fillet {rf} m")
+            } else {
+                "sharp".to_string()
+            }
+        };
+        s.push_str(&format!(
+            "  stem radius r_s            {} m\n  \
+             stem inside the bowl       {} m, corner {}\n  \
+             stem outside the bowl      {} m, corner {}\n",
+            st.radius,
+            st.inner_length,
+            corner(st.inner_fillet_radius),
+            st.outer_length,
+            corner(st.outer_fillet_radius)
+        ));
+    }
     let order = match a.natural_frequency_hz.order {
         Some(p) => format!("observed order {p:.1}"),
         None => "no observed order (not extrapolated)".into(),

@@ -7,8 +7,8 @@
 //! output; status 1 only for a failure of the program itself.
 
 use crate::cli::{Cli, run};
-use clap::error::ErrorKind;
 use clap::FromArgMatches;
+use clap::error::ErrorKind;
 use std::ffi::OsString;
 
 /// What an invocation prints and returns.

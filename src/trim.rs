@@ -348,20 +348,24 @@ pub fn trim(r: &Resonator, imp_args: &ImperfectionArgs, t: &TrimArgs) -> Result<
         }
         let mut s = header(r, &imperfection, identified.as_ref(), &b, &req);
         s.push_str(&format!(
-            "  process: {} cycles, measurement noise {} Hz per anisotropy component, removal error {} (relative), seed {}\n",
+            "  process                      {} cycles, seed {}\n  \
+             measurement noise            {} Hz per anisotropy component\n  \
+             removal error                {} (relative)\n",
             cfg.cycles,
+            cfg.seed,
             render::input(cfg.noise_hz),
-            render::input(cfg.removal_error),
-            cfg.seed
+            render::input(cfg.removal_error)
         ));
         s.push_str(&format!(
             "  split before trimming        {} Hz\n",
             num(res.initial_split_hz)
         ));
-        s.push_str("  cycle  measured Δf (Hz)  measured axis (°)  planned (kg)      removed (kg)      Δf after (Hz, recomputed)\n");
+        s.push_str(
+            "  cycle  measured Δf (Hz)  axis (°)   planned (kg)      removed (kg)      Δf after (Hz)\n",
+        );
         for c in &res.cycles {
             s.push_str(&format!(
-                "  {:>5}  {:<16}  {:<17}  {:<16}  {:<16}  {}\n",
+                "  {:>5}  {:<16}  {:<9}  {:<16}  {:<16}  {}\n",
                 c.cycle,
                 num(c.measured_split_hz),
                 grid(c.measured_axis_deg),
@@ -370,6 +374,7 @@ pub fn trim(r: &Resonator, imp_args: &ImperfectionArgs, t: &TrimArgs) -> Result<
                 num(c.split_after_hz)
             ));
         }
+        s.push_str("  (measured axis: lower-frequency axis; Δf after: recomputed from scratch)\n");
         return Ok(s);
     }
     let plan = b.plan(&hs, &points, &req)?;
@@ -416,7 +421,9 @@ fn header(
     );
     match (&imp.measurement, identified) {
         (Some(m), Some(h)) => s.push_str(&format!(
-            "  measured                     Δf = {} Hz, lower-frequency axis {}°\n  identified                   ε_{} = {} at {}° (the equivalent {}th harmonic; a measurement does not observe ε₀, the harmonics 1..{} or discrete masses)\n",
+            "  measured                     Δf = {} Hz, lower-frequency axis {}°\n  \
+             identified                   ε_{} = {} at {}° (the equivalent {}th harmonic)\n  \
+             (a measurement does not observe ε₀, the harmonics 1..{} or discrete masses)\n",
             render::input(m.split_hz),
             render::input(m.low_axis_deg),
             2 * n,
@@ -449,7 +456,10 @@ fn header(
             if parts.is_empty() {
                 parts.push("none (a uniform resonator)".into());
             }
-            s.push_str(&format!("  imperfection                 {}\n", parts.join(", ")));
+            s.push_str(&format!(
+                "  imperfection                 {}\n",
+                parts.join(", ")
+            ));
         }
     }
     let cap = req
@@ -518,21 +528,25 @@ fn plan_text(
 ) -> String {
     let n = r.mode;
     let mut s = header(r, imp, identified, b, req);
-    s.push_str(&format!(
-        "  cancelled                    the {}th harmonic (the split){}\n",
-        2 * n,
-        if p.harmonics.is_empty() {
-            String::new()
-        } else {
-            format!(
-                " and the unbalance of the harmonics {}",
-                p.harmonics
-                    .iter()
-                    .map(|k| k.to_string())
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            )
-        }
+    s.push_str(&crate::cli::wrap(
+        &format!(
+            "  cancelled                    the {}th harmonic (the split){}",
+            2 * n,
+            if p.harmonics.is_empty() {
+                String::new()
+            } else {
+                format!(
+                    " and the unbalance of harmonics {}",
+                    p.harmonics
+                        .iter()
+                        .map(|k| k.to_string())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )
+            }
+        ),
+        crate::cli::TERMINAL_WIDTH,
+        "                               ",
     ));
     s.push_str("  removals   site   θ (°)      φ (°)      mass (kg)\n");
     for x in &p.removals {
@@ -599,9 +613,13 @@ fn yield_output(
         .max_removal_kg
         .unwrap_or_else(|| b.site_capacity(p.sites.len()));
     let mut s = format!(
-        "Trimming yield: {} resonators, mode n = {}, ε_{} uniform in [0, {}] with a uniform phase; {} cycles at {} sites (at most {} kg each), measurement noise {} Hz, removal error {}, seed {}\n",
+        "Trimming yield: {} resonators, mode n = {}, seed {}\n  \
+         relative amplitude ε_{} uniform in [0, {}], with a uniform phase\n  \
+         {} cycles at {} sites, at most {} kg removed from each\n  \
+         measurement noise {} Hz, removal error {} (relative)\n",
         res.samples,
         r.mode,
+        p.seed,
         2 * r.mode,
         render::input(cfg.max_amplitude),
         p.cycles,
@@ -609,7 +627,6 @@ fn yield_output(
         num(cap),
         render::input(p.noise_hz),
         render::input(p.removal_error),
-        p.seed
     );
     s.push_str(&format!(
         "  cycle  yield (Δf < {} Hz)  median Δf (Hz)    90% Δf (Hz)       mean removed (kg)\n",

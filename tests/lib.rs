@@ -19,5 +19,6 @@ mod scaling;
 mod shells;
 mod snapshots;
 mod split;
+mod terminal_width;
 mod time_domain;
 mod trim;

@@ -804,10 +804,7 @@ fn parse_errors_state_the_form_and_the_range() {
         ("", "empty"),
     ] {
         let e = refused(&["frequency", "--radius", v], "--radius");
-        assert!(
-            e.contains(what) && e.contains("1e-4 <= R <= 10"),
-            "{e}"
-        );
+        assert!(e.contains(what) && e.contains("1e-4 <= R <= 10"), "{e}");
     }
     let e = refused(&["montecarlo", "--bins", "1.5"], "--bins");
     assert!(

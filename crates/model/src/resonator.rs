@@ -155,7 +155,7 @@ impl Resonator {
             self.pole_angle_deg,
             0.0,
             MAX_POLE_ANGLE_DEG,
-            "0 <= pole_angle_deg <= 80 (degrees; 90 is the rim)",
+            "0 <= pole_angle_deg <= 80 (degrees)",
         )?;
         if !(2..=MAX_MODE).contains(&self.mode) {
             return Err(bad(
