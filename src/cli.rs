@@ -297,7 +297,7 @@ pub struct ImperfectionArgs {
 
 /// The comma-separated numbers of a repeatable option; the error states the expected form and
 /// the allowed range.
-fn numbers(
+pub(crate) fn numbers(
     option: &str,
     text: &str,
     min: usize,
@@ -307,7 +307,7 @@ fn numbers(
     let parts: Vec<&str> = text.split(',').map(str::trim).collect();
     if text.trim().is_empty() {
         return Err(input_error(format!(
-            "invalid {option} = '': empty value (expected {form})"
+            "invalid {option} = '': empty value; expected {form}"
         )));
     }
     if parts.len() < min || parts.len() > max {
@@ -320,7 +320,7 @@ fn numbers(
         .map(|p| {
             p.parse::<f64>().map_err(|_| {
                 input_error(format!(
-                    "invalid {option} = {text}: '{p}' is not a number (expected {form})"
+                    "invalid {option} = {text}: '{p}' is not a number; expected {form}"
                 ))
             })
         })
@@ -338,8 +338,10 @@ pub fn reduce_degrees(x: f64) -> f64 {
     }
 }
 
-const HARMONIC_FORM: &str = "K,AMP[,PHASE_DEG], 0 <= K <= 1000, |AMP| <= 0.1";
-const POINT_MASS_FORM: &str = "KG,THETA_DEG,PHI_DEG, KG != 0, θ₀ <= THETA_DEG <= 90";
+// short, so that a message with the user's value stays within 100 columns (the ranges of the
+// parts get their own messages)
+const HARMONIC_FORM: &str = "K,AMP[,PHASE_DEG] with |AMP| <= 0.1";
+const POINT_MASS_FORM: &str = "KG,THETA_DEG,PHI_DEG (angles in degrees)";
 
 impl ImperfectionArgs {
     /// Parses and validates the imperfections for a resonator. Angles are reduced modulo 360°.
@@ -895,7 +897,7 @@ fn derive(
     if let Some(m) = model.filter(|m| *m != ModelArg::Inextensional) {
         if !imp.is_empty() {
             return Err(input_error(
-                "invalid --model with imperfections: hrg derive --model kirchhoff-love|shear-deformable|all shows the ideal resonator's shell-model steps (remove --mass-harmonic, --point-mass, --rate)".into(),
+                "invalid --model with --mass-harmonic, --point-mass or --rate: the ideal resonator only".into(),
             ));
         }
         let mut out = String::new();

@@ -1,6 +1,6 @@
 //! `hrg gyro`: the gyroscope simulated in time next to the averaged equations.
 
-use crate::cli::{CliError, ImperfectionArgs, input_error};
+use crate::cli::{CliError, ImperfectionArgs, input_error, numbers};
 use hrg_derivations::render::{float, input, num};
 use hrg_gyro::control::Operation;
 use hrg_gyro::equations::{GyroModel, Lynch};
@@ -100,31 +100,6 @@ pub enum OperationArg {
     ForceToRebalance,
 }
 
-fn numbers(
-    option: &str,
-    text: &str,
-    min: usize,
-    max: usize,
-    form: &str,
-) -> Result<Vec<f64>, CliError> {
-    let parts: Vec<&str> = text.split(',').map(str::trim).collect();
-    if parts.len() < min || parts.len() > max {
-        return Err(input_error(format!(
-            "invalid {option} {text}: expected {form}"
-        )));
-    }
-    parts
-        .iter()
-        .map(|p| {
-            p.parse::<f64>().map_err(|_| {
-                input_error(format!(
-                    "invalid {option} {text}: '{p}' is not a number (expected {form})"
-                ))
-            })
-        })
-        .collect()
-}
-
 /// The JSON document of `hrg gyro --json`.
 #[derive(Serialize)]
 pub struct GyroJson {
@@ -199,7 +174,7 @@ pub fn gyro(r: &Resonator, imp_args: &ImperfectionArgs, g: &GyroArgs) -> Result<
         let k = v[0];
         if !(k.is_finite() && k >= 0.0 && k.fract() == 0.0 && k <= 1000.0) {
             return Err(input_error(format!(
-                "invalid --thickness-harmonic {h}: allowed range is an integer harmonic index 0 <= k <= 1000"
+                "invalid --thickness-harmonic = {h}: allowed range is an integer harmonic index 0 <= k <= 1000"
             )));
         }
         thickness.push(ThicknessHarmonic {

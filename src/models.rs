@@ -36,7 +36,7 @@ impl ModelArg {
         match self.models().as_slice() {
             [m] => Ok(*m),
             _ => Err(input_error(format!(
-                "invalid --model all for hrg {command}: allowed values are inextensional, kirchhoff-love, shear-deformable"
+                "invalid --model = all: hrg {command} takes one model (inextensional, kirchhoff-love, ...)"
             ))),
         }
     }

@@ -120,7 +120,7 @@ fn harmonics_list(text: &str, n: u32) -> Result<Vec<u32>, CliError> {
     for p in text.split(',').map(str::trim).filter(|p| !p.is_empty()) {
         let k: i64 = p.parse().map_err(|_| {
             input_error(format!(
-                "invalid --harmonics {text}: '{p}' is not an integer (expected a list such as 1,2,3)"
+                "invalid --harmonics = {text}: '{p}' is not an integer (expected a list such as 1,2,3)"
             ))
         })?;
         if !(1..2 * n as i64).contains(&k) {
