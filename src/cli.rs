@@ -341,7 +341,7 @@ pub fn reduce_degrees(x: f64) -> f64 {
 // short, so that a message with the user's value stays within 100 columns (the ranges of the
 // parts get their own messages)
 const HARMONIC_FORM: &str = "K,AMP[,PHASE_DEG], |AMP| <= 0.1";
-const POINT_MASS_FORM: &str = "KG,THETA_DEG,PHI_DEG (angles in degrees)";
+const POINT_MASS_FORM: &str = "KG,THETA_DEG,PHI_DEG";
 
 impl ImperfectionArgs {
     /// Parses and validates the imperfections for a resonator. Angles are reduced modulo 360°.
