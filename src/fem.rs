@@ -12,19 +12,19 @@ use serde::Serialize;
 /// with underscores).
 #[derive(clap::Args, Debug, Clone, Default)]
 pub struct StemArgs {
-    /// Stem radius r_s, m, 0 <= r_s < R - h/2 (default 0: no stem).
+    /// Stem radius r_s in m; allowed range 0 <= r_s < R - h/2; default 0 (no stem)
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub stem_radius: Option<f64>,
-    /// Length of the stem inside the bowl, from the inner pole point down, m (default 0).
+    /// Length of the stem inside the bowl, from the inner pole point down, in m; default 0
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub stem_inner_length: Option<f64>,
-    /// Length of the stem outside the bowl, from the outer pole point up, m (default 0).
+    /// Length of the stem outside the bowl, from the outer pole point up, in m; default 0
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub stem_outer_length: Option<f64>,
-    /// Fillet radius at the inner stem-shell corner, m (default 0: sharp).
+    /// Fillet radius at the inner stem-shell corner in m; default 0 (sharp)
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub inner_fillet_radius: Option<f64>,
-    /// Fillet radius at the outer stem-shell corner, m (default 0: sharp).
+    /// Fillet radius at the outer stem-shell corner in m; default 0 (sharp)
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub outer_fillet_radius: Option<f64>,
 }
@@ -173,21 +173,7 @@ fn text(a: &Analysis, r: &hrg_model::Resonator, st: &Stem) -> String {
     let fin = a.finest();
     let mut s = String::new();
     let stem_text = if st.is_present() {
-        let corner = |rf: f64| {
-            if rf > 0.0 {
-                format!("fillet {rf} m")
-            } else {
-                "sharp".to_string()
-            }
-        };
-        format!(
-            "stem r_s = {} m, inside {} m ({}), outside {} m ({})",
-            st.radius,
-            st.inner_length,
-            corner(st.inner_fillet_radius),
-            st.outer_length,
-            corner(st.outer_fillet_radius)
-        )
+        "with its stem".to_string()
     } else if r.pole_angle_deg > 0.0 {
         format!("clamped cut at θ₀ = {}°", r.pole_angle_deg)
     } else {
@@ -197,6 +183,25 @@ fn text(a: &Analysis, r: &hrg_model::Resonator, st: &Stem) -> String {
         "3-D axisymmetric solid FE, harmonic n = {}, {stem_text}\n",
         r.mode
     ));
+    if st.is_present() {
+        let corner = |rf: f64| {
+            if rf > 0.0 {
+                format!("fillet {rf} m")
+            } else {
+                "sharp".to_string()
+            }
+        };
+        s.push_str(&format!(
+            "  stem radius r_s            {} m\n  \
+             stem inside the bowl       {} m, corner {}\n  \
+             stem outside the bowl      {} m, corner {}\n",
+            st.radius,
+            st.inner_length,
+            corner(st.inner_fillet_radius),
+            st.outer_length,
+            corner(st.outer_fillet_radius)
+        ));
+    }
     let order = match a.natural_frequency_hz.order {
         Some(p) => format!("observed order {p:.1}"),
         None => "no observed order (not extrapolated)".into(),
@@ -210,7 +215,7 @@ fn text(a: &Analysis, r: &hrg_model::Resonator, st: &Stem) -> String {
         with_error(&a.precession_factor)
     ));
     s.push_str(&format!(
-        "  split coefficient Δf/(f ε) {}  (per unit amplitude of the {}th density harmonic)\n",
+        "  split coefficient Δf/(f ε) {}  (ε: amplitude of the {}th density harmonic)\n",
         with_error(&a.split_coefficient),
         2 * r.mode
     ));

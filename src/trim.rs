@@ -15,53 +15,53 @@ use std::path::{Path, PathBuf};
 /// The options of `hrg trim`.
 #[derive(Args, Debug, Clone, Default)]
 pub struct TrimArgs {
-    /// Measured frequency split Δf, Hz (>= 0), identified as the equivalent 2n-th harmonic
-    /// (with --measured-axis-deg; instead of --mass-harmonic/--point-mass).
+    /// Measured frequency split Δf in Hz, identified as the equivalent 2n-th harmonic (with
+    /// --measured-axis-deg; instead of --mass-harmonic/--point-mass); allowed range Δf >= 0
     #[arg(long, value_name = "HZ", allow_negative_numbers = true)]
     pub measured_split_hz: Option<f64>,
-    /// Measured azimuth of an antinode of the lower-frequency mode, degrees.
+    /// Measured azimuth of an antinode of the lower-frequency mode in degrees; allowed range any finite value
     #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
     pub measured_axis_deg: Option<f64>,
-    /// Number of removal sites, equally spaced in azimuth, 2n <= N <= 10000 (default 8n).
+    /// Number of removal sites, equally spaced in azimuth; allowed range 2n <= N <= 10000; default 8n
     #[arg(long, value_name = "N", allow_negative_numbers = true)]
     pub sites: Option<i64>,
-    /// Latitude of the sites, degrees from the pole, θ₀ <= θ <= 90 (default 90: the rim).
+    /// Latitude θ of the sites in degrees from the pole; allowed range θ₀ <= θ <= 90; default 90 (the rim)
     #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
     pub site_theta_deg: Option<f64>,
-    /// Azimuth of the first site, degrees (default 0).
+    /// Azimuth of the first site in degrees; allowed range any finite value; default 0
     #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
     pub site_phase_deg: Option<f64>,
-    /// Sites from a file: one `THETA_DEG,PHI_DEG` per line (`#` comments); replaces --sites.
+    /// Sites from a file: one `THETA_DEG,PHI_DEG` per line (`#` comments); replaces --sites
     #[arg(long, value_name = "FILE")]
     pub sites_file: Option<PathBuf>,
-    /// Largest removal per site, kg, 0 < KG <= a site's share of the shell (default: that share).
+    /// Largest removal per site in kg; allowed range 0 < KG <= a site's share of the shell; default that share
     #[arg(long, value_name = "KG", allow_negative_numbers = true)]
     pub max_removal: Option<f64>,
-    /// Harmonics 1 .. 2n-1 whose unbalance (stem force and moment) is cancelled too, e.g. 1,2,3.
+    /// Harmonics whose unbalance (stem force and moment) is cancelled too, e.g. 1,2,3; allowed range 1 .. 2n-1
     #[arg(long, value_name = "LIST", allow_hyphen_values = true)]
     pub harmonics: Option<String>,
-    /// Simulate K measure-plan-remove cycles, 1 <= K <= 100.
+    /// Simulate K measure-plan-remove cycles; allowed range 1 <= K <= 100
     #[arg(long, value_name = "K", allow_negative_numbers = true)]
     pub iterate: Option<i64>,
-    /// Standard deviation of each component of a measured anisotropy (split), Hz (default 0).
+    /// Standard deviation of each component of a measured anisotropy (split) in Hz; allowed range >= 0; default 0
     #[arg(long, value_name = "HZ", allow_negative_numbers = true)]
     pub measurement_noise_hz: Option<f64>,
-    /// Relative standard deviation of each removal, 0 <= REL <= 1 (default 0).
+    /// Relative standard deviation of each removal; allowed range 0 <= REL <= 1; default 0
     #[arg(long, value_name = "REL", allow_negative_numbers = true)]
     pub removal_error: Option<f64>,
-    /// Seed of the random generator (default 1).
+    /// Seed of the random generator; allowed range 0 <= N <= 18446744073709551615; default 1
     #[arg(long, value_name = "N")]
     pub seed: Option<u64>,
-    /// Monte Carlo yield study over M resonators with a random 2n-th harmonic (with --iterate).
+    /// Monte Carlo yield study over M resonators with a random 2n-th harmonic (with --iterate)
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub samples: Option<i64>,
-    /// Yield target: a resonator passes with a split below this, Hz (default 0.01).
+    /// Yield target: a resonator passes with a split below this, in Hz; default 0.01
     #[arg(long, value_name = "HZ", allow_negative_numbers = true)]
     pub target_split_hz: Option<f64>,
-    /// Yield study: ε_2n uniform in [0, A] (default 1e-4).
+    /// Yield study: relative amplitude ε_2n uniform in [0, A]; default 1e-4
     #[arg(long, value_name = "A", allow_negative_numbers = true)]
     pub max_amplitude: Option<f64>,
-    /// Threads of the yield study (0: all cores).
+    /// Threads of the yield study (0: all cores); allowed range 0 <= T <= 256
     #[arg(long, value_name = "T", default_value_t = 0)]
     pub threads: usize,
     /// Print the derivation steps of mass balancing (B.1-B.5) for the resonator instead.
@@ -120,7 +120,7 @@ fn harmonics_list(text: &str, n: u32) -> Result<Vec<u32>, CliError> {
     for p in text.split(',').map(str::trim).filter(|p| !p.is_empty()) {
         let k: i64 = p.parse().map_err(|_| {
             input_error(format!(
-                "invalid --harmonics {text}: '{p}' is not an integer (expected a list such as 1,2,3)"
+                "invalid --harmonics = {text}: '{p}' is not an integer (expected a list such as 1,2,3)"
             ))
         })?;
         if !(1..2 * n as i64).contains(&k) {
@@ -348,20 +348,24 @@ pub fn trim(r: &Resonator, imp_args: &ImperfectionArgs, t: &TrimArgs) -> Result<
         }
         let mut s = header(r, &imperfection, identified.as_ref(), &b, &req);
         s.push_str(&format!(
-            "  process: {} cycles, measurement noise {} Hz per anisotropy component, removal error {} (relative), seed {}\n",
+            "  process                      {} cycles, seed {}\n  \
+             measurement noise            {} Hz per anisotropy component\n  \
+             removal error                {} (relative)\n",
             cfg.cycles,
+            cfg.seed,
             render::input(cfg.noise_hz),
-            render::input(cfg.removal_error),
-            cfg.seed
+            render::input(cfg.removal_error)
         ));
         s.push_str(&format!(
             "  split before trimming        {} Hz\n",
             num(res.initial_split_hz)
         ));
-        s.push_str("  cycle  measured Δf (Hz)  measured axis (°)  planned (kg)      removed (kg)      Δf after (Hz, recomputed)\n");
+        s.push_str(
+            "  cycle  measured Δf (Hz)  axis (°)   planned (kg)      removed (kg)      Δf after (Hz)\n",
+        );
         for c in &res.cycles {
             s.push_str(&format!(
-                "  {:>5}  {:<16}  {:<17}  {:<16}  {:<16}  {}\n",
+                "  {:>5}  {:<16}  {:<9}  {:<16}  {:<16}  {}\n",
                 c.cycle,
                 num(c.measured_split_hz),
                 grid(c.measured_axis_deg),
@@ -370,6 +374,7 @@ pub fn trim(r: &Resonator, imp_args: &ImperfectionArgs, t: &TrimArgs) -> Result<
                 num(c.split_after_hz)
             ));
         }
+        s.push_str("  (measured axis: lower-frequency axis; Δf after: recomputed from scratch)\n");
         return Ok(s);
     }
     let plan = b.plan(&hs, &points, &req)?;
@@ -416,7 +421,9 @@ fn header(
     );
     match (&imp.measurement, identified) {
         (Some(m), Some(h)) => s.push_str(&format!(
-            "  measured                     Δf = {} Hz, lower-frequency axis {}°\n  identified                   ε_{} = {} at {}° (the equivalent {}th harmonic; a measurement does not observe ε₀, the harmonics 1..{} or discrete masses)\n",
+            "  measured                     Δf = {} Hz, lower-frequency axis {}°\n  \
+             identified                   ε_{} = {} at {}° (the equivalent {}th harmonic)\n  \
+             (a measurement does not observe ε₀, the harmonics 1..{} or discrete masses)\n",
             render::input(m.split_hz),
             render::input(m.low_axis_deg),
             2 * n,
@@ -449,7 +456,10 @@ fn header(
             if parts.is_empty() {
                 parts.push("none (a uniform resonator)".into());
             }
-            s.push_str(&format!("  imperfection                 {}\n", parts.join(", ")));
+            s.push_str(&format!(
+                "  imperfection                 {}\n",
+                parts.join(", ")
+            ));
         }
     }
     let cap = req
@@ -518,21 +528,25 @@ fn plan_text(
 ) -> String {
     let n = r.mode;
     let mut s = header(r, imp, identified, b, req);
-    s.push_str(&format!(
-        "  cancelled                    the {}th harmonic (the split){}\n",
-        2 * n,
-        if p.harmonics.is_empty() {
-            String::new()
-        } else {
-            format!(
-                " and the unbalance of the harmonics {}",
-                p.harmonics
-                    .iter()
-                    .map(|k| k.to_string())
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            )
-        }
+    s.push_str(&crate::cli::wrap(
+        &format!(
+            "  cancelled                    the {}th harmonic (the split){}",
+            2 * n,
+            if p.harmonics.is_empty() {
+                String::new()
+            } else {
+                format!(
+                    " and the unbalance of harmonics {}",
+                    p.harmonics
+                        .iter()
+                        .map(|k| k.to_string())
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )
+            }
+        ),
+        crate::cli::TERMINAL_WIDTH,
+        "                               ",
     ));
     s.push_str("  removals   site   θ (°)      φ (°)      mass (kg)\n");
     for x in &p.removals {
@@ -553,7 +567,7 @@ fn plan_text(
         p.sites_at_limit
     ));
     s.push_str(&format!(
-        "  split Δf                     {} Hz before, {} Hz after (recomputed from scratch)\n",
+        "  split Δf: before, after      {} Hz, {} Hz (after: recomputed from scratch)\n",
         num(p.before.split.frequency_split_hz),
         num(p.after.split.frequency_split_hz)
     ));
@@ -599,9 +613,13 @@ fn yield_output(
         .max_removal_kg
         .unwrap_or_else(|| b.site_capacity(p.sites.len()));
     let mut s = format!(
-        "Trimming yield: {} resonators, mode n = {}, ε_{} uniform in [0, {}] with a uniform phase; {} cycles at {} sites (at most {} kg each), measurement noise {} Hz, removal error {}, seed {}\n",
+        "Trimming yield: {} resonators, mode n = {}, seed {}\n  \
+         relative amplitude ε_{} uniform in [0, {}], with a uniform phase\n  \
+         {} cycles at {} sites, at most {} kg removed from each\n  \
+         measurement noise {} Hz, removal error {} (relative)\n",
         res.samples,
         r.mode,
+        p.seed,
         2 * r.mode,
         render::input(cfg.max_amplitude),
         p.cycles,
@@ -609,7 +627,6 @@ fn yield_output(
         num(cap),
         render::input(p.noise_hz),
         render::input(p.removal_error),
-        p.seed
     );
     s.push_str(&format!(
         "  cycle  yield (Δf < {} Hz)  median Δf (Hz)    90% Δf (Hz)       mean removed (kg)\n",
