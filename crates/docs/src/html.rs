@@ -228,34 +228,52 @@ pub fn conventions_html() -> String {
 
 /// The HTML pages: `(file name, text)`.
 pub fn pages(inp: &Inputs) -> Result<Vec<(String, String)>, String> {
-    let mut index = String::from(
-        "<h1>hrg documentation</h1>\n<p>Generated from the derivation steps (the same values the snapshot tests lock). Every equation below is MathML produced by the generator: this page needs no network, script or font file.</p>\n<ul>\n",
+    // the same sections, steps and figures as index.md (pages::index_sections)
+    let mut index = format!(
+        "<h1>hrg: motion equations of the hemispherical resonator gyroscope</h1>\n<p>{} Every equation below is MathML produced by the generator: these pages need no network, script or font file.</p>\n",
+        inline(&crate::pages::index_intro())
     );
-    for (k, (stem, title)) in PAGES.iter().enumerate().skip(1) {
-        index.push_str(&format!("<li><a href=\"{stem}.html\">{}</a>", esc(title)));
-        let d = match k {
-            1 => Some(inp.ideal),
-            2 => Some(inp.split),
-            _ => None,
-        };
-        if let Some(d) = d {
-            index.push_str("\n<ol>\n");
-            for s in &d.steps {
-                index.push_str(&format!(
-                    "<li><a href=\"{stem}.html#{}\">{}</a> <code>{}</code></li>\n",
-                    esc(&s.id),
-                    esc(&s.title),
-                    esc(&s.id)
-                ));
-            }
-            index.push_str("</ol>\n");
-        }
-        index.push_str("</li>\n");
-    }
-    index.push_str("</ul>\n");
     if let Some(f) = fig(inp.figures, "fig7") {
         index.push_str(&figure_html(f));
     }
+    let sections = crate::pages::index_sections(inp);
+    let (with_steps, without): (Vec<_>, Vec<_>) =
+        sections.iter().partition(|x| !x.steps.is_empty());
+    for sec in with_steps {
+        index.push_str(&format!("<h2>{}</h2>\n<ol>\n", esc(sec.title)));
+        for (id, title) in &sec.steps {
+            index.push_str(&format!(
+                "<li><a href=\"{}.html#{}\">{}</a> <code>{}</code></li>\n",
+                sec.page,
+                esc(id),
+                esc(title),
+                esc(id)
+            ));
+        }
+        index.push_str("</ol>\n");
+    }
+    index.push_str("<h2>Figures</h2>\n<ul>\n");
+    for f in inp.figures {
+        index.push_str(&format!(
+            "<li><a href=\"../figures/{n}.svg\"><code>{n}.svg</code></a> (<a href=\"../figures/{n}.csv\">CSV</a>): {}</li>\n",
+            esc(&f.caption),
+            n = f.name
+        ));
+    }
+    index.push_str("</ul>\n");
+    for sec in without {
+        index.push_str(&format!(
+            "<h2>{}</h2>\n<p>{}: <a href=\"{}.html\">{}.html</a>.</p>\n",
+            esc(sec.title),
+            inline(sec.description),
+            sec.page,
+            sec.page
+        ));
+    }
+    index.push_str(&format!(
+        "<p>See also <a href=\"conventions.html\">{}</a>.</p>\n",
+        esc(PAGES[5].1)
+    ));
     let mut ideal = derivation_html(inp.ideal)?;
     for name in ["fig7", "precession"] {
         if let Some(f) = fig(inp.figures, name) {

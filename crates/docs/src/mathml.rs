@@ -1,17 +1,26 @@
 //! A converter from the LaTeX subset that the derivation emits to MathML Core, so that the HTML
 //! docs typeset every equation offline, natively in the browser, with no script or font.
 //!
-//! Supported: letters, digits, operators; `^ _` with braces; `\frac`, `\tfrac`, `\sqrt`,
+//! Supported: letters, digits, operators; `^ _`; `\frac`, `\tfrac`, `\dfrac`, `\sqrt`,
 //! `\dot`, `\ddot`, `\bar`, `\mathbf`, `\mathrm`, `\text`; Greek letters; `\sin \cos \tan \cot
 //! \ln \det`; `\partial \int \approx \times \pm \mp \in \ldots \Rightarrow`; `\left( ... \right)`;
 //! `\begin{pmatrix} a & b \\ c & d \end{pmatrix}`; spacing `\, \; \quad \ `. Anything else is an
-//! error naming the command, so an unsupported construct cannot slip into the docs.
+//! error naming the command, so an unsupported construct cannot slip into the docs. Macro
+//! arguments follow TeX's rule: a braced group or one token, so `\tfrac12` is `1/2` and
+//! `\dot\Omega` dots the `Ω`.
 //!
-//! Why not the `pulldown-latex` crate (checked with 0.8.0): it parses every display equation of
-//! the docs (163 of 163), but its MathML would regress what this converter was written for:
-//! `\mu` becomes U+00B5 MICRO SIGN instead of U+03BC GREEK SMALL LETTER MU; accents are
-//! `<mover>` with a spacing character (`\bar` as `‾`), which browsers without an OpenType MATH
-//! font draw badly or not at all, where this converter uses combining characters; matrices
+//! Coverage, measured by the tests in `crates/docs/tests/mathml_equations.rs`: every display
+//! equation and number label of the generated pages (§3, §4, gyroscope: 211 display
+//! equations at the time of writing; the test prints the count) and of the §3 case `n = 3,
+//! θ0 = 20°`, the §4 case `--mass-harmonic 4,0.001` and the Kirchhoff-Love and shear shell
+//! models converts, and its MathML read back in reading order (fractions as `(num)/(den)`)
+//! equals the reading of its LaTeX by an independent reader of TeX's argument rule.
+//!
+//! Why not the `pulldown-latex` crate (checked with 0.8.0 before issue 12; not re-measured):
+//! it parsed the display equations of the docs, but its MathML would regress what this
+//! converter was written for: `\mu` becomes U+00B5 MICRO SIGN instead of U+03BC GREEK SMALL
+//! LETTER MU; `\bar` is `<mover>` with a spacing `‾`, which browsers without an OpenType MATH
+//! font draw badly or not at all, where this converter uses the combining macron; matrices
 //! need the crate's stylesheet (class `menv-arraylike`); and an unsupported command becomes an
 //! inline error in the page rather than an error of the generator unless every event is
 //! checked. Revisit when those are configurable.
@@ -123,10 +132,12 @@ fn operator(name: &str) -> Option<&'static str> {
     })
 }
 
-/// An accent over its argument. A single letter takes the combining character (`p` + U+0307),
-/// which every text font draws; browsers without an OpenType MATH font draw no stretchy
-/// accent in `<mover>` (a bar, in particular, vanishes), so `<mover>` is only the fallback for
-/// longer arguments.
+/// An accent over its argument. A single lower-case letter takes the combining character
+/// (`p` + U+0307), which every text font draws; browsers without an OpenType MATH font draw no
+/// stretchy accent in `<mover>` (a bar, in particular, vanishes). A capital under a dot or
+/// double dot (`\ddot Z`, `\dot\Omega`) takes `<mover accent="true">` with the non-stretchy
+/// spacing character (˙ U+02D9, ¨ U+00A8), since combining dots over a capital are drawn into
+/// the letter; longer arguments take `<mover>` too.
 fn accent(arg: &str, combining: char, spacing: &str) -> String {
     let inner = arg
         .strip_prefix("<mrow>")
@@ -138,6 +149,15 @@ fn accent(arg: &str, combining: char, spacing: &str) -> String {
     {
         let mut chars = letter.chars();
         if let (Some(c), None) = (chars.next(), chars.next()) {
+            if c.is_uppercase() && combining != '\u{304}' {
+                // Over a capital the combining dots collide with the letter or vanish in
+                // Chromium's text fonts; a non-stretchy spacing dot (U+02D9, U+00A8) in
+                // `<mover>` sits above the letter's height.
+                let base = format!("<mi>{}</mi>", math_letter(c, 0x1D434, 0x1D44E));
+                return format!(
+                    "<mover accent=\"true\">{base}<mo stretchy=\"false\">{spacing}</mo></mover>"
+                );
+            }
             // a two-character <mi> is upright, so a Latin letter takes its mathematical italic form
             return format!("<mi>{}{combining}</mi>", math_letter(c, 0x1D434, 0x1D44E));
         }
@@ -246,13 +266,24 @@ impl Parser {
         })
     }
 
-    /// A braced group or a single atom.
+    /// A macro argument by TeX's rule: a braced group, or else ONE token: a single character
+    /// (so `\tfrac12` is `1/2` and `x^12` is `x¹2`, not `x¹²`) or one command with its own
+    /// arguments (`\dot\Omega`, `\frac\alpha\beta`). Spaces before it are skipped.
     fn argument(&mut self) -> R {
+        while self.peek() == Some(&Tok::Char(' ')) {
+            self.pos += 1;
+        }
         match self.peek() {
             Some(Tok::Open) => {
                 self.pos += 1;
                 self.seq(true)
             }
+            Some(Tok::Char(c)) if c.is_ascii_digit() || *c == '.' => {
+                let c = *c;
+                self.pos += 1;
+                Ok(format!("<mn>{c}</mn>"))
+            }
+            Some(Tok::Close) => Err("missing argument before }".into()),
             Some(_) => self.atom(),
             None => Err("missing argument".into()),
         }
@@ -341,7 +372,7 @@ impl Parser {
             return Ok(format!("<mo>{}</mo>", esc(o)));
         }
         match name {
-            "frac" | "tfrac" => {
+            "frac" | "tfrac" | "dfrac" => {
                 let a = self.argument()?;
                 let b = self.argument()?;
                 Ok(format!("<mfrac>{a}{b}</mfrac>"))
@@ -481,5 +512,76 @@ mod tests {
                 .contains("\\unknown")
         );
         assert!(to_mathml("\\frac{a", true).is_err());
+    }
+
+    fn body(latex: &str) -> String {
+        let m = to_mathml(latex, false).unwrap();
+        m["<math><mrow>".len()..m.len() - "</mrow></math>".len()].to_string()
+    }
+
+    #[test]
+    fn a_single_character_is_one_argument() {
+        let half = "<mfrac><mn>1</mn><mn>2</mn></mfrac>";
+        assert_eq!(body("\\tfrac12"), half);
+        assert_eq!(body("\\frac12"), half);
+        assert_eq!(body("\\dfrac12"), half);
+        assert_eq!(
+            body("\\frac1{2}"),
+            "<mfrac><mn>1</mn><mrow><mn>2</mn></mrow></mfrac>"
+        );
+        assert_eq!(
+            body("\\frac{1}{2}"),
+            "<mfrac><mrow><mn>1</mn></mrow><mrow><mn>2</mn></mrow></mfrac>"
+        );
+        // the defect of issue 12: `\tfrac12\rho h` is ½ ρ h, not 12/ρ times h
+        assert_eq!(
+            body("\\tfrac12\\rho h"),
+            format!("{half}<mi>ρ</mi><mi>h</mi>")
+        );
+        assert_eq!(
+            body("\\frac{12}{x}"),
+            "<mfrac><mrow><mn>12</mn></mrow><mrow><mi>x</mi></mrow></mfrac>"
+        );
+        assert_eq!(
+            body("\\tfrac{k}{\\mu}"),
+            "<mfrac><mrow><mi>k</mi></mrow><mrow><mi>μ</mi></mrow></mfrac>"
+        );
+        assert_eq!(
+            body("\\frac\\alpha2"),
+            "<mfrac><mi>α</mi><mn>2</mn></mfrac>"
+        );
+        // scripts take one token too: x^12 is x¹ 2 in TeX
+        assert_eq!(body("x^12"), "<msup><mi>x</mi><mn>1</mn></msup><mn>2</mn>");
+        assert_eq!(
+            body("\\sqrt{\\omega_{0}^{2} + c}"),
+            "<msqrt><mrow><msubsup><mi>ω</mi><mrow><mn>0</mn></mrow><mrow><mn>2</mn></mrow></msubsup><mo>+</mo><mi>c</mi></mrow></msqrt>"
+        );
+        assert_eq!(body("\\sqrt2"), "<msqrt><mn>2</mn></msqrt>");
+        assert!(to_mathml("\\frac1", false).is_err());
+        assert!(to_mathml("{\\frac1}", false).is_err());
+    }
+
+    #[test]
+    fn accents_on_capitals_are_movers_with_spacing_dots() {
+        // lower case: the combining character on the italic letter
+        assert_eq!(body("\\dot q"), "<mi>𝑞\u{307}</mi>");
+        assert_eq!(body("\\ddot{p}"), "<mi>𝑝\u{308}</mi>");
+        // capitals: <mover accent> with U+02D9 / U+00A8, which Chromium draws above the letter
+        assert_eq!(
+            body("\\ddot Z"),
+            "<mover accent=\"true\"><mi>𝑍</mi><mo stretchy=\"false\">¨</mo></mover>"
+        );
+        assert_eq!(
+            body("\\dot{Z}"),
+            "<mover accent=\"true\"><mi>𝑍</mi><mo stretchy=\"false\">˙</mo></mover>"
+        );
+        assert_eq!(
+            body("\\dot\\Omega"),
+            "<mover accent=\"true\"><mi>Ω</mi><mo stretchy=\"false\">˙</mo></mover>"
+        );
+        // the bar keeps the combining macron (a spacing macron in <mover> vanishes)
+        assert_eq!(body("\\bar{E}"), "<mi>𝐸\u{304}</mi>");
+        // a longer argument: <mover>
+        assert!(body("\\dot{xy}").starts_with("<mover accent=\"true\"><mrow>"));
     }
 }
