@@ -135,9 +135,9 @@ fn operator(name: &str) -> Option<&'static str> {
 /// An accent over its argument. A single lower-case letter takes the combining character
 /// (`p` + U+0307), which every text font draws; browsers without an OpenType MATH font draw no
 /// stretchy accent in `<mover>` (a bar, in particular, vanishes). A capital under a dot or
-/// double dot (`\ddot Z`, `\dot\Omega`) takes `<mover accent="true">` with the non-stretchy
-/// spacing character (˙ U+02D9, ¨ U+00A8), since combining dots over a capital are drawn into
-/// the letter; longer arguments take `<mover>` too.
+/// double dot (`\ddot Z`, `\dot\Omega`) takes `<mover>` with baseline dots as the
+/// over-script (see below), since combining dots over a capital are drawn into the letter;
+/// longer arguments take `<mover accent="true">` with the spacing character.
 fn accent(arg: &str, combining: char, spacing: &str) -> String {
     let inner = arg
         .strip_prefix("<mrow>")
@@ -150,12 +150,17 @@ fn accent(arg: &str, combining: char, spacing: &str) -> String {
         let mut chars = letter.chars();
         if let (Some(c), None) = (chars.next(), chars.next()) {
             if c.is_uppercase() && combining != '\u{304}' {
-                // Over a capital the combining dots collide with the letter or vanish in
-                // Chromium's text fonts; a non-stretchy spacing dot (U+02D9, U+00A8) in
-                // `<mover>` sits above the letter's height.
+                // Over a capital the combining dots are drawn into the letter in Chromium's
+                // text fonts, and without an OpenType MATH font an accent `<mo>` in `<mover>`
+                // (˙ U+02D9, ¨ U+00A8, with `accent="true"`) overlaps the letter or floats far
+                // above it. Baseline dots (U+2024 ONE DOT LEADER, U+2025 TWO DOT LEADER) as an
+                // `<mtext>` over-script, with 0.2em of depth as the gap, sit just above the
+                // capital like the combining dot over a lower-case letter (screenshots of the
+                // alternatives: issue 12 report).
                 let base = format!("<mi>{}</mi>", math_letter(c, 0x1D434, 0x1D44E));
+                let dots = if combining == '\u{308}' { "‥" } else { "․" };
                 return format!(
-                    "<mover accent=\"true\">{base}<mo stretchy=\"false\">{spacing}</mo></mover>"
+                    "<mover>{base}<mpadded depth=\"+0.2em\"><mtext>{dots}</mtext></mpadded></mover>"
                 );
             }
             // a two-character <mi> is upright, so a Latin letter takes its mathematical italic form
@@ -562,23 +567,20 @@ mod tests {
     }
 
     #[test]
-    fn accents_on_capitals_are_movers_with_spacing_dots() {
+    fn accents_on_capitals_are_movers_with_dots_above() {
         // lower case: the combining character on the italic letter
         assert_eq!(body("\\dot q"), "<mi>𝑞\u{307}</mi>");
         assert_eq!(body("\\ddot{p}"), "<mi>𝑝\u{308}</mi>");
-        // capitals: <mover accent> with U+02D9 / U+00A8, which Chromium draws above the letter
-        assert_eq!(
-            body("\\ddot Z"),
-            "<mover accent=\"true\"><mi>𝑍</mi><mo stretchy=\"false\">¨</mo></mover>"
-        );
-        assert_eq!(
-            body("\\dot{Z}"),
-            "<mover accent=\"true\"><mi>𝑍</mi><mo stretchy=\"false\">˙</mo></mover>"
-        );
-        assert_eq!(
-            body("\\dot\\Omega"),
-            "<mover accent=\"true\"><mi>Ω</mi><mo stretchy=\"false\">˙</mo></mover>"
-        );
+        // capitals: <mover> with baseline dots lifted by a 0.2em depth, which Chromium draws
+        // just above the letter
+        let over = |base: &str, dots: &str| {
+            format!(
+                "<mover><mi>{base}</mi><mpadded depth=\"+0.2em\"><mtext>{dots}</mtext></mpadded></mover>"
+            )
+        };
+        assert_eq!(body("\\ddot Z"), over("𝑍", "‥"));
+        assert_eq!(body("\\dot{Z}"), over("𝑍", "․"));
+        assert_eq!(body("\\dot\\Omega"), over("Ω", "․"));
         // the bar keeps the combining macron (a spacing macron in <mover> vanishes)
         assert_eq!(body("\\bar{E}"), "<mi>𝐸\u{304}</mi>");
         // a longer argument: <mover>
