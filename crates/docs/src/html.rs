@@ -2,7 +2,7 @@
 //! no CDN, no font files), figures inlined as SVG, one self-contained file per page.
 
 use crate::figures::Figure;
-use crate::mathml::to_mathml;
+use crate::mathml::{display_mathml, to_mathml};
 use crate::pages::{CONVENTIONS, Inputs, PAGES};
 use hrg_derivations::render::{
     check_body, check_mark, equation_latex, equation_note, equation_number, num, number_value,
@@ -22,7 +22,7 @@ nav{font-family:sans-serif;font-size:.9rem;margin-bottom:1.5rem}nav a{margin-rig
 h1{font-size:1.6rem}h2{font-size:1.2rem;margin-top:2.2rem;border-bottom:1px solid #ccc}\
 .source{font-style:italic;color:#444}.eq{overflow-x:auto;max-width:100%;margin:.4rem 0;display:flex;align-items:baseline;gap:1rem}.eqno{font-family:sans-serif;font-size:.85rem;color:#555;flex:none;min-width:3.5rem}.eq math{flex:1 1 auto;min-width:0;overflow-x:auto}.note{font-size:.85rem;font-style:italic;color:#555;flex:none;max-width:18rem}math[display=block]{margin:.3rem 0}\
 table{border-collapse:collapse;margin:.8rem 0;font-size:.92rem}td,th{border:1px solid #bbb;padding:.2rem .5rem;text-align:left}\
-mtable.matrix{border-left:1.5px solid #222;border-right:1.5px solid #222;padding:0 .3em;background-image:linear-gradient(#222,#222),linear-gradient(#222,#222),linear-gradient(#222,#222),linear-gradient(#222,#222);background-size:.3em 1.5px;background-repeat:no-repeat;background-position:top left,bottom left,top right,bottom right}figure{margin:1.5rem 0}figure svg{max-width:100%;height:auto}figcaption{font-style:italic}code{font-family:monospace}.wide{overflow-x:auto;max-width:100%}";
+mtable.matrix{border-left:1.5px solid #222;border-right:1.5px solid #222;padding:0 .3em;background-image:linear-gradient(#222,#222),linear-gradient(#222,#222),linear-gradient(#222,#222),linear-gradient(#222,#222);background-size:.3em 1.5px;background-repeat:no-repeat;background-position:top left,bottom left,top right,bottom right}mtable.lines mtd{padding:0 0 .2em 0}mtable.lines mtd:first-child{text-align:right}mtable.lines mtd:last-child{text-align:left}mtable.lines mtr+mtr mtd:last-child{padding-left:1.2em}figure{margin:1.5rem 0}figure svg{max-width:100%;height:auto}figcaption{font-style:italic}code{font-family:monospace}.wide{overflow-x:auto;max-width:100%}";
 
 fn page(title: &str, body: &str) -> String {
     let nav: String = PAGES
@@ -51,10 +51,14 @@ fn step_html(s: &Step, index: usize) -> Result<String, String> {
         let note = equation_note(e)
             .map(|n| format!("<span class=\"note\">[{}]</span>", esc(&n)))
             .unwrap_or_default();
+        // long equations break at top-level + and − (about 80 character cells of the page's
+        // column, 50 beside a note)
+        let latex = equation_latex(e);
+        let cells = if note.is_empty() { 80.0 } else { 50.0 };
+        let m = display_mathml(&latex, cells).map_err(|e| format!("{e} (in: {latex})"))?;
         out.push_str(&format!(
-            "<div class=\"eq\"><span class=\"eqno\">{}</span>{}{note}</div>\n",
+            "<div class=\"eq\"><span class=\"eqno\">{}</span>{m}{note}</div>\n",
             equation_number(index, k + 1),
-            math(&equation_latex(e), true)?
         ));
     }
     if !s.numbers.is_empty() {

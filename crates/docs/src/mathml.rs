@@ -209,6 +209,11 @@ impl Parser {
 
     /// A sequence of items until `}` (consumed when `braced`), `&`, `\\`, `\right`, `\end`.
     fn seq(&mut self, braced: bool) -> R {
+        Ok(format!("<mrow>{}</mrow>", self.seq_items(braced)?.concat()))
+    }
+
+    /// The items of [`Parser::seq`], one MathML element (or script group) each.
+    fn seq_items(&mut self, braced: bool) -> Result<Vec<String>, String> {
         let mut items: Vec<String> = Vec::new();
         loop {
             match self.peek() {
@@ -244,7 +249,7 @@ impl Parser {
                 }
             }
         }
-        Ok(format!("<mrow>{}</mrow>", items.concat()))
+        Ok(items)
     }
 
     fn scripts(&mut self, base: String) -> R {
@@ -485,6 +490,182 @@ pub fn to_mathml(latex: &str, block: bool) -> Result<String, String> {
     Ok(format!("<math{display}>{body}</math>"))
 }
 
+/// The approximate width of a MathML fragment in character cells: the text of the leaves,
+/// with operators `+ − = ≈` counted as 3 (their spacing), a fraction as its wider part and a
+/// script as 0.7 of its text. Only used to decide where a display equation breaks.
+fn width(m: &str) -> f64 {
+    top_children(m).iter().map(|e| element_width(e)).sum()
+}
+
+fn element_width(e: &str) -> f64 {
+    let name_end = e
+        .find(|c: char| !c.is_ascii_alphanumeric() && c != '<')
+        .unwrap_or(e.len());
+    let name = &e[1..name_end];
+    let open_end = e.find('>').map_or(e.len(), |k| k + 1);
+    let close = e.rfind("</").unwrap_or(e.len()).max(open_end);
+    let inner = &e[open_end..close];
+    let kids = || top_children(inner);
+    match name {
+        "mi" | "mn" | "mo" | "mtext" => {
+            if ["+", "−", "=", "≈"].contains(&inner) {
+                3.0
+            } else {
+                // an entity (`&amp;`, `&#x2061;`) is one character or none
+                let entities = inner.matches('&').count();
+                let chars = inner.chars().count();
+                chars.saturating_sub(entities * 5) as f64
+            }
+        }
+        "mfrac" => kids().iter().map(|c| element_width(c)).fold(0.0, f64::max),
+        "msub" | "msup" | "msubsup" => {
+            let k = kids();
+            k.first().map_or(0.0, |c| element_width(c))
+                + 0.7 * k.iter().skip(1).map(|c| element_width(c)).sum::<f64>()
+        }
+        "mover" => kids().first().map_or(0.0, |c| element_width(c)),
+        "mspace" => 0.5,
+        _ => width(inner),
+    }
+}
+
+/// `(end of the content, end of the end tag)` of the element starting at `start`.
+fn element_end(s: &str, start: usize) -> (usize, usize) {
+    let mut depth = 0usize;
+    let mut i = start;
+    while i < s.len() {
+        let rest = &s[i..];
+        let Some(k) = rest.find('<') else { break };
+        i += k;
+        let end = i + s[i..].find('>').unwrap_or(s.len() - i - 1);
+        if s[i..].starts_with("</") {
+            depth -= 1;
+            if depth == 0 {
+                return (i, end + 1);
+            }
+        } else {
+            depth += 1;
+        }
+        i = end + 1;
+    }
+    (s.len(), s.len())
+}
+
+/// The top-level elements of a MathML fragment (an element's content).
+fn top_children(s: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut i = 0;
+    while let Some(k) = s[i..].find('<') {
+        let start = i + k;
+        let (_, end) = element_end(s, start);
+        out.push(s[start..end].to_string());
+        i = end;
+    }
+    out
+}
+
+/// Converts a display equation; when wider than about `cells` character cells, its
+/// right-hand side is broken before top-level `+` and `−` (outside parentheses) into the lines
+/// of a two-column `<mtable class="lines">`: the left-hand side and `=` in the first row,
+/// continuation lines in the second column, as the text output's continuation lines.
+pub fn display_mathml(latex: &str, cells: f64) -> Result<String, String> {
+    let mut p = Parser {
+        toks: tokenize(latex),
+        pos: 0,
+    };
+    let items = p.seq_items(false)?;
+    if p.pos < p.toks.len() {
+        return Err(format!("unexpected token {:?} in {latex}", p.toks[p.pos]));
+    }
+    let plain = format!(
+        "<math display=\"block\"><mrow>{}</mrow></math>",
+        items.concat()
+    );
+    if width(&plain) <= cells {
+        return Ok(plain);
+    }
+    // a wide `\left[ ... \right]` opens up so that its terms can break (its brackets then do
+    // not stretch; browsers without an OpenType MATH font do not stretch them anyway);
+    // `\left( ... \right)` stays whole
+    let stretchy = "<mo stretchy=\"true\">";
+    let mut flat = Vec::new();
+    for x in items {
+        let kids = x
+            .strip_prefix("<mrow>")
+            .and_then(|y| y.strip_suffix("</mrow>"))
+            .map(top_children)
+            .unwrap_or_default();
+        let bracket = kids.len() == 3
+            && kids[0] == format!("{stretchy}[</mo>")
+            && kids[1].starts_with("<mrow>")
+            && width(&x) > cells / 2.0;
+        if bracket {
+            flat.push("<mo>[</mo>".to_string());
+            flat.extend(top_children(&kids[1][6..kids[1].len() - 7]));
+            flat.push(kids[2].replace(stretchy, "<mo>"));
+        } else {
+            flat.push(x);
+        }
+    }
+    let items = flat;
+    let widths: Vec<f64> = items.iter().map(|x| width(x)).collect();
+    let Some(eq) = items
+        .iter()
+        .position(|x| x == "<mo>=</mo>" || x == "<mo>≈</mo>")
+    else {
+        return Ok(plain);
+    };
+    // segments of the right-hand side, each (but the first) starting at a break
+    let mut segments: Vec<(Vec<String>, f64)> = vec![(Vec::new(), 0.0)];
+    let mut depth = 0i32;
+    for k in eq + 1..items.len() {
+        let x = &items[k];
+        let breakable = depth == 0
+            && (x == "<mo>+</mo>" || x == "<mo>−</mo>")
+            && !segments.last().is_some_and(|s| s.0.is_empty())
+            && !items[k - 1].starts_with("<mo>");
+        if breakable {
+            segments.push((Vec::new(), 0.0));
+        }
+        match x.as_str() {
+            "<mo>(</mo>" => depth += 1,
+            "<mo>)</mo>" => depth -= 1,
+            _ => {}
+        }
+        let last = segments.last_mut().unwrap();
+        last.0.push(x.clone());
+        last.1 += widths[k];
+    }
+    let lhs_width: f64 = widths[..=eq].iter().sum();
+    let mut lines: Vec<(String, f64)> = vec![(String::new(), lhs_width)];
+    for (seg, w) in segments {
+        let line = lines.last_mut().unwrap();
+        if line.1 + w > cells && !line.0.is_empty() {
+            lines.push((seg.concat(), 3.0 + w));
+        } else {
+            line.0.push_str(&seg.concat());
+            line.1 += w;
+        }
+    }
+    if lines.len() == 1 {
+        return Ok(plain);
+    }
+    let mut rows = format!(
+        "<mtr><mtd><mrow>{}</mrow></mtd><mtd><mrow>{}{}</mrow></mtd></mtr>",
+        items[..eq].concat(),
+        items[eq],
+        lines[0].0
+    );
+    for (line, _) in &lines[1..] {
+        rows.push_str(&format!(
+            "<mtr><mtd></mtd><mtd><mrow>{line}</mrow></mtd></mtr>"
+        ));
+    }
+    Ok(format!(
+        "<math display=\"block\"><mtable class=\"lines\">{rows}</mtable></math>"
+    ))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -585,5 +766,46 @@ mod tests {
         assert_eq!(body("\\bar{E}"), "<mi>𝐸\u{304}</mi>");
         // a longer argument: <mover>
         assert!(body("\\dot{xy}").starts_with("<mover accent=\"true\"><mrow>"));
+    }
+
+    #[test]
+    fn long_display_equations_break_at_top_level_plus_and_minus() {
+        let latex = "E = a_{1} x + b_{2} y - c_{3} (x + y) + d z + e w";
+        // short enough: one row
+        assert_eq!(
+            display_mathml(latex, 100.0).unwrap(),
+            to_mathml(latex, true).unwrap()
+        );
+        let m = display_mathml(latex, 12.0).unwrap();
+        assert!(m.starts_with("<math display=\"block\"><mtable class=\"lines\">"));
+        let rows: Vec<&str> = m.split("<mtr>").skip(1).collect();
+        // the first row holds the left-hand side and `=`, the others start with + or −
+        assert!(rows[0].starts_with("<mtd><mrow><mi>E</mi></mrow></mtd><mtd><mrow><mo>=</mo>"));
+        for r in &rows[1..] {
+            assert!(
+                r.starts_with("<mtd></mtd><mtd><mrow><mo>+</mo>")
+                    || r.starts_with("<mtd></mtd><mtd><mrow><mo>−</mo>"),
+                "{r}"
+            );
+        }
+        assert!(rows.len() >= 3, "{}", rows.len());
+        // never inside parentheses
+        assert!(m.contains("<mo>(</mo><mi>x</mi><mo>+</mo><mi>y</mi><mo>)</mo>"));
+        // no relation: no break
+        assert!(
+            !display_mathml("a + b + c + d + e + f", 3.0)
+                .unwrap()
+                .contains("mtable")
+        );
+        assert!(width("<mfrac><mn>1</mn><mn>22</mn></mfrac>") == 2.0);
+        // a wide \left[ ... \right] opens up; \left( ... \right) does not
+        let m = display_mathml("E = a \\left[b + c + d + e\\right] + f", 8.0).unwrap();
+        assert!(
+            m.contains("<mo>[</mo><mi>b</mi>") && m.contains("<mo>]</mo>"),
+            "{m}"
+        );
+        assert!(m.matches("<mtr>").count() >= 3, "{m}");
+        let m = display_mathml("E = a \\left(b + c + d + e\\right) + f", 8.0).unwrap();
+        assert!(m.contains("<mo stretchy=\"true\">(</mo><mrow><mi>b</mi><mo>+</mo><mi>c</mi>"));
     }
 }

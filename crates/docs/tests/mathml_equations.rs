@@ -11,7 +11,7 @@
 use hrg_derivations::render::equation_latex;
 use hrg_derivations::section4::Imperfections;
 use hrg_derivations::{Derivation, gyro, section3, section4, shells};
-use hrg_docs::mathml::to_mathml;
+use hrg_docs::mathml::{display_mathml, to_mathml};
 use hrg_model::Resonator;
 use hrg_model::density::DensityHarmonic;
 
@@ -56,8 +56,10 @@ fn parse_nodes(s: &str, i: &mut usize) -> Vec<Node> {
                 .chars()
                 .take_while(|c| c.is_ascii_alphanumeric())
                 .collect();
+            let lines = s[*i..end].contains("class=\"lines\"");
             *i = end + 1;
             let children = parse_nodes(s, i);
+            let name = if lines { "lines".to_string() } else { name };
             out.push(Node::Element(name, children));
         } else {
             let end = s[*i..].find('<').map_or(b.len(), |k| *i + k);
@@ -89,6 +91,18 @@ fn mathml_skeleton(nodes: &[Node]) -> String {
                         mathml_skeleton(&ch[..1]),
                         mathml_skeleton(&ch[1..])
                     ));
+                }
+                // the lines of a broken display equation read as one row
+                "lines" => {
+                    for row in ch {
+                        if let Node::Element(_, cells) = row {
+                            for cell in cells {
+                                if let Node::Element(_, x) = cell {
+                                    out.push_str(&mathml_skeleton(x));
+                                }
+                            }
+                        }
+                    }
                 }
                 "msqrt" => out.push_str(&format!("√⟦{}⟧", mathml_skeleton(ch))),
                 "mtable" | "mtr" => {
@@ -224,7 +238,21 @@ fn tex_skeleton(latex: &str) -> String {
 
 /// Checks one equation; returns a description of the defect, if any.
 fn check(latex: &str, block: bool) -> Result<(), String> {
+    if block {
+        // as in the HTML pages: broken into lines where long (also at a narrow width, so
+        // that more equations break)
+        for cells in [80.0, 50.0, 30.0] {
+            let m = display_mathml(latex, cells).map_err(|e| format!("{e}: {latex}"))?;
+            read_back(latex, &m)?;
+        }
+    }
     let m = to_mathml(latex, block).map_err(|e| format!("{e}: {latex}"))?;
+    read_back(latex, &m)?;
+    Ok(())
+}
+
+/// Compares the reading of the MathML `m` with that of its LaTeX source.
+fn read_back(latex: &str, m: &str) -> Result<(), String> {
     let body = m.strip_prefix("<math").unwrap();
     let mut i = body.find('>').unwrap() + 1;
     let nodes = parse_nodes(body, &mut i);
