@@ -662,7 +662,7 @@ pub fn display_mathml(latex: &str, cells: f64) -> Result<String, String> {
         ));
     }
     Ok(format!(
-        "<math display=\"block\"><mtable class=\"lines\">{rows}</mtable></math>"
+        "<math display=\"block\"><mtable class=\"lines\" displaystyle=\"true\">{rows}</mtable></math>"
     ))
 }
 
@@ -777,7 +777,9 @@ mod tests {
             to_mathml(latex, true).unwrap()
         );
         let m = display_mathml(latex, 12.0).unwrap();
-        assert!(m.starts_with("<math display=\"block\"><mtable class=\"lines\">"));
+        assert!(
+            m.starts_with("<math display=\"block\"><mtable class=\"lines\" displaystyle=\"true\">")
+        );
         let rows: Vec<&str> = m.split("<mtr>").skip(1).collect();
         // the first row holds the left-hand side and `=`, the others start with + or −
         assert!(rows[0].starts_with("<mtd><mrow><mi>E</mi></mrow></mtd><mtd><mrow><mo>=</mo>"));
