@@ -130,3 +130,33 @@ fn every_reference_to_an_equation_is_resolved_in_every_format() {
     // the checks of step 4 cite (4.11)-(4.14) in each format: the test sees them
     assert!(resolved > 0);
 }
+
+#[test]
+fn the_gyro_and_trim_steps_are_computed_or_stated_too() {
+    // their displayed relations: values of the algebra (some printed by the step's own
+    // renderer, `Rhs::Rendered`) or `[stated: source]`; never bare text
+    let (r, imp, rate) = hrg_derivations::gyro::example();
+    let gyro = hrg_derivations::gyro::steps(&r, &imp, rate).unwrap();
+    let trim = hrg_derivations::balancing::balancing(&Resonator::default(), 200).unwrap();
+    let (mut stated, mut equations) = (0, 0);
+    for d in [gyro, trim] {
+        for s in &d.steps {
+            for e in &s.equations {
+                equations += 1;
+                match &e.rhs {
+                    Rhs::Text(l) => panic!("{}: `{}` is bare text: {}", s.id, e.lhs.text, l.text),
+                    Rhs::Stated { source, .. } => {
+                        assert!(!source.is_empty());
+                        stated += 1;
+                    }
+                    _ => {}
+                }
+            }
+            for c in &s.checks {
+                assert!(c.passed, "{}: check failed: {}", s.id, c.label);
+            }
+        }
+    }
+    // Lynch's four forms and D/m are the stated ones; everything else is computed
+    assert_eq!(stated, 5, "{equations} equations");
+}

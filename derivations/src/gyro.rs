@@ -230,7 +230,7 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
         ("D / m", "D/m"),
         "=",
         (dm.clone(), latex_text(&dm)),
-        "the mass-matrix forms of step 4.1 with the density harmonics replaced by β",
+        "the mass forms of step 4.1 with β for the density",
     );
     s.number("2/τ = ω₀/Q", "2/\\tau", 2.0 * l.inv_tau_per_s, "1/s", "");
     if let Some(d) = imp.damping_anisotropy {
@@ -371,7 +371,7 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
             ),
             ":",
             (f.to_string(), latex_text(f)),
-            "Lynch's averaged equations (IEEE Std 1431 Annex B) in this derivation's conventions",
+            "Lynch, IEEE Std 1431 Annex B, in these conventions",
         );
     }
     s.check(

@@ -1,17 +1,26 @@
 //! A converter from the LaTeX subset that the derivation emits to MathML Core, so that the HTML
 //! docs typeset every equation offline, natively in the browser, with no script or font.
 //!
-//! Supported: letters, digits, operators; `^ _` with braces; `\frac`, `\tfrac`, `\sqrt`,
+//! Supported: letters, digits, operators; `^ _`; `\frac`, `\tfrac`, `\dfrac`, `\sqrt`,
 //! `\dot`, `\ddot`, `\bar`, `\mathbf`, `\mathrm`, `\text`; Greek letters; `\sin \cos \tan \cot
 //! \ln \det`; `\partial \int \approx \times \pm \mp \in \ldots \Rightarrow`; `\left( ... \right)`;
 //! `\begin{pmatrix} a & b \\ c & d \end{pmatrix}`; spacing `\, \; \quad \ `. Anything else is an
-//! error naming the command, so an unsupported construct cannot slip into the docs.
+//! error naming the command, so an unsupported construct cannot slip into the docs. Macro
+//! arguments follow TeX's rule: a braced group or one token, so `\tfrac12` is `1/2` and
+//! `\dot\Omega` dots the `Ω`.
 //!
-//! Why not the `pulldown-latex` crate (checked with 0.8.0): it parses every display equation of
-//! the docs (163 of 163), but its MathML would regress what this converter was written for:
-//! `\mu` becomes U+00B5 MICRO SIGN instead of U+03BC GREEK SMALL LETTER MU; accents are
-//! `<mover>` with a spacing character (`\bar` as `‾`), which browsers without an OpenType MATH
-//! font draw badly or not at all, where this converter uses combining characters; matrices
+//! Coverage, measured by the tests in `crates/docs/tests/mathml_equations.rs`: every display
+//! equation and number label of the generated pages (§3, §4, gyroscope: 211 display
+//! equations at the time of writing; the test prints the count) and of the §3 case `n = 3,
+//! θ0 = 20°`, the §4 case `--mass-harmonic 4,0.001` and the Kirchhoff-Love and shear shell
+//! models converts, and its MathML read back in reading order (fractions as `(num)/(den)`)
+//! equals the reading of its LaTeX by an independent reader of TeX's argument rule.
+//!
+//! Why not the `pulldown-latex` crate (checked with 0.8.0 before issue 12; not re-measured):
+//! it parsed the display equations of the docs, but its MathML would regress what this
+//! converter was written for: `\mu` becomes U+00B5 MICRO SIGN instead of U+03BC GREEK SMALL
+//! LETTER MU; `\bar` is `<mover>` with a spacing `‾`, which browsers without an OpenType MATH
+//! font draw badly or not at all, where this converter uses the combining macron; matrices
 //! need the crate's stylesheet (class `menv-arraylike`); and an unsupported command becomes an
 //! inline error in the page rather than an error of the generator unless every event is
 //! checked. Revisit when those are configurable.
@@ -123,10 +132,12 @@ fn operator(name: &str) -> Option<&'static str> {
     })
 }
 
-/// An accent over its argument. A single letter takes the combining character (`p` + U+0307),
-/// which every text font draws; browsers without an OpenType MATH font draw no stretchy
-/// accent in `<mover>` (a bar, in particular, vanishes), so `<mover>` is only the fallback for
-/// longer arguments.
+/// An accent over its argument. A single lower-case letter takes the combining character
+/// (`p` + U+0307), which every text font draws; browsers without an OpenType MATH font draw no
+/// stretchy accent in `<mover>` (a bar, in particular, vanishes). A capital under a dot or
+/// double dot (`\ddot Z`, `\dot\Omega`) takes `<mover>` with baseline dots as the
+/// over-script (see below), since combining dots over a capital are drawn into the letter;
+/// longer arguments take `<mover accent="true">` with the spacing character.
 fn accent(arg: &str, combining: char, spacing: &str) -> String {
     let inner = arg
         .strip_prefix("<mrow>")
@@ -138,6 +149,20 @@ fn accent(arg: &str, combining: char, spacing: &str) -> String {
     {
         let mut chars = letter.chars();
         if let (Some(c), None) = (chars.next(), chars.next()) {
+            if c.is_uppercase() && combining != '\u{304}' {
+                // Over a capital the combining dots are drawn into the letter in Chromium's
+                // text fonts, and without an OpenType MATH font an accent `<mo>` in `<mover>`
+                // (˙ U+02D9, ¨ U+00A8, with `accent="true"`) overlaps the letter or floats far
+                // above it. Baseline dots (U+2024 ONE DOT LEADER, U+2025 TWO DOT LEADER) as an
+                // `<mtext>` over-script, with 0.2em of depth as the gap, sit just above the
+                // capital like the combining dot over a lower-case letter (screenshots of the
+                // alternatives: issue 12 report).
+                let base = format!("<mi>{}</mi>", math_letter(c, 0x1D434, 0x1D44E));
+                let dots = if combining == '\u{308}' { "‥" } else { "․" };
+                return format!(
+                    "<mover>{base}<mpadded depth=\"+0.2em\"><mtext>{dots}</mtext></mpadded></mover>"
+                );
+            }
             // a two-character <mi> is upright, so a Latin letter takes its mathematical italic form
             return format!("<mi>{}{combining}</mi>", math_letter(c, 0x1D434, 0x1D44E));
         }
@@ -184,6 +209,11 @@ impl Parser {
 
     /// A sequence of items until `}` (consumed when `braced`), `&`, `\\`, `\right`, `\end`.
     fn seq(&mut self, braced: bool) -> R {
+        Ok(format!("<mrow>{}</mrow>", self.seq_items(braced)?.concat()))
+    }
+
+    /// The items of [`Parser::seq`], one MathML element (or script group) each.
+    fn seq_items(&mut self, braced: bool) -> Result<Vec<String>, String> {
         let mut items: Vec<String> = Vec::new();
         loop {
             match self.peek() {
@@ -219,7 +249,7 @@ impl Parser {
                 }
             }
         }
-        Ok(format!("<mrow>{}</mrow>", items.concat()))
+        Ok(items)
     }
 
     fn scripts(&mut self, base: String) -> R {
@@ -246,13 +276,24 @@ impl Parser {
         })
     }
 
-    /// A braced group or a single atom.
+    /// A macro argument by TeX's rule: a braced group, or else ONE token: a single character
+    /// (so `\tfrac12` is `1/2` and `x^12` is `x¹2`, not `x¹²`) or one command with its own
+    /// arguments (`\dot\Omega`, `\frac\alpha\beta`). Spaces before it are skipped.
     fn argument(&mut self) -> R {
+        while self.peek() == Some(&Tok::Char(' ')) {
+            self.pos += 1;
+        }
         match self.peek() {
             Some(Tok::Open) => {
                 self.pos += 1;
                 self.seq(true)
             }
+            Some(Tok::Char(c)) if c.is_ascii_digit() || *c == '.' => {
+                let c = *c;
+                self.pos += 1;
+                Ok(format!("<mn>{c}</mn>"))
+            }
+            Some(Tok::Close) => Err("missing argument before }".into()),
             Some(_) => self.atom(),
             None => Err("missing argument".into()),
         }
@@ -341,7 +382,7 @@ impl Parser {
             return Ok(format!("<mo>{}</mo>", esc(o)));
         }
         match name {
-            "frac" | "tfrac" => {
+            "frac" | "tfrac" | "dfrac" => {
                 let a = self.argument()?;
                 let b = self.argument()?;
                 Ok(format!("<mfrac>{a}{b}</mfrac>"))
@@ -449,6 +490,182 @@ pub fn to_mathml(latex: &str, block: bool) -> Result<String, String> {
     Ok(format!("<math{display}>{body}</math>"))
 }
 
+/// The approximate width of a MathML fragment in character cells: the text of the leaves,
+/// with operators `+ − = ≈` counted as 3 (their spacing), a fraction as its wider part and a
+/// script as 0.7 of its text. Only used to decide where a display equation breaks.
+fn width(m: &str) -> f64 {
+    top_children(m).iter().map(|e| element_width(e)).sum()
+}
+
+fn element_width(e: &str) -> f64 {
+    let name_end = e
+        .find(|c: char| !c.is_ascii_alphanumeric() && c != '<')
+        .unwrap_or(e.len());
+    let name = &e[1..name_end];
+    let open_end = e.find('>').map_or(e.len(), |k| k + 1);
+    let close = e.rfind("</").unwrap_or(e.len()).max(open_end);
+    let inner = &e[open_end..close];
+    let kids = || top_children(inner);
+    match name {
+        "mi" | "mn" | "mo" | "mtext" => {
+            if ["+", "−", "=", "≈"].contains(&inner) {
+                3.0
+            } else {
+                // an entity (`&amp;`, `&#x2061;`) is one character or none
+                let entities = inner.matches('&').count();
+                let chars = inner.chars().count();
+                chars.saturating_sub(entities * 5) as f64
+            }
+        }
+        "mfrac" => kids().iter().map(|c| element_width(c)).fold(0.0, f64::max),
+        "msub" | "msup" | "msubsup" => {
+            let k = kids();
+            k.first().map_or(0.0, |c| element_width(c))
+                + 0.7 * k.iter().skip(1).map(|c| element_width(c)).sum::<f64>()
+        }
+        "mover" => kids().first().map_or(0.0, |c| element_width(c)),
+        "mspace" => 0.5,
+        _ => width(inner),
+    }
+}
+
+/// `(end of the content, end of the end tag)` of the element starting at `start`.
+fn element_end(s: &str, start: usize) -> (usize, usize) {
+    let mut depth = 0usize;
+    let mut i = start;
+    while i < s.len() {
+        let rest = &s[i..];
+        let Some(k) = rest.find('<') else { break };
+        i += k;
+        let end = i + s[i..].find('>').unwrap_or(s.len() - i - 1);
+        if s[i..].starts_with("</") {
+            depth -= 1;
+            if depth == 0 {
+                return (i, end + 1);
+            }
+        } else {
+            depth += 1;
+        }
+        i = end + 1;
+    }
+    (s.len(), s.len())
+}
+
+/// The top-level elements of a MathML fragment (an element's content).
+fn top_children(s: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut i = 0;
+    while let Some(k) = s[i..].find('<') {
+        let start = i + k;
+        let (_, end) = element_end(s, start);
+        out.push(s[start..end].to_string());
+        i = end;
+    }
+    out
+}
+
+/// Converts a display equation; when wider than about `cells` character cells, its
+/// right-hand side is broken before top-level `+` and `−` (outside parentheses) into the lines
+/// of a two-column `<mtable class="lines">`: the left-hand side and `=` in the first row,
+/// continuation lines in the second column, as the text output's continuation lines.
+pub fn display_mathml(latex: &str, cells: f64) -> Result<String, String> {
+    let mut p = Parser {
+        toks: tokenize(latex),
+        pos: 0,
+    };
+    let items = p.seq_items(false)?;
+    if p.pos < p.toks.len() {
+        return Err(format!("unexpected token {:?} in {latex}", p.toks[p.pos]));
+    }
+    let plain = format!(
+        "<math display=\"block\"><mrow>{}</mrow></math>",
+        items.concat()
+    );
+    if width(&plain) <= cells {
+        return Ok(plain);
+    }
+    // a wide `\left[ ... \right]` opens up so that its terms can break (its brackets then do
+    // not stretch; browsers without an OpenType MATH font do not stretch them anyway);
+    // `\left( ... \right)` stays whole
+    let stretchy = "<mo stretchy=\"true\">";
+    let mut flat = Vec::new();
+    for x in items {
+        let kids = x
+            .strip_prefix("<mrow>")
+            .and_then(|y| y.strip_suffix("</mrow>"))
+            .map(top_children)
+            .unwrap_or_default();
+        let bracket = kids.len() == 3
+            && kids[0] == format!("{stretchy}[</mo>")
+            && kids[1].starts_with("<mrow>")
+            && width(&x) > cells / 2.0;
+        if bracket {
+            flat.push("<mo>[</mo>".to_string());
+            flat.extend(top_children(&kids[1][6..kids[1].len() - 7]));
+            flat.push(kids[2].replace(stretchy, "<mo>"));
+        } else {
+            flat.push(x);
+        }
+    }
+    let items = flat;
+    let widths: Vec<f64> = items.iter().map(|x| width(x)).collect();
+    let Some(eq) = items
+        .iter()
+        .position(|x| x == "<mo>=</mo>" || x == "<mo>≈</mo>")
+    else {
+        return Ok(plain);
+    };
+    // segments of the right-hand side, each (but the first) starting at a break
+    let mut segments: Vec<(Vec<String>, f64)> = vec![(Vec::new(), 0.0)];
+    let mut depth = 0i32;
+    for k in eq + 1..items.len() {
+        let x = &items[k];
+        let breakable = depth == 0
+            && (x == "<mo>+</mo>" || x == "<mo>−</mo>")
+            && !segments.last().is_some_and(|s| s.0.is_empty())
+            && !items[k - 1].starts_with("<mo>");
+        if breakable {
+            segments.push((Vec::new(), 0.0));
+        }
+        match x.as_str() {
+            "<mo>(</mo>" => depth += 1,
+            "<mo>)</mo>" => depth -= 1,
+            _ => {}
+        }
+        let last = segments.last_mut().unwrap();
+        last.0.push(x.clone());
+        last.1 += widths[k];
+    }
+    let lhs_width: f64 = widths[..=eq].iter().sum();
+    let mut lines: Vec<(String, f64)> = vec![(String::new(), lhs_width)];
+    for (seg, w) in segments {
+        let line = lines.last_mut().unwrap();
+        if line.1 + w > cells && !line.0.is_empty() {
+            lines.push((seg.concat(), 3.0 + w));
+        } else {
+            line.0.push_str(&seg.concat());
+            line.1 += w;
+        }
+    }
+    if lines.len() == 1 {
+        return Ok(plain);
+    }
+    let mut rows = format!(
+        "<mtr><mtd><mrow>{}</mrow></mtd><mtd><mrow>{}{}</mrow></mtd></mtr>",
+        items[..eq].concat(),
+        items[eq],
+        lines[0].0
+    );
+    for (line, _) in &lines[1..] {
+        rows.push_str(&format!(
+            "<mtr><mtd></mtd><mtd><mrow>{line}</mrow></mtd></mtr>"
+        ));
+    }
+    Ok(format!(
+        "<math display=\"block\"><mtable class=\"lines\" displaystyle=\"true\">{rows}</mtable></math>"
+    ))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -481,5 +698,116 @@ mod tests {
                 .contains("\\unknown")
         );
         assert!(to_mathml("\\frac{a", true).is_err());
+    }
+
+    fn body(latex: &str) -> String {
+        let m = to_mathml(latex, false).unwrap();
+        m["<math><mrow>".len()..m.len() - "</mrow></math>".len()].to_string()
+    }
+
+    #[test]
+    fn a_single_character_is_one_argument() {
+        let half = "<mfrac><mn>1</mn><mn>2</mn></mfrac>";
+        assert_eq!(body("\\tfrac12"), half);
+        assert_eq!(body("\\frac12"), half);
+        assert_eq!(body("\\dfrac12"), half);
+        assert_eq!(
+            body("\\frac1{2}"),
+            "<mfrac><mn>1</mn><mrow><mn>2</mn></mrow></mfrac>"
+        );
+        assert_eq!(
+            body("\\frac{1}{2}"),
+            "<mfrac><mrow><mn>1</mn></mrow><mrow><mn>2</mn></mrow></mfrac>"
+        );
+        // the defect of issue 12: `\tfrac12\rho h` is ½ ρ h, not 12/ρ times h
+        assert_eq!(
+            body("\\tfrac12\\rho h"),
+            format!("{half}<mi>ρ</mi><mi>h</mi>")
+        );
+        assert_eq!(
+            body("\\frac{12}{x}"),
+            "<mfrac><mrow><mn>12</mn></mrow><mrow><mi>x</mi></mrow></mfrac>"
+        );
+        assert_eq!(
+            body("\\tfrac{k}{\\mu}"),
+            "<mfrac><mrow><mi>k</mi></mrow><mrow><mi>μ</mi></mrow></mfrac>"
+        );
+        assert_eq!(
+            body("\\frac\\alpha2"),
+            "<mfrac><mi>α</mi><mn>2</mn></mfrac>"
+        );
+        // scripts take one token too: x^12 is x¹ 2 in TeX
+        assert_eq!(body("x^12"), "<msup><mi>x</mi><mn>1</mn></msup><mn>2</mn>");
+        assert_eq!(
+            body("\\sqrt{\\omega_{0}^{2} + c}"),
+            "<msqrt><mrow><msubsup><mi>ω</mi><mrow><mn>0</mn></mrow><mrow><mn>2</mn></mrow></msubsup><mo>+</mo><mi>c</mi></mrow></msqrt>"
+        );
+        assert_eq!(body("\\sqrt2"), "<msqrt><mn>2</mn></msqrt>");
+        assert!(to_mathml("\\frac1", false).is_err());
+        assert!(to_mathml("{\\frac1}", false).is_err());
+    }
+
+    #[test]
+    fn accents_on_capitals_are_movers_with_dots_above() {
+        // lower case: the combining character on the italic letter
+        assert_eq!(body("\\dot q"), "<mi>𝑞\u{307}</mi>");
+        assert_eq!(body("\\ddot{p}"), "<mi>𝑝\u{308}</mi>");
+        // capitals: <mover> with baseline dots lifted by a 0.2em depth, which Chromium draws
+        // just above the letter
+        let over = |base: &str, dots: &str| {
+            format!(
+                "<mover><mi>{base}</mi><mpadded depth=\"+0.2em\"><mtext>{dots}</mtext></mpadded></mover>"
+            )
+        };
+        assert_eq!(body("\\ddot Z"), over("𝑍", "‥"));
+        assert_eq!(body("\\dot{Z}"), over("𝑍", "․"));
+        assert_eq!(body("\\dot\\Omega"), over("Ω", "․"));
+        // the bar keeps the combining macron (a spacing macron in <mover> vanishes)
+        assert_eq!(body("\\bar{E}"), "<mi>𝐸\u{304}</mi>");
+        // a longer argument: <mover>
+        assert!(body("\\dot{xy}").starts_with("<mover accent=\"true\"><mrow>"));
+    }
+
+    #[test]
+    fn long_display_equations_break_at_top_level_plus_and_minus() {
+        let latex = "E = a_{1} x + b_{2} y - c_{3} (x + y) + d z + e w";
+        // short enough: one row
+        assert_eq!(
+            display_mathml(latex, 100.0).unwrap(),
+            to_mathml(latex, true).unwrap()
+        );
+        let m = display_mathml(latex, 12.0).unwrap();
+        assert!(
+            m.starts_with("<math display=\"block\"><mtable class=\"lines\" displaystyle=\"true\">")
+        );
+        let rows: Vec<&str> = m.split("<mtr>").skip(1).collect();
+        // the first row holds the left-hand side and `=`, the others start with + or −
+        assert!(rows[0].starts_with("<mtd><mrow><mi>E</mi></mrow></mtd><mtd><mrow><mo>=</mo>"));
+        for r in &rows[1..] {
+            assert!(
+                r.starts_with("<mtd></mtd><mtd><mrow><mo>+</mo>")
+                    || r.starts_with("<mtd></mtd><mtd><mrow><mo>−</mo>"),
+                "{r}"
+            );
+        }
+        assert!(rows.len() >= 3, "{}", rows.len());
+        // never inside parentheses
+        assert!(m.contains("<mo>(</mo><mi>x</mi><mo>+</mo><mi>y</mi><mo>)</mo>"));
+        // no relation: no break
+        assert!(
+            !display_mathml("a + b + c + d + e + f", 3.0)
+                .unwrap()
+                .contains("mtable")
+        );
+        assert!(width("<mfrac><mn>1</mn><mn>22</mn></mfrac>") == 2.0);
+        // a wide \left[ ... \right] opens up; \left( ... \right) does not
+        let m = display_mathml("E = a \\left[b + c + d + e\\right] + f", 8.0).unwrap();
+        assert!(
+            m.contains("<mo>[</mo><mi>b</mi>") && m.contains("<mo>]</mo>"),
+            "{m}"
+        );
+        assert!(m.matches("<mtr>").count() >= 3, "{m}");
+        let m = display_mathml("E = a \\left(b + c + d + e\\right) + f", 8.0).unwrap();
+        assert!(m.contains("<mo stretchy=\"true\">(</mo><mrow><mi>b</mi><mo>+</mo><mi>c</mi>"));
     }
 }
