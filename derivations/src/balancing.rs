@@ -15,7 +15,9 @@ use std::collections::BTreeSet;
 
 /// The harmonic orders of a set, as computed values for [`Step::eq_list`] (`none` when empty).
 fn harmonics(s: &BTreeSet<u32>) -> Vec<hrg_algebra::Expr> {
-    s.iter().map(|&k| hrg_algebra::Expr::int(k as i64)).collect()
+    s.iter()
+        .map(|&k| hrg_algebra::Expr::int(k as i64))
+        .collect()
 }
 
 /// `x`, or 0 when it is round-off: `|x| <= 10⁻¹² scale` (keeps snapshots to stable digits).
