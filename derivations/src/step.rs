@@ -84,9 +84,9 @@ pub enum Rhs {
     },
     /// A 2×2 (or larger) matrix, each cell displayed with the grouping.
     Matrix(Vec<Vec<Expr>>, Grouping),
-    /// A relation with no expression form (its parts are computed by the caller). Prefer
-    /// [`Rhs::List`] for computed values and [`Rhs::Stated`] for a relation taken from a
-    /// source: `tests/provenance.rs` rejects `Text` in the steps it checks.
+    /// A relation with no expression form. No step builds one any more (computed values are
+    /// [`Rhs::List`] or [`Rhs::Rendered`], relations from a source [`Rhs::Stated`]):
+    /// `tests/provenance.rs` rejects `Text` in every step it checks.
     Text(Label),
     /// A value of the algebra in a form the generic renderers do not cover (the averaged
     /// gyroscope equations, functions of the pattern angle), printed by its own renderer from
@@ -437,24 +437,6 @@ impl Step {
             lhs: Label::new(lhs.0, lhs.1),
             relation,
             rhs: Rhs::Rendered(Label {
-                text: rhs.0,
-                latex: rhs.1,
-            }),
-        });
-        self
-    }
-
-    /// Adds a relation with no expression form.
-    pub fn relation(
-        &mut self,
-        lhs: (&str, &str),
-        relation: &'static str,
-        rhs: (String, String),
-    ) -> &mut Self {
-        self.equations.push(Equation {
-            lhs: Label::new(lhs.0, lhs.1),
-            relation,
-            rhs: Rhs::Text(Label {
                 text: rhs.0,
                 latex: rhs.1,
             }),

@@ -150,6 +150,18 @@ struct GroupedHessian {
 /// The blocks `(g, H_{g,ab})` of one profile pair, ascending in `g`.
 type GroupBlocks = Vec<(usize, DMatrix<f64>)>;
 
+/// The offset of each profile's block in the unknowns: the running sum of the sizes before it.
+fn offsets_of(sizes: &[usize]) -> Vec<usize> {
+    sizes
+        .iter()
+        .scan(0, |acc, n| {
+            let o = *acc;
+            *acc += n;
+            Some(o)
+        })
+        .collect()
+}
+
 /// The Ritz matrices of the parameter groups of the given functionals with the rule of `nodes`
 /// nodes: `out[F]` holds the Hessians of the groups `F_g` by blocks (module documentation of
 /// [`crate::functional`]).
@@ -171,14 +183,7 @@ fn assemble(
     nodes: usize,
 ) -> Result<Vec<GroupedHessian>, ModelError> {
     let sizes: Vec<usize> = (0..profiles).map(|p| basis.len(p)).collect();
-    let offsets: Vec<usize> = sizes
-        .iter()
-        .scan(0, |acc, n| {
-            let o = *acc;
-            *acc += n;
-            Some(o)
-        })
-        .collect();
+    let offsets = offsets_of(&sizes);
     let dim: usize = sizes.iter().sum();
     // The first profile with the same functions (whose jets stand for both).
     let rep: Vec<usize> = (0..profiles)
@@ -884,14 +889,7 @@ impl Discretisation {
         {
             return None;
         }
-        let offsets: Vec<usize> = sizes
-            .iter()
-            .scan(0, |acc, n| {
-                let o = *acc;
-                *acc += n;
-                Some(o)
-            })
-            .collect();
+        let offsets = offsets_of(&sizes);
         let cut = |h: &GroupedHessian| GroupedHessian {
             dim: sizes.iter().sum(),
             offsets: offsets.clone(),
