@@ -742,7 +742,7 @@ fn rhs_text(rhs: &Rhs, lead: &str) -> String {
                 .collect::<Vec<_>>()
                 .join("\n")
         }
-        Rhs::Text(l) | Rhs::Rendered(l) => format!("{lead}{}", l.text),
+        Rhs::Rendered(l) => format!("{lead}{}", l.text),
         Rhs::Stated { text, source } => {
             let indent = " ".repeat(lead.chars().count());
             format!("{lead}{}\n{indent}[stated: {source}]", text.text)
@@ -907,7 +907,7 @@ pub fn rhs_latex(rhs: &Rhs) -> String {
                 rows.join(" \\\\ ")
             )
         }
-        Rhs::Text(l) | Rhs::Rendered(l) => l.latex.clone(),
+        Rhs::Rendered(l) => l.latex.clone(),
         Rhs::Stated { text, .. } => text.latex.clone(),
         Rhs::List {
             prefix,

@@ -84,13 +84,10 @@ pub enum Rhs {
     },
     /// A 2×2 (or larger) matrix, each cell displayed with the grouping.
     Matrix(Vec<Vec<Expr>>, Grouping),
-    /// A relation with no expression form. No step builds one any more (computed values are
-    /// [`Rhs::List`] or [`Rhs::Rendered`], relations from a source [`Rhs::Stated`]):
-    /// `tests/provenance.rs` rejects `Text` in every step it checks.
-    Text(Label),
     /// A value of the algebra in a form the generic renderers do not cover (the averaged
     /// gyroscope equations, functions of the pattern angle), printed by its own renderer from
-    /// the computed expression; computed, unlike [`Rhs::Text`].
+    /// the computed expression; computed, unlike [`Rhs::Stated`]. There is no variant for typed-in text: a
+    /// displayed relation is a value of the algebra or stated with its source.
     Rendered(Label),
     /// A relation stated rather than derived by the algebra, with its source (a textbook, the
     /// paper, or the computed equations it is read from); rendered with `[stated: source]`.
@@ -115,7 +112,7 @@ impl Rhs {
     /// `true` when the right-hand side is a value of the algebra (an expression, fraction,
     /// product, vector, matrix or list of expressions), `false` for text.
     pub fn is_computed(&self) -> bool {
-        !matches!(self, Rhs::Text(_) | Rhs::Stated { .. })
+        !matches!(self, Rhs::Stated { .. })
     }
 }
 
