@@ -787,7 +787,7 @@ fn list(
 
 /// The signed terms `c₁ e₁ + c₂ e₂ + ...` of a vector on a basis (zero components dropped; a
 /// component with several terms in parentheses).
-fn vector_terms(
+pub(crate) fn vector_terms(
     components: &[Expr],
     basis: &[crate::step::Label],
     style: Style,

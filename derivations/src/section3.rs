@@ -605,32 +605,77 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         "\\dot{\\mathbf{s}}",
         local(&ke.general.relative),
         &LOCAL,
-    )
-    .eq_vector(
-        "Ω z × (r + s)",
-        "\\Omega\\,\\mathbf{z}\\times(\\mathbf{r}+\\mathbf{s})",
-        local(&ke.general.transport),
-        &LOCAL,
-    )
-    .eq_grouped(
+    );
+    let forms = kinetic_forms(ke);
+    match &forms.transport {
+        Some(t) => s.rendered(
+            (
+                "Ω z × (r + s)",
+                "\\Omega\\,\\mathbf{z}\\times(\\mathbf{r}+\\mathbf{s})",
+            ),
+            "=",
+            t.clone(),
+        ),
+        None => s.eq_vector(
+            "Ω z × (r + s)",
+            "\\Omega\\,\\mathbf{z}\\times(\\mathbf{r}+\\mathbf{s})",
+            local(&ke.general.transport),
+            &LOCAL,
+        ),
+    };
+    s.tag("transport");
+    let lhs_relative = (
         "ρ h |V|²/2 (relative, Ω⁰)",
         "\\tfrac12\\rho h|\\mathbf{V}|^2\\ (\\Omega^0)",
-        ke.general.density_parts[0].clone(),
-        factored_on_fields(),
-    )
-    .eq_grouped(
+    );
+    match &forms.relative {
+        Some(r) => s.rendered(lhs_relative, "=", r.clone()),
+        None => s.eq_grouped(
+            lhs_relative.0,
+            lhs_relative.1,
+            ke.general.density_parts[0].clone(),
+            factored_on_fields(),
+        ),
+    };
+    s.tag("relative");
+    s.eq_grouped(
         "ρ h |V|²/2 (Coriolis and transport, Ω¹)",
         "\\tfrac12\\rho h|\\mathbf{V}|^2\\ (\\Omega^1)",
         ke.general.density_parts[1].clone(),
         factored_on_fields(),
-    )
-    .eq_grouped(
+    );
+    let lhs_centrifugal = (
         "ρ h |V|²/2 (centrifugal, Ω²)",
         "\\tfrac12\\rho h|\\mathbf{V}|^2\\ (\\Omega^2)",
-        ke.general.density_parts[2].clone(),
-        factored_on_fields(),
+    );
+    match &forms.centrifugal {
+        Some(c) => s.rendered(lhs_centrifugal, "=", c.clone()),
+        None => s.eq_grouped(
+            lhs_centrifugal.0,
+            lhs_centrifugal.1,
+            ke.general.density_parts[2].clone(),
+            factored_on_fields(),
+        ),
+    };
+    s.tag("centrifugal");
+    s.check(
+        "(#transport): Ω times each bracketed component is that of Ω z × (r + s)",
+        forms.transport.is_some(),
+        "exact",
     )
-    .eq_grouped(
+    .check(
+        "(#relative) multiplied out is the Ω⁰ part of ρ h |V|²/2",
+        forms.relative.is_some(),
+        "exact",
+    )
+    .check(
+        "(#centrifugal) is ρ h |Ω z × (r + s)|²/2 from the components of (#transport), the e₁ \
+         and m parts merged into v² (cos²θ + sin²θ = 1); multiplied out, the Ω² part of \
+         ρ h |V|²/2",
+        forms.centrifugal.is_some(),
+        "exact",
+    );
+    s.eq_grouped(
         "∫ ρ h |V|²/2 A B dφ",
         "\\int_0^{2\\pi}\\tfrac12\\rho h|\\mathbf{V}|^2 A B\\,d\\varphi",
         ke.phi_integrated.clone(),
@@ -749,7 +794,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         "Natural frequency and precession factor",
         "paper §3.7 (its Eqs. (35) and (44))",
         &format!(
-            "For a constant rate Ω and without damping, Ω̇ and ω₀/Q drop out of the equations of step 7 and Ω² stays: (#p) and (#q). The coefficient of Ω q̇ in (#p) is the negative of that of Ω ṗ in (#q), which defines υ (#ups), so with Z = p + j q the pair is the one complex equation (#z), derived from the two and checked: its real and imaginary parts give (#p) and (#q) back. The trial solution Z = e^(j λ t) gives the characteristic polynomial (#char); completing the square gives its roots (#roots) with ω² in (#omega): the Coriolis term raises the frequency by υ² Ω² and the centrifugal (spin-softening) term lowers it by c Ω², both of the same order. The paper, neglecting Ω², keeps the first and drops the second (ω = √(ω₀² + υ² Ω²)); here both are kept, and the §4 eigenvalues at Ω = 10 rad/s confirm (#omega). So Z is (#zsol): Z turns at -υ Ω in the complex plane. A standing wave with antinode at ϑ has (p, q) ∝ (cos {n}ϑ, sin {n}ϑ), so ϑ = arg(Z)/{n} (#arg), and the wave turns at (#rate) on the body: it lags the case, turning at (1 - K) Ω in inertial space; for a slowly varying Ω, (#theta). K, Λ, ω₀² and c follow in closed form from the θ-integrals; ω₀² in the material constants (#material), with D = E h³/(12 (1 - ν²)), is checked against k/m. The identity c = (n² + 1) K / 2 is checked exactly{}. Assumption: spin softening only; the centrifugal prestress, which stiffens a spinning shell at order ρ R² Ω², is not modelled (the case turns slowly, |Ω| ≤ ω₀/10).",
+            "For a constant rate Ω and without damping, Ω̇ and ω₀/Q drop out of the equations of step 7 and Ω² stays: (#p) and (#q). The coefficient of Ω q̇ in (#p) is the negative of that of Ω ṗ in (#q), which defines υ (#ups), so with Z = p + j q the pair is the one complex equation (#z), derived from the two and checked: its real and imaginary parts give (#p) and (#q) back. The trial solution Z = e^(j λ t) gives the characteristic polynomial (#char); completing the square gives its roots (#roots) with ω² in (#omega): the Coriolis term raises the frequency by υ² Ω² and the centrifugal (spin-softening) term lowers it by c Ω², both of the same order. The paper, neglecting Ω², keeps the first and drops the second (ω = √(ω₀² + υ² Ω²)); here both are kept, and the §4 eigenvalues at Ω = 10 rad/s confirm (#omega). So Z is (#zsol), with the mean of the roots (#roots), -υ Ω, and their half-difference, ω, computed: Z turns at -υ Ω in the complex plane. A standing wave with antinode at ϑ, A cos {n}(φ - ϑ), expanded in cos {n}φ and sin {n}φ, has the coefficients (p, q) = A (cos {n}ϑ, sin {n}ϑ) of the mode of step 4, so Z = A e^(j {n}ϑ) and, for A > 0, ϑ = arg(Z)/{n} (#arg), and the wave turns at (#rate) on the body: it lags the case, turning at (1 - K) Ω in inertial space; for a slowly varying Ω, (#theta). K, Λ, ω₀² and c follow in closed form from the θ-integrals; ω₀² in the material constants (#material), with D = E h³/(12 (1 - ν²)), is checked against k/m. The identity c = (n² + 1) K / 2 is checked exactly{}. Assumption: spin softening only; the centrifugal prestress, which stiffens a spinning shell at order ρ R² Ω², is not modelled (the case turns slowly, |Ω| ≤ ω₀/10).",
             if fr.centrifugal_identity {
                 " and holds"
             } else {
@@ -812,38 +857,67 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         ("", ""),
     )
     .tag("roots");
-    let shift = arender::expr(
-        &fr.roots[0].filter(|m, _| m.exponent(&hrg_model::frequency::omega_symbol()) == 0),
-        Style::Text,
+    // (8.15) as a physicist writes it, Λ E h² / ((1 + ν) ρ R⁴), from the computed quotient:
+    // Λ out of the numerator, 1 + ν out of the denominator (both checked exactly)
+    let (material, material_factored) = material_form(&fr.omega0_squared_material);
+    // (8.8) from the mean and the half-difference of the roots, computed in the model
+    let (mean_t, mean_l) = (
+        arender::expr(&fr.root_mean, Style::Text),
+        arender::expr(&fr.root_mean, Style::Latex),
     );
-    let shift_l = arender::expr(
-        &fr.roots[0].filter(|m, _| m.exponent(&hrg_model::frequency::omega_symbol()) == 0),
-        Style::Latex,
+    let (half_t, half_l) = (
+        arender::expr(&fr.root_half_difference, Style::Text),
+        arender::expr(&fr.root_half_difference, Style::Latex),
     );
-    s.stated(
+    let minus_half = -&fr.root_half_difference;
+    let (mhalf_t, mhalf_l) = (
+        arender::expr(&minus_half, Style::Text),
+        arender::expr(&minus_half, Style::Latex),
+    );
+    s.rendered(
         ("Z", "Z"),
         "=",
         (
             format!(
-                "D₁ exp(j λ₁ t) + D₂ exp(j λ₂ t) = exp({}) [D₁ exp(j ω t) + D₂ exp(-j ω t)]",
-                signed_j(&shift, "t")
+                "D₁ exp(j λ₁ t) + D₂ exp(j λ₂ t) = exp({}) [D₁ exp({}) + D₂ exp({})]",
+                signed_j(&mean_t, "t"),
+                signed_j(&half_t, "t"),
+                signed_j(&mhalf_t, "t")
             ),
             format!(
-                "D_1 e^{{j \\lambda_1 t}} + D_2 e^{{j \\lambda_2 t}} = e^{{{}}}\\left[D_1 e^{{j\\omega t}} + D_2 e^{{-j\\omega t}}\\right]",
-                signed_j(&shift_l, "t")
+                "D_1 e^{{j \\lambda_1 t}} + D_2 e^{{j \\lambda_2 t}} = e^{{{}}}\\left[D_1 e^{{{}}} + D_2 e^{{{}}}\\right]",
+                signed_j(&mean_l, "t"),
+                signed_j(&half_l, "t"),
+                signed_j(&mhalf_l, "t")
             ),
         ),
-        "superposition of the two roots (8.7), D₁, D₂ from the initial conditions",
     )
-    .tag("zsol")
-    .stated(
-        ("ϑ", "\\vartheta"),
+    .tag("zsol");
+    // (8.9) from the standing wave expanded in cos nφ, sin nφ (computed in the model)
+    let sw = &fr.standing_wave;
+    let amp = hrg_algebra::Monomial::power(hrg_model::frequency::wave_amplitude(), -1);
+    let per_amp = |e: &Expr, style| arender::expr(&e.times_monomial(&amp), style);
+    let k = sw.order;
+    let lhs = "ϑ";
+    // the continuation under the right-hand side: "  (8.9)   ϑ = "
+    let indent = " ".repeat(2 + 7 + 1 + lhs.chars().count() + 3);
+    s.rendered(
+        (lhs, "\\vartheta"),
         "=",
         (
-            format!("arg(Z) / {n}, for (p, q) = A (cos {n}ϑ, sin {n}ϑ)"),
-            format!("\\mathrm{{arg}}(Z)/{n},\\quad (p, q) = A(\\cos {n}\\vartheta, \\sin {n}\\vartheta)"),
+            format!(
+                "arg(Z) / {k}, as Z = p + j q = A e^(j {k}ϑ) for (p, q) = A ({}, {})\n{indent}from A cos {k}(φ - ϑ) = {}",
+                per_amp(&sw.coordinates[0], Style::Text),
+                per_amp(&sw.coordinates[1], Style::Text),
+                arender::expr(&sw.expansion, Style::Text)
+            ),
+            format!(
+                "\\mathrm{{arg}}(Z)/{k},\\quad Z = p + j q = A e^{{j {k}\\vartheta}},\\quad (p, q) = A\\left({}, {}\\right)\\ \\text{{from}}\\ A\\cos {k}(\\varphi - \\vartheta) = {}",
+                per_amp(&sw.coordinates[0], Style::Latex),
+                per_amp(&sw.coordinates[1], Style::Latex),
+                arender::expr(&sw.expansion, Style::Latex)
+            ),
         ),
-        "the standing wave w = A W(θ) cos n(φ - ϑ) expanded in cos nφ, sin nφ",
     )
     .tag("arg")
     .equation("dϑ/dt = (coefficient of t in arg Z)/n", "\\dot\\vartheta", fr.azimuth_rate.clone())
@@ -857,11 +931,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
     .eq_fraction(&format!("K = -I_g / ({n} I_m)"), &format!("K = -I_g/({n} I_m)"), fr.precession_factor.clone())
     .eq_fraction("Λ = I_k / (12 I_m)", "\\Lambda = I_k/(12 I_m)", fr.frequency_constant.clone())
     .eq_factored("ω₀² = k/m", "\\omega_0^2 = k/m", d.frequency.omega0_squared.clone(), &modal_factors())
-    .equation(
-        "(1 + ν) ω₀²",
-        "(1 + \\nu)\\,\\omega_0^2",
-        fr.omega0_squared_material.num.times_monomial(&inverse(&fr.omega0_squared_material.den.filter(|m, _| m.exponent(&Symbol::param("ν")) == 0))),
-    )
+    .rendered(("ω₀²", "\\omega_0^2"), "=", material.clone())
     .tag("material")
     .eq_fraction("c = I_c / I_m", "c = I_c/I_m", fr.centrifugal.clone());
     s.check(
@@ -880,8 +950,22 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         "exact",
     )
     .check(
-        "(8.15) is k/m with D = E h³/(12 (1 - ν²)), Λ = I_k/(12 I_m)",
-        fr.omega0_squared_material_checked,
+        "(#zsol): (λ₁ + λ₂)/2 = -υ Ω and (λ₁ - λ₂)/2 = ω, and Z = D₁ exp(j λ₁ t) + D₂ exp(j λ₂ t) \
+         satisfies (#z) for every D₁, D₂ (each λᵢ a root of P)",
+        fr.general_solution_checked,
+        "exact, with ω² from (#omega)",
+    )
+    .check(
+        "(#arg): W(θ) A cos n(φ - ϑ) expanded is the mode's w of step 4 with these \
+         p, q, and equals A cos n(φ - ϑ) at three points; Z/A = e^(j n ϑ), for \
+         (Z/A) e^(-j n ϑ) = cos² nϑ + sin² nϑ",
+        fr.standing_wave.checked,
+        "exact; the points to 1e-12",
+    )
+    .check(
+        "(#material), its factors multiplied out, is k/m with D = E h³/(12 (1 - ν²)) and \
+         Λ = I_k/(12 I_m)",
+        fr.omega0_squared_material_checked && material_factored,
         "exact, cross-multiplied",
     )
     .check("c = (n² + 1) K / 2", fr.centrifugal_identity, "exact");
@@ -1165,14 +1249,128 @@ fn signed_j(a: &str, t: &str) -> String {
     }
 }
 
-/// `1/m` for a one-term expression `c m` (the coefficient dropped).
-fn inverse(e: &Expr) -> hrg_algebra::Monomial {
-    let m = e
-        .terms()
-        .next()
-        .map(|(m, _, _)| m.clone())
-        .unwrap_or_else(hrg_algebra::Monomial::one);
-    hrg_algebra::Monomial::from_pairs(m.factors().map(|(s, k)| (s.clone(), -k)))
+/// The forms of step 6 as a physicist writes them, each `None` when its exact check fails:
+/// the transport velocity with `Ω` taken out, `Ω [a e₁ + b e₂ + c m]`; the relative part
+/// `ρ h (u̇² + v̇² + ẇ²)/2`; the centrifugal part as `|Ω z × (r + s)|²` from the
+/// components of the transport velocity, `ρ h Ω² [b² + (a² + c²)]/2`, with `a² + c² = v²`.
+struct KineticForms {
+    transport: Option<(String, String)>,
+    relative: Option<(String, String)>,
+    centrifugal: Option<(String, String)>,
+}
+
+fn kinetic_forms(ke: &hrg_model::kinetic_energy::KineticEnergy) -> KineticForms {
+    let rate = Expr::sym(Symbol::rate());
+    let per_rate = hrg_algebra::Monomial::power(Symbol::rate(), -1);
+    let t = local(&ke.general.transport);
+    let t_over: Vec<Expr> = t.iter().map(|c| c.times_monomial(&per_rate)).collect();
+    let rate_out = t_over
+        .iter()
+        .zip(&t)
+        .all(|(a, c)| !a.symbols().contains(&Symbol::rate()) && &(a * &rate) == c);
+    let basis: Vec<crate::step::Label> = LOCAL
+        .iter()
+        .map(|(t, l)| crate::step::Label::new(t, l))
+        .collect();
+    let transport = rate_out.then(|| {
+        let text = arender::join_terms(&crate::render::vector_terms(&t_over, &basis, Style::Text));
+        let latex =
+            arender::join_terms(&crate::render::vector_terms(&t_over, &basis, Style::Latex));
+        (
+            format!("Ω [{text}]"),
+            format!("\\Omega\\left[{latex}\\right]"),
+        )
+    });
+    // ρ h/2 times the sum of the squared rates
+    let rho_h = Expr::monomial(hrg_algebra::Monomial::from_pairs([
+        (Symbol::param("ρ"), 1),
+        (Symbol::param("h"), 1),
+    ]));
+    let half = hrg_algebra::q(1, 2);
+    let per_rho_h =
+        hrg_algebra::Monomial::from_pairs([(Symbol::param("ρ"), -1), (Symbol::param("h"), -1)]);
+    let relative_part = &ke.general.density_parts[0];
+    let speeds = relative_part
+        .times_monomial(&per_rho_h)
+        .scale(&hrg_algebra::qi(2));
+    let relative = (&rho_h.scale(&half) * &speeds == *relative_part
+        && !speeds
+            .symbols()
+            .iter()
+            .any(|s| *s == Symbol::param("ρ") || *s == Symbol::param("h")))
+    .then(|| {
+        (
+            format!(
+                "{} ({})/2",
+                arender::expr(&rho_h, Style::Text),
+                arender::expr(&speeds, Style::Text)
+            ),
+            format!(
+                "{}\\left({}\\right)/2",
+                arender::expr(&rho_h, Style::Latex),
+                arender::expr(&speeds, Style::Latex)
+            ),
+        )
+    });
+    // |Ω z × (r + s)|²: the e₂ component squared plus the e₁ and m components merged
+    let merged = &(&t_over[0] * &t_over[0]) + &(&t_over[2] * &t_over[2]);
+    let v = Expr::sym(Symbol::field("v"));
+    let squared: Expr = t.iter().map(|c| c * c).sum();
+    let centrifugal_ok = rate_out
+        && merged == &v * &v
+        && &rho_h.scale(&half) * &squared == ke.general.density_parts[2];
+    let pre = &rho_h * &(&rate * &rate);
+    let centrifugal = centrifugal_ok.then(|| {
+        (
+            format!(
+                "{} [({})² + {}]/2",
+                arender::expr(&pre, Style::Text),
+                arender::expr(&t_over[1], Style::Text),
+                arender::expr(&merged, Style::Text)
+            ),
+            format!(
+                "{}\\left[\\left({}\\right)^{{2}} + {}\\right]/2",
+                arender::expr(&pre, Style::Latex),
+                arender::expr(&t_over[1], Style::Latex),
+                arender::expr(&merged, Style::Latex)
+            ),
+        )
+    });
+    KineticForms {
+        transport,
+        relative,
+        centrifugal,
+    }
+}
+
+/// `Λ E h² / ((1 + ν) ρ R⁴)` (text, LaTeX) from the computed quotient `ω₀²` in the material
+/// constants: the symbol `Λ` put first in the numerator and the factor `1 + ν` taken out of
+/// the denominator; `true` when the factors multiply back to the quotient exactly.
+fn material_form(f: &hrg_algebra::Fraction) -> ((String, String), bool) {
+    let lam = Symbol::Param(hrg_algebra::Name::new("Λ", "\\Lambda"));
+    let nu = Symbol::param("ν");
+    let (lam_m, rest) = match f.num.terms().next() {
+        Some((m, _, _)) if f.num.len() == 1 => m.split(|s| *s == lam),
+        _ => (hrg_algebra::Monomial::one(), hrg_algebra::Monomial::one()),
+    };
+    let num_rest = Expr::monomial(rest);
+    // den = (1 + ν) d₀, d₀ the ν-free part
+    let d0 = f.den.filter(|m, _| m.exponent(&nu) == 0);
+    let one_plus_nu = &Expr::int(1) + &Expr::sym(nu.clone());
+    let ok = f.den == &one_plus_nu * &d0 && f.num == &Expr::monomial(lam_m.clone()) * &num_rest;
+    let text = format!(
+        "{} {} / ((1 + ν) {})",
+        arender::expr(&Expr::monomial(lam_m.clone()), Style::Text),
+        arender::expr(&num_rest, Style::Text),
+        arender::expr(&d0, Style::Text)
+    );
+    let latex = format!(
+        "\\frac{{{}\\,{}}}{{(1 + \\nu)\\,{}}}",
+        arender::expr(&Expr::monomial(lam_m), Style::Latex),
+        arender::expr(&num_rest, Style::Latex),
+        arender::expr(&d0, Style::Latex)
+    );
+    ((text, latex), ok)
 }
 
 fn sub(k: usize) -> &'static str {

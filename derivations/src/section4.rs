@@ -7,7 +7,7 @@
 
 use crate::render::{input, num};
 use crate::step::{Derivation, Grouping, Step};
-use hrg_algebra::{Expr, Monomial, Name, Symbol, Var, q};
+use hrg_algebra::{Expr, Monomial, Name, Style, Symbol, Var, q};
 use hrg_model::density::{self, DensityHarmonic};
 use hrg_model::frequency_split::{mass_symbols, omega};
 use hrg_model::lagrange::{lagrange, matrix, omega0, quality};
@@ -460,12 +460,92 @@ pub fn steps(
     let mu_e = ex(&mu);
     let det_mu = &(&(&mu_e - &ex(&mpp)) * &(&mu_e - &ex(&mqq))) - &(&ex(&mpq) * &ex(&mpq));
     let mu_ok = at_mu == det_mu;
+    // (4.5) factored, B₀ [(m_pp - m_qq)² + 4 m_pq²] with B₀ = k², checked against the expansion
+    let bracket = &(&diff * &diff) + &(&ex(&mpq) * &ex(&mpq)).scale(&hrg_algebra::qi(4));
+    let disc_factored = disc == &qc * &bracket;
+    let four_mpq = (&ex(&mpq) * &ex(&mpq)).scale(&hrg_algebra::qi(4));
+    let bracket_text = |style: Style| {
+        let d = hrg_algebra::render::expr(&diff, style);
+        let f = hrg_algebra::render::expr(&four_mpq, style);
+        match style {
+            Style::Text => format!("({d})² + {f}"),
+            Style::Latex => format!("\\left({d}\\right)^{{2}} + {f}"),
+        }
+    };
+    let disc_form = (
+        format!(
+            "{} [{}]",
+            hrg_algebra::render::expr(&qc, Style::Text),
+            bracket_text(Style::Text)
+        ),
+        format!(
+            "{}\\left[{}\\right]",
+            hrg_algebra::render::expr(&qc, Style::Latex),
+            bracket_text(Style::Latex)
+        ),
+    );
+    // (4.8): det(μ I - M) = μ² - tr μ + det completed to a square, as in §3 (8.6):
+    // μ± = tr/2 ± √((tr/2)² - det), with (tr/2)² - det = [(m_pp - m_qq)² + 4 m_pq²]/4
+    let by_mu = det_mu.collect(|x| *x == mu);
+    let mu_coef = |k: i32| {
+        by_mu
+            .get(&if k == 0 {
+                Monomial::one()
+            } else {
+                Monomial::power(mu.clone(), k)
+            })
+            .cloned()
+            .unwrap_or_default()
+    };
+    let trace = -&mu_coef(1);
+    let determinant = mu_coef(0);
+    let half_trace = trace.scale(&q(1, 2));
+    let radicand = &(&half_trace * &half_trace) - &determinant;
+    let radicand_ok = mu_coef(2) == Expr::int(1)
+        && by_mu.len() == 3
+        && radicand.scale(&hrg_algebra::qi(4)) == bracket;
+    // both roots: det(μ I - M) at μ = tr/2 ± s vanishes with s² = (tr/2)² - det
+    let root = Symbol::Param(Name::new("s", "s"));
+    let roots_ok = [1, -1].iter().all(|&sign| {
+        let at = &half_trace + &ex(&root).scale(&hrg_algebra::qi(sign));
+        det_mu.subs(&mu, &at).is_ok_and(|e| {
+            let by = e.collect(|x| *x == root);
+            let get = |k: i32| {
+                by.get(&if k == 0 {
+                    Monomial::one()
+                } else {
+                    Monomial::power(root.clone(), k)
+                })
+                .cloned()
+                .unwrap_or_default()
+            };
+            by.keys().all(|m| m.exponent(&root) <= 2)
+                && get(1).is_zero()
+                && (&(&get(2) * &radicand) + &get(0)).is_zero()
+        })
+    });
+    let mu_lhs = "ω²";
+    // the second line under the `=` of `μ± =`: "  (4.8)   ω² = k / μ±,  μ± "
+    let mu_indent =
+        " ".repeat(2 + 7 + 1 + mu_lhs.chars().count() + 3 + "k / μ±,  μ± ".chars().count());
+    let eigen_form = (
+        format!(
+            "k / μ±,  μ± = tr/2 ± √((tr/2)² - det) of (#detmu)\n{mu_indent}= ({})/2 ± √({})/2",
+            hrg_algebra::render::expr(&trace, Style::Text),
+            bracket_text(Style::Text)
+        ),
+        format!(
+            "\\frac{{k}}{{\\mu_\\pm}},\\quad \\mu_\\pm = \\frac{{\\mathrm{{tr}}}}{{2}} \\pm \\sqrt{{\\left(\\frac{{\\mathrm{{tr}}}}{{2}}\\right)^{{2}} - \\det}} = \\frac{{{}}}{{2}} \\pm \\frac{{1}}{{2}}\\sqrt{{{}}}",
+            hrg_algebra::render::expr(&trace, Style::Latex),
+            bracket_text(Style::Latex)
+        ),
+    );
     let mut s = Step::new(
         "4.2-characteristic-equation",
         "Characteristic equation and the frequency split",
         "paper §4.2 (its Eq. (63))",
         &format!(
-            "det(k I - ω² M) = 0 is a biquadratic in ω (a quadratic B₂ ω⁴ + B₁ ω² + B₀ in ω²); its coefficients are read off and its discriminant B₁² - 4 B₂ B₀ is computed, which equals k² [(m_pp - m_qq)² + 4 m_pq²]{}. Its roots are ω² = k/μ± with μ± the eigenvalues of M. The split is computed from the discriminant, ω_h - ω_l = k (μ₊ - μ₋) / (μ₊ μ₋ (ω_h + ω_l)), never by subtracting the two nearly equal roots. To first order in ε_{k2n}, μ₊ - μ₋ = π ρ₀ h R² J ε_{k2n}, so Δf/f₀ = c_{n} ε_{k2n} with c_{n} = J/(2 I_m): only the {k2n}th harmonic (and the shift ε₀) enter, which is the paper's finding. The nalgebra cross-check takes the Schur eigenvalues of the state matrix A (their difference is limited by round-off near ±j ω₀) and of A² + I built from the anisotropic mass (which resolves the split itself).",
+            "det(k I - ω² M) = 0 is a biquadratic in ω (a quadratic B₂ ω⁴ + B₁ ω² + B₀ in ω²); its coefficients are read off and its discriminant B₁² - 4 B₂ B₀ is computed, which factors as (#disc){}. Its roots are ω² = k/μ± with μ± the eigenvalues of M, the roots of (#detmu) = μ² - tr μ + det, whose coefficients give tr = m_pp + m_qq and det = m_pp m_qq - m_pq²; completing the square as in §3 step 8 gives (#mu), with (tr/2)² - det computed to be [(m_pp - m_qq)² + 4 m_pq²]/4 (checked exactly). The split is computed from the discriminant, ω_h - ω_l = k (μ₊ - μ₋) / (μ₊ μ₋ (ω_h + ω_l)), never by subtracting the two nearly equal roots. To first order in ε_{k2n}, μ₊ - μ₋ = π ρ₀ h R² J ε_{k2n}, so Δf/f₀ = c_{n} ε_{k2n} with c_{n} = J/(2 I_m): only the {k2n}th harmonic (and the shift ε₀) enter, which is the paper's finding. The nalgebra cross-check takes the Schur eigenvalues of the state matrix A (their difference is limited by round-off near ±j ω₀) and of A² + I built from the anisotropic mass (which resolves the split itself).",
             if disc_ok {
                 " (checked exactly)"
             } else {
@@ -473,28 +553,53 @@ pub fn steps(
             }
         ),
     );
-    s.eq_grouped("det(k I - ω² M)", "\\det(kI - \\omega^2 M)", cp.clone(), Grouping::Symbols(vec![w.clone()]))
-        .equation("B₂ (of ω⁴)", "B_2", qa.clone())
-        .equation("B₁ (of ω²)", "B_1", qb.clone())
-        .equation("B₀", "B_0", qc.clone())
-        .eq_grouped("B₁² - 4 B₂ B₀", "B_1^2 - 4 B_2 B_0", disc.clone(), Grouping::Symbols(vec![Symbol::param("k")]))
-        .eq_grouped("(μ²/k²) det(k I - (k/μ) M)", "\\tfrac{\\mu^2}{k^2}\\det(kI - \\tfrac{k}{\\mu} M)", at_mu.clone(), Grouping::Symbols(vec![mu.clone()]))
-        .tag("atmu")
-        .eq_grouped("det(μ I - M)", "\\det(\\mu I - M)", det_mu.clone(), Grouping::Symbols(vec![mu.clone()]))
-        .tag("detmu")
-        .stated(("ω²", "\\omega^2"), "=", (
-            "k / μ±,  μ± = [m_pp + m_qq ± √((m_pp - m_qq)² + 4 m_pq²)] / 2 (the eigenvalues of M)".into(),
-            "\\frac{k}{\\mu_\\pm},\\quad \\mu_\\pm = \\tfrac12\\left[m_{pp}+m_{qq} \\pm \\sqrt{(m_{pp}-m_{qq})^2 + 4 m_{pq}^2}\\right]".into(),
-        ), "the quadratic formula on the roots of det(μ I - M), whose discriminant is (B₁² - 4 B₂ B₀)/k²")
-        .eq_fraction(&format!("c_{n} = J / (2 I_m)"), &format!("c_{{{n}}} = J/(2 I_m)"), si.first_order.clone());
+    s.eq_grouped(
+        "det(k I - ω² M)",
+        "\\det(kI - \\omega^2 M)",
+        cp.clone(),
+        Grouping::Symbols(vec![w.clone()]),
+    )
+    .equation("B₂ (of ω⁴)", "B_2", qa.clone())
+    .equation("B₁ (of ω²)", "B_1", qb.clone())
+    .equation("B₀", "B_0", qc.clone())
+    .rendered(("B₁² - 4 B₂ B₀", "B_1^2 - 4 B_2 B_0"), "=", disc_form)
+    .tag("disc")
+    .eq_grouped(
+        "(μ²/k²) det(k I - (k/μ) M)",
+        "\\tfrac{\\mu^2}{k^2}\\det(kI - \\tfrac{k}{\\mu} M)",
+        at_mu.clone(),
+        Grouping::Symbols(vec![mu.clone()]),
+    )
+    .tag("atmu")
+    .eq_grouped(
+        "det(μ I - M)",
+        "\\det(\\mu I - M)",
+        det_mu.clone(),
+        Grouping::Symbols(vec![mu.clone()]),
+    )
+    .tag("detmu")
+    .rendered((mu_lhs, "\\omega^2"), "=", eigen_form)
+    .tag("mu")
+    .eq_fraction(
+        &format!("c_{n} = J / (2 I_m)"),
+        &format!("c_{{{n}}} = J/(2 I_m)"),
+        si.first_order.clone(),
+    );
     s.check(
         "(μ²/k²) det(k I - (k/μ) M) = det(μ I - M): ω² = k/μ exactly when μ is an eigenvalue of M",
         mu_ok,
         "exact",
     )
     .check(
-        "B₁² - 4 B₂ B₀ = k² [(m_pp - m_qq)² + 4 m_pq²]",
-        disc_ok,
+        "(#disc): B₀ [(m_pp - m_qq)² + 4 m_pq²] multiplied out is B₁² - 4 B₂ B₀ computed from \
+         B₂, B₁, B₀, with B₀ = k²",
+        disc_ok && disc_factored,
+        "exact",
+    )
+    .check(
+        "(#mu): (tr/2)² - det of (#detmu) is [(m_pp - m_qq)² + 4 m_pq²]/4, and (#detmu) \
+         vanishes at μ = tr/2 ± s with s² = (tr/2)² - det",
+        radicand_ok && roots_ok,
         "exact",
     );
     s.number(

@@ -63,6 +63,17 @@ pub struct FrequencyAnalysis {
     pub roots: [Expr; 2],
     /// `P(λ₁) = P(λ₂) = 0` with `ω²` from [`Self::omega_squared`] (checked exactly).
     pub roots_checked: bool,
+    /// `(λ₁ + λ₂)/2`, computed from [`Self::roots`]: `-υ Ω`, the rate at which `Z` turns.
+    pub root_mean: Expr,
+    /// `(λ₁ - λ₂)/2`, computed from [`Self::roots`]: `ω`.
+    pub root_half_difference: Expr,
+    /// The general solution `Z = D₁ e^(j λ₁ t) + D₂ e^(j λ₂ t) = e^(j (λ₁+λ₂)/2 t)
+    /// [D₁ e^(j (λ₁-λ₂)/2 t) + D₂ e^(-j (λ₁-λ₂)/2 t)]`: the mean is `-υ Ω` and the
+    /// half-difference `ω` exactly, and the sum, substituted into [`Self::complex_equation`]
+    /// (written in `υ`), vanishes with `ω²` from [`Self::omega_squared_upsilon`].
+    pub general_solution_checked: bool,
+    /// The standing wave `A cos n(φ - ϑ)` read as the coordinates `p, q` and `Z`.
+    pub standing_wave: StandingWave,
     /// `dϑ/dt = -(υ/n) Ω`: the azimuth rate of the standing wave on the body.
     pub azimuth_rate: Expr,
     /// `ω₀² = Λ E h² / ((1 + ν) ρ R⁴)` as a quotient in `Λ, E, h, ν, ρ, R`.
@@ -70,6 +81,133 @@ pub struct FrequencyAnalysis {
     /// `k/m` with `D = E h³ / (12 (1 - ν²))` and `Λ = I_k / (12 I_m)` equals
     /// [`Self::omega0_squared_material`] (checked exactly by cross-multiplication).
     pub omega0_squared_material_checked: bool,
+}
+
+/// The standing wave `w = A W(θ) cos n(φ - ϑ)` with antinode at `ϑ`, expanded and read as
+/// the coordinates of the mode `w = W(θ) (p cos nφ + q sin nφ)` (paper §3.4, Eq. (17)).
+///
+/// Definition. `cos n(φ - ϑ) = Re[e^(j n φ) e^(-j n ϑ)]` with `e^(j n φ) = cos nφ + j sin nφ`
+/// (harmonics of the algebra) and `e^(-j n ϑ) = cos nϑ - j sin nϑ` (`cos nϑ`, `sin nϑ` as
+/// symbols); the product is reduced with `j² = -1`. The coefficients of `cos nφ` and
+/// `sin nφ` are `p = A cos nϑ` and `q = A sin nϑ`, so `Z = p + j q = A (cos nϑ + j sin nϑ)
+/// = A e^(j n ϑ)` and `ϑ = arg(Z)/n`.
+///
+/// Requirements. `n >= 1`; [`Self::checked`] holds when the expansion times `W(θ)` is the
+/// mode's `w` with these `p, q`, when it equals `A cos n(φ - ϑ)` numerically at sample
+/// points, and when `(Z/A) e^(-j n ϑ) = cos² nϑ + sin² nϑ` (real), i.e. `Z/A = e^(j n ϑ)`.
+///
+/// Reference. Euler's formula; the mode (4.1)-(4.3) of the steps.
+#[derive(Clone, Debug)]
+pub struct StandingWave {
+    /// The mode order `n`: `Z = A e^(j n ϑ)`, `ϑ = arg(Z)/n`.
+    pub order: u32,
+    /// `A cos n(φ - ϑ) = A cos nϑ cos nφ + A sin nϑ sin nφ` (computed).
+    pub expansion: Expr,
+    /// `(p, q)`, the coefficients of `cos nφ` and `sin nφ` in [`Self::expansion`].
+    pub coordinates: [Expr; 2],
+    /// `Z = p + j q`.
+    pub complex: Expr,
+    /// The three checks of the requirements hold.
+    pub checked: bool,
+}
+
+/// `A`, the amplitude of a standing wave.
+pub fn wave_amplitude() -> Symbol {
+    Symbol::param("A")
+}
+
+/// `cos nϑ` (`sine = false`) or `sin nϑ` of the standing wave's azimuth `ϑ`, a symbol.
+pub fn azimuth_harmonic(n: u32, sine: bool) -> Symbol {
+    let f = if sine { "sin" } else { "cos" };
+    Symbol::Param(hrg_algebra::Name::new(
+        &format!("{f} {n}ϑ"),
+        &format!("\\{f} {n}\\vartheta"),
+    ))
+}
+
+/// The standing wave of order `n` (see [`StandingWave`]).
+pub fn standing_wave(n: u32) -> Result<StandingWave, ModelError> {
+    use hrg_algebra::Harmonic;
+    let j = Expr::sym(imaginary_unit());
+    let a = Expr::sym(wave_amplitude());
+    let (c, s) = (
+        Expr::sym(azimuth_harmonic(n, false)),
+        Expr::sym(azimuth_harmonic(n, true)),
+    );
+    let e_phi = &Expr::harmonic(Harmonic::Cos(n)) + &(&j * &Expr::harmonic(Harmonic::Sin(n)));
+    let e_minus_theta = &c - &(&j * &s);
+    let (re, _) = reduce_j(&(&e_phi * &e_minus_theta));
+    let expansion = &a * &re;
+    let read = |h: Harmonic| -> Expr {
+        expansion
+            .terms()
+            .filter(|(_, hh, _)| *hh == h)
+            .map(|(m, _, th)| Expr::term(th.clone(), Harmonic::ONE, m.clone()))
+            .sum()
+    };
+    let (p, q) = (read(Harmonic::Cos(n)), read(Harmonic::Sin(n)));
+    let complex = &p + &(&j * &q);
+    // (a) W(θ) times the expansion is the mode's w with these p, q
+    let mode_w = crate::rayleigh::separated_unknown(n).displacement().m;
+    let w_profile = Expr::sym(Symbol::profile("W"));
+    let as_mode = mode_w
+        .substitute(&|x| match x {
+            Symbol::Coord { name, dt: 0 } if name == "p" => Some(p.clone()),
+            Symbol::Coord { name, dt: 0 } if name == "q" => Some(q.clone()),
+            _ => None,
+        })
+        .map_err(|e| ModelError::Structure(e.to_string()))?;
+    let matches_mode = as_mode == &w_profile * &expansion;
+    // (b) numerically A cos n(φ - ϑ) at sample points
+    let nn = n as f64;
+    let numeric = [(0.3, 0.7), (2.1, -0.4), (5.0, 1.9)]
+        .iter()
+        .all(|&(phi, th)| {
+            let env = |x: &Symbol| {
+                if *x == wave_amplitude() {
+                    Some(1.5)
+                } else if *x == azimuth_harmonic(n, false) {
+                    Some((nn * th).cos())
+                } else if *x == azimuth_harmonic(n, true) {
+                    Some((nn * th).sin())
+                } else {
+                    None
+                }
+            };
+            expansion
+                .eval(&env, 0.0, phi)
+                .is_ok_and(|v| (v - 1.5 * (nn * (phi - th)).cos()).abs() < 1e-12)
+        });
+    // (c) (Z/A) e^(-j n ϑ) = cos² nϑ + sin² nϑ: Z/A is e^(j n ϑ)
+    let z_over_a = &c + &(&j * &s);
+    let unit = &(&c * &c) + &(&s * &s);
+    let (re_c, im_c) = reduce_j(&(&z_over_a * &e_minus_theta));
+    let polar = re_c == unit && im_c.is_zero() && complex == &a * &z_over_a;
+    Ok(StandingWave {
+        order: n,
+        expansion,
+        coordinates: [p, q],
+        complex,
+        checked: matches_mode && numeric && polar,
+    })
+}
+
+/// `true` when `e`, a polynomial of degree at most 2 in `ω`, vanishes with `ω²` replaced by
+/// `omega_squared`: the coefficient of `ω` is zero and `e₂ ω² + e₀ = 0`.
+fn vanishes_with(e: &Expr, omega_squared: &Expr) -> bool {
+    let by = e.collect(|s| *s == omega_symbol());
+    let get = |k: i32| {
+        by.get(&if k == 0 {
+            Monomial::one()
+        } else {
+            Monomial::power(omega_symbol(), k)
+        })
+        .cloned()
+        .unwrap_or_default()
+    };
+    by.keys().all(|m| m.exponent(&omega_symbol()) <= 2)
+        && get(1).is_zero()
+        && (&(&get(2) * omega_squared) + &get(0)).is_zero()
 }
 
 /// `j`, the imaginary unit of `Z = p + j q` (reduced with `j² = -1` by [`reduce_j`]).
@@ -301,22 +439,58 @@ pub fn frequency_analysis(
     let om = Expr::sym(omega_symbol());
     let roots = [&half_b_upsilon + &om, &half_b_upsilon - &om];
     let roots_checked = roots.iter().all(|r| {
-        characteristic_upsilon.subs(&wsym, r).is_ok_and(|e| {
-            let by = e.collect(|s| *s == omega_symbol());
-            let get = |k: i32| {
-                by.get(&if k == 0 {
-                    Monomial::one()
-                } else {
-                    Monomial::power(omega_symbol(), k)
-                })
-                .cloned()
-                .unwrap_or_default()
-            };
-            by.len() <= 3
-                && get(1).is_zero()
-                && (&(&get(2) * &omega_squared_upsilon) + &get(0)).is_zero()
-        })
+        characteristic_upsilon
+            .subs(&wsym, r)
+            .is_ok_and(|e| vanishes_with(&e, &omega_squared_upsilon))
     });
+    // Z = D₁ e^(j λ₁ t) + D₂ e^(j λ₂ t) = e^(j m t) [D₁ e^(j d t) + D₂ e^(-j d t)] with the
+    // mean m and half-difference d of the roots, computed here
+    let half = hrg_algebra::q(1, 2);
+    let root_mean = (&roots[0] + &roots[1]).scale(&half);
+    let root_half_difference = (&roots[0] - &roots[1]).scale(&half);
+    let expected_mean = -&(&ups * &Expr::sym(Symbol::rate()));
+    // the general solution in the complex equation: Z⁽ᵏ⁾ = Σ (j λᵢ)ᵏ Dᵢ Eᵢ, Eᵢ = e^(j λᵢ t)
+    let branch = |i: usize| {
+        Expr::monomial(Monomial::from_pairs([
+            (Symbol::param(&format!("D{}", i + 1)), 1),
+            (Symbol::param(&format!("E{}", i + 1)), 1),
+        ]))
+    };
+    let complex_upsilon = to_upsilon(&complex_equation)?;
+    let general = complex_upsilon
+        .substitute(&|s| match s {
+            Symbol::Coord { name, dt } if name == "Z" => Some(
+                (0..2)
+                    .map(|i| &(&j * &roots[i]).pow(u32::from(*dt)) * &branch(i))
+                    .sum(),
+            ),
+            _ => None,
+        })
+        .map_err(|e| ModelError::Structure(e.to_string()))?;
+    let (general_re, general_im) = reduce_j(&general);
+    let general_solution_checked = root_mean == expected_mean
+        && root_half_difference == om
+        && (0..2).all(|i| {
+            let key = match branch(i).terms().next() {
+                Some((m, _, _)) => m.clone(),
+                None => return false,
+            };
+            let is_branch = |s: &Symbol| matches!(s, Symbol::Param(_)) && key.exponent(s) > 0;
+            [&general_re, &general_im].iter().all(|part| {
+                vanishes_with(&part.coefficient(&key, is_branch), &omega_squared_upsilon)
+            })
+        })
+        && [&general_re, &general_im].iter().all(|part| {
+            // nothing but the two branches
+            part.terms().all(|(m, _, _)| {
+                (0..2).any(|i| {
+                    branch(i)
+                        .terms()
+                        .all(|(k, _, _)| k.factors().all(|(s, e)| m.exponent(s) == e))
+                })
+            })
+        });
+    let standing_wave = standing_wave(n)?;
     let azimuth_rate = (&upsilon * &Expr::sym(Symbol::rate())).scale(&hrg_algebra::q(-1, n as i64));
     // ω₀² = Λ E h² / ((1 + ν) ρ R⁴), checked against k/m with D = E h³/(12 (1 - ν²)) and
     // Λ = I_k/(12 I_m):  Λ E h² · 12 (1 - ν²) ρ h R⁴ I_m = I_k ... cross-multiplied.
@@ -391,6 +565,10 @@ pub fn frequency_analysis(
         omega_squared_upsilon_checked,
         roots,
         roots_checked,
+        root_mean,
+        root_half_difference,
+        general_solution_checked,
+        standing_wave,
         azimuth_rate,
         omega0_squared_material,
         omega0_squared_material_checked,
