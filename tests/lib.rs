@@ -15,6 +15,7 @@ mod provenance;
 mod readme;
 mod reference;
 mod robustness;
+mod s3forms;
 mod scaling;
 mod shells;
 mod snapshots;

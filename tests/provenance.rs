@@ -64,15 +64,20 @@ fn every_equation_is_computed_or_stated_and_every_check_passes() {
             );
         }
     }
-    assert!(stated > 0);
-    // the docs show which relations are stated
-    let md = render::derivation(&ds[0], Format::Markdown);
-    let n = ds[0]
+    // §3 and §4 state nothing any more: the superposition (8.8), ϑ = arg(Z)/n (8.9) and
+    // ω² = k/μ± (§4 (4.8)), the last stated relations, are computed
+    assert_eq!(stated, 0, "a relation of §3 or §4 is stated, not computed");
+    // the docs show which relations are stated: the gyro steps state Lynch's forms
+    let (r, imp, rate) = hrg_derivations::gyro::example();
+    let gyro = hrg_derivations::gyro::steps(&r, &imp, rate).unwrap();
+    let md = render::derivation(&gyro, Format::Markdown);
+    let n = gyro
         .steps
         .iter()
         .flat_map(|s| &s.equations)
         .filter(|e| matches!(e.rhs, Rhs::Stated { .. }))
         .count();
+    assert!(n > 0);
     assert_eq!(md.matches("*[stated: ").count(), n);
 }
 

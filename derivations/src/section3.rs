@@ -956,9 +956,9 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         "exact, with ω² from (#omega)",
     )
     .check(
-        "(#arg): W(θ) A cos n(φ - ϑ) expanded is the mode's w of step 4 with these \
-         p, q, and equals A cos n(φ - ϑ) at three points; Z/A = e^(j n ϑ), for \
-         (Z/A) e^(-j n ϑ) = cos² nϑ + sin² nϑ",
+        "(#arg): Z/A = e^(j n ϑ), as (Z/A) e^(-j n ϑ) = cos² nϑ + sin² nϑ; W(θ) A cos n(φ - ϑ) \
+         expanded is the mode's w of step 4 with these p, q and equals A cos n(φ - ϑ) at three \
+         points",
         fr.standing_wave.checked,
         "exact; the points to 1e-12",
     )

@@ -525,12 +525,11 @@ pub fn steps(
         })
     });
     let mu_lhs = "ω²";
-    // the second line under the `=` of `μ± =`: "  (4.8)   ω² = k / μ±,  μ± "
-    let mu_indent =
-        " ".repeat(2 + 7 + 1 + mu_lhs.chars().count() + 3 + "k / μ±,  μ± ".chars().count());
+    // the second line under the right-hand side: "  (4.8)   ω² = "
+    let mu_indent = " ".repeat(2 + 7 + 1 + mu_lhs.chars().count() + 3);
     let eigen_form = (
         format!(
-            "k / μ±,  μ± = tr/2 ± √((tr/2)² - det) of (#detmu)\n{mu_indent}= ({})/2 ± √({})/2",
+            "k / μ±,  μ± = tr/2 ± √((tr/2)² - det), tr and det from (#detmu):\n{mu_indent}μ± = ({})/2 ± √({})/2",
             hrg_algebra::render::expr(&trace, Style::Text),
             bracket_text(Style::Text)
         ),

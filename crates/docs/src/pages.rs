@@ -311,9 +311,9 @@ thing; the context (and the step) tells which:
   `ω = √(ω₀² + υ² Ω²)`); the centrifugal prestress of the shell, which would stiffen it, is not
   modelled (`|Ω| ≤ ω₀/10`, in practice `Ω ≪ ω₀`).
 - **Equations: computed or stated.** Every displayed equation is a value of the exact algebra, or is
-  marked `[stated: source]` (e.g. the superposition of the two roots of `Z`); the checks of each step
-  print as pass/fail with their tolerance. Equations are numbered `(S.k)` (step, equation); the
-  paper's numbers are quoted only where its text names them.
+  marked `[stated: source]` (in §3 and §4 none is; e.g. Lynch's forms in the gyroscope steps); the
+  checks of each step print as pass/fail with their tolerance. Equations are numbered `(S.k)`
+  (step, equation); the paper's numbers are quoted only where its text names them.
 
 ## References
 - Y. Huo, S. Ren, G. Yi, C. Wang, Motion equations of hemispherical resonator and analysis of
