@@ -6,7 +6,10 @@
 //! equations, its real and imaginary parts checked). `Z = e^(j λ t)` gives the characteristic
 //! polynomial `P(λ) = -λ² - 2 υ Ω λ + ω₀² - c Ω² = -(λ + υ Ω)² + ω²` with
 //! `ω² = ω₀² + (υ² - c) Ω²` (both `Ω²` terms kept; the paper's `ω = √(ω₀² + υ² Ω²)` drops the
-//! centrifugal one), so `Z = e^(-j υ Ω t) [D1 e^(j ω t) + D2 e^(-j ω t)]`.
+//! centrifugal one), so `Z = e^(-j υ Ω t) [D1 e^(j ω t) + D2 e^(-j ω t)]`, with the mean
+//! `-υ Ω` and half-difference `ω` of the roots computed and the sum substituted back.
+//! The standing wave `A cos n(φ - ϑ)`, expanded ([`StandingWave`]), has `(p, q) =
+//! A (cos nϑ, sin nϑ)`, so `Z = A e^(j n ϑ)` and `ϑ = arg(Z)/n`.
 //! `Z` turns at `-υ Ω` in the complex plane, so the standing wave turns at `-υ Ω / n = -K Ω`
 //! on the body (it lags; `(1 - K) Ω` in inertial space) and its azimuth is
 //! `ϑ = ϑ₀ - K ∫ Ω dt`. From the coefficients: `K = -G/(n m) = -I_g/(n I_m)`,
@@ -573,4 +576,45 @@ pub fn frequency_analysis(
         omega0_squared_material,
         omega0_squared_material_checked,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_standing_wave_reads_p_and_q_off_cos_n_phi_and_sin_n_phi() {
+        for n in 2..=5 {
+            let sw = standing_wave(n).unwrap();
+            assert!(sw.checked, "n = {n}");
+            let a = Expr::sym(wave_amplitude());
+            assert_eq!(
+                sw.coordinates[0],
+                &a * &Expr::sym(azimuth_harmonic(n, false))
+            );
+            assert_eq!(
+                sw.coordinates[1],
+                &a * &Expr::sym(azimuth_harmonic(n, true))
+            );
+            let (re, im) = reduce_j(&sw.complex);
+            assert_eq!(
+                (re, im),
+                (sw.coordinates[0].clone(), sw.coordinates[1].clone())
+            );
+        }
+    }
+
+    #[test]
+    fn vanishes_with_rejects_what_is_not_a_root() {
+        // λ = -υ Ω ± ω is a root of -(λ + υ Ω)² + ω²; λ = ω is not (unless υ Ω = 0)
+        let om = Expr::sym(omega_symbol());
+        let shift = &Expr::sym(upsilon_symbol()) * &Expr::sym(Symbol::rate());
+        let omega_sq = Expr::sym(Symbol::param("W2"));
+        let p = |l: &Expr| -&(&(l + &shift) * &(l + &shift)) + om.pow(2);
+        assert!(vanishes_with(&p(&(&om - &shift)), &om.pow(2)));
+        assert!(!vanishes_with(&p(&om), &om.pow(2)));
+        // ω² must be replaced by the given value
+        assert!(!vanishes_with(&(&om.pow(2) - &Expr::int(1)), &omega_sq));
+        assert!(vanishes_with(&(&om.pow(2) - &omega_sq), &omega_sq));
+    }
 }
