@@ -139,7 +139,7 @@ fn kind(arg: &clap::Arg) -> Kind {
 
 /// Why `value` is not a value of `arg`, in words that also say what to write: `not an
 /// integer` for `2.5` given to `--mode` (as the resonator file says for `mode = 3.0`), `not a
-/// decimal number such as 0.015` for `1,5` given to `--radius`. Short, so that the whole
+/// decimal number` for `1,5` given to `--radius`. Short, so that the whole
 /// message with the allowed range stays within one line of 100 columns.
 fn reason(arg: &clap::Arg, value: &str, cause: &str) -> &'static str {
     if value.trim().is_empty() {
@@ -149,7 +149,7 @@ fn reason(arg: &clap::Arg, value: &str, cause: &str) -> &'static str {
         return "out of range";
     }
     match kind(arg) {
-        Kind::Decimal => "not a decimal number such as 0.015",
+        Kind::Decimal => "not a decimal number",
         Kind::Integer => "not an integer",
         Kind::Whole => "not a whole number",
         Kind::Other => "not a valid value",

@@ -551,10 +551,10 @@ pub fn blame(e: ModelError, source: &Source, sources: &dyn Fn(&str) -> Source) -
             let with = if given.is_empty() {
                 String::new()
             } else {
-                format!(", out of range with the {} given", given.join(" and "))
+                format!("; out of range with the {} given", given.join(" and "))
             };
             input_error(format!(
-                "invalid {field} = {value} (the default{with}; give {}): allowed range is {allowed}",
+                "invalid {field} = {value} (the default): allowed range is {allowed}{with}: give {}",
                 option_name(&field)
             ))
         }

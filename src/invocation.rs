@@ -3,8 +3,9 @@
 //! it directly.
 //!
 //! The contract (issue 13): status 0 with the result on standard output, or status 2 with one
-//! line on standard error (naming the option, or the file and key) and nothing on standard
-//! output; status 1 only for a failure of the program itself.
+//! message on standard error (its first line naming the option, or the file and key, and the
+//! allowed range; wrapped at 100 columns, continuation lines indented under it) and nothing on
+//! standard output; status 1 only for a failure of the program itself.
 
 use crate::cli::{Cli, run};
 use clap::FromArgMatches;
@@ -18,12 +19,136 @@ pub struct Outcome {
     pub status: i32,
     /// Standard output.
     pub stdout: String,
-    /// Standard error (one line, or empty).
+    /// Standard error (one message, wrapped at 100 columns, or empty).
     pub stderr: String,
 }
 
+/// The widest line of an error message, in terminal columns ([`crate::cli::columns`]).
+pub const ERROR_WIDTH: usize = 100;
+
+/// The message prefix; continuation lines are indented by as many columns, under the message.
+const PREFIX: &str = "hrg: ";
+
+/// Relation and operator signs that never begin or end a line of an error message: a sign is
+/// glued to the words on either side (`0 < max_amplitude <= 0.1`, `R - h/2 = 0.0145 m` break
+/// only between such formulas).
+const SIGNS: [&str; 13] = [
+    "=", "<", ">", "<=", ">=", "≤", "≥", "≈", "+", "-", "/", "·", "×",
+];
+
+/// The units an error message breaks between: its words, with each relation sign glued to its
+/// neighbours (`0 < max_amplitude <= 0.1` is one unit); each unit as its pieces, the places a
+/// too long formula may break: before a sign, the sign glued to the word after it (so that a
+/// continuation line begins with `= ...`).
+fn message_units(s: &str) -> Vec<Vec<String>> {
+    let mut units: Vec<Vec<String>> = Vec::new();
+    let mut glue_next = false;
+    for word in parenthesised_groups(s) {
+        let sign = SIGNS.contains(&word.as_str());
+        match units.last_mut() {
+            Some(last) if sign || glue_next => last.push(word),
+            _ => units.push(vec![word]),
+        }
+        glue_next = sign;
+    }
+    units
+        .into_iter()
+        .map(|u| {
+            let mut pieces: Vec<String> = Vec::new();
+            let mut glue = false;
+            for w in u {
+                glue = match pieces.last_mut() {
+                    Some(last) if glue => {
+                        last.push(' ');
+                        last.push_str(&w);
+                        SIGNS.contains(&w.as_str())
+                    }
+                    _ => {
+                        let sign = SIGNS.contains(&w.as_str());
+                        pieces.push(w);
+                        sign
+                    }
+                };
+            }
+            pieces
+        })
+        .collect()
+}
+
+/// The widest parenthesised group kept on one line (`(inside the bowl)`, `(slow rotation)`).
+const GROUP: usize = 24;
+
+/// The words of `s`, a short parenthesised group (at most [`GROUP`] columns) as one word.
+fn parenthesised_groups(s: &str) -> Vec<String> {
+    let words: Vec<&str> = s.split_whitespace().collect();
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < words.len() {
+        if words[i].starts_with('(') {
+            let mut depth = 0i32;
+            let mut end = None;
+            for (j, w) in words.iter().enumerate().skip(i) {
+                depth += w.matches('(').count() as i32 - w.matches(')').count() as i32;
+                if depth <= 0 {
+                    end = Some(j);
+                    break;
+                }
+            }
+            if let Some(j) = end {
+                let group = words[i..=j].join(" ");
+                if j > i && crate::cli::columns(&group) <= GROUP {
+                    out.push(group);
+                    i = j + 1;
+                    continue;
+                }
+            }
+        }
+        out.push(words[i].to_string());
+        i += 1;
+    }
+    out
+}
+
+/// `hrg: MESSAGE`, wrapped at [`ERROR_WIDTH`] columns at spaces, the continuation lines
+/// indented under the message; every line ends in `\n`. A formula (`R - h/2 = 0.0145 m`)
+/// moves whole to the next line, unless the line would stay less than two thirds full (the
+/// first line keeps the option and the start of the allowed range): then it breaks before one
+/// of its signs.
+pub fn error_lines(message: &str) -> String {
+    let indent = " ".repeat(PREFIX.len());
+    let mut lines = Vec::new();
+    let mut line = PREFIX.to_string();
+    let mut empty = true;
+    let width = |s: &str| crate::cli::columns(s);
+    let mut place = |piece: &str, line: &mut String, empty: &mut bool| {
+        if !*empty && width(line) + 1 + width(piece) > ERROR_WIDTH {
+            lines.push(std::mem::replace(line, indent.clone()));
+            *empty = true;
+        }
+        if !*empty {
+            line.push(' ');
+        }
+        line.push_str(piece);
+        *empty = false;
+    };
+    for unit in message_units(message) {
+        let whole = unit.join(" ");
+        let fits = width(&line) + 1 + width(&whole) <= ERROR_WIDTH;
+        let alone = PREFIX.len() + width(&whole) <= ERROR_WIDTH;
+        if fits || (alone && width(&line) >= 2 * ERROR_WIDTH / 3) || unit.len() == 1 {
+            place(&whole, &mut line, &mut empty);
+        } else {
+            for piece in &unit {
+                place(piece, &mut line, &mut empty);
+            }
+        }
+    }
+    lines.push(line);
+    lines.iter().map(|l| format!("{l}\n")).collect()
+}
+
 fn failure(status: i32, message: &str) -> Outcome {
-    // one line, whatever the message
+    // one message, whatever line breaks it came with, wrapped at 100 columns
     let line: String = message
         .lines()
         .map(str::trim)
@@ -33,7 +158,7 @@ fn failure(status: i32, message: &str) -> Outcome {
     Outcome {
         status,
         stdout: String::new(),
-        stderr: format!("hrg: {line}\n"),
+        stderr: error_lines(&line),
     }
 }
 

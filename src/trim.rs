@@ -228,7 +228,7 @@ pub fn trim(r: &Resonator, imp_args: &ImperfectionArgs, t: &TrimArgs) -> Result<
                     "sites",
                     count.to_string(),
                     format!(
-                        "2n = {} <= sites <= {} (fewer than 2n sites cannot cancel the {}th harmonic)",
+                        "2n = {} <= sites <= {} (2n sites to cancel the {}th harmonic)",
                         2 * n,
                         hrg_balancing::plan::MAX_SITES,
                         2 * n
@@ -239,7 +239,7 @@ pub fn trim(r: &Resonator, imp_args: &ImperfectionArgs, t: &TrimArgs) -> Result<
             if !phase.is_finite() {
                 return Err(param(
                     "site_phase_deg",
-                    phase.to_string(),
+                    hrg_model::resonator::show(phase),
                     "a finite azimuth in degrees".into(),
                 ));
             }

@@ -96,7 +96,7 @@ fn bad_values_exit_2_with_one_line_naming_the_option() {
         let (code, out, err) = hrg(&args);
         assert_eq!(code, 2, "{args:?}: {err}");
         assert!(out.is_empty(), "{args:?} printed {out}");
-        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+        assert!(crate::process::one_message(&err), "{err}");
         assert!(
             err.contains(needle) && err.contains("allowed range"),
             "{args:?}: {err}"
@@ -185,7 +185,7 @@ fn split_bad_values_exit_2() {
         let (code, out, err) = hrg(&args);
         assert_eq!(code, 2, "{args:?}: {err}");
         assert!(out.is_empty());
-        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+        assert!(crate::process::one_message(&err), "{err}");
         assert!(err.contains(needle), "{args:?}: {err}");
     }
 }

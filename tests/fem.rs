@@ -148,7 +148,7 @@ fn bad_geometry_exits_2_naming_the_option() {
         let (code, out, err) = hrg(&all);
         assert_eq!(code, 2, "{all:?}: {err}");
         assert!(out.is_empty(), "{all:?} printed {out}");
-        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+        assert!(crate::process::one_message(&err), "{err}");
         assert!(
             err.contains(needle) && err.contains("allowed range"),
             "{all:?}: {err}"

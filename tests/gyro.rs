@@ -175,7 +175,7 @@ fn gyro_bad_values_exit_2_with_one_line_and_no_output() {
         let (code, out, err) = hrg(args);
         assert_eq!(code, 2, "{args:?}: {err}");
         assert!(out.is_empty(), "{args:?}: {out}");
-        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+        assert!(crate::process::one_message(&err), "{args:?}: {err}");
         assert!(err.contains(option), "{args:?}: {err}");
     }
 }

@@ -6,6 +6,7 @@ mod anchors;
 mod cli;
 mod docs;
 mod docs_fe;
+mod error_messages;
 mod fem;
 mod fixtures;
 mod gyro;

@@ -125,12 +125,19 @@ fn check(args: &[String], o: &Outcome, file: Option<(&Path, &[String])>) -> i32 
                 "{args:?}: stdout on error: {}",
                 o.stdout
             );
-            let line = o.stderr.strip_suffix('\n').unwrap_or(&o.stderr);
             assert!(
-                !line.contains('\n') && line.starts_with("hrg: ") && line.len() > 10,
-                "{args:?}: not one line: {:?}",
+                crate::process::one_message(&o.stderr),
+                "{args:?}: not one message: {:?}",
                 o.stderr
             );
+            // the message read as one line (the continuation lines joined)
+            let line = o
+                .stderr
+                .lines()
+                .map(str::trim)
+                .collect::<Vec<_>>()
+                .join(" ");
+            let line = line.as_str();
             let msg = &line[5..];
             if let Some((path, keys)) = file
                 && msg.starts_with("resonator file")
@@ -857,7 +864,7 @@ fn the_binary_keeps_the_contract() {
         let (code, out, err) = hrg(args);
         assert_eq!(code, 2, "{args:?}: {err}");
         assert!(
-            out.is_empty() && err.lines().count() == 1 && err.contains(option),
+            out.is_empty() && crate::process::one_message(&err) && err.contains(option),
             "{err}"
         );
     }

@@ -95,6 +95,6 @@ fn split_with_a_model_uses_its_coefficient_and_refuses_what_it_cannot_do() {
         let (code, out, err) = hrg(&args);
         assert_eq!(code, 2, "{args:?}");
         assert!(out.is_empty());
-        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(crate::process::one_message(&err), "{err}");
     }
 }

@@ -248,7 +248,7 @@ fn error_messages_fit_one_line_of_100_columns() {
         let o = run(args);
         assert_eq!(o.status, 2, "hrg {}: {o:?}", args.join(" "));
         assert!(o.stdout.is_empty());
-        assert_eq!(o.stderr.lines().count(), 1, "{}", o.stderr);
+        assert!(crate::process::one_message(&o.stderr), "{}", o.stderr);
         assert_eq!(too_wide(&o.stderr), vec![], "hrg {}", args.join(" "));
     }
 }

@@ -468,13 +468,13 @@ fn trim_invalid_plans_exit_2_with_one_line() {
         (vec!["trim", "--site-theta-deg", "95"], "--site-theta-deg"),
         (
             vec!["trim", "--pole-angle-deg", "20", "--site-theta-deg", "10"],
-            "20 <= θ <= 90",
+            "20° <= θ <= 90°",
         ),
         (vec!["trim", "--sites-file", &off], "site 3"),
         (vec!["trim", "--sites-file", &bad_file], "line 2"),
         (
             vec!["trim", "--max-removal", "1"],
-            "more than a site allows",
+            "0 < max_removal <= 1.94386e-4 kg",
         ),
         (vec!["trim", "--max-removal", "-0.000001"], "--max-removal"),
         (vec!["trim", "--harmonics", "4"], "--harmonics"),
@@ -508,7 +508,7 @@ fn trim_invalid_plans_exit_2_with_one_line() {
         let (code, out, err) = hrg(&args);
         assert_eq!(code, 2, "{args:?}: {err}");
         assert!(out.is_empty(), "{args:?}");
-        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        assert!(crate::process::one_message(&err), "{args:?}: {err}");
         assert!(err.contains(needle), "{args:?}: {err}");
     }
     std::fs::remove_dir_all(&dir).ok();

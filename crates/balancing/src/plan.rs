@@ -344,7 +344,7 @@ pub fn validate(r: &Resonator, req: &PlanRequest) -> Result<f64, ModelError> {
             "sites",
             count.to_string(),
             format!(
-                "2n = {} <= sites <= {MAX_SITES} (fewer than 2n sites cannot cancel the {}th harmonic)",
+                "2n = {} <= sites <= {MAX_SITES} (2n sites to cancel the {}th harmonic)",
                 2 * n,
                 2 * n
             ),
@@ -355,14 +355,18 @@ pub fn validate(r: &Resonator, req: &PlanRequest) -> Result<f64, ModelError> {
         if !(s.theta_deg.is_finite() && s.theta_deg >= t0 && s.theta_deg <= 90.0) {
             return Err(bad(
                 "site_theta_deg",
-                format!("{} (site {})", s.theta_deg, i + 1),
-                format!("a site on the shell: {t0} <= θ <= 90 degrees"),
+                format!(
+                    "{} (site {})",
+                    hrg_model::resonator::show(s.theta_deg),
+                    i + 1
+                ),
+                format!("{t0}° <= θ <= 90° (a site on the shell)"),
             ));
         }
         if !s.phi_deg.is_finite() {
             return Err(bad(
                 "site_phi_deg",
-                format!("{} (site {})", s.phi_deg, i + 1),
+                format!("{} (site {})", hrg_model::resonator::show(s.phi_deg), i + 1),
                 "a finite azimuth in degrees".into(),
             ));
         }
@@ -374,8 +378,9 @@ pub fn validate(r: &Resonator, req: &PlanRequest) -> Result<f64, ModelError> {
             "max_removal",
             hrg_model::resonator::show(max),
             format!(
-                "0 < max_removal <= {cap:.4e} kg (more than a site allows: its share of the shell, {:.4e} kg / {count} sites)",
-                shell_mass(r)
+                "0 < max_removal <= {} kg (a site's share of the shell: {} kg / {count} sites)",
+                hrg_model::error::bound(cap),
+                hrg_model::error::bound(shell_mass(r))
             ),
         ));
     }

@@ -71,14 +71,14 @@ impl ProcessConfig {
         if !(self.noise_hz.is_finite() && self.noise_hz >= 0.0) {
             return Err(bad(
                 "measurement_noise_hz",
-                self.noise_hz.to_string(),
+                hrg_model::resonator::show(self.noise_hz),
                 "a finite noise >= 0 Hz",
             ));
         }
         if !(self.removal_error.is_finite() && (0.0..=1.0).contains(&self.removal_error)) {
             return Err(bad(
                 "removal_error",
-                self.removal_error.to_string(),
+                hrg_model::resonator::show(self.removal_error),
                 "0 <= removal_error <= 1 (relative)",
             ));
         }
@@ -344,7 +344,7 @@ impl YieldConfig {
         {
             return Err(bad(
                 "max_amplitude",
-                self.max_amplitude.to_string(),
+                hrg_model::resonator::show(self.max_amplitude),
                 "0 <= max_amplitude < 0.5",
             ));
         }

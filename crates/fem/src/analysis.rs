@@ -115,7 +115,10 @@ pub fn validate(r: &Resonator, stem: &Stem, tolerance: f64) -> Result<(), ModelE
         return Err(bad(
             "stem_radius",
             stem.radius,
-            format!("0 <= stem_radius < R - h/2 = {} m (inside the bowl)", a),
+            format!(
+                "0 <= stem_radius < R - h/2 = {} m (inside the bowl)",
+                hrg_model::error::bound(a)
+            ),
         ));
     }
     let has_length = stem.inner_length > 0.0 || stem.outer_length > 0.0;
@@ -145,14 +148,20 @@ pub fn validate(r: &Resonator, stem: &Stem, tolerance: f64) -> Result<(), ModelE
         return Err(bad(
             "stem_inner_length",
             stem.inner_length,
-            format!("0 <= stem_inner_length < R - h/2 = {a} m (inside the bowl)"),
+            format!(
+                "0 <= stem_inner_length < R - h/2 = {} m (inside the bowl)",
+                hrg_model::error::bound(a)
+            ),
         ));
     }
     if stem.outer_length > 10.0 * b {
         return Err(bad(
             "stem_outer_length",
             stem.outer_length,
-            format!("0 <= stem_outer_length <= 10 (R + h/2) = {} m", 10.0 * b),
+            format!(
+                "0 <= stem_outer_length <= 10 (R + h/2) = {} m",
+                hrg_model::error::bound(10.0 * b)
+            ),
         ));
     }
     crate::mesh::fillet_limits(r.radius, r.thickness, stem)?;

@@ -458,7 +458,7 @@ pub fn fillet_limits(
                 field,
                 rf,
                 format!(
-                    "0 without a stem part on the {side} side (stem_radius and stem_{side}_length > 0)"
+                    "0 without a stem on the {side} side (stem_radius, stem_{side}_length > 0)"
                 ),
             ));
         }
@@ -497,8 +497,9 @@ pub fn fillet_limits(
                 field,
                 rf,
                 format!(
-                    "0 <= {field} <= {} m (tangent to the stem within its length and to the sphere at most 60° from the pole)",
-                    hrg_model::resonator::show(lo)
+                    "0 <= {field} <= {} m (tangent to the stem within its length and to the sphere \
+                     at most 60° from the pole)",
+                    hrg_model::error::bound(lo)
                 ),
             ));
         }

@@ -85,8 +85,8 @@ impl Scenario {
                 field,
                 hrg_model::resonator::show(m),
                 format!(
-                    "|rate| <= ω₀/10 = {:.6e} rad/s (slow rotation)",
-                    omega0 / 10.0
+                    "|rate| <= ω₀/10 = {} rad/s (slow rotation)",
+                    hrg_model::error::bound(omega0 / 10.0)
                 ),
             ));
         }

@@ -64,10 +64,15 @@ impl Imperfections {
             if !ok {
                 return Err(ModelError::Parameter {
                     field: "damping_anisotropy".into(),
-                    value: format!("{},{}", d.delta_inv_tau_per_s, d.axis_deg),
+                    value: format!(
+                        "{},{}",
+                        hrg_model::resonator::show(d.delta_inv_tau_per_s),
+                        hrg_model::resonator::show(d.axis_deg)
+                    ),
                     allowed: format!(
-                        "|Δ(1/τ)| <= 2/τ = ω₀/Q = {} 1/s (both decay rates >= 0; give --quality-factor) and a finite axis in degrees",
-                        hrg_model::resonator::show(two_over_tau)
+                        "|Δ(1/τ)| <= 2/τ = ω₀/Q = {} 1/s and a finite axis in degrees (both decay \
+                         rates >= 0; 2/τ = 0 without --quality-factor)",
+                        hrg_model::error::bound(two_over_tau)
                     ),
                 });
             }

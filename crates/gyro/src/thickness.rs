@@ -63,13 +63,13 @@ pub fn validate(hs: &[ThicknessHarmonic]) -> Result<(), ModelError> {
     for h in hs {
         if !(h.amplitude.is_finite() && h.amplitude.abs() < 1.0) {
             return Err(bad(
-                format!("{},{}", h.order, h.amplitude),
+                format!("{},{}", h.order, hrg_model::resonator::show(h.amplitude)),
                 "|η_k| < 1 (the wall would vanish)",
             ));
         }
         if !h.phase_deg.is_finite() {
             return Err(bad(
-                format!("phase {}", h.phase_deg),
+                format!("phase {}", hrg_model::resonator::show(h.phase_deg)),
                 "a finite phase in degrees",
             ));
         }

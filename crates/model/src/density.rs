@@ -92,14 +92,14 @@ impl DensityHarmonic {
         if !(self.amplitude.is_finite() && self.amplitude.abs() < 1.0) {
             return Err(bad(
                 "mass_harmonic",
-                format!("{},{}", self.order, self.amplitude),
+                format!("{},{}", self.order, crate::resonator::show(self.amplitude)),
                 "|ε_k| < 1 (the density would turn negative)",
             ));
         }
         if !self.phase_deg.is_finite() {
             return Err(bad(
                 "mass_harmonic",
-                format!("phase {}", self.phase_deg),
+                format!("phase {}", crate::resonator::show(self.phase_deg)),
                 "a finite phase in degrees",
             ));
         }
@@ -120,9 +120,9 @@ pub fn check_slight(hs: &[DensityHarmonic]) -> Result<(), ModelError> {
             return Err(ModelError::Parameter {
                 field: "mass_harmonic".into(),
                 value: format!("{},{}", h.order, crate::resonator::show(h.amplitude)),
-                allowed:
-                    "a slight non-uniformity, |ε_k| <= 0.1 (the model keeps the ideal mode shapes)"
-                        .into(),
+                allowed: "|ε_k| <= 0.1 (a slight non-uniformity: the model keeps the ideal mode \
+                          shapes)"
+                    .into(),
             });
         }
     }

@@ -165,9 +165,11 @@ impl SplitModel {
         }
         Err(ModelError::Parameter {
             field: "point_mass".into(),
-            value: format!("a change of the modal mass of {total:.4e} kg"),
+            value: format!("Δm = {} kg", crate::error::bound(total)),
             allowed: format!(
-                "point masses small against the modal mass: a change <= 0.1 m = {limit:.4e} kg (the model keeps the ideal mode shapes)"
+                "Δm <= 0.1 m = {} kg (the change of the modal mass m, small: the model keeps the \
+                 ideal mode shapes)",
+                crate::error::bound(limit)
             ),
         })
     }
@@ -200,11 +202,10 @@ impl SplitModel {
                     "point_mass"
                 }
                 .into(),
-                value: format!(
-                    "smallest eigenvalue of the mass matrix μ₋ = {} kg",
-                    crate::resonator::show(mu_minus)
-                ),
-                allowed: "point masses and harmonics that keep the mass matrix positive definite (μ₋ > 0)".into(),
+                value: format!("μ₋ = {} kg", crate::error::bound(mu_minus)),
+                allowed: "μ₋ > 0 (the smallest eigenvalue of the mass matrix: point masses and \
+                          harmonics that keep it positive definite)"
+                    .into(),
             });
         }
         let det = mu_plus * mu_minus;

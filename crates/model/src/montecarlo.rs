@@ -138,10 +138,21 @@ impl Config {
             return bad(
                 "max_amplitude",
                 crate::resonator::show(self.max_amplitude),
-                format!(
-                    "0 < max_amplitude < 1/(harmonics + 1) = {} (the density must stay positive) and max_amplitude <= {slight} (a slight non-uniformity)",
-                    crate::resonator::show(limit)
-                ),
+                if limit > slight {
+                    format!(
+                        "0 < max_amplitude <= {slight} (a slight non-uniformity; the density \
+                         stays positive below 1/(harmonics + 1) = 1/{} = {})",
+                        self.kmax + 1,
+                        crate::error::bound(limit)
+                    )
+                } else {
+                    format!(
+                        "0 < max_amplitude < 1/(harmonics + 1) = 1/{} = {} (the density must \
+                         stay positive; and <= {slight}, a slight non-uniformity)",
+                        self.kmax + 1,
+                        crate::error::bound(limit)
+                    )
+                },
             );
         }
         Ok(())

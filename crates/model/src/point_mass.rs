@@ -9,7 +9,7 @@ use crate::error::ModelError;
 use crate::fields::{Fields, general_displacement};
 use crate::geometry::Geometry;
 use crate::mass_nonuniformity::KineticForms;
-use crate::resonator::Resonator;
+use crate::resonator::{Resonator, show};
 use hrg_algebra::{Expr, Monomial, Symbol};
 use nalgebra::Matrix2;
 use serde::Serialize;
@@ -35,13 +35,23 @@ impl PointMass {
         };
         if self.mass_kg == 0.0 {
             return Err(bad(
-                format!("{},{},{}", self.mass_kg, self.theta_deg, self.phi_deg),
+                format!(
+                    "{},{},{}",
+                    show(self.mass_kg),
+                    show(self.theta_deg),
+                    show(self.phi_deg)
+                ),
                 "a non-zero mass (kg > 0 added, kg < 0 removed)",
             ));
         }
         if !(self.mass_kg.is_finite() && self.phi_deg.is_finite()) {
             return Err(bad(
-                format!("{},{},{}", self.mass_kg, self.theta_deg, self.phi_deg),
+                format!(
+                    "{},{},{}",
+                    show(self.mass_kg),
+                    show(self.theta_deg),
+                    show(self.phi_deg)
+                ),
                 "finite numbers",
             ));
         }
@@ -50,8 +60,8 @@ impl PointMass {
             && self.theta_deg <= 90.0)
         {
             return Err(bad(
-                format!("θ = {}°", self.theta_deg),
-                &format!("a point on the shell: {pole_angle_deg} <= θ <= 90 degrees"),
+                format!("θ = {}°", show(self.theta_deg)),
+                &format!("{pole_angle_deg}° <= θ <= 90° (a point on the shell)"),
             ));
         }
         Ok(())
@@ -85,7 +95,8 @@ pub fn check_small(points: &[PointMass], r: &Resonator) -> Result<(), ModelError
         field: "point_mass".into(),
         value: format!("Σ|kg| = {}", crate::resonator::show(total)),
         allowed: format!(
-            "point masses small against the shell: Σ|kg| <= 0.1 · 2π ρ h R² cos θ0 = {limit:.4e} kg"
+            "Σ|kg| <= 0.1 M = {} kg (small against the shell's mass M = 2π ρ h R² cos θ₀)",
+            crate::error::bound(limit)
         ),
     })
 }

@@ -118,10 +118,9 @@ impl Resonator {
                 "thickness",
                 self.thickness,
                 &format!(
-                    "radius/{} = {} m <= thickness <= radius/5 = {} m (a thin shell, 5 <= R/h <= {})",
-                    show(MAX_RADIUS_TO_THICKNESS),
-                    show(h_min),
-                    show(h_max),
+                    "{} m <= thickness <= {} m (a thin shell: 5 <= R/h <= {})",
+                    crate::error::bound(h_min),
+                    crate::error::bound(h_max),
                     show(MAX_RADIUS_TO_THICKNESS),
                 ),
             ));
@@ -313,8 +312,11 @@ impl Resonator {
                     "outer_fillet_radius"
                 }
                 _ => {
+                    let hint = nearest_key(key)
+                        .map(|k| format!(" (did you mean {k}?)"))
+                        .unwrap_or_default();
                     return Err(err(format!(
-                        "unknown key (allowed keys: {})",
+                        "unknown key{hint}; allowed keys: {}",
                         FILE_KEYS.join(", ")
                     )));
                 }
@@ -323,6 +325,41 @@ impl Resonator {
         }
         Ok(out)
     }
+}
+
+/// The key of [`FILE_KEYS`] nearest to a misspelt `key` (at most two edits away: a letter
+/// added, dropped, changed or two swapped), if there is one.
+fn nearest_key(key: &str) -> Option<&'static str> {
+    // optimal string alignment distance (Damerau-Levenshtein without repeated edits)
+    fn distance(a: &[char], b: &[char]) -> usize {
+        let mut d = vec![vec![0usize; b.len() + 1]; a.len() + 1];
+        for (i, row) in d.iter_mut().enumerate() {
+            row[0] = i;
+        }
+        for j in 0..=b.len() {
+            d[0][j] = j;
+        }
+        for i in 1..=a.len() {
+            for j in 1..=b.len() {
+                let cost = usize::from(a[i - 1] != b[j - 1]);
+                let mut v = (d[i - 1][j] + 1)
+                    .min(d[i][j - 1] + 1)
+                    .min(d[i - 1][j - 1] + cost);
+                if i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] {
+                    v = v.min(d[i - 2][j - 2] + 1);
+                }
+                d[i][j] = v;
+            }
+        }
+        d[a.len()][b.len()]
+    }
+    let k: Vec<char> = key.to_lowercase().chars().collect();
+    FILE_KEYS
+        .iter()
+        .map(|c| (distance(&k, &c.chars().collect::<Vec<_>>()), *c))
+        .filter(|(d, _)| *d <= 2)
+        .min_by_key(|(d, _)| *d)
+        .map(|(_, c)| c)
 }
 
 /// The keys of a resonator file.

@@ -18,7 +18,10 @@ pub fn check_rate(rate: f64, omega0: f64) -> Result<(), ModelError> {
         Err(ModelError::Parameter {
             field: "rate".into(),
             value: crate::resonator::show(rate),
-            allowed: format!("|rate| <= ω₀/10 = {limit:.6e} rad/s (slow rotation)"),
+            allowed: format!(
+                "|rate| <= ω₀/10 = {} rad/s (slow rotation)",
+                crate::error::bound(limit)
+            ),
         })
     }
 }

@@ -1,0 +1,239 @@
+//! Issue 12, command line: every error message fits 100 columns. Bad inputs of every command
+//! run through the `hrg` binary: exit status 2, nothing on standard output, one message on
+//! standard error whose first line names the option (or the file and key) and the allowed
+//! range, wrapped at 100 columns with the continuation lines indented under the message, and
+//! derived bounds printed with 6 significant digits (no round-off digits such as
+//! `0.014499999999999999`).
+
+use crate::process::hrg;
+use hrg::cli::columns;
+
+/// A resonator file with a misspelt key.
+fn misspelt_file() -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("hrg-errors-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let f = dir.join("bad.toml");
+    std::fs::write(&f, "radiuss = 1\n").unwrap();
+    f
+}
+
+/// `(arguments, what the first line names, what the allowed range says)`.
+fn bad_inputs<'a>(file: &'a str) -> Vec<(Vec<&'a str>, &'static str, &'static str)> {
+    let v = |a: &[&'a str]| -> Vec<&'a str> { a.to_vec() };
+    vec![
+        (
+            v(&["frequency", "--thickness", "1"]),
+            "--thickness",
+            "allowed range is 1.5e-6 m <= thickness <= 0.003 m",
+        ),
+        (
+            v(&["montecarlo", "--max-amplitude", "0.5"]),
+            "--max-amplitude",
+            "allowed range is 0 < max_amplitude <= 0.1",
+        ),
+        (
+            v(&["montecarlo", "--max-amplitude", "0.5", "--harmonics", "12"]),
+            "--max-amplitude",
+            "allowed range is 0 < max_amplitude < 1/(harmonics + 1)",
+        ),
+        (
+            v(&["derive", "--point-mass", "1,10,0"]),
+            "--point-mass",
+            "allowed range is Σ|kg| <= 0.1 M = 3.11018e-4 kg",
+        ),
+        (
+            v(&["split", "--point-mass", "1e-3,90,0"]),
+            "--point-mass",
+            "allowed range is Σ|kg| <= 0.1 M",
+        ),
+        (
+            v(&["derive", "--point-mass", "1e-6,-5,0"]),
+            "--point-mass",
+            "allowed range is 0° <= θ <= 90°",
+        ),
+        (
+            v(&["fem", "--stem-radius", "1"]),
+            "--stem-radius",
+            "allowed range is 0 <= stem_radius < R - h/2 = 0.0145 m",
+        ),
+        (
+            v(&["fem", "--stem-radius", "0.001"]),
+            "--stem-radius",
+            "allowed range is 0 unless",
+        ),
+        (
+            v(&["fem", "--stem-inner-length", "1"]),
+            "--stem-inner-length",
+            "allowed range is 0 unless",
+        ),
+        (
+            v(&["fem", "--inner-fillet-radius", "1"]),
+            "--inner-fillet-radius",
+            "allowed range is 0 without a stem",
+        ),
+        (
+            v(&["fem", "--outer-fillet-radius", "1"]),
+            "--outer-fillet-radius",
+            "allowed range is 0 without a stem",
+        ),
+        (
+            v(&["fem", "--tolerance", "1"]),
+            "--tolerance",
+            "allowed range is 1e-9 <= tolerance <= 1e-2",
+        ),
+        (
+            v(&["trim", "--sites", "1"]),
+            "--sites",
+            "allowed range is 2n = 4 <= sites <= 10000",
+        ),
+        (
+            v(&["trim", "--max-removal", "-1"]),
+            "--max-removal",
+            "allowed range is 0 < max_removal <= 1.94386e-4 kg",
+        ),
+        (
+            v(&["trim", "--site-theta-deg", "-1"]),
+            "--site-theta-deg",
+            "allowed range is 0° <= θ <= 90°",
+        ),
+        (
+            v(&["trim", "--measured-axis-deg", "4,0.001,1e9"]),
+            "--measured-axis-deg",
+            "allowed range is any finite value",
+        ),
+        (
+            v(&["trim", "--iterate", "2", "--removal-error", "2"]),
+            "--removal-error",
+            "allowed range is 0 <= removal_error <= 1",
+        ),
+        (
+            v(&["trim", "--harmonics", "9"]),
+            "--harmonics",
+            "allowed range is harmonic orders 1 <= k <= 2n - 1 = 3",
+        ),
+        (
+            v(&["gyro", "--damping-anisotropy", "1,2"]),
+            "--damping-anisotropy",
+            "allowed range is |Δ(1/τ)| <= 2/τ = ω₀/Q = 0 1/s",
+        ),
+        (
+            v(&["gyro", "--rate", "1e9"]),
+            "--rate",
+            "allowed range is |rate| <= ω₀/10 = 3669.9 rad/s",
+        ),
+        (
+            v(&["split", "--rate", "1e9"]),
+            "--rate",
+            "allowed range is |rate| <= ω₀/10 = 3669.9 rad/s",
+        ),
+        (
+            v(&["derive", "--mass-harmonic", "4,0.5"]),
+            "--mass-harmonic",
+            "allowed range is |ε_k| <= 0.1",
+        ),
+        (
+            v(&["derive", "--quality-factor", "4,0.001,1e9"]),
+            "--quality-factor",
+            "allowed range is 1 <= Q <= 1e12",
+        ),
+        (
+            v(&["derive", "--radius", "0.001"]),
+            "thickness",
+            "allowed range is 1e-7 m <= thickness <= 2e-4 m",
+        ),
+        (
+            v(&["frequency", "--poisson-ratio", "0.7"]),
+            "--poisson-ratio",
+            "allowed range is -1 < poisson_ratio < 0.5",
+        ),
+        (
+            v(&["frequency", "--mode", "2.5"]),
+            "--mode",
+            "allowed range is an integer 2 <= mode <= 12",
+        ),
+        (
+            v(&["montecarlo", "--seed", "4,0.001,1e9"]),
+            "--seed",
+            "allowed range is 0 <= SEED",
+        ),
+        (
+            v(&["frequency", "--resonator", file]),
+            "key radiuss",
+            "unknown key (did you mean radius?); allowed keys: name,",
+        ),
+    ]
+}
+
+#[test]
+fn every_error_line_fits_100_columns_and_names_the_option_and_range() {
+    let f = misspelt_file();
+    for (args, option, range) in bad_inputs(f.to_str().unwrap()) {
+        let (code, out, err) = hrg(&args);
+        let cmd = format!("hrg {}", args.join(" "));
+        assert_eq!(code, 2, "{cmd}: {err}");
+        assert!(out.is_empty(), "{cmd}: standard output {out:?}");
+        let lines: Vec<&str> = err.lines().collect();
+        assert!(!lines.is_empty() && err.ends_with('\n'), "{cmd}: {err:?}");
+        for l in &lines {
+            assert!(columns(l) <= 100, "{cmd}: {} columns: {l}", columns(l));
+            assert_eq!(*l, l.trim_end(), "{cmd}: trailing space");
+        }
+        // the first line names the option and the allowed range; the others are indented
+        // under the message
+        let first = lines[0];
+        assert!(first.starts_with("hrg: "), "{cmd}: {err}");
+        assert!(first.contains(option), "{cmd}: no {option} in {first}");
+        let range_word = if range.starts_with("unknown") {
+            "unknown key"
+        } else {
+            "allowed range is"
+        };
+        assert!(
+            first.contains(range_word),
+            "{cmd}: no range on the first line: {err}"
+        );
+        for l in &lines[1..] {
+            assert!(
+                l.starts_with("     ") && !l.starts_with("      "),
+                "{cmd}: {l:?}"
+            );
+        }
+        // the message read as one line (continuations joined) says the range
+        let joined = lines.iter().map(|l| l.trim()).collect::<Vec<_>>().join(" ");
+        assert!(joined.contains(range), "{cmd}: {range:?} not in {joined}");
+        // no round-off digits: a decimal number has at most 6 significant digits
+        for w in joined.split(|c: char| !(c.is_ascii_digit() || c == '.')) {
+            if w.contains('.') {
+                let digits = w.replace('.', "");
+                let significant = digits.trim_start_matches('0').len();
+                assert!(significant <= 6, "{cmd}: {w} in {joined}");
+            }
+        }
+    }
+    std::fs::remove_dir_all(f.parent().unwrap()).ok();
+}
+
+#[test]
+fn a_message_wraps_at_spaces_between_formulas_under_its_first_line() {
+    let long = "invalid --max-amplitude = 0.5: allowed range is 0 < max_amplitude < \
+                1/(harmonics + 1) = 1/13 = 0.0769231 (the density must stay positive; and <= \
+                0.1, a slight non-uniformity)";
+    let text = hrg::invocation::error_lines(long);
+    assert_eq!(
+        text,
+        "hrg: invalid --max-amplitude = 0.5: allowed range is 0 < max_amplitude < 1/(harmonics + 1) = 1/13\n\
+         \x20    = 0.0769231 (the density must stay positive; and <= 0.1, a slight non-uniformity)\n"
+    );
+    // a short message stays one line, a relation sign never ends or begins a line otherwise
+    assert_eq!(
+        hrg::invocation::error_lines("invalid --x = 1: allowed range is x <= 0"),
+        "hrg: invalid --x = 1: allowed range is x <= 0\n"
+    );
+    let t = hrg::invocation::error_lines(&format!("{} a = b", "word ".repeat(19)));
+    assert!(
+        t.lines()
+            .all(|l| !l.ends_with('=') && !l.trim_start().starts_with('=')),
+        "{t}"
+    );
+    assert_eq!(t.lines().nth(1), Some("     a = b"), "{t}");
+}
