@@ -19,6 +19,7 @@ mod robustness;
 mod scaling;
 mod shells;
 mod snapshots;
+mod source_lines;
 mod split;
 mod terminal_width;
 mod time_domain;

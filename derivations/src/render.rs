@@ -1041,8 +1041,11 @@ pub fn equation_latex(e: &Equation) -> String {
 /// `/`, ...) glued to the words on either side, so that a line never begins or ends with one
 /// (`a = b`, `U - V` stay on one line). A glued formula longer than `max` characters is left
 /// as separate words, breakable anywhere.
+/// The relation and operator signs prose never breaks at.
+const PROSE_SIGNS: [&str; 12] = ["=", "≈", "<", ">", "≤", "≥", "∝", "+", "-", "/", "×", "·"];
+
 fn prose_units(s: &str, max: usize) -> Vec<String> {
-    const SIGNS: [&str; 12] = ["=", "≈", "<", ">", "≤", "≥", "∝", "+", "-", "/", "×", "·"];
+    const SIGNS: [&str; 12] = PROSE_SIGNS;
     let mut units: Vec<Vec<&str>> = Vec::new();
     let mut glue_next = false;
     for word in s.split_whitespace() {
@@ -1285,7 +1288,7 @@ pub fn step_markdown(s: &Step, index: usize) -> String {
         }
         out.push('\n');
     }
-    s.resolve(index, &out)
+    markdown_lines(&s.resolve(index, &out))
 }
 
 /// Escapes prose for LaTeX text mode (the Unicode letters stay; a Unicode engine sets them).
@@ -1375,7 +1378,140 @@ pub fn step_latex(s: &Step, index: usize) -> String {
         }
         out.push_str("\\end{itemize}\n");
     }
+    latex_lines(&out)
+}
+
+/// Breaks `line` at spaces into lines of at most [`WIDTH`] characters: at the last space
+/// `allowed` (by its position in the characters) before the limit, preferring one before or
+/// after a ` + `, ` - ` or ` = ` in the last third of the line; a line with no such space
+/// stays whole. Continuation lines begin with `indent`.
+fn break_at_spaces(
+    line: &str,
+    allowed: &dyn Fn(&[char], usize) -> bool,
+    indent: &str,
+) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut rest: Vec<char> = line.chars().collect();
+    let lead = indent.chars().count();
+    let mut first = true;
+    while rest.len() > WIDTH {
+        // never break inside the leading indentation (no line of spaces only)
+        let start = if first {
+            rest.iter().take_while(|c| **c == ' ').count()
+        } else {
+            lead
+        };
+        let candidates: Vec<usize> = (start + 1..=WIDTH.min(rest.len() - 1))
+            .filter(|&i| rest[i] == ' ' && rest[i - 1] != ' ' && allowed(&rest, i))
+            .collect();
+        let sign = |c: Option<&char>| matches!(c, Some('+') | Some('-') | Some('='));
+        let operator = candidates.iter().rev().copied().find(|&i| {
+            i >= 2 * WIDTH / 3
+                && ((sign(rest.get(i + 1)) && rest.get(i + 2) == Some(&' '))
+                    || (sign(rest.get(i - 1)) && i >= 2 && rest[i - 2] == ' '))
+        });
+        let Some(cut) = operator.or(candidates.last().copied()) else {
+            break;
+        };
+        let head: String = rest[..cut].iter().collect();
+        out.push(head.trim_end().to_string());
+        let tail: String = rest[cut..].iter().collect();
+        rest = format!("{indent}{}", tail.trim_start()).chars().collect();
+        first = false;
+    }
+    out.push(rest.into_iter().collect());
     out
+}
+
+/// LaTeX source with every line wider than [`WIDTH`] broken at spaces between tokens: a
+/// newline in TeX source is a space (and, after a control word, skipped like one), so the
+/// typeset result is unchanged. Never breaks a comment line, at a control space `\ `, or so
+/// that a line is empty (a blank line would end a paragraph, and is an error in math).
+pub fn latex_lines(text: &str) -> String {
+    let mut out = Vec::new();
+    let mut math = false;
+    for l in text.split('\n') {
+        if l.starts_with("\\begin{equation") {
+            math = true;
+        }
+        if l.starts_with("\\end{equation") {
+            math = false;
+        }
+        if l.chars().count() <= WIDTH || l.trim_start().starts_with('%') {
+            out.push(l.to_string());
+            continue;
+        }
+        // prose never breaks at a relation or operator sign, math prefers to
+        let allowed = |c: &[char], i: usize| c[i - 1] != '\\' && (math || !at_sign(c, i));
+        out.extend(break_at_spaces(l, &allowed, "  "));
+    }
+    out.join("\n")
+}
+
+/// `true` when the space at `c[i]` has a relation or operator sign ([`PROSE_SIGNS`]) as the
+/// word before or after it.
+fn at_sign(c: &[char], i: usize) -> bool {
+    let before: String = c[..i].iter().rev().take_while(|x| **x != ' ').collect();
+    let after: String = c[i + 1..].iter().take_while(|x| **x != ' ').collect();
+    [before, after]
+        .iter()
+        .any(|w| PROSE_SIGNS.contains(&w.as_str()))
+}
+
+/// `true` when a Markdown line may begin with the word at `c[i..]` without changing what the
+/// line is: not a list marker, heading, quote, table, HTML, fence or setext underline.
+fn markdown_may_begin(c: &[char], i: usize) -> bool {
+    let word: String = c[i..].iter().take_while(|x| **x != ' ').collect();
+    let first = word.chars().next().unwrap_or(' ');
+    let numbered = word
+        .trim_start_matches(|x: char| x.is_ascii_digit())
+        .starts_with(['.', ')'])
+        && first.is_ascii_digit();
+    !(matches!(
+        first,
+        '-' | '+' | '*' | '#' | '>' | '=' | '|' | '<' | '`' | '~' | '$'
+    ) || numbered)
+}
+
+/// Markdown with every prose line wider than [`WIDTH`] broken at spaces (a soft line break
+/// renders as a space): never inside inline `$...$` math or a code span, never after a
+/// backslash (a hard break), and never so that a line begins with a Markdown marker; list
+/// items continue indented by two spaces. Lines of display math (between `$$` lines) break at
+/// spaces between tokens (a newline there is a space too). Headings and table rows cannot
+/// wrap and stay whole.
+pub fn markdown_lines(text: &str) -> String {
+    let mut out = Vec::new();
+    let mut display = false;
+    for l in text.split('\n') {
+        if l == "$$" {
+            display = !display;
+            out.push(l.to_string());
+            continue;
+        }
+        if l.chars().count() <= WIDTH || l.starts_with('#') || l.starts_with('|') {
+            out.push(l.to_string());
+            continue;
+        }
+        let indent = if l.starts_with("- ") { "  " } else { "" };
+        let allowed = |c: &[char], i: usize| {
+            if c[i - 1] == '\\' || !markdown_may_begin(c, i + 1) {
+                return false;
+            }
+            if display {
+                return true;
+            }
+            // prose never breaks at a relation or operator sign (`∂m/∂θ = (A/R₁) e₁`)
+            if at_sign(c, i) {
+                return false;
+            }
+            // outside inline math and code spans: an even number of `$` and of backticks before
+            let before = &c[..i];
+            before.iter().filter(|x| **x == '$').count() % 2 == 0
+                && before.iter().filter(|x| **x == '`').count() % 2 == 0
+        };
+        out.extend(break_at_spaces(l, &allowed, indent));
+    }
+    out.join("\n")
 }
 
 /// A whole derivation in the given format.
@@ -1403,18 +1539,21 @@ pub fn derivation(d: &Derivation, format: Format) -> String {
             }
         }
         Format::Markdown => {
-            out.push_str(&format!("# {}\n\n{}\n\n", d.title, d.summary));
+            out.push_str(&markdown_lines(&format!(
+                "# {}\n\n{}\n\n",
+                d.title, d.summary
+            )));
             for (i, s) in d.steps.iter().enumerate() {
                 out.push_str(&step_markdown(s, i + 1));
             }
         }
         Format::Latex => {
-            out.push_str("% Compile with lualatex or xelatex (the prose is Unicode), e.g. inside\n% \\documentclass{article}\\usepackage{amsmath,fontspec}\\setmainfont{DejaVu Serif}\\begin{document} ... \\end{document}\n% (a main font with Greek, such as DejaVu Serif, is needed for the prose)\n");
-            out.push_str(&format!(
+            out.push_str("% Compile with lualatex or xelatex (the prose is Unicode), e.g. inside\n% \\documentclass{article}\\usepackage{amsmath,fontspec}\\setmainfont{DejaVu Serif}\n% \\begin{document} ... \\end{document}\n% (a main font with Greek, such as DejaVu Serif, is needed for the prose)\n");
+            out.push_str(&latex_lines(&format!(
                 "\\section*{{{}}}\n{}\n\n",
                 tex_text(&d.title),
                 tex_text(&d.summary)
-            ));
+            )));
             for (i, s) in d.steps.iter().enumerate() {
                 out.push_str(&step_latex(s, i + 1));
                 out.push('\n');
