@@ -124,3 +124,38 @@ fn wrapping_changes_only_the_line_breaks() {
     let heading = format!("## {}", long("Title", 30));
     assert_eq!(markdown_lines(&heading), heading);
 }
+
+#[test]
+fn prose_keeps_a_function_with_its_argument_and_short_groups_whole() {
+    // the summary of a cut-out pole prints K(θ₀) in prose: `(1 + cos θ₀)` and `6 cos θ₀` are
+    // never broken across lines, at any mode (the line breaks fall elsewhere for each n)
+    let mut seen = 0;
+    for n in [2u32, 3, 4] {
+        let r = Resonator {
+            pole_angle_deg: 20.0,
+            mode: n,
+            ..Resonator::default()
+        };
+        let text = render::derivation(&hrg_derivations::section3::ideal(&r).unwrap(), Format::Text);
+        seen += text.matches("(1 + cos θ₀)").count();
+        for l in text.lines() {
+            let t = l.trim();
+            for f in [" cos", " sin", " tan", " ln", "(1 +", "(1"] {
+                assert!(!t.ends_with(f), "n = {n}: a line ends with {f:?}:\n{l}");
+            }
+            assert!(
+                !t.starts_with("θ₀)") && !t.starts_with("θ₀ "),
+                "n = {n}: {l}"
+            );
+            assert!(l.chars().count() <= 100);
+        }
+        // a numeric coefficient stays with its factor
+        assert!(
+            !text
+                .lines()
+                .any(|l| l.trim_end().ends_with(" 6") || l.trim_end().ends_with(" 42")),
+            "{text}"
+        );
+    }
+    assert!(seen > 0);
+}

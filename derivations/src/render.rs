@@ -1037,19 +1037,82 @@ pub fn equation_latex(e: &Equation) -> String {
     )
 }
 
-/// The words of a prose paragraph, with a relation or operator sign (`=`, `≈`, `<`, `+`, `-`,
-/// `/`, ...) glued to the words on either side, so that a line never begins or ends with one
-/// (`a = b`, `U - V` stay on one line). A glued formula longer than `max` characters is left
-/// as separate words, breakable anywhere.
 /// The relation and operator signs prose never breaks at.
 const PROSE_SIGNS: [&str; 12] = ["=", "≈", "<", ">", "≤", "≥", "∝", "+", "-", "/", "×", "·"];
 
+/// Function names that stay on the line of their argument (`cos θ₀`, `ln 2`).
+const FUNCTIONS: [&str; 8] = ["cos", "sin", "tan", "cot", "ln", "exp", "log", "√"];
+
+/// The widest parenthesised group prose keeps on one line (`(1 + cos θ₀)`).
+const GROUP: usize = 24;
+
+/// The words of `s` with a function name joined to its argument (`cos θ₀`), a numeric
+/// coefficient to its factor (`6 cos θ₀`, `48 ln 2`), and a short parenthesised group (at most [`GROUP`] characters, `(1 + cos θ₀)`, `ln(1 + cos θ₀)`)
+/// joined into one word.
+fn prose_words(s: &str) -> Vec<String> {
+    let words: Vec<&str> = s.split_whitespace().collect();
+    let depth = |w: &str| {
+        w.chars()
+            .map(|c| match c {
+                '(' | '[' | '{' => 1,
+                ')' | ']' | '}' => -1,
+                _ => 0,
+            })
+            .sum::<i32>()
+    };
+    let mut out: Vec<String> = Vec::new();
+    let mut i = 0;
+    while i < words.len() {
+        let mut word = words[i].to_string();
+        let mut end = i;
+        if depth(words[i]) > 0 {
+            let mut d = 0;
+            for (j, w) in words.iter().enumerate().skip(i) {
+                d += depth(w);
+                if d <= 0 {
+                    let group = words[i..=j].join(" ");
+                    if group.chars().count() <= GROUP {
+                        word = group;
+                        end = j;
+                    }
+                    break;
+                }
+            }
+        }
+        let number = |w: &str| {
+            let t = w.trim_start_matches(['(', '[', '{']);
+            !t.is_empty() && t.chars().all(|c| c.is_ascii_digit() || c == '.')
+        };
+        match out.last_mut() {
+            Some(last)
+                if !PROSE_SIGNS.contains(&word.as_str())
+                    && !word.starts_with('(')
+                    && (FUNCTIONS.contains(&last.rsplit(' ').next().unwrap_or(""))
+                        || number(last.rsplit(' ').next().unwrap_or(""))) =>
+            {
+                last.push(' ');
+                last.push_str(&word);
+            }
+            _ => out.push(word),
+        }
+        i = end + 1;
+    }
+    out
+}
+
+/// The units of a prose paragraph: its words ([`prose_words`]), with a relation or operator
+/// sign (`=`, `≈`, `<`, `+`, `-`, `/`, ...) glued to the words on either side, so that a line
+/// never begins or ends with one (`a = b`, `U - V` stay on one line). A glued formula longer
+/// than `max` characters breaks between two juxtaposed factors (`2 cos θ₀ (cos²θ₀ + 21)` after
+/// `θ₀`, never after the coefficient `2`), never at a sign; only a formula with no such place
+/// is left as its words (a function with its argument, a coefficient with its factor and a
+/// short parenthesised group still whole).
 fn prose_units(s: &str, max: usize) -> Vec<String> {
     const SIGNS: [&str; 12] = PROSE_SIGNS;
-    let mut units: Vec<Vec<&str>> = Vec::new();
+    let mut units: Vec<Vec<String>> = Vec::new();
     let mut glue_next = false;
-    for word in s.split_whitespace() {
-        let sign = SIGNS.contains(&word);
+    for word in prose_words(s) {
+        let sign = SIGNS.contains(&word.as_str());
         match units.last_mut() {
             Some(last) if sign || glue_next => last.push(word),
             _ => units.push(vec![word]),
@@ -1061,9 +1124,30 @@ fn prose_units(s: &str, max: usize) -> Vec<String> {
         .flat_map(|u| {
             let joined = u.join(" ");
             if joined.chars().count() <= max {
-                vec![joined]
+                return vec![joined];
+            }
+            // chunks between juxtaposed factors: a new chunk where neither neighbour is a sign
+            // and the word before is no numeric coefficient (`6 cos θ₀` stays whole)
+            let number = |w: &str| {
+                let t = w.trim_start_matches(['(', '[', '{']);
+                !t.is_empty() && t.chars().all(|c| c.is_ascii_digit() || c == '.')
+            };
+            let mut chunks: Vec<Vec<String>> = Vec::new();
+            for (k, w) in u.iter().enumerate() {
+                let glued = k > 0 && {
+                    let before = u[k - 1].as_str();
+                    SIGNS.contains(&before) || number(before)
+                };
+                let is_sign = SIGNS.contains(&w.as_str());
+                match chunks.last_mut() {
+                    Some(c) if is_sign || glued => c.push(w.clone()),
+                    _ => chunks.push(vec![w.clone()]),
+                }
+            }
+            if chunks.len() > 1 {
+                chunks.into_iter().map(|c| c.join(" ")).collect()
             } else {
-                u.into_iter().map(str::to_string).collect()
+                u
             }
         })
         .collect()
