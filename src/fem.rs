@@ -175,7 +175,10 @@ fn text(a: &Analysis, r: &hrg_model::Resonator, st: &Stem) -> String {
     let stem_text = if st.is_present() {
         "with its stem".to_string()
     } else if r.pole_angle_deg > 0.0 {
-        format!("clamped cut at θ₀ = {}°", r.pole_angle_deg)
+        format!(
+            "clamped cut at θ₀ = {}°",
+            hrg_derivations::render::input(r.pole_angle_deg)
+        )
     } else {
         "closed free pole, no stem".to_string()
     };
@@ -253,8 +256,8 @@ fn text(a: &Analysis, r: &hrg_model::Resonator, st: &Stem) -> String {
     ));
     let inx = &a.inextensional;
     s.push_str(&format!(
-        "Inextensional shell model (paper §3, pole angle {:.4}°)\n",
-        inx.pole_angle_deg
+        "Inextensional shell model (paper §3, pole angle {}°)\n",
+        hrg_derivations::render::grid(inx.pole_angle_deg)
     ));
     s.push_str(&format!(
         "  f₀ = {:.2} Hz, K = {:.6}, c_n = {:.6}, m = {:.6e} kg\n",

@@ -408,17 +408,17 @@ fn text(rep: &Report, d: &GyroJson, r: &Resonator, duration: f64, csv: Option<&P
     line(
         &mut s,
         "drift beyond -KΩ: simulated",
-        format!("{} deg/h", num(d.drift_rate_deg_per_h)),
+        format!("{} °/h", num(d.drift_rate_deg_per_h)),
     );
     line(
         &mut s,
         "drift beyond -KΩ: averaged",
-        format!("{} deg/h", num(d.averaged_drift_rate_deg_per_h)),
+        format!("{} °/h", num(d.averaged_drift_rate_deg_per_h)),
     );
     line(
         &mut s,
         "drift at ϑ₀, closed form (q = 0)",
-        format!("{} deg/h", num(d.closed_form_drift_rate_deg_per_h)),
+        format!("{} °/h", num(d.closed_form_drift_rate_deg_per_h)),
     );
     line(
         &mut s,
@@ -433,7 +433,7 @@ fn text(rep: &Report, d: &GyroJson, r: &Resonator, duration: f64, csv: Option<&P
         line(
             &mut s,
             "bias: simulated, closed form",
-            format!("{} deg/h, {} deg/h", num(b), num(cb)),
+            format!("{} °/h, {} °/h", num(b), num(cb)),
         );
         if let (Some(sf), Some(csf)) = (d.scale_factor, d.closed_form_scale_factor) {
             line(

@@ -10,6 +10,7 @@ mod error_messages;
 mod fem;
 mod fixtures;
 mod gyro;
+mod number_lines;
 mod presentation;
 mod process;
 mod provenance;

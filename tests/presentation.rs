@@ -849,9 +849,10 @@ fn kinetic_energy_and_lagrangian_combine_equal_and_opposite_coefficients() {
             )));
         }
     }
-    // the same rule in LaTeX (and so in the Markdown of the docs)
+    // the same rule in LaTeX (and so in the Markdown of the docs); the source lines are
+    // wrapped at 100 columns, continuation lines indented by two spaces
     let d = hrg_derivations::section3::ideal(&Resonator::default()).unwrap();
-    let latex = hrg_derivations::render::derivation(&d, Format::Latex);
+    let latex = hrg_derivations::render::derivation(&d, Format::Latex).replace("\n  ", " ");
     assert!(latex.contains(
         "T = m\\,\\left({\\dot{p}}^{2} + {\\dot{q}}^{2}\\right)/2 + G\\,\\Omega\\,\\left(\\dot{p}\\,q \
          - p\\,\\dot{q}\\right) + m_c\\,\\Omega^{2}\\,\\left(p^{2} + q^{2}\\right)/2\\tag{6.13}"

@@ -466,7 +466,7 @@ fn identification_step(b: &Balancer, r: &Resonator) -> Result<Step, ModelError> 
         ),
     );
     s.number("Δf measured", "\\Delta f", m.split_hz, "Hz", "")
-        .number("ϑ_l measured", "\\vartheta_l", m.low_axis_deg, "deg", "")
+        .angle("ϑ_l measured", "\\vartheta_l", m.low_axis_deg, "")
         .number(
             &format!("ε_{} identified", 2 * n),
             &format!("\\varepsilon_{{{}}}", 2 * n),

@@ -206,11 +206,10 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
         "Hz",
         "f₀ |c_n η_2n|",
     )
-    .number(
+    .angle(
         "θ_ω (thickness alone)",
         "\\theta_\\omega",
         te.reduce().lynch.theta_omega_deg,
-        "deg",
         "lower-frequency axis: on the thickness maxima",
     );
     steps.push(s);
@@ -248,7 +247,13 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
             "1/s",
             "Δ(1/τ)/c_n",
         )
-        .number("θ_τ", "\\theta_\\tau", d.axis_deg, "deg", "given (body)");
+        .given(
+            "θ_τ",
+            "\\theta_\\tau",
+            d.axis_deg,
+            crate::step::DEGREE,
+            "given (body)",
+        );
     }
     steps.push(s);
 
@@ -306,13 +311,18 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
         ("K", "K", l.angular_gain, first.angular_gain, ""),
     ];
     for (t, la, v, f1, unit) in rows {
-        s.number(
-            t,
-            la,
-            v,
-            unit,
-            &format!("exact reduction; first order {}", num(f1)),
-        );
+        if unit == "deg" {
+            let first = format!("{f1:.prec$}°", prec = crate::step::ANGLE_DECIMALS);
+            s.angle(t, la, v, &format!("exact reduction; first order {first}"));
+        } else {
+            s.number(
+                t,
+                la,
+                v,
+                unit,
+                &format!("exact reduction; first order {}", num(f1)),
+            );
+        }
     }
     s.number(
         "Δf",
@@ -391,14 +401,14 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
         "drift at ϑ = 0",
         "d(0)",
         drift_rate(&l, n, theta0, 1.0, 0.0) * DEG_PER_H,
-        "deg/h",
+        "°/h",
         "q = 0",
     )
     .number(
         "max drift Δ(1/τ)/(2n)",
         "\\Delta(1/\\tau)/2n",
         l.delta_inv_tau_per_s / (2.0 * n as f64) * DEG_PER_H,
-        "deg/h",
+        "°/h",
         "",
     )
     .number(
@@ -424,7 +434,7 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
             &format!("FTR bias at ϑ₀ = {}°", input(ang)),
             "b",
             -drift_rate(&l, n, ang.to_radians(), 1.0, 0.0) / model.nominal_gain() * DEG_PER_H,
-            "deg/h",
+            "°/h",
             "closed form",
         );
     }
@@ -466,7 +476,7 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
         &mut s,
         "drift: simulated (RK4, N = 64)",
         "d_\\text{sim}",
-        format!("{} deg/h", float(rep.drift_rate * DEG_PER_H, 6)),
+        format!("{} °/h", float(rep.drift_rate * DEG_PER_H, 6)),
     );
     let exact = Scenario {
         integrator: hrg_gyro::simulation::Integrator::Exponential,
@@ -477,19 +487,19 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
         &mut s,
         "drift: simulated (exact propagator)",
         "d_\\text{exp}",
-        format!("{} deg/h", float(rex.drift_rate * DEG_PER_H, 6)),
+        format!("{} °/h", float(rex.drift_rate * DEG_PER_H, 6)),
     );
     rel(
         &mut s,
         "drift: averaged",
         "d_\\text{avg}",
-        format!("{} deg/h", float(rep.averaged_drift_rate * DEG_PER_H, 6)),
+        format!("{} °/h", float(rep.averaged_drift_rate * DEG_PER_H, 6)),
     );
     rel(
         &mut s,
         "drift: closed form at ϑ₀ (q = 0)",
         "d(\\vartheta_0)",
-        format!("{} deg/h", float(rep.closed_form_drift_rate * DEG_PER_H, 6)),
+        format!("{} °/h", float(rep.closed_form_drift_rate * DEG_PER_H, 6)),
     );
     let (d, order) = hrg_gyro::simulation::step_study(
         &red,
@@ -505,7 +515,7 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
         "step study (N = 16, 32, 64)",
         "\\text{step study}",
         format!(
-            "{}, {}, {} deg/h; observed order {}",
+            "{}, {}, {} °/h; observed order {}",
             float(d[0] * DEG_PER_H, 6),
             float(d[1] * DEG_PER_H, 6),
             float(d[2] * DEG_PER_H, 6),

@@ -82,8 +82,18 @@ pub fn num(x: f64) -> String {
 
 /// A step number with its own precision ([`crate::step::Number::digits`]) or the default.
 pub fn number_value(n: &crate::step::Number) -> String {
-    if n.digits == crate::step::COUNT {
+    use crate::step::{ANGLE, ANGLE_DECIMALS, COUNT, INPUT};
+    if n.digits == COUNT {
         format!("{}", n.value as u64)
+    } else if n.digits == INPUT {
+        input(n.value + 0.0)
+    } else if n.digits == ANGLE {
+        let s = format!("{:.ANGLE_DECIMALS$}", n.value + 0.0);
+        if s.trim_start_matches(['-', '0', '.']).is_empty() {
+            "0".into()
+        } else {
+            s
+        }
     } else if n.digits == 0 {
         num(n.value)
     } else {
@@ -1175,12 +1185,17 @@ fn paragraph(s: &str, indent: &str) -> String {
     lines.join("\n")
 }
 
-fn number_line(n: &crate::step::Number) -> String {
-    let unit = if n.unit.is_empty() {
-        String::new()
+/// The unit after a value: ` kg`, or `°` directly after the number.
+fn unit_text(unit: &str) -> String {
+    if unit.is_empty() || unit == crate::step::DEGREE {
+        unit.to_string()
     } else {
-        format!(" {}", n.unit)
-    };
+        format!(" {unit}")
+    }
+}
+
+fn number_line(n: &crate::step::Number) -> String {
+    let unit = unit_text(&n.unit);
     let note = if n.note.is_empty() {
         String::new()
     } else {
@@ -1424,11 +1439,15 @@ pub fn step_latex(s: &Step, index: usize) -> String {
             } else {
                 format!(" ({})", tex_text(&s.resolve(index, &n.note)))
             };
+            let unit = if n.unit == crate::step::DEGREE {
+                "$^\\circ$".to_string()
+            } else {
+                format!(" {}", tex_text(&n.unit))
+            };
             out.push_str(&format!(
-                "\\item ${}$ = {} {}{note}\n",
+                "\\item ${}$ = {}{unit}{note}\n",
                 n.label.latex,
                 number_value(n),
-                tex_text(&n.unit)
             ));
         }
         out.push_str("\\end{itemize}\n");

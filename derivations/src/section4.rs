@@ -556,27 +556,32 @@ pub fn steps(
             "M is a multiple of the identity",
         );
     } else {
-        s.number(
+        s.angle(
             "ϑ_low",
             "\\vartheta_\\text{low}",
             res.low_frequency_axis_deg,
-            "deg",
             "antinode of the lower mode, in [0, 180/n)",
         )
-        .number(
+        .angle(
             "ϑ_high",
             "\\vartheta_\\text{high}",
             res.high_frequency_axis_deg,
-            "deg",
             "antinode of the higher mode",
         );
     }
     for h in imp.harmonics.iter().filter(|h| h.order == k2n) {
-        s.number(
+        // the given phase, reduced modulo 180/n (as given when already in range)
+        let period = 180.0 / n as f64;
+        let phase = if (0.0..period).contains(&h.phase_deg) {
+            h.phase_deg
+        } else {
+            h.phase_deg.rem_euclid(period)
+        };
+        s.given(
             &format!("φ_{k2n}"),
             &format!("\\varphi_{{{k2n}}}"),
-            h.phase_deg.rem_euclid(180.0 / n as f64),
-            "deg",
+            phase,
+            crate::step::DEGREE,
             "density maxima of the 2n-th harmonic (mod 180/n)",
         );
     }
@@ -695,7 +700,7 @@ pub fn steps(
         .equation("ΔM_pq / m_i", "\\Delta M_{pq}/m_i", pf.mass[0][1].clone())
         .equation("ΔM_qq / m_i", "\\Delta M_{qq}/m_i", pf.mass[1][1].clone());
     for (i, pm) in imp.point_masses.iter().enumerate() {
-        s.number(
+        s.given(
             &format!("m_{}", i + 1),
             &format!("m_{}", i + 1),
             pm.mass_kg,
@@ -715,11 +720,10 @@ pub fn steps(
             "Hz",
             "all imperfections, exact",
         )
-        .number(
+        .angle(
             "ϑ_low",
             "\\vartheta_\\text{low}",
             res.low_frequency_axis_deg,
-            "deg",
             "",
         );
     }

@@ -142,6 +142,20 @@ pub struct Equation {
 /// [`Number::digits`] of a count: printed as an integer, not to significant digits.
 pub const COUNT: usize = usize::MAX;
 
+/// [`Number::digits`] of an input echoed as given: the shortest form that reads back to the same
+/// value (`1e-7`, `0.015`, `30`), not padded to significant digits.
+pub const INPUT: usize = usize::MAX - 1;
+
+/// [`Number::digits`] of a computed angle in degrees: [`ANGLE_DECIMALS`] decimals (a
+/// micro-degree, far above the round-off of an eigenvector's azimuth), `45.000000`.
+pub const ANGLE: usize = usize::MAX - 2;
+
+/// Decimals of a computed angle ([`ANGLE`]).
+pub const ANGLE_DECIMALS: usize = 6;
+
+/// The unit of an angle in degrees, printed as `45°` (text) and `45^\circ` (LaTeX).
+pub const DEGREE: &str = "°";
+
 /// A number with its unit.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Number {
@@ -149,13 +163,14 @@ pub struct Number {
     pub label: Label,
     /// Value.
     pub value: f64,
-    /// Unit (empty: dimensionless).
+    /// Unit (empty: dimensionless; [`DEGREE`] for an angle, printed without a space).
     pub unit: String,
     /// What it is or how it was obtained.
     pub note: String,
     /// Significant digits to print (`0`: the renderer's default), fewer where the value is a
     /// difference of nearly equal numbers and only these digits are platform-stable;
-    /// [`COUNT`] for an integer count.
+    /// [`COUNT`] for an integer count, [`INPUT`] for an input echoed as given, [`ANGLE`] for a
+    /// computed angle.
     pub digits: usize,
 }
 
@@ -474,6 +489,31 @@ impl Step {
             note: note.into(),
             digits: 0,
         });
+        self
+    }
+
+    /// Adds an input echoed as given ([`INPUT`]: `1e-7 kg`, not `1.000000000e-7 kg`).
+    pub fn given(
+        &mut self,
+        text: &str,
+        latex: &str,
+        value: f64,
+        unit: &str,
+        note: &str,
+    ) -> &mut Self {
+        self.number(text, latex, value, unit, note);
+        if let Some(n) = self.numbers.last_mut() {
+            n.digits = INPUT;
+        }
+        self
+    }
+
+    /// Adds a computed angle in degrees ([`ANGLE`]: `45.000000°`).
+    pub fn angle(&mut self, text: &str, latex: &str, degrees: f64, note: &str) -> &mut Self {
+        self.number(text, latex, degrees, DEGREE, note);
+        if let Some(n) = self.numbers.last_mut() {
+            n.digits = ANGLE;
+        }
         self
     }
 

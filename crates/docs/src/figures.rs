@@ -823,7 +823,7 @@ pub fn gyro_drift() -> Result<Figure, ModelError> {
         chart
             .configure_mesh()
             .x_desc("pattern angle ϑ (degrees, body)")
-            .y_desc("drift beyond -KΩ (deg/h)")
+            .y_desc("drift beyond -KΩ (°/h)")
             .x_labels(7)
             .y_labels(6)
             .x_label_formatter(&|v| short(*v))
