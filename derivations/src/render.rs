@@ -1580,18 +1580,32 @@ fn markdown_may_begin(c: &[char], i: usize) -> bool {
 /// renders as a space): never inside inline `$...$` math or a code span, never after a
 /// backslash (a hard break), and never so that a line begins with a Markdown marker; list
 /// items continue indented by two spaces. Lines of display math (between `$$` lines) break at
-/// spaces between tokens (a newline there is a space too). Headings and table rows cannot
-/// wrap and stay whole.
+/// spaces between tokens (a newline there is a space too). Headings, table rows, code (fenced
+/// or indented) and HTML blocks stay whole.
 pub fn markdown_lines(text: &str) -> String {
     let mut out = Vec::new();
     let mut display = false;
+    let mut fence = false;
     for l in text.split('\n') {
         if l == "$$" {
             display = !display;
             out.push(l.to_string());
             continue;
         }
-        if l.chars().count() <= WIDTH || l.starts_with('#') || l.starts_with('|') {
+        if l.trim_start().starts_with("```") || l.trim_start().starts_with("~~~") {
+            fence = !fence;
+        }
+        // whole: short lines, headings, table rows, code (fenced or indented) and HTML blocks
+        let html = l.starts_with('<') && !l.starts_with("<a id=");
+        if l.chars().count() <= WIDTH
+            || l.starts_with('#')
+            || l.starts_with('|')
+            || l.starts_with("    ")
+            || l.starts_with('\t')
+            || fence
+            || l.trim_start().starts_with("```")
+            || html
+        {
             out.push(l.to_string());
             continue;
         }

@@ -51,30 +51,32 @@ pub fn generate() -> Result<Vec<File>, String> {
         gyro: &gyro,
         figures: &figures,
     };
+    // every Markdown page wrapped at 100 columns as the derivations are (tables whole)
+    let md = |page: String| hrg_derivations::render::markdown_lines(&page).into_bytes();
     let mut files = vec![
         File {
             path: "index.md".into(),
-            bytes: pages::index(&inp).into_bytes(),
+            bytes: md(pages::index(&inp)),
         },
         File {
             path: "ideal-resonator.md".into(),
-            bytes: pages::ideal(&inp).into_bytes(),
+            bytes: md(pages::ideal(&inp)),
         },
         File {
             path: "mass-nonuniformity.md".into(),
-            bytes: pages::split(&inp).into_bytes(),
+            bytes: md(pages::split(&inp)),
         },
         File {
             path: "gyroscope.md".into(),
-            bytes: pages::gyro(&inp).into_bytes(),
+            bytes: md(pages::gyro(&inp)),
         },
         File {
             path: "model-error.md".into(),
-            bytes: pages::model_error(model_error, &figures).into_bytes(),
+            bytes: md(pages::model_error(model_error, &figures)),
         },
         File {
             path: "conventions.md".into(),
-            bytes: pages::conventions().into_bytes(),
+            bytes: md(pages::conventions()),
         },
     ];
     for f in &figures {
