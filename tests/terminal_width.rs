@@ -222,8 +222,8 @@ fn every_command_output_fits_100_columns_and_is_headed_by_the_name() {
 
 #[test]
 fn error_messages_fit_one_line_of_100_columns() {
-    // (messages whose allowed range is written by the physics crates, e.g. `--thickness 1` or
-    // `trim --sites 1`, `--mass-harmonic 4,0.2`, are not all within 100 columns yet)
+    // (the longer messages of the physics crates, e.g. `--thickness 1` or `trim --sites 1`,
+    // wrap under their first line: tests/error_messages.rs)
     let bad: [&[&str]; 18] = [
         &["montecarlo", "--model", "all"],
         &["derive", "--model", "all", "--mass-harmonic", "4,0.001"],

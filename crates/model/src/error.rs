@@ -87,7 +87,7 @@ mod tests {
     fn bounds_have_six_significant_digits_and_no_round_off() {
         assert_eq!(bound(0.015 - 0.001 / 2.0), "0.0145");
         assert_eq!(bound(1.0 / 7.0), "0.142857");
-        assert_eq!(bound(3.1101767270538954e-4), "3.11018e-4");
+        assert_eq!(bound(3.110_176_727e-4), "3.11018e-4");
         assert_eq!(bound(1.5e-6), "1.5e-6");
         assert_eq!(bound(0.003), "0.003");
         assert_eq!(bound(5840.831126592777), "5840.83");
