@@ -202,6 +202,24 @@ pub fn parse_error(cmd: &clap::Command, path: &[String], e: &clap::Error) -> Cli
             return input_error(msg);
         }
     }
+    // a value outside an option's list: the option, the value and the values it takes
+    if e.kind() == ErrorKind::InvalidValue
+        && let (Some(arg_text), Some(value), Some(valid)) = (
+            context(e, ContextKind::InvalidArg),
+            context(e, ContextKind::InvalidValue),
+            context(e, ContextKind::ValidValue),
+        )
+    {
+        let long = arg_text.split([' ', '=']).next().unwrap_or("").to_string();
+        let shown = if value.trim().is_empty() {
+            "''".to_string()
+        } else {
+            value
+        };
+        return input_error(format!(
+            "invalid {long} = {shown}: allowed values are {valid}"
+        ));
+    }
     let text = e.render().to_string();
     let first = text.lines().next().unwrap_or("invalid arguments");
     input_error(first.trim_start_matches("error: ").to_string())

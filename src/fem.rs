@@ -15,16 +15,20 @@ pub struct StemArgs {
     /// Stem radius r_s in m; allowed range 0 <= r_s < R - h/2; default 0 (no stem)
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub stem_radius: Option<f64>,
-    /// Length of the stem inside the bowl, from the inner pole point down, in m; default 0
+    /// Length of the stem inside the bowl, from the inner pole point down, in m; allowed range
+    /// 0 <= M < R - h/2; default 0
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub stem_inner_length: Option<f64>,
-    /// Length of the stem outside the bowl, from the outer pole point up, in m; default 0
+    /// Length of the stem outside the bowl, from the outer pole point up, in m; allowed range
+    /// 0 <= M <= 10 (R + h/2); default 0
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub stem_outer_length: Option<f64>,
-    /// Fillet radius at the inner stem-shell corner in m; default 0 (sharp)
+    /// Fillet radius at the inner stem-shell corner in m; allowed range M >= 0 (as large as fits
+    /// the stem); default 0 (sharp)
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub inner_fillet_radius: Option<f64>,
-    /// Fillet radius at the outer stem-shell corner in m; default 0 (sharp)
+    /// Fillet radius at the outer stem-shell corner in m; allowed range M >= 0 (as large as fits
+    /// the stem); default 0 (sharp)
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub outer_fillet_radius: Option<f64>,
 }

@@ -43,7 +43,8 @@ pub struct GyroArgs {
     /// Mode of operation.
     #[arg(long, value_enum, default_value_t = OperationArg::WholeAngle)]
     pub operation: OperationArg,
-    /// Initial (whole-angle) or held (force-to-rebalance) pattern angle on the body in degrees
+    /// Initial (whole-angle) or held (force-to-rebalance) pattern angle on the body in degrees;
+    /// allowed range any finite value
     #[arg(
         long,
         value_name = "DEG",

@@ -52,13 +52,16 @@ pub struct TrimArgs {
     /// Seed of the random generator; allowed range 0 <= N <= 18446744073709551615; default 1
     #[arg(long, value_name = "N")]
     pub seed: Option<u64>,
-    /// Monte Carlo yield study over M resonators with a random 2n-th harmonic (with --iterate)
+    /// Monte Carlo yield study over M resonators with a random 2n-th harmonic (with --iterate);
+    /// allowed range 1 <= M <= 1e8
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub samples: Option<i64>,
-    /// Yield target: a resonator passes with a split below this, in Hz; default 0.01
+    /// Yield target: a resonator passes with a split below this, in Hz; allowed range HZ > 0;
+    /// default 0.01
     #[arg(long, value_name = "HZ", allow_negative_numbers = true)]
     pub target_split_hz: Option<f64>,
-    /// Yield study: relative amplitude ε_2n uniform in [0, A]; default 1e-4
+    /// Yield study: relative amplitude ε_2n uniform in [0, A]; allowed range 0 <= A < 0.5;
+    /// default 1e-4
     #[arg(long, value_name = "A", allow_negative_numbers = true)]
     pub max_amplitude: Option<f64>,
     /// Threads of the yield study (0: all cores); allowed range 0 <= T <= 256
@@ -120,7 +123,9 @@ fn harmonics_list(text: &str, n: u32) -> Result<Vec<u32>, CliError> {
     for p in text.split(',').map(str::trim).filter(|p| !p.is_empty()) {
         let k: i64 = p.parse().map_err(|_| {
             input_error(format!(
-                "invalid --harmonics = {text}: '{p}' is not an integer (expected a list such as 1,2,3)"
+                "invalid --harmonics = {text}: '{p}' is not an integer; allowed range is a list such \
+                 as 1,2,3 of harmonic orders 1 <= k <= 2n - 1 = {}",
+                2 * n - 1
             ))
         })?;
         if !(1..2 * n as i64).contains(&k) {

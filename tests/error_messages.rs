@@ -157,6 +157,36 @@ fn bad_inputs<'a>(file: &'a str) -> Vec<(Vec<&'a str>, &'static str, &'static st
             "allowed range is 0 <= SEED",
         ),
         (
+            v(&["derive", "--format", "x"]),
+            "--format",
+            "allowed values are text, latex, markdown",
+        ),
+        (
+            v(&["gyro", "--integrator", "1"]),
+            "--integrator",
+            "allowed values are exponential, rk4",
+        ),
+        (
+            v(&["trim", "--harmonics", "1e9"]),
+            "--harmonics",
+            "allowed range is a list such as 1,2,3 of harmonic orders 1 <= k <= 2n - 1 = 3",
+        ),
+        (
+            v(&["trim", "--iterate", "2", "--target-split-hz", "x"]),
+            "--target-split-hz",
+            "allowed range is HZ > 0",
+        ),
+        (
+            v(&["gyro", "--initial-angle-deg", "x"]),
+            "--initial-angle-deg",
+            "allowed range is any finite value",
+        ),
+        (
+            v(&["fem", "--stem-inner-length", "x"]),
+            "--stem-inner-length",
+            "allowed range is 0 <= M < R - h/2",
+        ),
+        (
             v(&["frequency", "--resonator", file]),
             "key radiuss",
             "unknown key (did you mean radius?); allowed keys: name,",
@@ -185,6 +215,8 @@ fn every_error_line_fits_100_columns_and_names_the_option_and_range() {
         assert!(first.contains(option), "{cmd}: no {option} in {first}");
         let range_word = if range.starts_with("unknown") {
             "unknown key"
+        } else if range.starts_with("allowed values") {
+            "allowed values are"
         } else {
             "allowed range is"
         };
