@@ -467,9 +467,11 @@ fn header(
             ));
         }
     }
-    let cap = req
-        .max_removal_kg
-        .unwrap_or_else(|| b.site_capacity(req.sites.len()));
+    // the bound as given, or the site's share of the shell to 6 significant digits
+    let cap = match req.max_removal_kg {
+        Some(given) => render::input(given),
+        None => hrg_model::error::bound(b.site_capacity(req.sites.len())),
+    };
     let same_theta = req
         .sites
         .iter()
@@ -482,7 +484,7 @@ fn header(
         } else {
             String::new()
         },
-        num(cap)
+        cap
     ));
     s
 }
@@ -614,9 +616,10 @@ fn yield_output(
         });
     }
     let p = &cfg.process;
-    let cap = p
-        .max_removal_kg
-        .unwrap_or_else(|| b.site_capacity(p.sites.len()));
+    let cap = match p.max_removal_kg {
+        Some(given) => render::input(given),
+        None => hrg_model::error::bound(b.site_capacity(p.sites.len())),
+    };
     let mut s = format!(
         "Trimming yield: {} resonators, mode n = {}, seed {}\n  \
          relative amplitude ε_{} uniform in [0, {}], with a uniform phase\n  \
@@ -629,7 +632,7 @@ fn yield_output(
         render::input(cfg.max_amplitude),
         p.cycles,
         p.sites.len(),
-        num(cap),
+        cap,
         render::input(p.noise_hz),
         render::input(p.removal_error),
     );

@@ -121,3 +121,24 @@ fn no_command_writes_deg_as_a_unit() {
     ]);
     assert!(text.contains(" °/h\n"), "{text}");
 }
+
+#[test]
+fn a_given_bound_is_echoed_as_given_and_a_derived_one_to_6_digits() {
+    let text = out(&[
+        "trim",
+        "--mass-harmonic",
+        "4,1e-3,10",
+        "--max-removal",
+        "2e-8",
+    ]);
+    assert!(
+        text.contains("at most 2e-8 kg removed from each\n"),
+        "{text}"
+    );
+    // the default: a site's share of the shell, derived
+    let text = out(&["trim", "--mass-harmonic", "4,1e-3"]);
+    assert!(
+        text.contains("at most 1.94386e-4 kg removed from each\n"),
+        "{text}"
+    );
+}
