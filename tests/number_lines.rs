@@ -142,3 +142,31 @@ fn a_given_bound_is_echoed_as_given_and_a_derived_one_to_6_digits() {
         "{text}"
     );
 }
+
+#[test]
+fn no_step_number_has_the_unit_deg() {
+    let r = hrg_model::Resonator::default();
+    let imp = crate::fixtures::harmonic_point_mass_and_rate();
+    let (gr, gimp, grate) = hrg_derivations::gyro::example();
+    let ds = [
+        hrg_derivations::section4::imperfect(&r, &imp).unwrap(),
+        hrg_derivations::gyro::steps(&gr, &gimp, grate).unwrap(),
+        hrg_derivations::balancing::balancing(&r, 20).unwrap(),
+    ];
+    let mut angles = 0;
+    for d in &ds {
+        for s in &d.steps {
+            for n in &s.numbers {
+                assert!(
+                    !has_deg_unit(&n.unit),
+                    "step {}: {} in {}",
+                    s.id,
+                    n.label.text,
+                    n.unit
+                );
+                angles += usize::from(n.unit == hrg_derivations::step::DEGREE);
+            }
+        }
+    }
+    assert!(angles >= 5, "{angles}");
+}
