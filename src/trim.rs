@@ -233,7 +233,7 @@ pub fn trim(r: &Resonator, imp_args: &ImperfectionArgs, t: &TrimArgs) -> Result<
                     "sites",
                     count.to_string(),
                     format!(
-                        "2n = {} <= sites <= {} (2n sites to cancel the {}th harmonic)",
+                        "2n = {} <= sites <= {} (to cancel the {}th harmonic)",
                         2 * n,
                         hrg_balancing::plan::MAX_SITES,
                         2 * n

@@ -344,7 +344,7 @@ pub fn validate(r: &Resonator, req: &PlanRequest) -> Result<f64, ModelError> {
             "sites",
             count.to_string(),
             format!(
-                "2n = {} <= sites <= {MAX_SITES} (2n sites to cancel the {}th harmonic)",
+                "2n = {} <= sites <= {MAX_SITES} (to cancel the {}th harmonic)",
                 2 * n,
                 2 * n
             ),
