@@ -256,7 +256,22 @@ pub fn trim(r: &Resonator, imp_args: &ImperfectionArgs, t: &TrimArgs) -> Result<
         max_removal_kg: t.max_removal,
         harmonics,
     };
-    hrg_balancing::plan::validate(r, &req)?;
+    hrg_balancing::plan::validate(r, &req).map_err(|e| match (e, &t.sites_file) {
+        // the sites came from the file: its count is what is out of range
+        (
+            ModelError::Parameter {
+                field,
+                value,
+                allowed,
+            },
+            Some(path),
+        ) if field == "sites" => param(
+            "sites_file",
+            format!("{} ({value} sites)", path.display()),
+            allowed,
+        ),
+        (e, _) => CliError::from(e),
+    })?;
     let process_config = |cycles: i64| -> Result<ProcessConfig, CliError> {
         let c = ProcessConfig {
             cycles: usize::try_from(cycles).unwrap_or(0),

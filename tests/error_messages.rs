@@ -157,6 +157,11 @@ fn bad_inputs<'a>(file: &'a str) -> Vec<(Vec<&'a str>, &'static str, &'static st
             "allowed range is 0 <= SEED",
         ),
         (
+            v(&["trim", "--sites-file", "/dev/null"]),
+            "--sites-file = /dev/null (0 sites)",
+            "allowed range is 2n = 4 <= sites <= 10000",
+        ),
+        (
             v(&["derive", "--format", "x"]),
             "--format",
             "allowed values are text, latex, markdown",
