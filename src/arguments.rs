@@ -139,7 +139,7 @@ fn kind(arg: &clap::Arg) -> Kind {
 
 /// Why `value` is not a value of `arg`, in words that also say what to write: `not an
 /// integer` for `2.5` given to `--mode` (as the resonator file says for `mode = 3.0`), `not a
-/// decimal number such as 0.015` for `1,5` given to `--radius`. Short, so that the whole
+/// decimal number` for `1,5` given to `--radius`. Short, so that the whole
 /// message with the allowed range stays within one line of 100 columns.
 fn reason(arg: &clap::Arg, value: &str, cause: &str) -> &'static str {
     if value.trim().is_empty() {
@@ -149,7 +149,7 @@ fn reason(arg: &clap::Arg, value: &str, cause: &str) -> &'static str {
         return "out of range";
     }
     match kind(arg) {
-        Kind::Decimal => "not a decimal number such as 0.015",
+        Kind::Decimal => "not a decimal number",
         Kind::Integer => "not an integer",
         Kind::Whole => "not a whole number",
         Kind::Other => "not a valid value",
@@ -201,6 +201,24 @@ pub fn parse_error(cmd: &clap::Command, path: &[String], e: &clap::Error) -> Cli
             }
             return input_error(msg);
         }
+    }
+    // a value outside an option's list: the option, the value and the values it takes
+    if e.kind() == ErrorKind::InvalidValue
+        && let (Some(arg_text), Some(value), Some(valid)) = (
+            context(e, ContextKind::InvalidArg),
+            context(e, ContextKind::InvalidValue),
+            context(e, ContextKind::ValidValue),
+        )
+    {
+        let long = arg_text.split([' ', '=']).next().unwrap_or("").to_string();
+        let shown = if value.trim().is_empty() {
+            "''".to_string()
+        } else {
+            value
+        };
+        return input_error(format!(
+            "invalid {long} = {shown}: allowed values are {valid}"
+        ));
     }
     let text = e.render().to_string();
     let first = text.lines().next().unwrap_or("invalid arguments");

@@ -15,16 +15,20 @@ pub struct StemArgs {
     /// Stem radius r_s in m; allowed range 0 <= r_s < R - h/2; default 0 (no stem)
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub stem_radius: Option<f64>,
-    /// Length of the stem inside the bowl, from the inner pole point down, in m; default 0
+    /// Length of the stem inside the bowl, from the inner pole point down, in m; allowed range
+    /// 0 <= M < R - h/2; default 0
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub stem_inner_length: Option<f64>,
-    /// Length of the stem outside the bowl, from the outer pole point up, in m; default 0
+    /// Length of the stem outside the bowl, from the outer pole point up, in m; allowed range
+    /// 0 <= M <= 10 (R + h/2); default 0
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub stem_outer_length: Option<f64>,
-    /// Fillet radius at the inner stem-shell corner in m; default 0 (sharp)
+    /// Fillet radius at the inner stem-shell corner in m; allowed range M >= 0 (as large as fits
+    /// the stem); default 0 (sharp)
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub inner_fillet_radius: Option<f64>,
-    /// Fillet radius at the outer stem-shell corner in m; default 0 (sharp)
+    /// Fillet radius at the outer stem-shell corner in m; allowed range M >= 0 (as large as fits
+    /// the stem); default 0 (sharp)
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub outer_fillet_radius: Option<f64>,
 }
@@ -175,7 +179,10 @@ fn text(a: &Analysis, r: &hrg_model::Resonator, st: &Stem) -> String {
     let stem_text = if st.is_present() {
         "with its stem".to_string()
     } else if r.pole_angle_deg > 0.0 {
-        format!("clamped cut at θ₀ = {}°", r.pole_angle_deg)
+        format!(
+            "clamped cut at θ₀ = {}°",
+            hrg_derivations::render::input(r.pole_angle_deg)
+        )
     } else {
         "closed free pole, no stem".to_string()
     };
@@ -253,8 +260,8 @@ fn text(a: &Analysis, r: &hrg_model::Resonator, st: &Stem) -> String {
     ));
     let inx = &a.inextensional;
     s.push_str(&format!(
-        "Inextensional shell model (paper §3, pole angle {:.4}°)\n",
-        inx.pole_angle_deg
+        "Inextensional shell model (paper §3, pole angle {}°)\n",
+        hrg_derivations::render::grid(inx.pole_angle_deg)
     ));
     s.push_str(&format!(
         "  f₀ = {:.2} Hz, K = {:.6}, c_n = {:.6}, m = {:.6e} kg\n",

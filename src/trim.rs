@@ -52,13 +52,16 @@ pub struct TrimArgs {
     /// Seed of the random generator; allowed range 0 <= N <= 18446744073709551615; default 1
     #[arg(long, value_name = "N")]
     pub seed: Option<u64>,
-    /// Monte Carlo yield study over M resonators with a random 2n-th harmonic (with --iterate)
+    /// Monte Carlo yield study over M resonators with a random 2n-th harmonic (with --iterate);
+    /// allowed range 1 <= M <= 1e8
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub samples: Option<i64>,
-    /// Yield target: a resonator passes with a split below this, in Hz; default 0.01
+    /// Yield target: a resonator passes with a split below this, in Hz; allowed range HZ > 0;
+    /// default 0.01
     #[arg(long, value_name = "HZ", allow_negative_numbers = true)]
     pub target_split_hz: Option<f64>,
-    /// Yield study: relative amplitude ε_2n uniform in [0, A]; default 1e-4
+    /// Yield study: relative amplitude ε_2n uniform in [0, A]; allowed range 0 <= A < 0.5;
+    /// default 1e-4
     #[arg(long, value_name = "A", allow_negative_numbers = true)]
     pub max_amplitude: Option<f64>,
     /// Threads of the yield study (0: all cores); allowed range 0 <= T <= 256
@@ -120,7 +123,9 @@ fn harmonics_list(text: &str, n: u32) -> Result<Vec<u32>, CliError> {
     for p in text.split(',').map(str::trim).filter(|p| !p.is_empty()) {
         let k: i64 = p.parse().map_err(|_| {
             input_error(format!(
-                "invalid --harmonics = {text}: '{p}' is not an integer (expected a list such as 1,2,3)"
+                "invalid --harmonics = {text}: '{p}' is not an integer; allowed range is a list such \
+                 as 1,2,3 of harmonic orders 1 <= k <= 2n - 1 = {}",
+                2 * n - 1
             ))
         })?;
         if !(1..2 * n as i64).contains(&k) {
@@ -228,7 +233,7 @@ pub fn trim(r: &Resonator, imp_args: &ImperfectionArgs, t: &TrimArgs) -> Result<
                     "sites",
                     count.to_string(),
                     format!(
-                        "2n = {} <= sites <= {} (fewer than 2n sites cannot cancel the {}th harmonic)",
+                        "2n = {} <= sites <= {} (to cancel the {}th harmonic)",
                         2 * n,
                         hrg_balancing::plan::MAX_SITES,
                         2 * n
@@ -239,7 +244,7 @@ pub fn trim(r: &Resonator, imp_args: &ImperfectionArgs, t: &TrimArgs) -> Result<
             if !phase.is_finite() {
                 return Err(param(
                     "site_phase_deg",
-                    phase.to_string(),
+                    hrg_model::resonator::show(phase),
                     "a finite azimuth in degrees".into(),
                 ));
             }
@@ -251,7 +256,22 @@ pub fn trim(r: &Resonator, imp_args: &ImperfectionArgs, t: &TrimArgs) -> Result<
         max_removal_kg: t.max_removal,
         harmonics,
     };
-    hrg_balancing::plan::validate(r, &req)?;
+    hrg_balancing::plan::validate(r, &req).map_err(|e| match (e, &t.sites_file) {
+        // the sites came from the file: its count is what is out of range
+        (
+            ModelError::Parameter {
+                field,
+                value,
+                allowed,
+            },
+            Some(path),
+        ) if field == "sites" => param(
+            "sites_file",
+            format!("{} ({value} sites)", path.display()),
+            allowed,
+        ),
+        (e, _) => CliError::from(e),
+    })?;
     let process_config = |cycles: i64| -> Result<ProcessConfig, CliError> {
         let c = ProcessConfig {
             cycles: usize::try_from(cycles).unwrap_or(0),
@@ -462,9 +482,11 @@ fn header(
             ));
         }
     }
-    let cap = req
-        .max_removal_kg
-        .unwrap_or_else(|| b.site_capacity(req.sites.len()));
+    // the bound as given, or the site's share of the shell to 6 significant digits
+    let cap = match req.max_removal_kg {
+        Some(given) => render::input(given),
+        None => hrg_model::error::bound(b.site_capacity(req.sites.len())),
+    };
     let same_theta = req
         .sites
         .iter()
@@ -477,7 +499,7 @@ fn header(
         } else {
             String::new()
         },
-        num(cap)
+        cap
     ));
     s
 }
@@ -609,9 +631,10 @@ fn yield_output(
         });
     }
     let p = &cfg.process;
-    let cap = p
-        .max_removal_kg
-        .unwrap_or_else(|| b.site_capacity(p.sites.len()));
+    let cap = match p.max_removal_kg {
+        Some(given) => render::input(given),
+        None => hrg_model::error::bound(b.site_capacity(p.sites.len())),
+    };
     let mut s = format!(
         "Trimming yield: {} resonators, mode n = {}, seed {}\n  \
          relative amplitude ε_{} uniform in [0, {}], with a uniform phase\n  \
@@ -624,7 +647,7 @@ fn yield_output(
         render::input(cfg.max_amplitude),
         p.cycles,
         p.sites.len(),
-        num(cap),
+        cap,
         render::input(p.noise_hz),
         render::input(p.removal_error),
     );

@@ -222,8 +222,8 @@ fn every_command_output_fits_100_columns_and_is_headed_by_the_name() {
 
 #[test]
 fn error_messages_fit_one_line_of_100_columns() {
-    // (messages whose allowed range is written by the physics crates, e.g. `--thickness 1` or
-    // `trim --sites 1`, `--mass-harmonic 4,0.2`, are not all within 100 columns yet)
+    // (the longer messages of the physics crates, e.g. `--thickness 1` or `trim --sites 1`,
+    // wrap under their first line: tests/error_messages.rs)
     let bad: [&[&str]; 18] = [
         &["montecarlo", "--model", "all"],
         &["derive", "--model", "all", "--mass-harmonic", "4,0.001"],
@@ -248,7 +248,7 @@ fn error_messages_fit_one_line_of_100_columns() {
         let o = run(args);
         assert_eq!(o.status, 2, "hrg {}: {o:?}", args.join(" "));
         assert!(o.stdout.is_empty());
-        assert_eq!(o.stderr.lines().count(), 1, "{}", o.stderr);
+        assert!(crate::process::one_message(&o.stderr), "{}", o.stderr);
         assert_eq!(too_wide(&o.stderr), vec![], "hrg {}", args.join(" "));
     }
 }

@@ -82,8 +82,18 @@ pub fn num(x: f64) -> String {
 
 /// A step number with its own precision ([`crate::step::Number::digits`]) or the default.
 pub fn number_value(n: &crate::step::Number) -> String {
-    if n.digits == crate::step::COUNT {
+    use crate::step::{ANGLE, ANGLE_DECIMALS, COUNT, INPUT};
+    if n.digits == COUNT {
         format!("{}", n.value as u64)
+    } else if n.digits == INPUT {
+        input(n.value + 0.0)
+    } else if n.digits == ANGLE {
+        let s = format!("{:.ANGLE_DECIMALS$}", n.value + 0.0);
+        if s.trim_start_matches(['-', '0', '.']).is_empty() {
+            "0".into()
+        } else {
+            s
+        }
     } else if n.digits == 0 {
         num(n.value)
     } else {
@@ -1037,16 +1047,82 @@ pub fn equation_latex(e: &Equation) -> String {
     )
 }
 
-/// The words of a prose paragraph, with a relation or operator sign (`=`, `≈`, `<`, `+`, `-`,
-/// `/`, ...) glued to the words on either side, so that a line never begins or ends with one
-/// (`a = b`, `U - V` stay on one line). A glued formula longer than `max` characters is left
-/// as separate words, breakable anywhere.
+/// The relation and operator signs prose never breaks at.
+const PROSE_SIGNS: [&str; 12] = ["=", "≈", "<", ">", "≤", "≥", "∝", "+", "-", "/", "×", "·"];
+
+/// Function names that stay on the line of their argument (`cos θ₀`, `ln 2`).
+const FUNCTIONS: [&str; 8] = ["cos", "sin", "tan", "cot", "ln", "exp", "log", "√"];
+
+/// The widest parenthesised group prose keeps on one line (`(1 + cos θ₀)`).
+const GROUP: usize = 24;
+
+/// The words of `s` with a function name joined to its argument (`cos θ₀`), a numeric
+/// coefficient to its factor (`6 cos θ₀`, `48 ln 2`), and a short parenthesised group (at most [`GROUP`] characters, `(1 + cos θ₀)`, `ln(1 + cos θ₀)`)
+/// joined into one word.
+fn prose_words(s: &str) -> Vec<String> {
+    let words: Vec<&str> = s.split_whitespace().collect();
+    let depth = |w: &str| {
+        w.chars()
+            .map(|c| match c {
+                '(' | '[' | '{' => 1,
+                ')' | ']' | '}' => -1,
+                _ => 0,
+            })
+            .sum::<i32>()
+    };
+    let mut out: Vec<String> = Vec::new();
+    let mut i = 0;
+    while i < words.len() {
+        let mut word = words[i].to_string();
+        let mut end = i;
+        if depth(words[i]) > 0 {
+            let mut d = 0;
+            for (j, w) in words.iter().enumerate().skip(i) {
+                d += depth(w);
+                if d <= 0 {
+                    let group = words[i..=j].join(" ");
+                    if group.chars().count() <= GROUP {
+                        word = group;
+                        end = j;
+                    }
+                    break;
+                }
+            }
+        }
+        let number = |w: &str| {
+            let t = w.trim_start_matches(['(', '[', '{']);
+            !t.is_empty() && t.chars().all(|c| c.is_ascii_digit() || c == '.')
+        };
+        match out.last_mut() {
+            Some(last)
+                if !PROSE_SIGNS.contains(&word.as_str())
+                    && !word.starts_with('(')
+                    && (FUNCTIONS.contains(&last.rsplit(' ').next().unwrap_or(""))
+                        || number(last.rsplit(' ').next().unwrap_or(""))) =>
+            {
+                last.push(' ');
+                last.push_str(&word);
+            }
+            _ => out.push(word),
+        }
+        i = end + 1;
+    }
+    out
+}
+
+/// The units of a prose paragraph: its words ([`prose_words`]), with a relation or operator
+/// sign (`=`, `≈`, `<`, `+`, `-`, `/`, ...) glued to the words on either side, so that a line
+/// never begins or ends with one (`a = b`, `U - V` stay on one line). A glued formula longer
+/// than `max` characters breaks between two juxtaposed factors (`2 cos θ₀ (cos²θ₀ + 21)` after
+/// `θ₀`, never after the coefficient `2`), never at a sign; only a formula with no such place
+/// is left as its words (a function with its argument, a coefficient with its factor and a
+/// short parenthesised group still whole).
 fn prose_units(s: &str, max: usize) -> Vec<String> {
-    const SIGNS: [&str; 12] = ["=", "≈", "<", ">", "≤", "≥", "∝", "+", "-", "/", "×", "·"];
-    let mut units: Vec<Vec<&str>> = Vec::new();
+    const SIGNS: [&str; 12] = PROSE_SIGNS;
+    let mut units: Vec<Vec<String>> = Vec::new();
     let mut glue_next = false;
-    for word in s.split_whitespace() {
-        let sign = SIGNS.contains(&word);
+    for word in prose_words(s) {
+        let sign = SIGNS.contains(&word.as_str());
         match units.last_mut() {
             Some(last) if sign || glue_next => last.push(word),
             _ => units.push(vec![word]),
@@ -1058,9 +1134,30 @@ fn prose_units(s: &str, max: usize) -> Vec<String> {
         .flat_map(|u| {
             let joined = u.join(" ");
             if joined.chars().count() <= max {
-                vec![joined]
+                return vec![joined];
+            }
+            // chunks between juxtaposed factors: a new chunk where neither neighbour is a sign
+            // and the word before is no numeric coefficient (`6 cos θ₀` stays whole)
+            let number = |w: &str| {
+                let t = w.trim_start_matches(['(', '[', '{']);
+                !t.is_empty() && t.chars().all(|c| c.is_ascii_digit() || c == '.')
+            };
+            let mut chunks: Vec<Vec<String>> = Vec::new();
+            for (k, w) in u.iter().enumerate() {
+                let glued = k > 0 && {
+                    let before = u[k - 1].as_str();
+                    SIGNS.contains(&before) || number(before)
+                };
+                let is_sign = SIGNS.contains(&w.as_str());
+                match chunks.last_mut() {
+                    Some(c) if is_sign || glued => c.push(w.clone()),
+                    _ => chunks.push(vec![w.clone()]),
+                }
+            }
+            if chunks.len() > 1 {
+                chunks.into_iter().map(|c| c.join(" ")).collect()
             } else {
-                u.into_iter().map(str::to_string).collect()
+                u
             }
         })
         .collect()
@@ -1088,12 +1185,17 @@ fn paragraph(s: &str, indent: &str) -> String {
     lines.join("\n")
 }
 
-fn number_line(n: &crate::step::Number) -> String {
-    let unit = if n.unit.is_empty() {
-        String::new()
+/// The unit after a value: ` kg`, or `°` directly after the number.
+fn unit_text(unit: &str) -> String {
+    if unit.is_empty() || unit == crate::step::DEGREE {
+        unit.to_string()
     } else {
-        format!(" {}", n.unit)
-    };
+        format!(" {unit}")
+    }
+}
+
+fn number_line(n: &crate::step::Number) -> String {
+    let unit = unit_text(&n.unit);
     let note = if n.note.is_empty() {
         String::new()
     } else {
@@ -1285,7 +1387,7 @@ pub fn step_markdown(s: &Step, index: usize) -> String {
         }
         out.push('\n');
     }
-    s.resolve(index, &out)
+    markdown_lines(&s.resolve(index, &out))
 }
 
 /// Escapes prose for LaTeX text mode (the Unicode letters stay; a Unicode engine sets them).
@@ -1337,11 +1439,15 @@ pub fn step_latex(s: &Step, index: usize) -> String {
             } else {
                 format!(" ({})", tex_text(&s.resolve(index, &n.note)))
             };
+            let unit = if n.unit == crate::step::DEGREE {
+                "$^\\circ$".to_string()
+            } else {
+                format!(" {}", tex_text(&n.unit))
+            };
             out.push_str(&format!(
-                "\\item ${}$ = {} {}{note}\n",
+                "\\item ${}$ = {}{unit}{note}\n",
                 n.label.latex,
                 number_value(n),
-                tex_text(&n.unit)
             ));
         }
         out.push_str("\\end{itemize}\n");
@@ -1375,7 +1481,154 @@ pub fn step_latex(s: &Step, index: usize) -> String {
         }
         out.push_str("\\end{itemize}\n");
     }
+    latex_lines(&out)
+}
+
+/// Breaks `line` at spaces into lines of at most [`WIDTH`] characters: at the last space
+/// `allowed` (by its position in the characters) before the limit, preferring one before or
+/// after a ` + `, ` - ` or ` = ` in the last third of the line; a line with no such space
+/// stays whole. Continuation lines begin with `indent`.
+fn break_at_spaces(
+    line: &str,
+    allowed: &dyn Fn(&[char], usize) -> bool,
+    indent: &str,
+) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut rest: Vec<char> = line.chars().collect();
+    let lead = indent.chars().count();
+    let mut first = true;
+    while rest.len() > WIDTH {
+        // never break inside the leading indentation (no line of spaces only)
+        let start = if first {
+            rest.iter().take_while(|c| **c == ' ').count()
+        } else {
+            lead
+        };
+        let candidates: Vec<usize> = (start + 1..=WIDTH.min(rest.len() - 1))
+            .filter(|&i| rest[i] == ' ' && rest[i - 1] != ' ' && allowed(&rest, i))
+            .collect();
+        let sign = |c: Option<&char>| matches!(c, Some('+') | Some('-') | Some('='));
+        let operator = candidates.iter().rev().copied().find(|&i| {
+            i >= 2 * WIDTH / 3
+                && ((sign(rest.get(i + 1)) && rest.get(i + 2) == Some(&' '))
+                    || (sign(rest.get(i - 1)) && i >= 2 && rest[i - 2] == ' '))
+        });
+        let Some(cut) = operator.or(candidates.last().copied()) else {
+            break;
+        };
+        let head: String = rest[..cut].iter().collect();
+        out.push(head.trim_end().to_string());
+        let tail: String = rest[cut..].iter().collect();
+        rest = format!("{indent}{}", tail.trim_start()).chars().collect();
+        first = false;
+    }
+    out.push(rest.into_iter().collect());
     out
+}
+
+/// LaTeX source with every line wider than [`WIDTH`] broken at spaces between tokens: a
+/// newline in TeX source is a space (and, after a control word, skipped like one), so the
+/// typeset result is unchanged. Never breaks a comment line, at a control space `\ `, or so
+/// that a line is empty (a blank line would end a paragraph, and is an error in math).
+pub fn latex_lines(text: &str) -> String {
+    let mut out = Vec::new();
+    let mut math = false;
+    for l in text.split('\n') {
+        if l.starts_with("\\begin{equation") {
+            math = true;
+        }
+        if l.starts_with("\\end{equation") {
+            math = false;
+        }
+        if l.chars().count() <= WIDTH || l.trim_start().starts_with('%') {
+            out.push(l.to_string());
+            continue;
+        }
+        // prose never breaks at a relation or operator sign, math prefers to
+        let allowed = |c: &[char], i: usize| c[i - 1] != '\\' && (math || !at_sign(c, i));
+        out.extend(break_at_spaces(l, &allowed, "  "));
+    }
+    out.join("\n")
+}
+
+/// `true` when the space at `c[i]` has a relation or operator sign ([`PROSE_SIGNS`]) as the
+/// word before or after it.
+fn at_sign(c: &[char], i: usize) -> bool {
+    let before: String = c[..i].iter().rev().take_while(|x| **x != ' ').collect();
+    let after: String = c[i + 1..].iter().take_while(|x| **x != ' ').collect();
+    [before, after]
+        .iter()
+        .any(|w| PROSE_SIGNS.contains(&w.as_str()))
+}
+
+/// `true` when a Markdown line may begin with the word at `c[i..]` without changing what the
+/// line is: not a list marker, heading, quote, table, HTML, fence or setext underline.
+fn markdown_may_begin(c: &[char], i: usize) -> bool {
+    let word: String = c[i..].iter().take_while(|x| **x != ' ').collect();
+    let first = word.chars().next().unwrap_or(' ');
+    let numbered = word
+        .trim_start_matches(|x: char| x.is_ascii_digit())
+        .starts_with(['.', ')'])
+        && first.is_ascii_digit();
+    !(matches!(
+        first,
+        '-' | '+' | '*' | '#' | '>' | '=' | '|' | '<' | '`' | '~' | '$'
+    ) || numbered)
+}
+
+/// Markdown with every prose line wider than [`WIDTH`] broken at spaces (a soft line break
+/// renders as a space): never inside inline `$...$` math or a code span, never after a
+/// backslash (a hard break), and never so that a line begins with a Markdown marker; list
+/// items continue indented by two spaces. Lines of display math (between `$$` lines) break at
+/// spaces between tokens (a newline there is a space too). Headings, table rows, code (fenced
+/// or indented) and HTML blocks stay whole.
+pub fn markdown_lines(text: &str) -> String {
+    let mut out = Vec::new();
+    let mut display = false;
+    let mut fence = false;
+    for l in text.split('\n') {
+        if l == "$$" {
+            display = !display;
+            out.push(l.to_string());
+            continue;
+        }
+        if l.trim_start().starts_with("```") || l.trim_start().starts_with("~~~") {
+            fence = !fence;
+        }
+        // whole: short lines, headings, table rows, code (fenced or indented) and HTML blocks
+        let html = l.starts_with('<') && !l.starts_with("<a id=");
+        if l.chars().count() <= WIDTH
+            || l.starts_with('#')
+            || l.starts_with('|')
+            || l.starts_with("    ")
+            || l.starts_with('\t')
+            || fence
+            || l.trim_start().starts_with("```")
+            || html
+        {
+            out.push(l.to_string());
+            continue;
+        }
+        let indent = if l.starts_with("- ") { "  " } else { "" };
+        let allowed = |c: &[char], i: usize| {
+            if c[i - 1] == '\\' || !markdown_may_begin(c, i + 1) {
+                return false;
+            }
+            if display {
+                return true;
+            }
+            // prose never breaks at a relation or operator sign (`∂m/∂θ = (A/R₁) e₁`)
+            if at_sign(c, i) {
+                return false;
+            }
+            // outside inline math and code spans: an even number of `$` and of backticks before
+            let before = &c[..i];
+            before.iter().filter(|x| **x == '$').count() % 2 == 0
+                && before.iter().filter(|x| **x == '`').count() % 2 == 0
+        };
+        out.extend(break_at_spaces(l, &allowed, indent));
+    }
+    out.join("\n")
 }
 
 /// A whole derivation in the given format.
@@ -1403,18 +1656,21 @@ pub fn derivation(d: &Derivation, format: Format) -> String {
             }
         }
         Format::Markdown => {
-            out.push_str(&format!("# {}\n\n{}\n\n", d.title, d.summary));
+            out.push_str(&markdown_lines(&format!(
+                "# {}\n\n{}\n\n",
+                d.title, d.summary
+            )));
             for (i, s) in d.steps.iter().enumerate() {
                 out.push_str(&step_markdown(s, i + 1));
             }
         }
         Format::Latex => {
-            out.push_str("% Compile with lualatex or xelatex (the prose is Unicode), e.g. inside\n% \\documentclass{article}\\usepackage{amsmath,fontspec}\\setmainfont{DejaVu Serif}\\begin{document} ... \\end{document}\n% (a main font with Greek, such as DejaVu Serif, is needed for the prose)\n");
-            out.push_str(&format!(
+            out.push_str("% Compile with lualatex or xelatex (the prose is Unicode), e.g. inside\n% \\documentclass{article}\\usepackage{amsmath,fontspec}\\setmainfont{DejaVu Serif}\n% \\begin{document} ... \\end{document}\n% (a main font with Greek, such as DejaVu Serif, is needed for the prose)\n");
+            out.push_str(&latex_lines(&format!(
                 "\\section*{{{}}}\n{}\n\n",
                 tex_text(&d.title),
                 tex_text(&d.summary)
-            ));
+            )));
             for (i, s) in d.steps.iter().enumerate() {
                 out.push_str(&step_latex(s, i + 1));
                 out.push('\n');
