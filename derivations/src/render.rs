@@ -16,7 +16,7 @@
 //! that a snapshot diff shows which term of which equation changed.
 
 use crate::factor::{CommonFactor, common_factor, common_polynomial};
-use crate::step::{Derivation, Equation, Grouping, Rhs, Step};
+use crate::step::{Derivation, Equation, Form, Grouping, Rhs, Step};
 use hrg_algebra::render::{self as arender, Options};
 use hrg_algebra::{Expr, Style, Symbol};
 
@@ -931,10 +931,77 @@ pub fn equation_number(step_index: usize, k: usize) -> String {
 }
 
 fn equation_text(e: &Equation, number: &str) -> String {
+    if e.form == Form::EqualsZero {
+        return equals_zero_text(e, number);
+    }
     // a colon follows its label directly (`harmonics in M: k ∈ {0, 4}`)
     let space = if e.relation == ":" { "" } else { " " };
     let lead = format!("  {number:<7} {}{space}{} ", e.lhs.text, e.relation);
     rhs_text(&e.rhs, &lead)
+}
+
+/// A motion equation in [`Form::EqualsZero`] as text: the expression, ` = 0`, then the
+/// qualifier in parentheses, `(7.7)   m p̈ + m ω₀ ṗ / Q + ... = 0   (equation for p)`. A long
+/// expression wraps as [`displayed_text`] wraps it, ` = 0` going with its last term; the
+/// qualifier follows on the last line when it fits, else on its own line, aligned with the
+/// expression.
+fn equals_zero_text(e: &Equation, number: &str) -> String {
+    let lead = format!("  {number:<7} ");
+    let qualifier = format!("({})", e.lhs.text);
+    let body = match &e.rhs {
+        Rhs::Expr {
+            expr,
+            grouping,
+            integrated,
+        } => displayed_text_then(&lead, expr, grouping, *integrated, " = 0"),
+        other => format!("{} = 0", rhs_text(other, &lead)),
+    };
+    let last = body.lines().last().unwrap_or_default().chars().count();
+    if last + 3 + qualifier.chars().count() <= WIDTH {
+        format!("{body}   {qualifier}")
+    } else {
+        format!("{body}\n{}{qualifier}", " ".repeat(lead.chars().count()))
+    }
+}
+
+/// [`displayed_text`] with `tail` (e.g. ` = 0`) after the last term, wrapped with it.
+fn displayed_text_then(
+    lead: &str,
+    e: &Expr,
+    grouping: &Grouping,
+    integrated: bool,
+    tail: &str,
+) -> String {
+    let d = displayed(e, grouping, Style::Text, integrated);
+    let Some((n, den)) = front(&d, Style::Text) else {
+        let mut terms = d.terms.clone();
+        match terms.last_mut() {
+            Some(last) => last.1.push_str(tail),
+            None => terms.push((false, format!("0{tail}"))),
+        }
+        return wrap(lead, &terms);
+    };
+    let one = format!("{lead}{}{tail}", factored_line(&d, Style::Text));
+    if one.chars().count() <= WIDTH {
+        return one;
+    }
+    let sign = if d.negative { "-" } else { "" };
+    let inner = arender::join_terms(&d.terms);
+    let (open, close) = if d.series || enclose(&inner, Style::Text).starts_with('[') {
+        ("[", "]")
+    } else {
+        ("(", ")")
+    };
+    let f = if n.is_empty() { n } else { format!("{n} ") };
+    let mut terms = d.terms.clone();
+    if let Some(last) = terms.last_mut() {
+        last.1.push_str(close);
+        if let Some(den) = den {
+            last.1.push_str(&format!(" / {den}"));
+        }
+        last.1.push_str(tail);
+    }
+    wrap(&format!("{lead}{sign}{f}{open}"), &terms)
 }
 
 /// Folds every line longer than [`WIDTH`] columns: at the last top-level ` + `, ` - `, `, `
@@ -1027,8 +1094,12 @@ fn latex_relation(r: &str) -> &str {
     }
 }
 
-/// The LaTeX of a whole equation `lhs rel rhs`.
+/// The LaTeX of a whole equation `lhs rel rhs` (`rhs = 0 \quad (lhs)` in
+/// [`Form::EqualsZero`]).
 pub fn equation_latex(e: &Equation) -> String {
+    if e.form == Form::EqualsZero {
+        return format!("{} = 0 \\quad ({})", rhs_latex(&e.rhs), e.lhs.latex);
+    }
     format!(
         "{} {} {}",
         e.lhs.latex,

@@ -722,17 +722,17 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
             t.df_dxdot.clone(),
             Grouping::Coordinates,
         )
-        .eq_grouped(
-            &format!("equation for {x}: 0"),
-            &format!("0_{{({xl})}}"),
+        .eq_zero(
+            &format!("equation for {x}"),
+            &format!("\\text{{equation for }} {xl}"),
             t.equation.clone(),
             coordinates_only(),
         );
     }
     for (t, e) in mo.terms.iter().zip(&mo.per_unit_mass) {
-        s.eq_grouped(
-            &format!("0 (per unit mass, {})", t.coord.text()),
-            &format!("0_{{({})}}", t.coord.latex()),
+        s.eq_zero(
+            &format!("{}, per unit mass", t.coord.text()),
+            &format!("{},\\ \\text{{per unit mass}}", t.coord.latex()),
             e.clone(),
             coordinates_only(),
         );
@@ -763,16 +763,16 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         hrg_model::frequency::complex_coordinate(1),
         hrg_model::frequency::complex_coordinate(2),
     ]);
-    s.eq_grouped(
-        "0 (p, constant Ω)",
-        "0_{(p)}",
+    s.eq_zero(
+        "p, constant Ω",
+        "p,\\ \\text{constant } \\Omega",
         fr.constant_rate[0].clone(),
         coordinates_only(),
     )
     .tag("p")
-    .eq_grouped(
-        "0 (q, constant Ω)",
-        "0_{(q)}",
+    .eq_zero(
+        "q, constant Ω",
+        "q,\\ \\text{constant } \\Omega",
         fr.constant_rate[1].clone(),
         coordinates_only(),
     )
@@ -783,9 +783,9 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         fr.upsilon.clone(),
     )
     .tag("ups")
-    .eq_grouped(
-        "0 (Z = p + j q)",
-        "0_{(Z)}",
+    .eq_zero(
+        "Z = p + j q",
+        "Z = p + j\\,q",
         fr.complex_equation.clone(),
         z_grouping,
     )

@@ -339,9 +339,9 @@ pub fn steps(
     );
     s.eq_grouped("L", "L", l.clone(), Grouping::Coordinates);
     for tm in &terms {
-        s.eq_grouped(
-            &format!("0 ({})", tm.coord.text()),
-            &format!("0_{{({})}}", tm.coord.latex()),
+        s.eq_zero(
+            &format!("equation for {}", tm.coord.text()),
+            &format!("\\text{{equation for }} {}", tm.coord.latex()),
             tm.equation.clone(),
             crate::section3::coordinates_only(),
         );
@@ -356,9 +356,12 @@ pub fn steps(
         })
         .collect();
     for (tm, e) in terms.iter().zip(&reduced) {
-        s.eq_grouped(
-            &format!("0 ({}, Ω = 0, no damping)", tm.coord.text()),
-            &format!("0_{{({}),\\,\\Omega=0}}", tm.coord.latex()),
+        s.eq_zero(
+            &format!("{}, Ω = 0, no damping", tm.coord.text()),
+            &format!(
+                "{},\\ \\Omega = 0,\\ \\text{{no damping}}",
+                tm.coord.latex()
+            ),
             e.clone(),
             Grouping::Coordinates,
         );

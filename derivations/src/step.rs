@@ -128,15 +128,29 @@ pub struct Check {
     pub tolerance: String,
 }
 
-/// One equation `lhs = rhs`.
+/// How an equation is written.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Form {
+    /// `lhs relation rhs`.
+    #[default]
+    Relation,
+    /// A motion equation as a physicist writes it: the expression, then `= 0`, then the
+    /// qualifier held in `lhs` in parentheses, `m p̈ + m ω₀ ṗ / Q + ... = 0   (equation for
+    /// p)`. The expression is [`Equation::rhs`], the computed value.
+    EqualsZero,
+}
+
+/// One equation `lhs = rhs` (or, in [`Form::EqualsZero`], `rhs = 0 (lhs)`).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Equation {
-    /// Left-hand side.
+    /// Left-hand side; the qualifier in [`Form::EqualsZero`].
     pub lhs: Label,
     /// Relation sign: `=`, `≈`, `:=`.
     pub relation: &'static str,
-    /// Right-hand side.
+    /// Right-hand side; the expression that vanishes in [`Form::EqualsZero`].
     pub rhs: Rhs,
+    /// How the equation is written.
+    pub form: Form,
 }
 
 /// [`Number::digits`] of a count: printed as an integer, not to significant digits.
@@ -263,6 +277,7 @@ impl Step {
                 },
                 source: source.into(),
             },
+            form: Form::Relation,
         });
         self
     }
@@ -284,6 +299,7 @@ impl Step {
                 items,
                 brackets,
             },
+            form: Form::Relation,
         });
         self
     }
@@ -319,6 +335,30 @@ impl Step {
                 grouping,
                 integrated: false,
             },
+            form: Form::Relation,
+        });
+        self
+    }
+
+    /// Adds the motion equation `expr = 0 (qualifier)` ([`Form::EqualsZero`]), the computed
+    /// expression grouped for reading: `m p̈ + m ω₀ ṗ / Q + ... = 0   (equation for p)`.
+    /// The qualifier's LaTeX is math (`\text{equation for } p`).
+    pub fn eq_zero(
+        &mut self,
+        qualifier: &str,
+        qualifier_latex: &str,
+        expr: Expr,
+        grouping: Grouping,
+    ) -> &mut Self {
+        self.equations.push(Equation {
+            lhs: Label::new(qualifier, qualifier_latex),
+            relation: "=",
+            rhs: Rhs::Expr {
+                expr,
+                grouping,
+                integrated: false,
+            },
+            form: Form::EqualsZero,
         });
         self
     }
@@ -344,6 +384,7 @@ impl Step {
                 grouping,
                 integrated: true,
             },
+            form: Form::Relation,
         });
         self
     }
@@ -369,6 +410,7 @@ impl Step {
             lhs: Label::new(text, latex),
             relation: "=",
             rhs,
+            form: Form::Relation,
         });
         self
     }
@@ -379,6 +421,7 @@ impl Step {
             lhs: Label::new(text, latex),
             relation: "=",
             rhs: Rhs::Fraction(f),
+            form: Form::Relation,
         });
         self
     }
@@ -398,6 +441,7 @@ impl Step {
                 components,
                 basis: basis.iter().map(|(t, l)| Label::new(t, l)).collect(),
             },
+            form: Form::Relation,
         });
         self
     }
@@ -419,6 +463,7 @@ impl Step {
             lhs: Label::new(text, latex),
             relation: "=",
             rhs: Rhs::Matrix(m, grouping),
+            form: Form::Relation,
         });
         self
     }
@@ -437,6 +482,7 @@ impl Step {
                 text: rhs.0,
                 latex: rhs.1,
             }),
+            form: Form::Relation,
         });
         self
     }
