@@ -682,7 +682,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         "Lagrange's equations and the motion equations",
         "paper §3.6; Goldstein §1.4-1.5",
         &format!(
-            "With L = T - Π and the Rayleigh dissipation function F = (ω₀/Q) m (ṗ² + q̇²)/2, each coordinate x gives d/dt(∂L/∂ẋ) - ∂L/∂x + ∂F/∂ẋ = 0; every intermediate term is shown. Divided by the modal mass and written with G = -{n} K m (this defines the precession factor K), k = ω₀² m and m_c = c m, the equations take the form of the paper's Eq. (35). The matrix form M ẍ + C ẋ + S x = 0 is read off the equations."
+            "With L = T - Π and the Rayleigh dissipation function F = m ω₀ (ṗ² + q̇²) / (2 Q) (#f), each coordinate x gives d/dt(∂L/∂ẋ) - ∂L/∂x + ∂F/∂ẋ = 0; every intermediate term is shown. Divided by the modal mass and written with G = -{n} K m (this defines the precession factor K), k = ω₀² m and m_c = c m, the equations take the form of the paper's Eq. (35). The matrix form M ẍ + C ẋ + S x = 0 is read off the equations."
         ),
     );
     s.eq_grouped(
@@ -692,7 +692,8 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         // the rate in the coefficients: -(k - m_c Ω²) (p² + q²)/2
         coordinates_only(),
     )
-    .eq_grouped("F", "F", mo.dissipation.clone(), Grouping::Coordinates);
+    .eq_grouped("F", "F", mo.dissipation.clone(), Grouping::Coordinates)
+    .tag("f");
     for t in &mo.terms {
         let x = t.coord.text();
         let xl = t.coord.latex();
@@ -714,7 +715,9 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
             &format!("∂L/∂{x}"),
             &format!("\\partial L/\\partial {xl}"),
             t.dl_dx.clone(),
-            Grouping::Coordinates,
+            // ordered like the equation: by the coordinates and their derivatives, the rate in
+            // the coefficients, -G Ω q̇ - (k - m_c Ω²) p
+            coordinates_only(),
         )
         .eq_grouped(
             &format!("∂F/∂{xd}"),

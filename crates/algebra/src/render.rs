@@ -614,11 +614,13 @@ fn single_group(
         terms_with(&rest.times_monomial(&inv), style, opts)
     };
     // a bracket opens with a positive term where there is one: (ω₀² - c Ω²); when every term
-    // is negative the sign goes outside: -(a + b) key (dividing by the positive parameters
-    // changes no sign)
-    let all_negative = inner.iter().all(|(neg, _)| *neg);
+    // is negative, or the lowest-order term of a series in the rate is ([`prints_negative`]),
+    // the sign goes outside: -(a + b) key, -(k - m_c Ω²) p, as in a group of several keys
+    // (dividing by the positive parameters changes no sign)
+    let all_negative = prints_negative(rest, style, opts);
     if all_negative {
-        inner.iter_mut().for_each(|t| t.0 = false);
+        inner.iter_mut().for_each(|t| t.0 = !t.0);
+        open_positive(&mut inner);
     } else {
         open_positive(&mut inner);
     }
