@@ -738,9 +738,17 @@ fn combined_group(g: &Group, style: Style, opts: &Options) -> (bool, String) {
         .iter()
         .map(|(neg, k)| (neg ^ flip, monomial(k, style)))
         .collect();
-    let negative = keys.iter().all(|(neg, _)| *neg);
+    // the Coriolis bracket of the generalised coordinates keeps the reading order, (ṗ q - p q̇),
+    // its sign in front: -4 sin²θ tan⁴(θ/2) Ω (ṗ q - p q̇), as in T = ... + G Ω (ṗ q - p q̇)
+    let coriolis = keys.len() == 2
+        && keys[0].0
+        && !keys[1].0
+        && g.keys
+            .iter()
+            .all(|(_, k)| k.factors().all(|(s, _)| matches!(s, Symbol::Coord { .. })));
+    let negative = keys.iter().all(|(neg, _)| *neg) || coriolis;
     if negative {
-        keys.iter_mut().for_each(|k| k.0 = false);
+        keys.iter_mut().for_each(|k| k.0 = !k.0);
     } else {
         open_positive(&mut keys);
     }
