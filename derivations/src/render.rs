@@ -384,6 +384,171 @@ impl Displayed {
     }
 }
 
+/// A polynomial in one variable as [`Rhs::Powers`] displays it: the common factor in front,
+/// then each power's coefficient, in descending powers, displayed with the grouping.
+#[derive(Clone, Debug)]
+pub struct PowersDisplayed {
+    /// The common factor, if any.
+    pub factor: Option<CommonFactor>,
+    /// The variable.
+    pub var: Symbol,
+    /// `(power, rational content, the coefficient over its content as displayed)`,
+    /// descending powers.
+    pub powers: Vec<(i32, hrg_algebra::Q, Displayed)>,
+}
+
+impl PowersDisplayed {
+    /// `factor · Σ coefficient · var^k`, built from the displayed parts: equal to the
+    /// expression displayed, by construction and by test.
+    pub fn expr(&self) -> Expr {
+        let sum: Expr = self
+            .powers
+            .iter()
+            .map(|(k, g, d)| {
+                d.expr()
+                    .scale(g)
+                    .times_monomial(&hrg_algebra::Monomial::power(self.var.clone(), *k))
+            })
+            .sum();
+        match &self.factor {
+            Some(c) => &c.expr() * &sum,
+            None => sum,
+        }
+    }
+
+    /// The signed terms inside the factor's bracket: `2 [κ₁² + ...] z²`, `4 [...] z`, then
+    /// the terms of the coefficient of `var⁰`.
+    fn terms(&self, style: Style) -> Vec<(bool, String)> {
+        let mut out = Vec::new();
+        for (k, g, d) in &self.powers {
+            let has_front = d.factor.is_some() || d.polynomial.is_some();
+            if *g != hrg_algebra::qi(1) {
+                // the content in front of the bracket: 2 [κ₁² + κ₂² + ...] z²
+                let inner = if has_front {
+                    factored_line(d, style)
+                } else {
+                    arender::join_terms(&d.terms)
+                };
+                let body = if d.terms.len() > 1 || has_front {
+                    enclose(&inner, style)
+                } else {
+                    inner
+                };
+                let sep = style.product_sep();
+                let power = arender::monomial(
+                    &hrg_algebra::Monomial::power(self.var.clone(), *k),
+                    style,
+                );
+                let (neg, body) = signed(body);
+                let pw = if power.is_empty() {
+                    String::new()
+                } else {
+                    format!("{sep}{power}")
+                };
+                out.push((neg, format!("{}{sep}{body}{pw}", style.rational(g))));
+                continue;
+            }
+            if *k == 0 {
+                // one piece, so that the terms of a power wrap together
+                out.push(if has_front {
+                    signed(factored_line(d, style))
+                } else {
+                    signed(arender::join_terms(&d.terms))
+                });
+                continue;
+            }
+            let power = arender::monomial(&hrg_algebra::Monomial::power(self.var.clone(), *k), style);
+            let sep = style.product_sep();
+            let (neg, c) = if has_front {
+                signed(factored_line(d, style))
+            } else if d.terms.len() == 1 {
+                d.terms[0].clone()
+            } else {
+                (false, paren(&arender::join_terms(&d.terms), style))
+            };
+            out.push((neg, format!("{c}{sep}{power}")));
+        }
+        out
+    }
+}
+
+/// `(true, rest)` for `-rest`, else `(false, s)`.
+fn signed(s: String) -> (bool, String) {
+    match s.strip_prefix('-') {
+        Some(rest) => (true, rest.to_string()),
+        None => (false, s),
+    }
+}
+
+/// How [`Rhs::Powers`] displays `e`: the common factor of the whole (grouped on `var` and the
+/// grouping's symbols) in front, the rest split by the powers of `var`, each coefficient
+/// [`displayed`] with the grouping.
+pub fn powers_displayed(e: &Expr, var: &Symbol, grouping: &Grouping, style: Style) -> PowersDisplayed {
+    let sel = |s: &Symbol| s == var || grouping.selects(s);
+    let (factor, rest) = match common_factor(e, &sel, false) {
+        Some((c, rest)) => (Some(c), rest),
+        None => (None, e.clone()),
+    };
+    let mut ks: Vec<i32> = rest.terms().map(|(m, _, _)| m.exponent(var)).collect();
+    ks.sort_by(|a, b| b.cmp(a));
+    ks.dedup();
+    let powers = ks
+        .into_iter()
+        .map(|k| {
+            let c = rest
+                .filter(|m, _| m.exponent(var) == k)
+                .times_monomial(&hrg_algebra::Monomial::power(var.clone(), -k));
+            // the rational content of a coefficient of constants comes out (common_factor
+            // leaves a bare number in)
+            let consts: Option<Vec<hrg_algebra::Q>> = c
+                .terms()
+                .map(|(_, h, f)| if h.is_one() { f.as_constant() } else { None })
+                .collect();
+            let g = match consts {
+                Some(cs) if c.len() > 1 => hrg_algebra::fraction::rational_content(cs.iter()),
+                _ => hrg_algebra::qi(1),
+            };
+            let c = c.scale(&(hrg_algebra::qi(1) / g.clone()));
+            (k, g, displayed(&c, grouping, style, false))
+        })
+        .collect();
+    PowersDisplayed {
+        factor,
+        var: var.clone(),
+        powers,
+    }
+}
+
+/// [`Rhs::Powers`] on one line (LaTeX) or as text after `lead`, wrapped between the terms.
+fn powers_line(e: &Expr, var: &Symbol, grouping: &Grouping, style: Style, lead: &str) -> String {
+    let p = powers_displayed(e, var, grouping, style);
+    let mut terms = p.terms(style);
+    let Some(c) = &p.factor else {
+        return match style {
+            Style::Text => wrap(lead, &terms),
+            Style::Latex => arender::join_terms(&terms),
+        };
+    };
+    let (n, den) = factor_parts(c, style);
+    match style {
+        Style::Text => {
+            if let Some(last) = terms.last_mut() {
+                last.1.push(']');
+                if let Some(den) = den {
+                    last.1.push_str(&format!(" / {den}"));
+                }
+            }
+            let f = if n.is_empty() { n } else { format!("{n} ") };
+            wrap(&format!("{lead}{f}["), &terms)
+        }
+        Style::Latex => format!(
+            "{n}{}\\left[{}\\right]",
+            style.product_sep(),
+            arender::join_terms(&terms)
+        ),
+    }
+}
+
 /// How the renderer displays `e` with a grouping: the polynomial common to the groups
 /// ([`crate::factor::common_polynomial`]) and the common factor of what is left
 /// ([`crate::factor::common_factor`]) in front, the rest in its groups
@@ -701,10 +866,15 @@ fn rhs_text(rhs: &Rhs, lead: &str) -> String {
             );
             format!("{num})\n{den})")
         }
+        Rhs::Powers {
+            expr,
+            var,
+            grouping,
+        } => powers_line(expr, var, grouping, Style::Text, lead),
         Rhs::Vector { components, basis } => {
             wrap(lead, &vector_terms(components, basis, Style::Text))
         }
-        Rhs::Product(fs) => format!("{lead}{}", product(fs, Style::Text)),
+        Rhs::Product(fs) => product_text(lead, fs),
         Rhs::Matrix(m, g) => {
             let cells: Vec<Vec<String>> = m
                 .iter()
@@ -865,6 +1035,42 @@ fn product(fs: &[Expr], style: Style) -> String {
     parts.join(style.product_sep())
 }
 
+/// A product as text after `lead`: on one line when it fits; a sum over a denominator,
+/// `(a + b + ...) / (2 R²)`, too long for a line wraps between the terms of the sum, the
+/// closing parenthesis and the denominator with the last term.
+fn product_text(lead: &str, fs: &[Expr]) -> String {
+    let one = product(fs, Style::Text);
+    if format!("{lead}{one}").chars().count() <= WIDTH {
+        return format!("{lead}{one}");
+    }
+    let chars: Vec<char> = one.chars().collect();
+    let mut depth = 0;
+    let close = (chars.first() == Some(&'('))
+        .then(|| {
+            chars.iter().position(|c| {
+                match c {
+                    '(' | '[' => depth += 1,
+                    ')' | ']' => depth -= 1,
+                    _ => {}
+                }
+                depth == 0
+            })
+        })
+        .flatten();
+    match close {
+        Some(i) if chars[i + 1..].iter().collect::<String>().starts_with(" / ") => {
+            let inner: String = chars[1..i].iter().collect();
+            let tail: String = chars[i..].iter().collect();
+            let mut terms = split_top_level(&inner);
+            if let Some(last) = terms.last_mut() {
+                last.1.push_str(&tail);
+            }
+            wrap(&format!("{lead}("), &terms)
+        }
+        _ => format!("{lead}{one}"),
+    }
+}
+
 /// One factor of a product, unbracketed: a factor such as `1 + ν` reads with its positive
 /// constant first ([`arender::terms_with`] puts the constant last unless it is the only
 /// positive term, which then leads: `1 - ν`).
@@ -888,6 +1094,11 @@ pub fn rhs_latex(rhs: &Rhs) -> String {
             integrated,
         } => displayed_line(expr, grouping, Style::Latex, *integrated),
         Rhs::Fraction(f) => f.render(Style::Latex, &Options::integrated()),
+        Rhs::Powers {
+            expr,
+            var,
+            grouping,
+        } => powers_line(expr, var, grouping, Style::Latex, ""),
         Rhs::Vector { components, basis } => {
             arender::join_terms(&vector_terms(components, basis, Style::Latex))
         }

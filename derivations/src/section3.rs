@@ -278,11 +278,28 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
     .eq_grouped("κ₁", "\\kappa_1", st.kappa1.clone(), Grouping::Fields)
     .eq_grouped("κ₂", "\\kappa_2", st.kappa2.clone(), Grouping::Fields)
     .eq_grouped("τ", "\\tau", st.tau.clone(), Grouping::Fields)
-    .eq_grouped(
-        "χ = τ/2",
-        "\\chi = \\tau/2",
-        st.chi.clone(),
-        Grouping::Fields,
+    ;
+    // χ = τ/2 with the 1/2 outside: (R² τ) / (2 R²), checked against the algebra's χ
+    let half_r2 = Expr::monomial(hrg_algebra::Monomial::power(Symbol::param("R"), -2))
+        .scale(&hrg_algebra::q(1, 2));
+    let r2_tau = st
+        .tau
+        .times_monomial(&hrg_algebra::Monomial::power(Symbol::param("R"), 2));
+    let chi_checked = &half_r2 * &r2_tau == st.chi;
+    if chi_checked {
+        s.eq_product("χ = τ/2", "\\chi = \\tau/2", vec![half_r2, r2_tau]);
+    } else {
+        s.eq_grouped(
+            "χ = τ/2",
+            "\\chi = \\tau/2",
+            st.chi.clone(),
+            Grouping::Fields,
+        );
+    }
+    s.tag("chi").check(
+        "(#chi) with the 1/2 and 1/R² outside is the algebra's χ",
+        chi_checked,
+        "exact",
     );
     steps.push(s);
 
@@ -319,7 +336,15 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
     .eq_grouped("σ_α", "\\sigma_\\alpha", de.stresses[0].clone(), z())
     .eq_grouped("σ_β", "\\sigma_\\beta", de.stresses[1].clone(), z())
     .eq_grouped("τ_αβ", "\\tau_{\\alpha\\beta}", de.stresses[2].clone(), z())
-    .eq_grouped("W(z)", "W(z)", de.density_at_z.clone(), z())
+    // by the powers of z, each coefficient grouped on the strains as the densities are, the
+    // (1 - ν) out: 2 [κ₁² + κ₂² + 2 ν κ₁ κ₂ + 2 (1 - ν) χ²] z²
+    .eq_powers(
+        "W(z)",
+        "W(z)",
+        de.density_at_z.clone(),
+        Symbol::param("z"),
+        strains(),
+    )
     .tag("wz")
     .eq_grouped(
         "∫ W(z) dz (membrane part)",
@@ -344,6 +369,16 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         "W_b\\ (D := \\bar{E} h^3/12)",
         de.bending_in_d.clone(),
         strains(),
+    );
+    let wz_shown = [Style::Text, Style::Latex].iter().all(|st| {
+        crate::render::powers_displayed(&de.density_at_z, &Symbol::param("z"), &strains(), *st)
+            .expr()
+            == de.density_at_z
+    });
+    s.check(
+        "(#wz) by the powers of z, each coefficient with its factor out, expands back to W(z)",
+        wz_shown,
+        "exact",
     );
     steps.push(s);
 
@@ -1080,14 +1115,30 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         "\\omega_\\text{ring}^2\\rho R^4/(E h^2)",
         rg.frequency_constant.clone(),
     );
+    let k_ring = exact_rational(&rg.precession_factor);
     s.number(
         "K_ring",
         "K_\\text{ring}",
         rg.precession_factor_value(),
         "",
-        &format!("2/(n² + 1) = {}", num(2.0 / (nn * nn + 1.0))),
-    )
-    .number(
+        &match &k_ring {
+            // exact: the rational of (10.4), the classical 2/(n² + 1) beside it
+            Some(k) => format!(
+                "exact: {} = 2/(n² + 1), (10.4){}",
+                hrg_algebra::rational::text(k),
+                if 2.0 / (nn * nn + 1.0) == hrg_algebra::rational::to_f64(k) {
+                    ""
+                } else {
+                    " [differs from 2/(n² + 1)]"
+                }
+            ),
+            None => format!("2/(n² + 1) = {}", num(2.0 / (nn * nn + 1.0))),
+        },
+    );
+    if let Some(n) = s.numbers.last_mut() {
+        n.digits = exact_digits(n.value);
+    }
+    s.number(
         "K_shell",
         "K_\\text{shell}",
         res.precession_factor,
@@ -1130,7 +1181,10 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
                 .render(Style::Text, &hrg_algebra::render::Options::integrated()),
             2 * n,
             split_coefficient(d).map_or("?".to_string(), num),
-            num(rg.precession_factor_value()),
+            match exact_rational(&rg.precession_factor) {
+                Some(k) => hrg_algebra::rational::text(&k),
+                None => num(rg.precession_factor_value()),
+            },
             num(ring_f),
             pole_phrase(r)
         ),
@@ -1145,6 +1199,20 @@ fn split_coefficient(d: &IdealDerivation) -> Option<f64> {
     let f = &(&(&(&m.u * &m.u) + &(&m.w * &m.w)) - &(&m.v * &m.v)) * &hrg_algebra::ThetaFn::sin();
     let j = NamedIntegral::new(hrg_algebra::Name::new("J", "J"), "", f, d.pole).ok()?;
     Some(j.value() / (2.0 * d.kinetic.mass_integral.value()))
+}
+
+/// The value of a quotient of two rational constants, exactly (`2/5` for the ring's `K`).
+fn exact_rational(f: &hrg_algebra::Fraction) -> Option<hrg_algebra::Q> {
+    let (n, d) = (f.num.as_rational()?, f.den.as_rational()?);
+    (d != hrg_algebra::qi(0)).then(|| n / d)
+}
+
+/// The fewest significant digits (at most [`crate::render::SIGNIFICANT`]) that print `x`
+/// exactly (`0.4` for 2/5), or `0` (the default digits) when none does.
+fn exact_digits(x: f64) -> usize {
+    (1..=crate::render::SIGNIFICANT)
+        .find(|d| crate::render::float(x, *d).parse::<f64>() == Ok(x))
+        .unwrap_or(0)
 }
 
 /// The rate at which step 8 evaluates the rotating-frame frequencies (that of the §4 example).

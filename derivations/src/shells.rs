@@ -125,7 +125,7 @@ fn functionals_step(d: &EnergyDerivation) -> Step {
         &id(model, 3, "functionals"),
         "The functionals of the profiles after the exact φ-integration",
         "paper §3.5 and §4.1 (the same steps with the profiles left unknown)",
-        "The separated form substituted into the energy densities, multiplied by A B = R² sin θ and integrated exactly over φ: Π = ½ k[P] (p² + q²) and T = ½ m[P] (ṗ² + q̇²) + G[P] Ω (ṗ q - q̇ p) + ½ m_c[P] Ω² (p² + q²) + ..., with m_pp - m_qq = 2 J_a[P] a_2n. Each functional is ∫_{θ₀}^{π/2} (integrand) dθ of a quadratic form in the profiles and their derivatives; the code checks the structure exactly (p² and q² alike, no p q, the Coriolis terms antisymmetric, the 2n-th harmonic with opposite signs in m_pp and m_qq).",
+        "The separated form substituted into the energy densities, multiplied by A B = R² sin θ and integrated exactly over φ: Π = ½ k[P] (p² + q²) and T = ½ m[P] (ṗ² + q̇²) + G[P] Ω (ṗ q - p q̇) + ½ m_c[P] Ω² (p² + q²) + ..., with m_pp - m_qq = 2 J_a[P] a_2n. Each functional is ∫_{θ₀}^{π/2} (integrand) dθ of a quadratic form in the profiles and their derivatives; the code checks the structure exactly (p² and q² alike, no p q, the Coriolis terms antisymmetric, the 2n-th harmonic with opposite signs in m_pp and m_qq).",
     );
     s.eq_grouped(
         "k[P]: integrand",

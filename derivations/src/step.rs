@@ -75,6 +75,17 @@ pub enum Rhs {
     /// A product of factors, shown factored (the product is checked against the expanded
     /// expression when the equation is built).
     Product(Vec<Expr>),
+    /// A polynomial in one variable by descending powers: the common factor in front and each
+    /// power's coefficient displayed with the grouping, its own common factor out
+    /// ([`crate::render::powers_displayed`]): `Ē/4 [2 [κ₁² + ...] z² + 4 [...] z + ...]`.
+    Powers {
+        /// The expression.
+        expr: Expr,
+        /// The variable (`z`).
+        var: Symbol,
+        /// Grouping of each coefficient.
+        grouping: Grouping,
+    },
     /// A column vector of components on a named basis.
     Vector {
         /// Components.
@@ -359,6 +370,41 @@ impl Step {
                 integrated: false,
             },
             form: Form::EqualsZero,
+        });
+        self
+    }
+
+    /// Adds `lhs = expr` shown by descending powers of `var`, each coefficient grouped
+    /// ([`Rhs::Powers`]).
+    pub fn eq_powers(
+        &mut self,
+        text: &str,
+        latex: &str,
+        expr: Expr,
+        var: Symbol,
+        grouping: Grouping,
+    ) -> &mut Self {
+        self.equations.push(Equation {
+            lhs: Label::new(text, latex),
+            relation: "=",
+            rhs: Rhs::Powers {
+                expr,
+                var,
+                grouping,
+            },
+            form: Form::Relation,
+        });
+        self
+    }
+
+    /// Adds `lhs = f₁ f₂ ...`, a product of computed factors shown factored ([`Rhs::Product`]);
+    /// the caller checks the product against the expanded expression.
+    pub fn eq_product(&mut self, text: &str, latex: &str, factors: Vec<Expr>) -> &mut Self {
+        self.equations.push(Equation {
+            lhs: Label::new(text, latex),
+            relation: "=",
+            rhs: Rhs::Product(factors),
+            form: Form::Relation,
         });
         self
     }
