@@ -444,6 +444,15 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         )
         .tag("ode3");
     let dc = hrg_model::rayleigh::decouple(&md.odes, n).ok();
+    // the derivative first, as a first-order equation is written: D′ + (2 - cos θ) D / sin θ
+    let derivative_first = |e: &Expr| {
+        Grouping::Symbols(
+            e.symbols()
+                .into_iter()
+                .filter(|s| matches!(s, Symbol::Profile { d_theta, .. } if *d_theta > 0))
+                .collect(),
+        )
+    };
     if let Some(dc) = &dc {
         s.eq_grouped(
             "ODE 1 - ODE 2 (W eliminated)",
@@ -456,14 +465,14 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
             "(#elim) + ODE 3 (S := U + V)",
             "\\text{ODE}_1 - \\text{ODE}_2 + \\text{ODE}_3",
             dc.sum.clone(),
-            Grouping::Fields,
+            derivative_first(&dc.sum),
         )
         .tag("sum")
         .eq_grouped(
             "(#elim) - ODE 3 (D := U - V)",
             "\\text{ODE}_1 - \\text{ODE}_2 - \\text{ODE}_3",
             dc.difference.clone(),
-            Grouping::Fields,
+            derivative_first(&dc.difference),
         )
         .tag("diff")
         .equation(
