@@ -6,6 +6,7 @@ mod anchors;
 mod cli;
 mod docs;
 mod docs_fe;
+mod eqforms;
 mod fem;
 mod fixtures;
 mod gyro;

@@ -439,7 +439,7 @@ fn groups_follow_the_coordinates_and_their_derivatives() {
     // ṗ² before Ω ṗ q before p², p before q; ascending powers of the small rate Ω
     for line in [
         "T = m (ṗ² + q̇²)/2 + G Ω (ṗ q - p q̇) + m_c Ω² (p² + q²)/2",
-        "∂L/∂q = G Ω ṗ - k q + m_c Ω² q",
+        "∂L/∂q = G Ω ṗ - (k - m_c Ω²) q",
         "equation for p: 0 = m p̈ + m ω₀ ṗ / Q + 2 G Ω q̇ + (k - m_c Ω²) p + G Ω̇ q",
         "sin θ [(-1/2 cos²θ + 2 cos θ + 3) tan⁴(θ/2) (ṗ² + q̇²)",
     ] {
@@ -835,13 +835,13 @@ fn kinetic_energy_and_lagrangian_combine_equal_and_opposite_coefficients() {
         // (6.6): one coefficient for ṗ² + q̇², one for the Coriolis pair, one for p² + q²
         let six = printed_rhs(&d, "3.5-kinetic-energy", "∫ ρ h |V|²/2 A B dφ");
         let tan = format!("tan{}(θ/2)", render::superscript(2 * n as i64));
-        let gyro = format!("{} sin²θ {tan} Ω (p {qd} - {pd} q)", 2 * n);
+        let gyro = format!("{} sin²θ {tan} Ω ({pd} q - p {qd})", 2 * n);
         let c = hrg_algebra::q((n * n + 1) as i64, 2);
         let centrifugal = format!(
             "{} sin²θ {tan} Ω² (p² + q²)",
             hrg_algebra::rational::text(&c)
         );
-        let tail = format!("{tan} ({pd}² + {qd}²) + {gyro} + {centrifugal} + R² sin²θ Ω²]");
+        let tail = format!("{tan} ({pd}² + {qd}²) - {gyro} + {centrifugal} + R² sin²θ Ω²]");
         assert!(six.ends_with(&tail), "{six}\nlacks the tail {tail}");
         if n == 2 {
             assert!(six.contains(&format!(

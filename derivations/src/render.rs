@@ -435,10 +435,8 @@ impl PowersDisplayed {
                     inner
                 };
                 let sep = style.product_sep();
-                let power = arender::monomial(
-                    &hrg_algebra::Monomial::power(self.var.clone(), *k),
-                    style,
-                );
+                let power =
+                    arender::monomial(&hrg_algebra::Monomial::power(self.var.clone(), *k), style);
                 let (neg, body) = signed(body);
                 let pw = if power.is_empty() {
                     String::new()
@@ -457,7 +455,8 @@ impl PowersDisplayed {
                 });
                 continue;
             }
-            let power = arender::monomial(&hrg_algebra::Monomial::power(self.var.clone(), *k), style);
+            let power =
+                arender::monomial(&hrg_algebra::Monomial::power(self.var.clone(), *k), style);
             let sep = style.product_sep();
             let (neg, c) = if has_front {
                 signed(factored_line(d, style))
@@ -483,7 +482,12 @@ fn signed(s: String) -> (bool, String) {
 /// How [`Rhs::Powers`] displays `e`: the common factor of the whole (grouped on `var` and the
 /// grouping's symbols) in front, the rest split by the powers of `var`, each coefficient
 /// [`displayed`] with the grouping.
-pub fn powers_displayed(e: &Expr, var: &Symbol, grouping: &Grouping, style: Style) -> PowersDisplayed {
+pub fn powers_displayed(
+    e: &Expr,
+    var: &Symbol,
+    grouping: &Grouping,
+    style: Style,
+) -> PowersDisplayed {
     let sel = |s: &Symbol| s == var || grouping.selects(s);
     let (factor, rest) = match common_factor(e, &sel, false) {
         Some((c, rest)) => (Some(c), rest),

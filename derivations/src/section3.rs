@@ -277,8 +277,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
     )
     .eq_grouped("κ₁", "\\kappa_1", st.kappa1.clone(), Grouping::Fields)
     .eq_grouped("κ₂", "\\kappa_2", st.kappa2.clone(), Grouping::Fields)
-    .eq_grouped("τ", "\\tau", st.tau.clone(), Grouping::Fields)
-    ;
+    .eq_grouped("τ", "\\tau", st.tau.clone(), Grouping::Fields);
     // χ = τ/2 with the 1/2 outside: (R² τ) / (2 R²), checked against the algebra's χ
     let half_r2 = Expr::monomial(hrg_algebra::Monomial::power(Symbol::param("R"), -2))
         .scale(&hrg_algebra::q(1, 2));
