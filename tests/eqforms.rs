@@ -130,7 +130,7 @@ fn the_motion_equations_read_expression_equals_zero_with_the_qualifier() {
         ),
         (
             "(8.4)",
-            "(8.4) Z̈ + 4 j K Ω Ż + (ω₀² - c Ω²) Z = 0 (Z = p + j q)",
+            "(8.4) Z̈ + 4 j K Ω Ż + (ω₀² - c Ω²) Z = 0 (Z = p + j q)",
         ),
     ] {
         let got = equation_lines(&s3, number);

@@ -440,7 +440,7 @@ fn groups_follow_the_coordinates_and_their_derivatives() {
     for line in [
         "T = m (ṗ² + q̇²)/2 + G Ω (ṗ q - p q̇) + m_c Ω² (p² + q²)/2",
         "∂L/∂q = G Ω ṗ - (k - m_c Ω²) q",
-        "equation for p: 0 = m p̈ + m ω₀ ṗ / Q + 2 G Ω q̇ + (k - m_c Ω²) p + G Ω̇ q",
+        "m p̈ + m ω₀ ṗ / Q + 2 G Ω q̇ + (k - m_c Ω²) p + G Ω̇ q = 0   (equation for p)",
         "sin θ [(-1/2 cos²θ + 2 cos θ + 3) tan⁴(θ/2) (ṗ² + q̇²)",
     ] {
         assert!(s3.contains(line), "§3 lacks `{line}`");
@@ -460,7 +460,7 @@ fn groups_follow_the_coordinates_and_their_derivatives() {
     );
     for line in [
         "L = 1/2 m_pp ṗ² + m_pq ṗ q̇ + 1/2 m_qq q̇² + G Ω (ṗ q - p q̇) + f_p Ω ṗ + f_q Ω q̇",
-        "0 (p) = m_pp p̈ + m_pq q̈ + m ω₀ ṗ / Q + 2 G Ω q̇ + (k - C_pp Ω²) p",
+        "m_pp p̈ + m_pq q̈ + m ω₀ ṗ / Q + 2 G Ω q̇ + (k - C_pp Ω²) p",
     ] {
         assert!(s4.contains(line), "§4 lacks `{line}`");
     }
@@ -845,7 +845,7 @@ fn kinetic_energy_and_lagrangian_combine_equal_and_opposite_coefficients() {
         assert!(six.ends_with(&tail), "{six}\nlacks the tail {tail}");
         if n == 2 {
             assert!(six.contains(&format!(
-                "[(-1/2 cos²θ + 2 cos θ + 3) tan⁴(θ/2) ({pd}² + {qd}²) + "
+                "[(-1/2 cos²θ + 2 cos θ + 3) tan⁴(θ/2) ({pd}² + {qd}²) - "
             )));
         }
     }

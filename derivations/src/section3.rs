@@ -725,7 +725,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         "Lagrange's equations and the motion equations",
         "paper §3.6; Goldstein §1.4-1.5",
         &format!(
-            "With L = T - Π and the Rayleigh dissipation function F = m ω₀ (ṗ² + q̇²) / (2 Q) (#f), each coordinate x gives d/dt(∂L/∂ẋ) - ∂L/∂x + ∂F/∂ẋ = 0; every intermediate term is shown. Divided by the modal mass and written with G = -{n} K m (this defines the precession factor K), k = ω₀² m and m_c = c m, the equations take the form of the paper's Eq. (35). The matrix form M ẍ + C ẋ + S x = 0 is read off the equations."
+            "With L = T - Π and the Rayleigh dissipation function F = m ω₀ (ṗ² + q̇²) / (2 Q) (#f), each coordinate x gives d/dt(∂L/∂ẋ) - ∂L/∂x + ∂F/∂ẋ = 0; every intermediate term is shown. Divided by the modal mass and written with G = -{n} K m (this defines the precession factor K), k = ω₀² m and m_c = c m, the equations take the form of the paper's Eq. (35). The matrix form M ẍ + C ẋ + S x = 0 is read off the equations."
         ),
     );
     s.eq_grouped(
@@ -1134,7 +1134,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
             Some(k) => format!(
                 "exact: {} = 2/(n² + 1), (10.4){}",
                 hrg_algebra::rational::text(k),
-                if 2.0 / (nn * nn + 1.0) == hrg_algebra::rational::to_f64(k) {
+                if *k == hrg_algebra::q(2, (n * n + 1) as i64) {
                     ""
                 } else {
                     " [differs from 2/(n² + 1)]"

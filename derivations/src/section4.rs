@@ -335,7 +335,7 @@ pub fn steps(
         "4.1-motion-equations",
         "Motion equations with mass non-uniformity",
         "paper §4.1; Goldstein §1.4-1.5",
-        "Lagrange's equations of the general quadratic forms of the previous step, with the entries as symbols (m_ij = M_ij, G = G_pq = -G_qp, C_ij, the forcing vectors f and g; G_pp = G_qq = 0 by step 1), the stiffness k (the density does not change the strain energy) and the dissipation F = m ω₀ (ṗ² + q̇²) / (2 Q) with m = π ρ₀ h R² I_m, the modal mass of the uniform resonator. The general form keeps every term; the paper's form ignores the input rate and the damping.",
+        "Lagrange's equations of the general quadratic forms of the previous step, with the entries as symbols (m_ij = M_ij, G = G_pq = -G_qp, C_ij, the forcing vectors f and g; G_pp = G_qq = 0 by step 1), the stiffness k (the density does not change the strain energy) and the dissipation F = m ω₀ (ṗ² + q̇²) / (2 Q) with m = π ρ₀ h R² I_m, the modal mass of the uniform resonator. The general form keeps every term; the paper's form ignores the input rate and the damping.",
     );
     s.eq_grouped("L", "L", l.clone(), Grouping::Coordinates);
     for tm in &terms {
