@@ -277,12 +277,28 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
     )
     .eq_grouped("κ₁", "\\kappa_1", st.kappa1.clone(), Grouping::Fields)
     .eq_grouped("κ₂", "\\kappa_2", st.kappa2.clone(), Grouping::Fields)
-    .eq_grouped("τ", "\\tau", st.tau.clone(), Grouping::Fields)
-    .eq_grouped(
-        "χ = τ/2",
-        "\\chi = \\tau/2",
-        st.chi.clone(),
-        Grouping::Fields,
+    .eq_grouped("τ", "\\tau", st.tau.clone(), Grouping::Fields);
+    // χ = τ/2 with the 1/2 outside: (R² τ) / (2 R²), checked against the algebra's χ
+    let half_r2 = Expr::monomial(hrg_algebra::Monomial::power(Symbol::param("R"), -2))
+        .scale(&hrg_algebra::q(1, 2));
+    let r2_tau = st
+        .tau
+        .times_monomial(&hrg_algebra::Monomial::power(Symbol::param("R"), 2));
+    let chi_checked = &half_r2 * &r2_tau == st.chi;
+    if chi_checked {
+        s.eq_product("χ = τ/2", "\\chi = \\tau/2", vec![half_r2, r2_tau]);
+    } else {
+        s.eq_grouped(
+            "χ = τ/2",
+            "\\chi = \\tau/2",
+            st.chi.clone(),
+            Grouping::Fields,
+        );
+    }
+    s.tag("chi").check(
+        "(#chi) with the 1/2 and 1/R² outside is the algebra's χ",
+        chi_checked,
+        "exact",
     );
     steps.push(s);
 
@@ -319,7 +335,15 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
     .eq_grouped("σ_α", "\\sigma_\\alpha", de.stresses[0].clone(), z())
     .eq_grouped("σ_β", "\\sigma_\\beta", de.stresses[1].clone(), z())
     .eq_grouped("τ_αβ", "\\tau_{\\alpha\\beta}", de.stresses[2].clone(), z())
-    .eq_grouped("W(z)", "W(z)", de.density_at_z.clone(), z())
+    // by the powers of z, each coefficient grouped on the strains as the densities are, the
+    // (1 - ν) out: 2 [κ₁² + κ₂² + 2 ν κ₁ κ₂ + 2 (1 - ν) χ²] z²
+    .eq_powers(
+        "W(z)",
+        "W(z)",
+        de.density_at_z.clone(),
+        Symbol::param("z"),
+        strains(),
+    )
     .tag("wz")
     .eq_grouped(
         "∫ W(z) dz (membrane part)",
@@ -344,6 +368,16 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         "W_b\\ (D := \\bar{E} h^3/12)",
         de.bending_in_d.clone(),
         strains(),
+    );
+    let wz_shown = [Style::Text, Style::Latex].iter().all(|st| {
+        crate::render::powers_displayed(&de.density_at_z, &Symbol::param("z"), &strains(), *st)
+            .expr()
+            == de.density_at_z
+    });
+    s.check(
+        "(#wz) by the powers of z, each coefficient with its factor out, expands back to W(z)",
+        wz_shown,
+        "exact",
     );
     steps.push(s);
 
@@ -409,6 +443,15 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         )
         .tag("ode3");
     let dc = hrg_model::rayleigh::decouple(&md.odes, n).ok();
+    // the derivative first, as a first-order equation is written: D′ + (2 - cos θ) D / sin θ
+    let derivative_first = |e: &Expr| {
+        Grouping::Symbols(
+            e.symbols()
+                .into_iter()
+                .filter(|s| matches!(s, Symbol::Profile { d_theta, .. } if *d_theta > 0))
+                .collect(),
+        )
+    };
     if let Some(dc) = &dc {
         s.eq_grouped(
             "ODE 1 - ODE 2 (W eliminated)",
@@ -421,14 +464,14 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
             "(#elim) + ODE 3 (S := U + V)",
             "\\text{ODE}_1 - \\text{ODE}_2 + \\text{ODE}_3",
             dc.sum.clone(),
-            Grouping::Fields,
+            derivative_first(&dc.sum),
         )
         .tag("sum")
         .eq_grouped(
             "(#elim) - ODE 3 (D := U - V)",
             "\\text{ODE}_1 - \\text{ODE}_2 - \\text{ODE}_3",
             dc.difference.clone(),
-            Grouping::Fields,
+            derivative_first(&dc.difference),
         )
         .tag("diff")
         .equation(
@@ -727,7 +770,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         "Lagrange's equations and the motion equations",
         "paper §3.6; Goldstein §1.4-1.5",
         &format!(
-            "With L = T - Π and the Rayleigh dissipation function F = (ω₀/Q) m (ṗ² + q̇²)/2, each coordinate x gives d/dt(∂L/∂ẋ) - ∂L/∂x + ∂F/∂ẋ = 0; every intermediate term is shown. Divided by the modal mass and written with G = -{n} K m (this defines the precession factor K), k = ω₀² m and m_c = c m, the equations take the form of the paper's Eq. (35). The matrix form M ẍ + C ẋ + S x = 0 is read off the equations."
+            "With L = T - Π and the Rayleigh dissipation function F = m ω₀ (ṗ² + q̇²) / (2 Q) (#f), each coordinate x gives d/dt(∂L/∂ẋ) - ∂L/∂x + ∂F/∂ẋ = 0; every intermediate term is shown. Divided by the modal mass and written with G = -{n} K m (this defines the precession factor K), k = ω₀² m and m_c = c m, the equations take the form of the paper's Eq. (35). The matrix form M ẍ + C ẋ + S x = 0 is read off the equations."
         ),
     );
     s.eq_grouped(
@@ -737,7 +780,8 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         // the rate in the coefficients: -(k - m_c Ω²) (p² + q²)/2
         coordinates_only(),
     )
-    .eq_grouped("F", "F", mo.dissipation.clone(), Grouping::Coordinates);
+    .eq_grouped("F", "F", mo.dissipation.clone(), Grouping::Coordinates)
+    .tag("f");
     for t in &mo.terms {
         let x = t.coord.text();
         let xl = t.coord.latex();
@@ -759,7 +803,9 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
             &format!("∂L/∂{x}"),
             &format!("\\partial L/\\partial {xl}"),
             t.dl_dx.clone(),
-            Grouping::Coordinates,
+            // ordered like the equation: by the coordinates and their derivatives, the rate in
+            // the coefficients, -G Ω q̇ - (k - m_c Ω²) p
+            coordinates_only(),
         )
         .eq_grouped(
             &format!("∂F/∂{xd}"),
@@ -767,17 +813,17 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
             t.df_dxdot.clone(),
             Grouping::Coordinates,
         )
-        .eq_grouped(
-            &format!("equation for {x}: 0"),
-            &format!("0_{{({xl})}}"),
+        .eq_zero(
+            &format!("equation for {x}"),
+            &format!("\\text{{equation for }} {xl}"),
             t.equation.clone(),
             coordinates_only(),
         );
     }
     for (t, e) in mo.terms.iter().zip(&mo.per_unit_mass) {
-        s.eq_grouped(
-            &format!("0 (per unit mass, {})", t.coord.text()),
-            &format!("0_{{({})}}", t.coord.latex()),
+        s.eq_zero(
+            &format!("{}, per unit mass", t.coord.text()),
+            &format!("{},\\ \\text{{per unit mass}}", t.coord.latex()),
             e.clone(),
             coordinates_only(),
         );
@@ -808,16 +854,16 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         hrg_model::frequency::complex_coordinate(1),
         hrg_model::frequency::complex_coordinate(2),
     ]);
-    s.eq_grouped(
-        "0 (p, constant Ω)",
-        "0_{(p)}",
+    s.eq_zero(
+        "p, constant Ω",
+        "p,\\ \\text{constant } \\Omega",
         fr.constant_rate[0].clone(),
         coordinates_only(),
     )
     .tag("p")
-    .eq_grouped(
-        "0 (q, constant Ω)",
-        "0_{(q)}",
+    .eq_zero(
+        "q, constant Ω",
+        "q,\\ \\text{constant } \\Omega",
         fr.constant_rate[1].clone(),
         coordinates_only(),
     )
@@ -828,9 +874,9 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         fr.upsilon.clone(),
     )
     .tag("ups")
-    .eq_grouped(
-        "0 (Z = p + j q)",
-        "0_{(Z)}",
+    .eq_zero(
+        "Z = p + j q",
+        "Z = p + j\\,q",
         fr.complex_equation.clone(),
         z_grouping,
     )
@@ -1161,14 +1207,30 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         "\\omega_\\text{ring}^2\\rho R^4/(E h^2)",
         rg.frequency_constant.clone(),
     );
+    let k_ring = exact_rational(&rg.precession_factor);
     s.number(
         "K_ring",
         "K_\\text{ring}",
         rg.precession_factor_value(),
         "",
-        &format!("2/(n² + 1) = {}", num(2.0 / (nn * nn + 1.0))),
-    )
-    .number(
+        &match &k_ring {
+            // exact: the rational of (10.4), the classical 2/(n² + 1) beside it
+            Some(k) => format!(
+                "exact: {} = 2/(n² + 1), (10.4){}",
+                hrg_algebra::rational::text(k),
+                if *k == hrg_algebra::q(2, (n * n + 1) as i64) {
+                    ""
+                } else {
+                    " [differs from 2/(n² + 1)]"
+                }
+            ),
+            None => format!("2/(n² + 1) = {}", num(2.0 / (nn * nn + 1.0))),
+        },
+    );
+    if let Some(n) = s.numbers.last_mut() {
+        n.digits = exact_digits(n.value);
+    }
+    s.number(
         "K_shell",
         "K_\\text{shell}",
         res.precession_factor,
@@ -1211,7 +1273,10 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
                 .render(Style::Text, &hrg_algebra::render::Options::integrated()),
             2 * n,
             split_coefficient(d).map_or("?".to_string(), num),
-            num(rg.precession_factor_value()),
+            match exact_rational(&rg.precession_factor) {
+                Some(k) => hrg_algebra::rational::text(&k),
+                None => num(rg.precession_factor_value()),
+            },
             num(ring_f),
             pole_phrase(r)
         ),
@@ -1226,6 +1291,20 @@ fn split_coefficient(d: &IdealDerivation) -> Option<f64> {
     let f = &(&(&(&m.u * &m.u) + &(&m.w * &m.w)) - &(&m.v * &m.v)) * &hrg_algebra::ThetaFn::sin();
     let j = NamedIntegral::new(hrg_algebra::Name::new("J", "J"), "", f, d.pole).ok()?;
     Some(j.value() / (2.0 * d.kinetic.mass_integral.value()))
+}
+
+/// The value of a quotient of two rational constants, exactly (`2/5` for the ring's `K`).
+fn exact_rational(f: &hrg_algebra::Fraction) -> Option<hrg_algebra::Q> {
+    let (n, d) = (f.num.as_rational()?, f.den.as_rational()?);
+    (d != hrg_algebra::qi(0)).then(|| n / d)
+}
+
+/// The fewest significant digits (at most [`crate::render::SIGNIFICANT`]) that print `x`
+/// exactly (`0.4` for 2/5), or `0` (the default digits) when none does.
+fn exact_digits(x: f64) -> usize {
+    (1..=crate::render::SIGNIFICANT)
+        .find(|d| crate::render::float(x, *d).parse::<f64>() == Ok(x))
+        .unwrap_or(0)
 }
 
 /// The rate at which step 8 evaluates the rotating-frame frequencies (that of the §4 example).

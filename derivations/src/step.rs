@@ -75,6 +75,17 @@ pub enum Rhs {
     /// A product of factors, shown factored (the product is checked against the expanded
     /// expression when the equation is built).
     Product(Vec<Expr>),
+    /// A polynomial in one variable by descending powers: the common factor in front and each
+    /// power's coefficient displayed with the grouping, its own common factor out
+    /// ([`crate::render::powers_displayed`]): `Ē/4 [2 [κ₁² + ...] z² + 4 [...] z + ...]`.
+    Powers {
+        /// The expression.
+        expr: Expr,
+        /// The variable (`z`).
+        var: Symbol,
+        /// Grouping of each coefficient.
+        grouping: Grouping,
+    },
     /// A column vector of components on a named basis.
     Vector {
         /// Components.
@@ -128,15 +139,29 @@ pub struct Check {
     pub tolerance: String,
 }
 
-/// One equation `lhs = rhs`.
+/// How an equation is written.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Form {
+    /// `lhs relation rhs`.
+    #[default]
+    Relation,
+    /// A motion equation as a physicist writes it: the expression, then `= 0`, then the
+    /// qualifier held in `lhs` in parentheses, `m p̈ + m ω₀ ṗ / Q + ... = 0   (equation for
+    /// p)`. The expression is [`Equation::rhs`], the computed value.
+    EqualsZero,
+}
+
+/// One equation `lhs = rhs` (or, in [`Form::EqualsZero`], `rhs = 0 (lhs)`).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Equation {
-    /// Left-hand side.
+    /// Left-hand side; the qualifier in [`Form::EqualsZero`].
     pub lhs: Label,
     /// Relation sign: `=`, `≈`, `:=`.
     pub relation: &'static str,
-    /// Right-hand side.
+    /// Right-hand side; the expression that vanishes in [`Form::EqualsZero`].
     pub rhs: Rhs,
+    /// How the equation is written.
+    pub form: Form,
 }
 
 /// [`Number::digits`] of a count: printed as an integer, not to significant digits.
@@ -278,6 +303,7 @@ impl Step {
                 },
                 source: source.into(),
             },
+            form: Form::Relation,
         });
         self
     }
@@ -299,6 +325,7 @@ impl Step {
                 items,
                 brackets,
             },
+            form: Form::Relation,
         });
         self
     }
@@ -334,6 +361,65 @@ impl Step {
                 grouping,
                 integrated: false,
             },
+            form: Form::Relation,
+        });
+        self
+    }
+
+    /// Adds the motion equation `expr = 0 (qualifier)` ([`Form::EqualsZero`]), the computed
+    /// expression grouped for reading: `m p̈ + m ω₀ ṗ / Q + ... = 0   (equation for p)`.
+    /// The qualifier's LaTeX is math (`\text{equation for } p`).
+    pub fn eq_zero(
+        &mut self,
+        qualifier: &str,
+        qualifier_latex: &str,
+        expr: Expr,
+        grouping: Grouping,
+    ) -> &mut Self {
+        self.equations.push(Equation {
+            lhs: Label::new(qualifier, qualifier_latex),
+            relation: "=",
+            rhs: Rhs::Expr {
+                expr,
+                grouping,
+                integrated: false,
+            },
+            form: Form::EqualsZero,
+        });
+        self
+    }
+
+    /// Adds `lhs = expr` shown by descending powers of `var`, each coefficient grouped
+    /// ([`Rhs::Powers`]).
+    pub fn eq_powers(
+        &mut self,
+        text: &str,
+        latex: &str,
+        expr: Expr,
+        var: Symbol,
+        grouping: Grouping,
+    ) -> &mut Self {
+        self.equations.push(Equation {
+            lhs: Label::new(text, latex),
+            relation: "=",
+            rhs: Rhs::Powers {
+                expr,
+                var,
+                grouping,
+            },
+            form: Form::Relation,
+        });
+        self
+    }
+
+    /// Adds `lhs = f₁ f₂ ...`, a product of computed factors shown factored ([`Rhs::Product`]);
+    /// the caller checks the product against the expanded expression.
+    pub fn eq_product(&mut self, text: &str, latex: &str, factors: Vec<Expr>) -> &mut Self {
+        self.equations.push(Equation {
+            lhs: Label::new(text, latex),
+            relation: "=",
+            rhs: Rhs::Product(factors),
+            form: Form::Relation,
         });
         self
     }
@@ -359,6 +445,7 @@ impl Step {
                 grouping,
                 integrated: true,
             },
+            form: Form::Relation,
         });
         self
     }
@@ -384,6 +471,7 @@ impl Step {
             lhs: Label::new(text, latex),
             relation: "=",
             rhs,
+            form: Form::Relation,
         });
         self
     }
@@ -394,6 +482,7 @@ impl Step {
             lhs: Label::new(text, latex),
             relation: "=",
             rhs: Rhs::Fraction(f),
+            form: Form::Relation,
         });
         self
     }
@@ -413,6 +502,7 @@ impl Step {
                 components,
                 basis: basis.iter().map(|(t, l)| Label::new(t, l)).collect(),
             },
+            form: Form::Relation,
         });
         self
     }
@@ -434,6 +524,7 @@ impl Step {
             lhs: Label::new(text, latex),
             relation: "=",
             rhs: Rhs::Matrix(m, grouping),
+            form: Form::Relation,
         });
         self
     }
@@ -452,6 +543,7 @@ impl Step {
                 text: rhs.0,
                 latex: rhs.1,
             }),
+            form: Form::Relation,
         });
         self
     }

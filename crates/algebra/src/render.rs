@@ -614,11 +614,13 @@ fn single_group(
         terms_with(&rest.times_monomial(&inv), style, opts)
     };
     // a bracket opens with a positive term where there is one: (ω₀² - c Ω²); when every term
-    // is negative the sign goes outside: -(a + b) key (dividing by the positive parameters
-    // changes no sign)
-    let all_negative = inner.iter().all(|(neg, _)| *neg);
+    // is negative, or the lowest-order term of a series in the rate is ([`prints_negative`]),
+    // the sign goes outside: -(a + b) key, -(k - m_c Ω²) p, as in a group of several keys
+    // (dividing by the positive parameters changes no sign)
+    let all_negative = prints_negative(rest, style, opts);
     if all_negative {
-        inner.iter_mut().for_each(|t| t.0 = false);
+        inner.iter_mut().for_each(|t| t.0 = !t.0);
+        open_positive(&mut inner);
     } else {
         open_positive(&mut inner);
     }
@@ -736,9 +738,17 @@ fn combined_group(g: &Group, style: Style, opts: &Options) -> (bool, String) {
         .iter()
         .map(|(neg, k)| (neg ^ flip, monomial(k, style)))
         .collect();
-    let negative = keys.iter().all(|(neg, _)| *neg);
+    // the Coriolis bracket of the generalised coordinates keeps the reading order, (ṗ q - p q̇),
+    // its sign in front: -4 sin²θ tan⁴(θ/2) Ω (ṗ q - p q̇), as in T = ... + G Ω (ṗ q - p q̇)
+    let coriolis = keys.len() == 2
+        && keys[0].0
+        && !keys[1].0
+        && g.keys
+            .iter()
+            .all(|(_, k)| k.factors().all(|(s, _)| matches!(s, Symbol::Coord { .. })));
+    let negative = keys.iter().all(|(neg, _)| *neg) || coriolis;
     if negative {
-        keys.iter_mut().for_each(|k| k.0 = false);
+        keys.iter_mut().for_each(|k| k.0 = !k.0);
     } else {
         open_positive(&mut keys);
     }
