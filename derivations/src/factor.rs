@@ -388,6 +388,155 @@ pub fn common_polynomial(e: &Expr, grouped: &dyn Fn(&Symbol) -> bool) -> Option<
     (&poly * &quotient == *e).then_some((poly, quotient))
 }
 
+/// A coefficient as the product a physicist writes for it (issue 12, "factor common
+/// factors"): `e = stiffness · ν-bracket · θ-part`, with
+/// - `stiffness` a primitive sum (integer coefficients without a common divisor, the first
+///   term positive) of monomials in the parameters other than `ν` (`C + D/R²`), or one such
+///   monomial (`D/R²`);
+/// - `nu` the polynomial in `ν` when the rest is `L(ν) g(θ)` (`3 - ν`, `2 - ν`, `1 - ν`), made
+///   primitive with a positive constant term (so `ν - 2` reads `-(2 - ν)`), or `None` when the
+///   rest is no such product;
+/// - `theta` the rest: `g(θ)` times the rational content (its sign included) when `nu` is
+///   `Some`, else the whole polynomial in `ν` and `θ` (`cos²θ + 2 - 2 ν`).
+///
+/// So `C (cos²θ + 2) - 2 C ν + D (cos²θ + 2)/R² - 2 D ν/R²` is `(C + D/R²) (cos²θ + 2 - 2 ν)`
+/// and `3 C cos θ - C ν cos θ + 3 D cos θ/R² - D ν cos θ/R²` is `(3 - ν) (C + D/R²) cos θ`.
+/// Requirements: `e` has at least two terms, every symbol of it is a parameter, no harmonic;
+/// the coefficients of the stiffness monomials are rational multiples of one polynomial in
+/// `ν` and `θ`. Exact: [`ParameterProduct::expr`] is `e` (checked before returning).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParameterProduct {
+    /// The sum (or monomial) in the stiffness parameters.
+    pub stiffness: Expr,
+    /// `L(ν)` when the rest separates as `L(ν) g(θ)`.
+    pub nu: Option<Expr>,
+    /// `g(θ)` with the rational content (when `nu` is `Some`), else the rest in `ν` and `θ`.
+    pub theta: Expr,
+}
+
+impl ParameterProduct {
+    /// The product as an expression.
+    pub fn expr(&self) -> Expr {
+        let rest = match &self.nu {
+            Some(l) => l * &self.theta,
+            None => self.theta.clone(),
+        };
+        &self.stiffness * &rest
+    }
+}
+
+/// `c = r · p` for a rational `r`: `r`, else `None` (both non-zero).
+fn rational_multiple(c: &Expr, p: &Expr) -> Option<Q> {
+    let (m0, h0, f0) = p.terms().next()?;
+    let (_, _, f) = c.terms().find(|(m, h, _)| *m == m0 && *h == h0)?;
+    let r = &f.numerator().leading() / &f0.numerator().leading();
+    (p.scale(&r) == *c).then_some(r)
+}
+
+/// `(content, e / content)` with the positive rational content of the coefficients of `e`
+/// (read from the trigonometric forms, so that `2 cos θ` has content 2) and the sign that
+/// makes the first term (canonical order) positive.
+fn primitive(e: &Expr) -> (Q, Expr) {
+    let mut cs: Vec<Q> = Vec::new();
+    for (_, _, f) in e.terms() {
+        match TrigForm::of(f) {
+            Some(t) => cs.extend(
+                t.p.coeffs()
+                    .iter()
+                    .chain(t.q.coeffs())
+                    .filter(|c| **c != qi(0))
+                    .cloned(),
+            ),
+            None => return (qi(1), e.clone()),
+        }
+    }
+    let mut content = rational_content(&cs);
+    let first_negative = e.terms().next().is_some_and(|(m, h, f)| {
+        hrg_algebra::render::term(m, h, f, hrg_algebra::Style::Text, &Default::default()).0
+    });
+    if first_negative {
+        content = -content;
+    }
+    (content.clone(), e.scale(&(&qi(1) / &content)))
+}
+
+/// See [`ParameterProduct`]; `None` when `e` is no such product or nothing is gained (a
+/// single stiffness monomial and no `ν`).
+pub fn parameter_product(e: &Expr, nu: &Symbol) -> Option<ParameterProduct> {
+    if e.len() < 2
+        || !e
+            .terms()
+            .all(|(m, h, _)| h.is_one() && m.factors().all(|(s, _)| matches!(s, Symbol::Param(_))))
+    {
+        return None;
+    }
+    let by = e.collect(|s| s != nu);
+    let (_, first) = by.iter().next()?;
+    let (_, p) = primitive(first);
+    let mut stiffness = Expr::zero();
+    for (key, c) in &by {
+        let r = rational_multiple(c, &p)?;
+        stiffness = &stiffness + &Expr::term(ThetaFn::constant(r), Harmonic::ONE, key.clone());
+    }
+    // the stiffness primitive, its content into the rest
+    let rs: Vec<Q> = stiffness
+        .terms()
+        .filter_map(|(_, _, f)| f.as_constant())
+        .collect();
+    let mut content = rational_content(&rs);
+    if rs.first().is_some_and(|r| *r < qi(0)) {
+        content = -content;
+    }
+    let stiffness = stiffness.scale(&(&qi(1) / &content));
+    let mut rest = p.scale(&content);
+    // the rest as L(ν) g(θ)
+    let powers = rest.collect(|s| s == nu);
+    let mut nu_part = None;
+    if powers.len() >= 2 {
+        let mut it = powers.iter();
+        let (_, g0) = it.next()?;
+        let (g_content, g) = primitive(g0);
+        let mut l = Expr::zero();
+        let mut separable = true;
+        for (k, c) in &powers {
+            match rational_multiple(c, &g) {
+                Some(r) => l = &l + &Expr::term(ThetaFn::constant(r), Harmonic::ONE, k.clone()),
+                None => {
+                    separable = false;
+                    break;
+                }
+            }
+        }
+        let _ = g_content;
+        if separable {
+            // L primitive with a positive constant term, its content into g
+            let ls: Vec<Q> = l.terms().filter_map(|(_, _, f)| f.as_constant()).collect();
+            let mut lc = rational_content(&ls);
+            let constant = l
+                .collect(|s| s == nu)
+                .get(&Monomial::one())
+                .and_then(|c| c.as_rational());
+            if constant.is_some_and(|c| c < qi(0)) {
+                lc = -lc;
+            }
+            nu_part = Some(l.scale(&(&qi(1) / &lc)));
+            rest = g.scale(&lc);
+        }
+    }
+    // nothing gained: a single stiffness monomial and no ν, or a sum of parameters times a
+    // bare number (ω₀² + (υ² - c) Ω² keeps its form)
+    let bare = rest.as_rational().is_some();
+    if (stiffness.len() < 2 || bare) && nu_part.is_none() && powers.len() < 2 {
+        return None;
+    }
+    let out = ParameterProduct {
+        stiffness,
+        nu: nu_part,
+        theta: rest,
+    };
+    (out.expr() == *e).then_some(out)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -15,7 +15,9 @@
 //! and wrapped alike (`N [ ... ] / D`). Long text equations wrap between top-level terms, so
 //! that a snapshot diff shows which term of which equation changed.
 
-use crate::factor::{CommonFactor, common_factor, common_polynomial};
+use crate::factor::{
+    CommonFactor, ParameterProduct, common_factor, common_polynomial, parameter_product,
+};
 use crate::step::{Derivation, Equation, Grouping, Rhs, Step};
 use hrg_algebra::render::{self as arender, Options};
 use hrg_algebra::{Expr, Style, Symbol};
@@ -125,8 +127,65 @@ pub fn display_groups(e: &Expr, grouping: &Grouping) -> Vec<arender::Group> {
             arender::groups(e, |s| !matches!(s, Symbol::Const(_)))
         }
         Grouping::Plain => Vec::new(),
+        Grouping::Symbols(v) | Grouping::Factored(v) => {
+            quadratic_form_order(arender::groups(e, |x| selects(grouping, x)), v)
+        }
         g => arender::groups(e, |x| g.selects(x)),
     }
+}
+
+/// `true` for the symbols `grouping` collects on; a listed parameter also selects the
+/// parameter of the same name with another LaTeX spelling (`Symbol::param("κ₁")` and the
+/// model's `κ₁`), so that a list written by name groups the strains of the model.
+fn selects(grouping: &Grouping, s: &Symbol) -> bool {
+    match grouping {
+        Grouping::Symbols(v) | Grouping::Factored(v) => {
+            v.contains(s)
+                || matches!(s, Symbol::Param(_))
+                    && v.iter()
+                        .any(|x| matches!(x, Symbol::Param(_)) && x.text() == s.text())
+        }
+        g => g.selects(s),
+    }
+}
+
+/// The groups of a quadratic form in the listed variables (parameters of the algebra, every
+/// key of degree 2 in them: the energy densities in the strains) in the order a physicist writes one: by the last listed
+/// variable a key holds, a square before the cross term that follows it, so that
+/// `κ₁² + κ₂² + 2 ν κ₁ κ₂ + 2 (1 - ν) χ²` and `2 ε_α² + 2 ε_β² + 4 ν ε_α ε_β + (1 - ν) γ_αβ²`
+/// read in the order of the list `ε_α, ε_β, γ_αβ, κ₁, κ₂, χ`. Any other grouping keeps the
+/// order of [`arender::groups`]. Only the order changes (the sort is a permutation).
+fn quadratic_form_order(mut groups: Vec<arender::Group>, vars: &[Symbol]) -> Vec<arender::Group> {
+    // only variables that are parameters of the algebra (the strains), never the coordinates,
+    // whose order is that of [`arender::reading_order`]
+    if !vars.iter().all(|v| matches!(v, Symbol::Param(_))) {
+        return groups;
+    }
+    let index = |s: &Symbol| vars.iter().position(|v| v == s || v.text() == s.text());
+    let rank = |g: &arender::Group| -> Option<(usize, usize)> {
+        let key = g.expr();
+        let mut out: Option<(usize, usize)> = None;
+        for (m, _, _) in key.terms() {
+            let listed: Vec<(usize, i32)> = m
+                .factors()
+                .filter_map(|(s, k)| index(s).map(|i| (i, k)))
+                .collect();
+            if listed.iter().map(|(_, k)| k).sum::<i32>() != 2 {
+                return None;
+            }
+            let last = listed.iter().map(|(i, _)| *i).max()?;
+            let r = (last, listed.len());
+            out = Some(out.map_or(r, |o| o.min(r)));
+        }
+        out
+    };
+    let ranks: Option<Vec<(usize, usize)>> = groups.iter().map(rank).collect();
+    if let Some(ranks) = ranks {
+        let mut keyed: Vec<_> = ranks.into_iter().zip(groups).collect();
+        keyed.sort_by_key(|(r, _)| *r);
+        groups = keyed.into_iter().map(|(_, g)| g).collect();
+    }
+    groups
 }
 
 /// The signed terms of `e` (a whole sum or the rest of a factored one) in the grouping's
@@ -174,13 +233,19 @@ fn group_terms(
     {
         return plain();
     }
+    if !integrated
+        && let Some(pp) = parameter_product(&g.coefficient, &Symbol::param("ν"))
+        && let Some(t) = parameter_group(&pp, key, style, o)
+    {
+        return vec![t];
+    }
     let fractions = arender::terms_with(&g.coefficient, style, o)
         .iter()
         .any(|(_, t)| t.contains(" / ") || t.contains("\\frac"));
     if !fractions {
         return plain();
     }
-    let Some((c, inner)) = common_factor(&g.coefficient, &|s| grouping.selects(s), integrated)
+    let Some((c, inner)) = common_factor(&g.coefficient, &|s| selects(grouping, s), integrated)
     else {
         return plain();
     };
@@ -218,6 +283,90 @@ fn group_terms(
         None => format!("{front}{inner_s}{sep}{key_s}"),
     };
     vec![(negative, body.replace("  ", " "))]
+}
+
+/// One group `coefficient · key` whose coefficient is a [`ParameterProduct`], as a product
+/// on one fraction line ([`arender::term_with_factors`]): the number, the `ν` bracket, the
+/// stiffness bracket (or monomial), the trigonometric part, the rest in `ν` and `θ` (its
+/// `θ`-only part first, a sign out of it: `-(cos²θ + 4 - 4 ν)`), the key, over the
+/// denominator: `(3 - ν) (C + D / R²) cos θ U V / sin θ`, `-4 (2 - ν) D cos θ V W′ / (R² sin θ)`,
+/// `(C + D / R²) (cos²θ + 2 - 2 ν) U² / sin θ`. The factors are those of the product, which is
+/// the coefficient exactly ([`parameter_product`]).
+fn parameter_group(
+    pp: &ParameterProduct,
+    key: &hrg_algebra::Monomial,
+    style: Style,
+    o: &Options,
+) -> Option<(bool, String)> {
+    use hrg_algebra::{Harmonic, Monomial, ThetaFn};
+    let nu = Symbol::param("ν");
+    // a sum in ascending powers of ν, opening with its ν-free part: (1 + ν), (3 - 2 ν)
+    let ascending = |e: &Expr| {
+        let mut parts: Vec<(i32, (bool, String))> = e
+            .terms()
+            .map(|(m, h, f)| (m.exponent(&nu), arender::term(m, h, f, style, o)))
+            .collect();
+        parts.sort_by_key(|p| p.0);
+        let t: Vec<(bool, String)> = parts.into_iter().map(|p| p.1).collect();
+        t
+    };
+    let mut brackets = Vec::new();
+    if let Some(l) = &pp.nu {
+        brackets.push(paren(&arender::join_terms(&ascending(l)), style));
+    }
+    // the parameters common to the stiffness terms stand in front of its bracket:
+    // h² (20 R² + 3 h²)
+    let common = {
+        let mut it = pp.stiffness.terms();
+        let first = it.next()?.0.clone();
+        it.fold(first, |acc, (m, _, _)| {
+            Monomial::from_pairs(acc.factors().filter_map(|(s, k)| {
+                let h = m.exponent(s);
+                (k > 0 && h > 0).then(|| (s.clone(), k.min(h)))
+            }))
+        })
+    };
+    let (mut mono, mut theta) = if pp.stiffness.len() == 1 {
+        let (m, _, f) = pp.stiffness.terms().next()?;
+        (m.clone(), f.clone())
+    } else {
+        let inv = Monomial::from_pairs(common.factors().map(|(s, k)| (s.clone(), -k)));
+        let t = arender::terms_with(&pp.stiffness.times_monomial(&inv), style, o);
+        if !common.is_one() {
+            brackets.push(arender::monomial(&common, style));
+        }
+        brackets.push(paren(&arender::join_terms(&t), style));
+        (Monomial::one(), ThetaFn::one())
+    };
+    let mut sums = Vec::new();
+    let mut flip = false;
+    if pp.theta.len() == 1 {
+        let (m, _, f) = pp.theta.terms().next()?;
+        if pp.stiffness.len() > 1 && !m.is_one() {
+            // ν before the stiffness bracket: 2 ν (C + D / R²) cos θ
+            brackets.insert(0, arender::monomial(m, style));
+        } else {
+            mono = mono.mul(m);
+        }
+        theta = &theta * f;
+    } else {
+        // the common trigonometric factor out, the rest in ascending powers of ν
+        let (front, rest) = match common_factor(&pp.theta, &|_| false, false) {
+            Some((c, rest)) if c.monomial.is_one() && c.one_minus.is_none() => (c.theta(), rest),
+            _ => (ThetaFn::one(), pp.theta.clone()),
+        };
+        theta = &theta * &front;
+        let mut t = ascending(&rest);
+        flip = t.first().is_some_and(|x| x.0);
+        if flip {
+            t = ascending(&-&rest);
+        }
+        sums.push(paren(&arender::join_terms(&t), style));
+    }
+    sums.push(arender::monomial(key, style));
+    let (neg, body) =
+        arender::term_with_factors(&mono, Harmonic::ONE, &theta, style, o, &brackets, &sums);
+    Some((neg ^ flip, body))
 }
 
 /// The value of a coefficient that is a number (rationals, `ln 2`, `π`), else `None`.
@@ -389,7 +538,7 @@ impl Displayed {
 /// ([`crate::factor::common_factor`]) in front, the rest in its groups
 /// ([`display_groups`]).
 pub fn displayed(e: &Expr, grouping: &Grouping, style: Style, integrated: bool) -> Displayed {
-    let sel = |s: &Symbol| grouping.selects(s);
+    let sel = |s: &Symbol| selects(grouping, s);
     let (polynomial, base) = match grouping {
         Grouping::Plain | Grouping::Series(_) => (None, e.clone()),
         _ => match common_polynomial(e, &sel) {
@@ -452,9 +601,8 @@ fn front(d: &Displayed, style: Style) -> Option<(String, Option<String>)> {
     Some((num, den))
 }
 
-/// A common factor as `(numerator, denominator)`: `D/2`, `π ρ₀ h R²`, `Ē/2 (1 - ν)`,
-/// `1/4 Ē h` without a denominator; `(m ω₀, 2 Q)` and `(6 tan²(θ/2), R² sin²θ)` (text) with
-/// one. In LaTeX the whole factor is the numerator (`\frac{m\,\omega_0}{2\,Q}`).
+/// A common factor as `(numerator, denominator)`: `D/2`, `π ρ₀ h R²`, `Ē/2 (1 - ν)` without a
+/// denominator; `(Ē h, 4)`, `(m ω₀, 2 Q)` and `(6 tan²(θ/2), R² sin²θ)` (text) with one. In LaTeX the whole factor is the numerator (`\frac{m\,\omega_0}{2\,Q}`).
 pub fn factor_parts(c: &CommonFactor, style: Style) -> (String, Option<String>) {
     let sep = style.product_sep();
     let mut one_minus = c
@@ -466,19 +614,32 @@ pub fn factor_parts(c: &CommonFactor, style: Style) -> (String, Option<String>) 
         let single = c.monomial.factors().count() == 1;
         let one = hrg_algebra::qi(1);
         let (n, d) = (c.scale.numer(), c.scale.denom());
-        let s = if c.scale == one {
-            m
+        if c.scale == one {
+            (m, None)
         } else if n == one.numer() && single {
+            // one symbol over a number reads as the paper's D/2 [...]
             match style {
-                Style::Text => format!("{m}/{d}"),
-                Style::Latex => format!("\\frac{{{m}}}{{{d}}}"),
+                Style::Text => (format!("{m}/{d}"), None),
+                Style::Latex => (format!("\\frac{{{m}}}{{{d}}}"), None),
             }
         } else if m.is_empty() {
-            style.rational(&c.scale)
+            (style.rational(&c.scale), None)
+        } else if d == one.denom() {
+            (format!("{n}{sep}{m}"), None)
         } else {
-            format!("{}{sep}{m}", style.rational(&c.scale))
-        };
-        (s, None)
+            // a product over a number: the denominator after everything it divides
+            // (`Ē h³ [...] / 24`, `2 π ρ₀ h R³ [...] / 3`), never `1/24 Ē h³`, which could be
+            // read as 1/(24 Ē h³)
+            let top = if n == one.numer() {
+                m
+            } else {
+                format!("{n}{sep}{m}")
+            };
+            match style {
+                Style::Text => (top, Some(d.to_string())),
+                Style::Latex => (format!("\\frac{{{top}}}{{{d}}}"), None),
+            }
+        }
     } else {
         // `(1 - ν)` after the number and the constants, as in a product ([`product`])
         let brackets: Vec<String> = one_minus.take().into_iter().collect();

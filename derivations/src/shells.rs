@@ -84,12 +84,14 @@ fn density_step(d: &EnergyDerivation) -> Step {
         ("W_s, transverse shear (S)", "W_s", part("S")),
     ];
     // each part grouped by its strains, as §3 (step 3) writes W_m and W_b
-    let stiffness = ["C", "D", "S", "ν"].map(hrg_algebra::Symbol::param);
+    // (in the order of the strain measures, so that each part reads squares first, then the
+    // cross term, then the shear: κ₁² + κ₂² + 2 ν κ₁ κ₂ + 2 (1 - ν) χ²)
+    let in_density = d.density.symbols();
     let strains: Vec<hrg_algebra::Symbol> = d
-        .density
-        .symbols()
-        .into_iter()
-        .filter(|s| !stiffness.contains(s))
+        .strains
+        .iter()
+        .map(|st| st.symbol.clone())
+        .filter(|s| in_density.contains(s))
         .collect();
     let mut sum = hrg_algebra::Expr::zero();
     let mut names = Vec::new();

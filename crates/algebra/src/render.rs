@@ -82,20 +82,31 @@ pub fn superscript(n: i64) -> String {
     s
 }
 
+/// The strain measures of the energy densities (`ε_α, ε_β, γ_αβ, κ₁, κ₂, χ`, the twist `τ`
+/// and the transverse shears `γ₁, γ₂`): parameters of the algebra that are the variables of a
+/// quadratic form, so that they read after the material parameters (`2 ν κ₁ κ₂`).
+pub fn is_strain(s: &Symbol) -> bool {
+    matches!(s, Symbol::Param(n) if matches!(
+        n.text.as_str(),
+        "ε_α" | "ε_β" | "γ_αβ" | "κ₁" | "κ₂" | "χ" | "τ" | "γ₁" | "γ₂"
+    ))
+}
+
 /// Where a symbol stands in a displayed product (see [`reading_factors`]); a smaller rank
 /// reads first, equal ranks keep the canonical order.
 fn factor_rank(s: &Symbol) -> u8 {
     match s {
         Symbol::Const(_) => 0,
+        _ if is_strain(s) => 5,
         Symbol::Param(n) => match n.text.as_str() {
             "ρ" | "ρ₀" | "E" | "Ē" | "C" | "D" => 1,
             "h" => 2,
             "R" => 3,
             _ => 4,
         },
-        Symbol::Density { .. } => 5,
-        Symbol::Rate { .. } => 6,
-        Symbol::Coord { .. } | Symbol::Field { .. } | Symbol::Profile { .. } => 7,
+        Symbol::Density { .. } => 6,
+        Symbol::Rate { .. } => 7,
+        Symbol::Coord { .. } | Symbol::Field { .. } | Symbol::Profile { .. } => 8,
     }
 }
 
@@ -109,7 +120,8 @@ fn factor_rank(s: &Symbol) -> u8 {
 /// 4. the radius `R`;
 /// 5. every other parameter in the canonical order (`I_k`, `I_m`, `J`, `K`, `Q`, `k`, `m`,
 ///    `m_pp`, `Λ`, `ν`, `ω₀`, ...);
-/// 6. the density amplitudes `ε₀, a_k, b_k`; the rate `Ω`; coordinates, fields and profiles.
+/// 6. the strain measures of the energy densities ([`is_strain`]: `ν κ₁ κ₂`, `ν ε_β`);
+/// 7. the density amplitudes `ε₀, a_k, b_k`; the rate `Ω`; coordinates, fields and profiles.
 ///
 /// So the modal mass reads `π ρ h R² I_m` (the mass of the hemisphere `2 π ρ h R²` times a
 /// shape integral), the frequency `E h² Λ / (ρ R⁴)` and the stiffness `π (1 - ν) D I_k / R²`:
@@ -270,11 +282,18 @@ pub fn term_with_factors(
         Style::Text => h.text(),
         Style::Latex => h.latex(),
     };
-    // Reading order: rational, symbols, trigonometric factors of θ, harmonic of φ. When the
-    // term has a denominator, the rational's denominator joins it (`u_φ / (2 R² sin θ)`
-    // rather than `1/2 u_φ / (R² sin θ)`).
+    // Reading order: rational, symbols, trigonometric factors of θ, harmonic of φ. The
+    // rational's denominator goes into the term's denominator, after everything it divides
+    // (`u_φ / (2 R² sin θ)`, `π ρ₀ h R³ b_2 / 3`, `m_pp ṗ² / 2`): a fraction in front,
+    // `1/3 π ρ₀ h R³ b_2`, could be read as `1/(3 π ...)`. A bare number keeps its form (`37/3`).
     let has_den = !mono_den.is_empty() || r.den.is_some();
-    let split_rational = has_den && !r.lead.denom().is_one();
+    let bare_number = mono_num.is_empty()
+        && r.trig.is_empty()
+        && dyn_num.is_empty()
+        && h.is_one()
+        && sums.is_empty()
+        && brackets.is_empty();
+    let split_rational = (has_den || !bare_number) && !r.lead.denom().is_one();
     let mut num: Vec<String> = Vec::new();
     let mut den: Vec<String> = Vec::new();
     if split_rational {
@@ -673,6 +692,15 @@ fn number_value(e: &Expr) -> Option<f64> {
     crate::integrate::value(e, crate::integrate::PoleAngle::CLOSED).ok()
 }
 
+/// `num / den` (text) or `\frac{num}{den}` (LaTeX): a denominator after everything it
+/// divides, the one style of every fraction of a term (`m (ṗ² + q̇²) / 2`).
+fn over(num: &str, den: &str, style: Style) -> String {
+    match style {
+        Style::Text => format!("{num} / {den}"),
+        Style::Latex => format!("\\frac{{{num}}}{{{den}}}"),
+    }
+}
+
 fn parenthesised(s: &str, style: Style) -> String {
     match style {
         Style::Text => format!("({s})"),
@@ -719,10 +747,9 @@ fn prints_negative(c: &Expr, style: Style, opts: &Options) -> bool {
 
 /// `± coefficient · shared · (±key₁ ± key₂ ...)` for a group of several keys: the coefficient
 /// written positive (see [`prints_negative`]) and the bracket opening with a positive key; a
-/// rational denominator of a coefficient free of `θ` follows the bracket, as the prose writes
-/// `k (p² + q²)/2`: `m (ṗ² + q̇²)/2`, `-(k - m_c Ω²) (p² + q²)/2`; a coefficient with a
-/// trigonometric part keeps its rational in front (`5/2 sin²θ tan⁴(θ/2) Ω² (p² + q²)`), and a
-/// denominator of symbols follows the bracket (`m ω₀ (ṗ² + q̇²) / (2 Q)`).
+/// denominator (a rational, symbols, `sin θ`) follows the bracket, after everything it divides,
+/// as every fraction of a term does ([`term`]): `m (ṗ² + q̇²) / 2`, `-(k - m_c Ω²) (p² + q²) / 2`,
+/// `5 sin²θ tan⁴(θ/2) Ω² (p² + q²) / 2`, `m ω₀ (ṗ² + q̇²) / (2 Q)`.
 fn combined_group(g: &Group, style: Style, opts: &Options) -> (bool, String) {
     let sep = style.product_sep();
     let flip = prints_negative(&g.coefficient, style, opts);
@@ -756,21 +783,19 @@ fn combined_group(g: &Group, style: Style, opts: &Options) -> (bool, String) {
             Some(r) if h.is_one() && den_free && !r.denom().is_one() => {
                 let d = r.denom().clone();
                 let (_, b) = term(&m, h, &f.scale(&Q::from_integer(d.clone())), style, opts);
-                if b == "1" {
-                    format!("{bracket}/{d}")
+                let top = if b == "1" {
+                    bracket
                 } else {
-                    format!("{b}{sep}{bracket}/{d}")
-                }
+                    format!("{b}{sep}{bracket}")
+                };
+                over(&top, &d.to_string(), style)
             }
             _ => {
                 let (_, b) = term(&m, h, f, style, opts);
-                let b = if is_sum(&b) {
-                    parenthesised(&b, style)
-                } else {
-                    b
-                };
+                let summed = is_sum(&b);
+                let b = if summed { parenthesised(&b, style) } else { b };
                 match (style, b.split_once(" / ")) {
-                    (Style::Text, Some((n, den))) if !n.contains('(') || n.ends_with(')') => {
+                    (Style::Text, Some((n, den))) if !summed => {
                         if n == "1" {
                             format!("{bracket} / {den}")
                         } else {
@@ -824,7 +849,7 @@ fn combined_group(g: &Group, style: Style, opts: &Options) -> (bool, String) {
         if scale.denom().is_one() {
             s
         } else {
-            format!("{s}/{}", scale.denom())
+            over(&s, &scale.denom().to_string(), style)
         }
     };
     (negative, body)
@@ -961,17 +986,23 @@ fn one_minus_group(
         let f: Vec<_> = quotient.factors().collect();
         if let [(s @ Symbol::Param(_), 1)] = f.as_slice() {
             let (neg, base) = term(a.0, a.1, a.2, style, opts);
-            if base.contains(" / ") || base.contains("\\frac") {
-                return None;
+            let factor = format!("(1 - {})", style.symbol(s));
+            if base != "1" {
+                // the bracket after the number and the constants, before the parameters, the
+                // key before the denominator, as in every product: 2 (1 - ν) C U V′,
+                // (1 - ν) γ_αβ² / 2
+                return Some(term_with_factors(
+                    a.0,
+                    a.1,
+                    a.2,
+                    style,
+                    opts,
+                    &[factor],
+                    &[key_s.to_string()],
+                ));
             }
             let sep = style.product_sep();
-            let factor = format!("(1 - {})", style.symbol(s));
-            let body = if base == "1" {
-                format!("{factor}{sep}{key_s}")
-            } else {
-                format!("{base}{sep}{factor}{sep}{key_s}")
-            };
-            return Some((neg, body));
+            return Some((neg, format!("{factor}{sep}{key_s}")));
         }
     }
     None
@@ -1000,7 +1031,7 @@ mod tests {
         );
         let r = Expr::sym(Symbol::param("R"));
         let e = (&r * &r).scale(&crate::rational::q(-3, 2));
-        assert_eq!(expr(&e, Style::Text), "-3/2 R²");
+        assert_eq!(expr(&e, Style::Text), "-3 R² / 2");
         assert_eq!(expr(&Expr::zero(), Style::Text), "0");
     }
 
@@ -1022,7 +1053,7 @@ mod tests {
         assert_eq!(gs.iter().map(|g| g.expr()).sum::<Expr>(), t);
         assert_eq!(
             collected(&t, coords, Style::Text, &Options::default()),
-            "m (p\u{307}² + q\u{307}²)/2 + G Ω (p\u{307} q - p q\u{307})"
+            "m (p\u{307}² + q\u{307}²) / 2 + G Ω (p\u{307} q - p q\u{307})"
         );
         // a coefficient ±1 does not combine: ṗ² + q̇² stays a sum of two groups
         let plain = &(&dot(&p) * &dot(&p)) + &(&dot(&q) * &dot(&q));

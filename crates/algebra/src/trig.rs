@@ -218,11 +218,42 @@ pub fn render(f: &ThetaFn, style: Style, var: &Angle) -> Rendered {
         return render_cos(&cf, style, var);
     }
     let tf = TrigForm::of(f).expect("non-zero");
-    let (negative, monos) = bracket_order(&tf);
+    let (negative, mut monos) = bracket_order(&tf);
     let content_atomic = monos.len() == 1;
     let mut lead = Q::one();
+    if !content_atomic {
+        // a bracket with fractional coefficients is written with integer ones, the common
+        // denominator going out with the rational factor (into the term's denominator):
+        // (-cos²θ + 4 cos θ + 6)/2, not (-1/2 cos²θ + 2 cos θ + 3)
+        let l = Q::from_integer(common_denominator(monos.iter().map(|m| &m.0)));
+        if !l.is_one() {
+            monos.iter_mut().for_each(|m| m.0 = &m.0 * &l);
+            lead = l.recip();
+        }
+    }
+    // a trinomial in cos θ that is c (a cos θ + b)² reads as the square (checked exactly)
+    let square = (!content_atomic && tf.q.is_zero())
+        .then(|| perfect_square(&monos))
+        .flatten();
     let mut content = String::new();
+    if let Some((c, a, b)) = &square {
+        lead = &lead * c;
+        let x = join_coef(
+            &Q::from_integer(a.clone()),
+            &trig_mono(1, false, style, var),
+            style,
+        );
+        let sign = if b.is_negative() { "-" } else { "+" };
+        let base = format!("({x} {sign} {})", b.abs());
+        content = match style {
+            Style::Text => format!("{base}²"),
+            Style::Latex => format!("{base}^{{2}}"),
+        };
+    }
     for (i, (a, k, s)) in monos.iter().enumerate() {
+        if square.is_some() {
+            break;
+        }
         let body = trig_mono(*k, *s, style, var);
         let coef = if content_atomic {
             lead = a.clone();
@@ -242,7 +273,7 @@ pub fn render(f: &ThetaFn, style: Style, var: &Angle) -> Rendered {
     if tf.s > 0 {
         factors.push(sin_pow(tf.s, style, var));
     }
-    if content_atomic {
+    if content_atomic || square.is_some() {
         if content != "1" {
             factors.push(content.clone());
         }
@@ -252,8 +283,13 @@ pub fn render(f: &ThetaFn, style: Style, var: &Angle) -> Rendered {
     if tf.e != 0 {
         factors.push(tan_half(tf.e, style, var));
     }
-    let bare_sum = (!content_atomic && tf.s == 0 && tf.e == 0 && tf.m == 0 && lead.is_one())
-        .then(|| content.clone());
+    let bare_sum = (!content_atomic
+        && square.is_none()
+        && tf.s == 0
+        && tf.e == 0
+        && tf.m == 0
+        && lead.is_one())
+    .then(|| content.clone());
     let trig = factors.join(style.product_sep());
     let rational = if lead.abs().is_one() {
         String::new()
@@ -276,6 +312,39 @@ pub fn render(f: &ThetaFn, style: Style, var: &Angle) -> Rendered {
         trig,
         bare_sum,
     }
+}
+
+/// The least common multiple of the denominators of `xs`.
+fn common_denominator<'a>(xs: impl Iterator<Item = &'a Q>) -> num_bigint::BigInt {
+    use num_integer::Integer;
+    xs.fold(num_bigint::BigInt::one(), |l, x| l.lcm(&x.denom()))
+}
+
+/// `(c, a, b)` with `c (a x + b)² = p₂ x² + p₁ x + p₀` for the monomials `(p_k, k, false)` of
+/// a trinomial in `x = cos θ` with integer coefficients, `a > 0` and `b` coprime integers;
+/// `None` unless the trinomial is such a square (discriminant `p₁² - 4 p₂ p₀ = 0`). Exact:
+/// the square is multiplied back and compared.
+fn perfect_square(monos: &[(Q, u32, bool)]) -> Option<(Q, num_bigint::BigInt, num_bigint::BigInt)> {
+    if monos.len() != 3 || monos.iter().any(|m| m.2) {
+        return None;
+    }
+    let coef = |k: u32| monos.iter().find(|m| m.1 == k).map(|m| m.0.clone());
+    let (p2, p1, p0) = (coef(2)?, coef(1)?, coef(0)?);
+    if &p1 * &p1 != &(&p2 * &p0) * &qi(4) {
+        return None;
+    }
+    // b/a = p₁/(2 p₂) in lowest terms, c = p₂/a²
+    let ratio = &p1 / &(&p2 * &qi(2));
+    let (a, b) = (ratio.denom(), ratio.numer().clone());
+    let aq = Q::from_integer(a.clone());
+    let c = &p2 / &(&aq * &aq);
+    let bq = Q::from_integer(b.clone());
+    let back = [
+        &c * &(&bq * &bq),
+        &c * &(&(&aq * &bq) * &qi(2)),
+        &c * &(&aq * &aq),
+    ];
+    (c.is_positive() && back == [p0, p1, p2]).then_some((c, a, b))
 }
 
 /// The monomials `(coefficient, power of cos θ, has sin θ)` of the bracket `P(cos θ) + sin θ
