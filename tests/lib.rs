@@ -14,6 +14,7 @@ mod process;
 mod provenance;
 mod readme;
 mod reference;
+mod render_style;
 mod robustness;
 mod scaling;
 mod shells;

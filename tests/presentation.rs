@@ -91,7 +91,7 @@ fn the_printed_theta0_forms_are_the_integrals() {
     );
     assert_eq!(
         text(&i_g.exact),
-        "4/3 cos θ₀ (cos²θ₀ - 6 cos θ₀ + 21) - 32 ln(1 + cos θ₀)"
+        "4 cos θ₀ (cos²θ₀ - 6 cos θ₀ + 21) / 3 - 32 ln(1 + cos θ₀)"
     );
     assert_eq!(
         d.frequency
@@ -199,7 +199,7 @@ fn one_integrand_form_across_n() {
             &(&(&(&p.u * &p.u) + &(&p.w * &p.w)) - &(&p.v * &p.v)) * &hrg_algebra::ThetaFn::sin();
         assert_eq!(
             render::expr(&Expr::theta(j), Style::Text),
-            format!("sin θ (cos²θ + {} cos θ + {}) tan{sup}(θ/2)", 2 * n, n * n)
+            format!("sin θ (cos θ + {n})² tan{sup}(θ/2)")
         );
     }
 }
@@ -360,7 +360,7 @@ fn polynomials_in_cos_theta_print_in_descending_powers() {
             .contains("sin θ (-cos²θ + 4 cos θ + 6) tan⁴(θ/2)")
     );
     assert!(texts[0].1.contains("W = -(cos θ + 2) tan²(θ/2)"));
-    assert!(texts[4].1.contains("sin θ (cos²θ + 4 cos θ + 4) tan⁴(θ/2)"));
+    assert!(texts[4].1.contains("sin θ (cos θ + 2)² tan⁴(θ/2)"));
 }
 
 #[test]
@@ -438,10 +438,10 @@ fn groups_follow_the_coordinates_and_their_derivatives() {
     let s3 = derivation(&hrg_derivations::section3::ideal(&r).unwrap(), Format::Text);
     // ṗ² before Ω ṗ q before p², p before q; ascending powers of the small rate Ω
     for line in [
-        "T = m (ṗ² + q̇²)/2 + G Ω (ṗ q - p q̇) + m_c Ω² (p² + q²)/2",
+        "T = m (ṗ² + q̇²) / 2 + G Ω (ṗ q - p q̇) + m_c Ω² (p² + q²) / 2",
         "∂L/∂q = G Ω ṗ - k q + m_c Ω² q",
         "equation for p: 0 = m p̈ + m ω₀ ṗ / Q + 2 G Ω q̇ + (k - m_c Ω²) p + G Ω̇ q",
-        "sin θ [(-1/2 cos²θ + 2 cos θ + 3) tan⁴(θ/2) (ṗ² + q̇²)",
+        "sin θ [(-cos²θ + 4 cos θ + 6) tan⁴(θ/2) (ṗ² + q̇²) / 2",
     ] {
         assert!(s3.contains(line), "§3 lacks `{line}`");
     }
@@ -459,7 +459,7 @@ fn groups_follow_the_coordinates_and_their_derivatives() {
         Format::Text,
     );
     for line in [
-        "L = 1/2 m_pp ṗ² + m_pq ṗ q̇ + 1/2 m_qq q̇² + G Ω (ṗ q - p q̇) + f_p Ω ṗ + f_q Ω q̇",
+        "L = m_pp ṗ² / 2 + m_pq ṗ q̇ + m_qq q̇² / 2 + G Ω (ṗ q - p q̇) + f_p Ω ṗ + f_q Ω q̇",
         "0 (p) = m_pp p̈ + m_pq q̈ + m ω₀ ṗ / Q + 2 G Ω q̇ + (k - C_pp Ω²) p",
     ] {
         assert!(s4.contains(line), "§4 lacks `{line}`");
@@ -655,7 +655,7 @@ fn section4_forms_are_series_with_shared_coefficients() {
     );
     assert!(
         printed(&d, id, "M / (π ρ₀ h R²)")
-            .starts_with("(1.28) M / (π ρ₀ h R²) = [ I_m (1 + ε₀) + 1/2 J a_4 1/2 J b_4 ]")
+            .starts_with("(1.28) M / (π ρ₀ h R²) = [ I_m (1 + ε₀) + J a_4 / 2 J b_4 / 2 ]")
     );
     assert_eq!(
         printed(&d, "4.2-characteristic-equation", "det(k I - ω² M)"),
@@ -826,26 +826,29 @@ fn kinetic_energy_and_lagrangian_combine_equal_and_opposite_coefficients() {
         (resonator("pole20"), 2),
     ] {
         let d = hrg_derivations::section3::ideal(&r).unwrap();
-        let t = format!("m ({pd}² + {qd}²)/2 + G Ω ({pd} q - p {qd}) + m_c Ω² (p² + q²)/2");
+        let t = format!("m ({pd}² + {qd}²) / 2 + G Ω ({pd} q - p {qd}) + m_c Ω² (p² + q²) / 2");
         assert_eq!(printed_rhs(&d, "3.5-kinetic-energy", "T"), t);
         assert_eq!(
             printed_rhs(&d, "3.6-lagrange-equations", "L = T - Π"),
-            format!("m ({pd}² + {qd}²)/2 + G Ω ({pd} q - p {qd}) - (k - m_c Ω²) (p² + q²)/2")
+            format!("m ({pd}² + {qd}²) / 2 + G Ω ({pd} q - p {qd}) - (k - m_c Ω²) (p² + q²) / 2")
         );
         // (6.6): one coefficient for ṗ² + q̇², one for the Coriolis pair, one for p² + q²
         let six = printed_rhs(&d, "3.5-kinetic-energy", "∫ ρ h |V|²/2 A B dφ");
         let tan = format!("tan{}(θ/2)", render::superscript(2 * n as i64));
         let gyro = format!("{} sin²θ {tan} Ω (p {qd} - {pd} q)", 2 * n);
         let c = hrg_algebra::q((n * n + 1) as i64, 2);
-        let centrifugal = format!(
-            "{} sin²θ {tan} Ω² (p² + q²)",
-            hrg_algebra::rational::text(&c)
-        );
-        let tail = format!("{tan} ({pd}² + {qd}²) + {gyro} + {centrifugal} + R² sin²θ Ω²]");
+        let centrifugal = if c.denom() == hrg_algebra::qi(1).denom() {
+            format!("{c} sin²θ {tan} Ω² (p² + q²)")
+        } else {
+            // the denominator after what it divides: 5 sin²θ tan⁴(θ/2) Ω² (p² + q²) / 2
+            format!("{} sin²θ {tan} Ω² (p² + q²) / {}", c.numer(), c.denom())
+        };
+        let tail = format!(" + {gyro} + {centrifugal} + R² sin²θ Ω²]");
+        assert!(six.contains(&format!("{tan} ({pd}² + {qd}²)")), "{six}");
         assert!(six.ends_with(&tail), "{six}\nlacks the tail {tail}");
         if n == 2 {
             assert!(six.contains(&format!(
-                "[(-1/2 cos²θ + 2 cos θ + 3) tan⁴(θ/2) ({pd}² + {qd}²) + "
+                "[(-cos²θ + 4 cos θ + 6) tan⁴(θ/2) ({pd}² + {qd}²) / 2 + "
             )));
         }
     }
@@ -853,14 +856,16 @@ fn kinetic_energy_and_lagrangian_combine_equal_and_opposite_coefficients() {
     let d = hrg_derivations::section3::ideal(&Resonator::default()).unwrap();
     let latex = hrg_derivations::render::derivation(&d, Format::Latex);
     assert!(latex.contains(
-        "T = m\\,\\left({\\dot{p}}^{2} + {\\dot{q}}^{2}\\right)/2 + G\\,\\Omega\\,\\left(\\dot{p}\\,q \
-         - p\\,\\dot{q}\\right) + m_c\\,\\Omega^{2}\\,\\left(p^{2} + q^{2}\\right)/2\\tag{6.13}"
+        "T = \\frac{m\\,\\left({\\dot{p}}^{2} + {\\dot{q}}^{2}\\right)}{2} + G\\,\\Omega\\,\\left(\\dot{p}\\,q \
+         - p\\,\\dot{q}\\right) + \\frac{m_c\\,\\Omega^{2}\\,\\left(p^{2} + q^{2}\\right)}{2}\\tag{6.13}"
     ));
     assert!(latex.contains(
         "\\left(p\\,\\cos 2\\varphi + q\\,\\sin 2\\varphi\\right)\\,\\left(U' + W\\right)\\tag{4.4}"
     ));
     let md = hrg_derivations::render::derivation(&d, Format::Markdown);
-    assert!(md.contains("- \\left(k - m_c\\,\\Omega^{2}\\right)\\,\\left(p^{2} + q^{2}\\right)/2"));
+    assert!(md.contains(
+        "- \\frac{\\left(k - m_c\\,\\Omega^{2}\\right)\\,\\left(p^{2} + q^{2}\\right)}{2}"
+    ));
 }
 
 #[test]
@@ -870,17 +875,17 @@ fn numbers_are_coefficients_in_the_trim_loads_and_shells_factor_inside_groups() 
     // terms that differ only in π share one coefficient, written positive as a number
     let fx = printed_rhs(&trim, "B.1-stem-load", "F_x");
     assert!(
-        fx.contains("[(9/8 π - 3) a_1 p̈ + (3/8 π - 1) a_3 p̈"),
+        fx.contains("[(9 π / 8 - 3) a_1 p̈ + (3 π / 8 - 1) a_3 p̈"),
         "{fx}"
     );
     let fy = printed_rhs(&trim, "B.1-stem-load", "F_y");
-    assert!(fy.contains("[-(9/8 π - 3) b_1 p̈ + "), "{fy}");
+    assert!(fy.contains("[-(9 π / 8 - 3) b_1 p̈ + "), "{fy}");
     let kl = hrg_derivations::shells::derivation(&r, hrg_shells::Model::KirchhoffLove).unwrap();
     let k = printed_rhs(&kl, "shells-kl-3-functionals", "k[P]: integrand");
     for group in [
-        "+ 2 ν (C cos θ + D cos θ / R²) U U′",
+        "+ 2 ν (C + D / R²) cos θ U U′",
         "+ 4 ν (C + D / R²) U′ V",
-        "+ 1/2 (1 - ν) sin θ (C + D / R²) V′²",
+        "+ (1 - ν) (C + D / R²) sin θ V′² / 2",
         "+ 4 (1 - ν) D V′ W′ / R²",
         "- 4 (1 - ν) D cos θ V′ W / (R² sin θ)",
     ] {

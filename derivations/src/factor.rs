@@ -102,8 +102,9 @@ pub fn factorise(e: &Expr, candidates: &[Factor]) -> Option<Vec<Expr>> {
 ///   what every printed term visibly shares;
 /// - `r` is the positive rational content of the coefficients when no term holds a number
 ///   such as `ln 2` or `π` (so `20 ln 2 - 37/3` stays visible as a whole); for trigonometric
-///   coefficients only the content that every term shows, or an integer content (no `1/2`
-///   that would put `2`s into the other terms);
+///   coefficients only the content that every term shows, an integer content, or a content
+///   `1/d` whose denominator every term shows (no `1/2` that would put `2`s into the other
+///   terms);
 /// - a bare rational is not a factor: there must be a symbol, a trigonometric part or `1 - ν`;
 /// - `1 - ν` when it divides what is left.
 ///
@@ -263,7 +264,10 @@ pub fn common_factor(
         let all = rational_content(&per_term);
         if per_term.iter().all(|c| *c == per_term[0]) {
             per_term[0].clone()
-        } else if all.denom() == qi(1).denom() {
+        } else if all.denom() == qi(1).denom() || per_term.iter().all(|c| c.denom() == all.denom())
+        {
+            // an integer content, or a denominator that every term shows (3 a_1 p̈ / 2 +
+            // a_3 p̈ / 2 is (3 a_1 p̈ + a_3 p̈) / 2)
             all
         } else {
             qi(1)
@@ -579,5 +583,46 @@ mod tests {
         // groups that are not multiples of one polynomial: none
         let other = &e + &(&p * &Expr::sym(Symbol::profile("X")));
         assert!(common_polynomial(&other, &profiles).is_none());
+    }
+
+    #[test]
+    fn parameter_polynomials_come_out_of_a_coefficient_exactly() {
+        let (c, d, nu) = (
+            Expr::sym(Symbol::param("C")),
+            Expr::sym(Symbol::param("D")),
+            Symbol::param("ν"),
+        );
+        let n = Expr::sym(nu.clone());
+        let r2 = Expr::monomial(Monomial::power(Symbol::param("R"), -2));
+        let stiff = &c + &(&d * &r2);
+        let cos = Expr::theta(ThetaFn::cos());
+        // KL (3.1): (C + D/R²) (cos²θ + 2 - 2 ν), expanded
+        let p =
+            &Expr::theta(&ThetaFn::cos().pow(2) + &ThetaFn::constant(qi(2))) - &n.scale(&qi(2));
+        let e = &stiff * &p;
+        let pp = parameter_product(&e, &nu).unwrap();
+        assert_eq!(pp.stiffness, stiff);
+        assert_eq!(pp.nu, None, "cos²θ + 2 - 2 ν is no product L(ν) g(θ)");
+        assert_eq!(pp.expr(), e);
+        // (3 - ν) (C + D/R²) cos θ
+        let three = &Expr::int(3) - &n;
+        let e = &(&three * &stiff) * &cos;
+        let pp = parameter_product(&e, &nu).unwrap();
+        assert_eq!(
+            (pp.nu.clone(), pp.theta.clone()),
+            (Some(three.clone()), cos.clone())
+        );
+        assert_eq!(pp.expr(), e);
+        // 4 D (ν cos θ - 2 cos θ) = -4 (2 - ν) D cos θ: the ν bracket opens with its constant
+        let e = &(&d.scale(&qi(4)) * &(&n - &Expr::int(2))) * &cos;
+        let pp = parameter_product(&e, &nu).unwrap();
+        assert_eq!(pp.nu, Some(&Expr::int(2) - &n));
+        assert_eq!(pp.theta, cos.scale(&qi(-4)));
+        assert_eq!(pp.expr(), e);
+        // nothing gained: a sum of parameters times a number keeps its form (υ² - c)
+        let u2 = Expr::monomial(Monomial::power(Symbol::param("υ"), 2));
+        assert!(parameter_product(&(&u2 - &Expr::sym(Symbol::param("c"))), &nu).is_none());
+        // not a product: C cos θ + D/R²
+        assert!(parameter_product(&(&(&c * &cos) + &(&d * &r2)), &nu).is_none());
     }
 }

@@ -681,6 +681,23 @@ fn enclose(inner: &str, style: Style) -> String {
     }
 }
 
+/// `true` when `s` has a ` / ` outside brackets (a fraction whose denominator a factor in
+/// front could be read into).
+fn top_level_slash(s: &str) -> bool {
+    let mut depth = 0i32;
+    for (i, c) in s.char_indices() {
+        match c {
+            '(' | '[' | '{' => depth += 1,
+            ')' | ']' | '}' => depth -= 1,
+            '/' if depth == 0 && s[..i].ends_with(' ') && s[i + 1..].starts_with(' ') => {
+                return true;
+            }
+            _ => {}
+        }
+    }
+    false
+}
+
 /// The factored sum on one line. Text: `c (rest)`, `c [rest]` when the rest holds parentheses,
 /// and a factor with a denominator goes around the rest, `m ω₀ (ṗ² + q̇²) / (2 Q)`, so that
 /// no reader takes the bracket into the denominator. LaTeX: `\frac{..}{..}\left(rest\right)`.
@@ -698,7 +715,7 @@ fn factored_line(d: &Displayed, style: Style) -> String {
         }
     };
     let single = d.terms.len() == 1
-        && !(style == Style::Text && inner.contains(" / "))
+        && !(style == Style::Text && top_level_slash(&inner))
         && !inner.starts_with('-');
     let body = if single {
         inner

@@ -1168,4 +1168,127 @@ mod tests {
         assert_eq!(expr(&a, Style::Text), "ρ R");
         assert_eq!(expr(&a, Style::Text), expr(&b, Style::Text));
     }
+
+    #[test]
+    fn a_rational_coefficient_divides_after_the_product() {
+        use crate::symbol::{Name, Var};
+        let rho0 = Expr::sym(Symbol::Param(Name::new("ρ₀", "\\rho_0")));
+        let (pi, h, r) = (
+            Expr::sym(Symbol::pi()),
+            Expr::sym(Symbol::param("h")),
+            Expr::sym(Symbol::param("R")),
+        );
+        let b2 = Expr::sym(Symbol::Density {
+            part: crate::symbol::DensityPart::Sin,
+            k: 2,
+        });
+        let base = &(&(&(&pi * &rho0) * &h) * &(&(&r * &r) * &r)) * &b2;
+        // §4 (1.12)-(1.15): π ρ₀ h R³ b_2 / 3, never 1/3 π ρ₀ h R³ b_2 (read as 1/(3 π ...))
+        assert_eq!(
+            expr(&base.scale(&crate::q(1, 3)), Style::Text),
+            "π ρ₀ h R³ b_2 / 3"
+        );
+        assert_eq!(
+            expr(&base.scale(&crate::q(-2, 3)), Style::Text),
+            "-2 π ρ₀ h R³ b_2 / 3"
+        );
+        assert_eq!(
+            expr(&base.scale(&crate::q(1, 3)), Style::Latex),
+            "\\frac{\\pi\\,\\rho_0\\,h\\,R^{3}\\,b_{2}}{3}"
+        );
+        // halves: m_pp ṗ² / 2, J a_4 / 2; with a denominator of symbols it joins it
+        let pd = Expr::sym(Symbol::coord("p").derivative(Var::Time).unwrap());
+        let mpp = Expr::sym(Symbol::param("m_pp"));
+        let half = crate::q(1, 2);
+        assert_eq!(
+            expr(&(&(&mpp * &pd) * &pd).scale(&half), Style::Text),
+            "m_pp p\u{307}² / 2"
+        );
+        let u = Expr::sym(Symbol::param("u_φ"));
+        let over_r = Expr::monomial(Monomial::power(Symbol::param("R"), -2));
+        assert_eq!(
+            expr(&(&u * &over_r).scale(&half), Style::Text),
+            "u_φ / (2 R²)"
+        );
+        // a bare number keeps its form, inside a sum too: 20 ln 2 - 37/3
+        let c = &Expr::sym(Symbol::ln2()).scale(&crate::qi(20)) - &Expr::rational(crate::q(37, 3));
+        assert_eq!(expr(&c, Style::Text), "20 ln 2 - 37/3");
+        assert_eq!(expr(&Expr::rational(crate::q(1, 2)), Style::Text), "1/2");
+        // a trigonometric coefficient with fractions: integer coefficients, the denominator out
+        let cth = ThetaFn::cos();
+        let poly = &(&cth.pow(2).scale(&crate::q(-1, 2)) + &cth.scale(&crate::qi(2)))
+            + &ThetaFn::constant(crate::qi(3));
+        let f = &poly * &ThetaFn::tan_half_pow(4);
+        assert_eq!(
+            expr(&(&Expr::theta(f) * &(&pd * &pd)), Style::Text),
+            "(-cos²θ + 4 cos θ + 6) tan⁴(θ/2) p\u{307}² / 2"
+        );
+    }
+
+    #[test]
+    fn perfect_squares_in_cos_theta_read_as_squares() {
+        let c = ThetaFn::cos();
+        let t4 = ThetaFn::tan_half_pow(4);
+        // §4 (1.22): sin θ (cos²θ + 4 cos θ + 4) tan⁴(θ/2) = sin θ (cos θ + 2)² tan⁴(θ/2)
+        let sq = &(&c.pow(2) + &c.scale(&crate::qi(4))) + &ThetaFn::constant(crate::qi(4));
+        let j = &(&ThetaFn::sin() * &sq) * &t4;
+        assert_eq!(
+            expr(&Expr::theta(j.clone()), Style::Text),
+            "sin θ (cos θ + 2)² tan⁴(θ/2)"
+        );
+        assert_eq!(
+            expr(&Expr::theta(j), Style::Latex),
+            "\\sin \\theta\\,(\\cos \\theta + 2)^{2}\\,\\tan^{4}\\frac{\\theta}{2}"
+        );
+        // §4 (7.2): (1/2 cos²θ + 2 cos θ + 2) tan⁴(θ/2) sin 4φ = (cos θ + 2)² tan⁴(θ/2) sin 4φ / 2
+        let m = &Expr::theta(&sq.scale(&crate::q(1, 2)) * &t4) * &Expr::harmonic(Harmonic::Sin(4));
+        assert_eq!(expr(&m, Style::Text), "(cos θ + 2)² tan⁴(θ/2) sin 4φ / 2");
+        // c (a x + b)² with a ≠ 1 and a negative b: 9 cos²θ - 12 cos θ + 4 = (3 cos θ - 2)²
+        let s2 = &(&c.pow(2).scale(&crate::qi(9)) - &c.scale(&crate::qi(12)))
+            + &ThetaFn::constant(crate::qi(4));
+        assert_eq!(
+            expr(&Expr::theta(&s2 * &t4), Style::Text),
+            "(3 cos θ - 2)² tan⁴(θ/2)"
+        );
+        // not a square (discriminant ≠ 0): the trinomial stays
+        let not = &(&c.pow(2) + &c.scale(&crate::qi(4))) + &ThetaFn::constant(crate::qi(3));
+        assert_eq!(
+            expr(&Expr::theta(&not * &t4), Style::Text),
+            "(cos²θ + 4 cos θ + 3) tan⁴(θ/2)"
+        );
+    }
+
+    #[test]
+    fn parameters_stand_before_the_strains_in_a_product() {
+        use crate::symbol::Name;
+        let k1 = Expr::sym(Symbol::Param(Name::new("κ₁", "\\kappa_1")));
+        let k2 = Expr::sym(Symbol::Param(Name::new("κ₂", "\\kappa_2")));
+        let eb = Expr::sym(Symbol::Param(Name::new("ε_β", "\\varepsilon_\\beta")));
+        let nu = Expr::sym(Symbol::param("ν"));
+        assert_eq!(
+            expr(&(&(&nu * &k1) * &k2).scale(&crate::qi(2)), Style::Text),
+            "2 ν κ₁ κ₂"
+        );
+        assert_eq!(expr(&(&nu * &eb), Style::Text), "ν ε_β");
+        assert!(is_strain(&Symbol::Param(Name::new("χ", "\\chi"))));
+        assert!(!is_strain(&Symbol::param("ν")));
+        // (1 - ν) after the number, before the parameters, the key before the denominator
+        let chi = Symbol::Param(Name::new("χ", "\\chi"));
+        let d = Expr::sym(Symbol::param("D"));
+        let e = &(&d - &(&d * &nu)) * &Expr::monomial(Monomial::power(chi.clone(), 2));
+        let strains = |s: &Symbol| *s == chi;
+        assert_eq!(
+            collected(&e, strains, Style::Text, &Options::default()),
+            "(1 - ν) D χ²"
+        );
+        assert_eq!(
+            collected(
+                &e.scale(&crate::q(1, 2)),
+                strains,
+                Style::Text,
+                &Options::default()
+            ),
+            "(1 - ν) D χ² / 2"
+        );
+    }
 }

@@ -243,9 +243,18 @@ pub const CONVENTIONS: &str = r#"# Conventions, and what differs from the paper
   `k / n²` (step 9 prints both; `ω₀` is the same).
 
 ## Energies
-- Bending energy density `D/2 [κ₁² + κ₂² + 2ν κ₁ κ₂ + 2(1 − ν) χ²]` with the **tensor** twist
+- Bending energy density `D/2 [κ₁² + κ₂² + 2 ν κ₁ κ₂ + 2 (1 - ν) χ²]` with the **tensor** twist
   `χ = τ/2` (`τ` the engineering twist of the Kirchhoff-Love relations). Mixing the two definitions
-  changes `f₀` by a factor of about 1.58.
+  changes `f₀` by a factor of about 1.58. The membrane density (kept by the shell models) is
+  `C/4 [2 ε_α² + 2 ε_β² + 4 ν ε_α ε_β + (1 - ν) γ_αβ²]`; both read as the derivation prints them
+  (§3 step 3, the shell models' step 2).
+- How the equations are written: parameters before the fields in every product (`2 ν κ₁ κ₂`,
+  `π ρ h R² I_m`); a rational coefficient's denominator after everything it divides
+  (`π ρ₀ h R³ b_2 / 3`, `m (ṗ² + q̇²) / 2`; only a single symbol in front of a bracket keeps the
+  paper's `D/2 [...]`); polynomials in `cos θ` in descending powers, a perfect square as a square
+  (`sin θ (cos θ + 2)² tan⁴(θ/2)`); brackets in `ν` open with the constant (`(3 - ν)`,
+  `-4 (2 - ν) D cos θ`); common factors out, e.g. `(C + D / R²) (cos²θ + 2 - 2 ν)`. Every
+  re-arranged form is the algebra's expression exactly (multiplied back and compared).
 - `D = E h³ / (12 (1 − ν²))`, `C = E h / (1 − ν²)`; the thickness integration neglects `z/R`
   (Love's first approximation).
 - Kinetic energy in the case frame by the Coriolis theorem, `V = ds/dt + Ω z × (r + s)`, keeping the
@@ -333,7 +342,7 @@ thing; the context (and the step) tells which:
 - **What we could not check.** Only the paper's text survives (its equations and tables were lost),
   so its sign conventions cannot be read off. We choose `w` outward (the sign of `W` flips for an
   inward normal; `K`, `f₀` and the split do not) and state the twist explicitly: the tensor twist
-  `χ = τ/2` with the factor `2(1 − ν)χ²` (see above), the combination that gives the independently
+  `χ = τ/2` with the factor `2 (1 - ν) χ²` (see above), the combination that gives the independently
   known `ω₀² = 21/(120 ln 2 − 74) · E h²/((1 + ν) ρ R⁴)` for `n = 2`.
 - **Numbers.** The paper's Table 1 (its resonator) is not available; the default resonator is a
   typical fused-silica shell (R = 15 mm, h = 1 mm, E = 76.7 GPa, ν = 0.17, ρ = 2200 kg/m³), so our
