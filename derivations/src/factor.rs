@@ -597,8 +597,7 @@ mod tests {
         let stiff = &c + &(&d * &r2);
         let cos = Expr::theta(ThetaFn::cos());
         // KL (3.1): (C + D/R²) (cos²θ + 2 - 2 ν), expanded
-        let p =
-            &Expr::theta(&ThetaFn::cos().pow(2) + &ThetaFn::constant(qi(2))) - &n.scale(&qi(2));
+        let p = &Expr::theta(&ThetaFn::cos().pow(2) + &ThetaFn::constant(qi(2))) - &n.scale(&qi(2));
         let e = &stiff * &p;
         let pp = parameter_product(&e, &nu).unwrap();
         assert_eq!(pp.stiffness, stiff);

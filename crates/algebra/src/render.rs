@@ -1250,11 +1250,11 @@ mod tests {
             expr(&Expr::theta(&s2 * &t4), Style::Text),
             "(3 cos θ - 2)² tan⁴(θ/2)"
         );
-        // not a square (discriminant ≠ 0): the trinomial stays
-        let not = &(&c.pow(2) + &c.scale(&crate::qi(4))) + &ThetaFn::constant(crate::qi(3));
+        // not a square (discriminant ≠ 0): the trinomial stays (the integrand of I_m)
+        let im = &(&ThetaFn::constant(crate::qi(6)) + &c.scale(&crate::qi(4))) - &c.pow(2);
         assert_eq!(
-            expr(&Expr::theta(&not * &t4), Style::Text),
-            "(cos²θ + 4 cos θ + 3) tan⁴(θ/2)"
+            expr(&Expr::theta(&(&ThetaFn::sin() * &im) * &t4), Style::Text),
+            "sin θ (-cos²θ + 4 cos θ + 6) tan⁴(θ/2)"
         );
     }
 
