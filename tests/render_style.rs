@@ -80,6 +80,8 @@ fn the_kirchhoff_love_stiffness_coefficients_are_factored() {
         "+ 2 ν (C + D / R²) cos θ U U′",
         "- 4 (2 - ν) D cos θ V W′ / (R² sin θ)",
         "- 2 D (cos²θ + 4 - 4 ν) U W′ / (R² sin θ)",
+        // a sum of such products, one per stiffness
+        "+ (2 (1 + ν) C cos θ + 8 (2 - ν) D cos θ / (R² sin²θ)) U W",
     ] {
         assert!(s.contains(factored), "{factored} not in\n{s}");
     }

@@ -239,6 +239,9 @@ fn group_terms(
     {
         return vec![t];
     }
+    if !integrated && let Some(t) = parameter_sum(&g.coefficient, key, style, o) {
+        return vec![t];
+    }
     let fractions = arender::terms_with(&g.coefficient, style, o)
         .iter()
         .any(|(_, t)| t.contains(" / ") || t.contains("\\frac"));
@@ -363,10 +366,68 @@ fn parameter_group(
         }
         sums.push(paren(&arender::join_terms(&t), style));
     }
-    sums.push(arender::monomial(key, style));
+    if !key.is_one() {
+        sums.push(arender::monomial(key, style));
+    }
     let (neg, body) =
         arender::term_with_factors(&mono, Harmonic::ONE, &theta, style, o, &brackets, &sums);
     Some((neg ^ flip, body))
+}
+
+/// One group `coefficient · key` whose coefficient is no [`ParameterProduct`] but a sum of
+/// them, one per stiffness monomial: `(2 (1 + ν) C cos θ + 8 (2 - ν) D cos θ / (R² sin²θ)) U W`,
+/// each term factored by [`parameter_product`] (exactly) and the terms adding up to the
+/// coefficient (checked). `None` when no term has a bracket in `ν` to gain.
+fn parameter_sum(
+    c: &Expr,
+    key: &hrg_algebra::Monomial,
+    style: Style,
+    o: &Options,
+) -> Option<(bool, String)> {
+    let nu = Symbol::param("ν");
+    let params = c
+        .terms()
+        .all(|(m, h, _)| h.is_one() && m.factors().all(|(s, _)| matches!(s, Symbol::Param(_))));
+    if !params {
+        return None;
+    }
+    let by = c.collect(|s| *s != nu);
+    if by.len() < 2 || !by.values().any(|ck| ck.len() > 1) {
+        return None;
+    }
+    let mut terms = Vec::new();
+    let mut sum = Expr::zero();
+    for (k, ck) in &by {
+        let e = ck.times_monomial(k);
+        if e.len() == 1 {
+            let (m, h, f) = e.terms().next()?;
+            terms.push(arender::term(m, h, f, style, o));
+        } else {
+            let pp = parameter_product(&e, &nu)?;
+            terms.push(parameter_group(
+                &pp,
+                &hrg_algebra::Monomial::one(),
+                style,
+                o,
+            )?);
+        }
+        sum = &sum + &e;
+    }
+    if sum != *c {
+        return None;
+    }
+    let negative = terms.iter().all(|t| t.0);
+    if negative {
+        terms.iter_mut().for_each(|t| t.0 = false);
+    }
+    arender::positive_first(&mut terms);
+    let sep = style.product_sep();
+    let body = format!(
+        "{}{sep}{}",
+        paren(&arender::join_terms(&terms), style),
+        arender::monomial(key, style)
+    );
+    Some((negative, body))
 }
 
 /// The value of a coefficient that is a number (rationals, `ln 2`, `π`), else `None`.
