@@ -8,7 +8,10 @@
 //! parameters in the physicist's order of [`reading_factors`] (`π ρ h R² I_m`), with
 //! the coefficient in the trigonometric form of [`crate::trig`] (polynomials in `cos θ` in
 //! descending powers). Exponents are superscripts in
-//! text (`R²`, `R⁻²`) and `^{..}` in LaTeX. Equal expressions render identically.
+//! text (`R²`, `R⁻²`) and `^{..}` in LaTeX. A rational coefficient's denominator stands after
+//! everything it divides (`π ρ₀ h R³ b_2 / 3`, `m (ṗ² + q̇²) / 2`, `\frac{..}{3}` in LaTeX),
+//! never as a fraction in front of a product (`1/3 π ...` could be read as `1/(3 π ...)`); a
+//! bare number keeps its form (`20 ln 2 - 37/3`). Equal expressions render identically.
 
 use crate::expr::{Expr, Monomial};
 use crate::rational::{self, Q};

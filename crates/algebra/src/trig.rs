@@ -11,7 +11,10 @@
 //! the bracket (`sin² θ = 1 - cos² θ`) and cancelled against the denominator. The conversion uses `1/(1+t^2) = (1 + cos θ)/2`,
 //! `t^2/(1+t^2) = (1 - cos θ)/2` and `t/(1+t^2) = sin θ / 2`. So Rayleigh's functions print as
 //! `sin θ tan²(θ/2)` and `-(cos θ + 2) tan²(θ/2)`; the bracket's order and sign follow the
-//! physicist's rule of the private `bracket_order` (descending powers of `cos θ`).
+//! physicist's rule of the private `bracket_order` (descending powers of `cos θ`), with integer
+//! coefficients (a common denominator goes out with the rational factor) and a trinomial that is
+//! `c (a cos θ + b)²` written as the square (`sin θ (cos θ + 2)² tan⁴(θ/2)`, checked exactly by
+//! multiplying back).
 
 use crate::cosine::CosForm;
 use crate::poly::Poly;
