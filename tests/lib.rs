@@ -17,6 +17,7 @@ mod process;
 mod provenance;
 mod readme;
 mod reference;
+mod render_style;
 mod robustness;
 mod s3forms;
 mod scaling;
