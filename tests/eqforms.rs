@@ -201,8 +201,8 @@ fn the_coriolis_bracket_has_one_orientation() {
     }
     let s3 = ideal_text();
     assert!(s3.contains("- 4 sin²θ tan⁴(θ/2) Ω (ṗ q - p q̇)"), "(6.6)");
-    assert!(s3.contains("T = m (ṗ² + q̇²)/2 + G Ω (ṗ q - p q̇) + m_c Ω² (p² + q²)/2"));
-    assert!(s3.contains("L = T - Π = m (ṗ² + q̇²)/2 + G Ω (ṗ q - p q̇)"));
+    assert!(s3.contains("T = m (ṗ² + q̇²) / 2 + G Ω (ṗ q - p q̇) + m_c Ω² (p² + q²) / 2"));
+    assert!(s3.contains("L = T - Π = m (ṗ² + q̇²) / 2 + G Ω (ṗ q - p q̇)"));
 }
 
 #[test]
@@ -230,9 +230,9 @@ fn energy_density_is_grouped_by_the_powers_of_z_and_checked() {
     let w = equation_lines(&s3, "(3.7)");
     assert_eq!(
         w,
-        "(3.7) W(z) = Ē/4 [2 [2 (1 - ν) χ² + 2 κ₁ κ₂ ν + κ₁² + κ₂²] z² \
-         + 4 [(1 - ν) γ_αβ χ + ε_α κ₁ + ε_α κ₂ ν + ε_β κ₁ ν + ε_β κ₂] z \
-         + (1 - ν) γ_αβ² + 4 ε_α ε_β ν + 2 ε_α² + 2 ε_β²]"
+        "(3.7) W(z) = Ē/4 [2 [κ₁² + κ₂² + 2 ν κ₁ κ₂ + 2 (1 - ν) χ²] z² \
+         + 4 [ε_α κ₁ + ν ε_β κ₁ + ν ε_α κ₂ + ε_β κ₂ + (1 - ν) γ_αβ χ] z \
+         + 2 ε_α² + 2 ε_β² + 4 ν ε_α ε_β + (1 - ν) γ_αβ²]"
     );
     assert!(s3.contains("[pass] (3.7) by the powers of z"));
     // the displayed parts multiply back to the algebra's W(z), and each coefficient of z² and

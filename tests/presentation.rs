@@ -438,10 +438,10 @@ fn groups_follow_the_coordinates_and_their_derivatives() {
     let s3 = derivation(&hrg_derivations::section3::ideal(&r).unwrap(), Format::Text);
     // ṗ² before Ω ṗ q before p², p before q; ascending powers of the small rate Ω
     for line in [
-        "T = m (ṗ² + q̇²) / 2 + G Ω (ṗ q - p q̇) + m_c Ω² (p² + q²) / 2",
-        "∂L/∂q = G Ω ṗ - (k - m_c Ω²) q",
-        "m p̈ + m ω₀ ṗ / Q + 2 G Ω q̇ + (k - m_c Ω²) p + G Ω̇ q = 0   (equation for p)",
-        "sin θ [(-cos²θ + 4 cos θ + 6) tan⁴(θ/2) (ṗ² + q̇²) / 2",
+        "T = m (ṗ² + q̇²) / 2 + G Ω (ṗ q - p q̇) + m_c Ω² (p² + q²) / 2",
+        "∂L/∂q = G Ω ṗ - (k - m_c Ω²) q",
+        "m p̈ + m ω₀ ṗ / Q + 2 G Ω q̇ + (k - m_c Ω²) p + G Ω̇ q = 0   (equation for p)",
+        "sin θ [(-cos²θ + 4 cos θ + 6) tan⁴(θ/2) (ṗ² + q̇²) / 2",
     ] {
         assert!(s3.contains(line), "§3 lacks `{line}`");
     }
@@ -459,8 +459,8 @@ fn groups_follow_the_coordinates_and_their_derivatives() {
         Format::Text,
     );
     for line in [
-        "L = m_pp ṗ² / 2 + m_pq ṗ q̇ + m_qq q̇² / 2 + G Ω (ṗ q - p q̇) + f_p Ω ṗ + f_q Ω q̇",
-        "m_pp p̈ + m_pq q̈ + m ω₀ ṗ / Q + 2 G Ω q̇ + (k - C_pp Ω²) p",
+        "L = m_pp ṗ² / 2 + m_pq ṗ q̇ + m_qq q̇² / 2 + G Ω (ṗ q - p q̇) + f_p Ω ṗ + f_q Ω q̇",
+        "m_pp p̈ + m_pq q̈ + m ω₀ ṗ / Q + 2 G Ω q̇ + (k - C_pp Ω²) p",
     ] {
         assert!(s4.contains(line), "§4 lacks `{line}`");
     }
@@ -863,7 +863,8 @@ fn kinetic_energy_and_lagrangian_combine_equal_and_opposite_coefficients() {
     assert!(latex.contains(
         "\\left(p\\,\\cos 2\\varphi + q\\,\\sin 2\\varphi\\right)\\,\\left(U' + W\\right)\\tag{4.4}"
     ));
-    let md = hrg_derivations::render::derivation(&d, Format::Markdown);
+    // the Markdown source lines are wrapped at 100 columns at spaces
+    let md = hrg_derivations::render::derivation(&d, Format::Markdown).replace('\n', " ");
     assert!(md.contains(
         "- \\frac{\\left(k - m_c\\,\\Omega^{2}\\right)\\,\\left(p^{2} + q^{2}\\right)}{2}"
     ));
