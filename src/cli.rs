@@ -1016,7 +1016,24 @@ fn frequency(
         res.centrifugal_coefficient,
         "",
     );
-    line(&mut s, "ring: K", doc.ring.precession_factor, "");
+    // K_ring is an exact rational: its decimal in full when it terminates (0.4), else to the
+    // fixed precision, and the fraction beside it
+    let k = doc.ring.precession_factor;
+    let shortest = format!("{k}");
+    let decimal = if shortest.trim_start_matches(['0', '.']).len() <= render::SIGNIFICANT {
+        shortest
+    } else {
+        render::num(k)
+    };
+    let f = &d.ring.precession_factor;
+    match (f.num.as_rational(), f.den.as_rational()) {
+        (Some(a), Some(b)) if b != hrg_algebra::qi(0) => s.push_str(&format!(
+            "  {:<28} {decimal} = {}\n",
+            "ring: K",
+            hrg_algebra::rational::text(&(a / b))
+        )),
+        _ => line(&mut s, "ring: K", k, ""),
+    }
     line(&mut s, "ring: f", doc.ring.natural_frequency_hz, "Hz");
     for name in ["I_m", "I_g", "I_c", "I_k"] {
         let Some(i) = doc.integrals.get(name) else {

@@ -588,12 +588,18 @@ fn plan_text(
         num(p.total_removed_kg),
         p.sites_at_limit
     ));
-    s.push_str(&format!(
-        "  split Δf: before, after      {} Hz, {} Hz (after: recomputed from scratch)\n",
-        num(p.before.split.frequency_split_hz),
-        num(p.after.split.frequency_split_hz)
-    ));
+    // a split cancelled to round-off prints as the bound, not as platform-dependent digits
     let round_off = 1e-9 * p.before.split.frequency_split_hz;
+    let after = p.after.split.frequency_split_hz;
+    let after = if after <= round_off {
+        format!("< {round_off:.1e} Hz (round-off; recomputed from scratch)")
+    } else {
+        format!("{} Hz (after: recomputed from scratch)", num(after))
+    };
+    s.push_str(&format!(
+        "  split Δf: before, after      {} Hz, {after}\n",
+        num(p.before.split.frequency_split_hz),
+    ));
     let axis = |x: &hrg_model::frequency_split::SplitResult| {
         if x.degenerate || x.frequency_split_hz <= round_off {
             "undefined (no split)".to_string()

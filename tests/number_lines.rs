@@ -170,3 +170,17 @@ fn no_step_number_has_the_unit_deg() {
     }
     assert!(angles >= 5, "{angles}");
 }
+
+#[test]
+fn the_ring_precession_factor_prints_exactly_in_frequency() {
+    // K_ring = 2/(n² + 1) is an exact rational: its decimal in full when it terminates, the
+    // fixed precision when not, and the fraction beside it
+    for (mode, line) in [
+        ("2", "ring: K                      0.4 = 2/5"),
+        ("3", "ring: K                      0.2 = 1/5"),
+        ("4", "ring: K                      0.1176470588 = 2/17"),
+    ] {
+        let text = out(&["frequency", "--mode", mode]);
+        assert!(text.contains(line), "n = {mode}:\n{text}");
+    }
+}

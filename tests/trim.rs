@@ -546,3 +546,29 @@ fn trim_json_has_the_documented_keys_and_cancels_the_split() {
     assert_eq!(v["unbalance_before"].as_array().unwrap().len(), 3);
     assert!(v["unbalance_after"][0]["transverse_force_kg"].is_f64());
 }
+
+#[test]
+fn a_split_cancelled_to_round_off_prints_as_the_bound() {
+    // the text never prints round-off digits (they differ between platforms): a split below
+    // 1e-9 of the one before prints as that bound; a split left by bounded removals as a value
+    let (code, out, err) = hrg(&["trim", "--mass-harmonic", "4,1e-3,10"]);
+    assert_eq!(code, 0, "{err}");
+    let line = out.lines().find(|l| l.contains("split Δf")).unwrap();
+    assert!(
+        line.ends_with("2.111487020 Hz, < 2.1e-9 Hz (round-off; recomputed from scratch)"),
+        "{line}"
+    );
+    let (code, out, _) = hrg(&[
+        "trim",
+        "--mass-harmonic",
+        "4,1e-3,10",
+        "--max-removal",
+        "2e-8",
+    ]);
+    assert_eq!(code, 0);
+    let line = out.lines().find(|l| l.contains("split Δf")).unwrap();
+    assert!(
+        line.ends_with("Hz (after: recomputed from scratch)") && !line.contains('<'),
+        "{line}"
+    );
+}

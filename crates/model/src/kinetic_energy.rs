@@ -7,7 +7,7 @@
 //! `T = ½ ∫∫ ρ h |V|² A B dθ dφ`; `|V|²` splits into the relative part (`Ω⁰`), the Coriolis
 //! and transport part (`Ω¹`) and the centrifugal part (`Ω²`). After the mode is substituted and
 //! `φ` integrated exactly,
-//! `T = ½ m (ṗ² + q̇²) + G Ω (ṗ q - q̇ p) + ½ m_c Ω² (p² + q²) + T_rigid`.
+//! `T = ½ m (ṗ² + q̇²) + G Ω (ṗ q - p q̇) + ½ m_c Ω² (p² + q²) + T_rigid`.
 //! Reference: Goldstein, *Classical Mechanics*, §4.10 (Coriolis theorem); paper §3.5.
 
 use crate::error::ModelError;
@@ -187,7 +187,7 @@ pub fn kinetic_energy(
         + &(&(&(&pre_e * &Expr::theta(f_c.clone())) * &(&ome * &ome)) * &pq_sq);
     if !ok || &rebuilt + &rigid != phi_integrated {
         return Err(ModelError::Structure(
-            "T is not of the form ½ m (ṗ² + q̇²) + G Ω (ṗ q - q̇ p) + ½ m_c Ω² (p² + q²) + T_rigid"
+            "T is not of the form ½ m (ṗ² + q̇²) + G Ω (ṗ q - p q̇) + ½ m_c Ω² (p² + q²) + T_rigid"
                 .into(),
         ));
     }

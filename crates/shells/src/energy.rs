@@ -29,7 +29,7 @@
 //!   harmonics that enter the mass matrix, paper §4.1 / `hrg_model::mass_nonuniformity`).
 //!
 //! Result: `Π = ½ k[P] (p² + q²)` and
-//! `T = ½ m[P] (ṗ² + q̇²) + G[P] Ω (ṗ q - q̇ p) + ...` with quadratic functionals
+//! `T = ½ m[P] (ṗ² + q̇²) + G[P] Ω (ṗ q - p q̇) + ...` with quadratic functionals
 //! `k, m, G` of the profiles, and `m_pp - m_qq = 2 J_a[P] a_2n` (the split functional).
 //! Every identification is an exact check (a structure error otherwise).
 
@@ -167,7 +167,7 @@ pub struct EnergyDerivation {
     pub stiffness: QuadraticForm,
     /// `m[P]`: the uniform modal mass.
     pub mass: QuadraticForm,
-    /// `G[P]`: `T ⊃ G Ω (ṗ q - q̇ p)`.
+    /// `G[P]`: `T ⊃ G Ω (ṗ q - p q̇)`.
     pub gyroscopic: QuadraticForm,
     /// `m_c[P]`: `T ⊃ ½ m_c Ω² (p² + q²)`.
     pub centrifugal: QuadraticForm,
@@ -559,7 +559,7 @@ pub fn derive(model: Model, n: u32) -> Result<EnergyDerivation, ModelError> {
         || !uniform(&forms.mass[0][1])?.is_zero()
     {
         return Err(ModelError::Structure(
-            "T is not of the form ½ m (ṗ² + q̇²) + G Ω (ṗ q - q̇ p) + ½ m_c Ω² (p² + q²) with a 2n-th harmonic part ± J_a a_2n".into(),
+            "T is not of the form ½ m (ṗ² + q̇²) + G Ω (ṗ q - p q̇) + ½ m_c Ω² (p² + q²) with a 2n-th harmonic part ± J_a a_2n".into(),
         ));
     }
     Ok(EnergyDerivation {
