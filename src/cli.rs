@@ -1045,5 +1045,7 @@ fn frequency(
             i.exact
         ));
     }
-    Ok(s)
+    // the closed forms in θ₀ (K and the θ-integrals for a stem) fold at their top-level signs
+    // within 100 columns
+    Ok(render::fold(&s))
 }

@@ -77,11 +77,16 @@ pub fn text(r: &Resonator, results: &[ModelResult]) -> String {
     let mut s = String::new();
     let n = r.mode;
     if let [res] = results {
-        s.push_str(&format!(
-            "{} shell model (Rayleigh-Ritz), mode n = {n}, pole angle {}° ({})\n",
-            res.model.title(),
-            hrg_derivations::render::input(r.pole_angle_deg),
-            edge_note(r)
+        // the heading wraps within 100 columns (the edge note is long for a cut pole)
+        s.push_str(&crate::cli::wrap(
+            &format!(
+                "{} shell model (Rayleigh-Ritz), mode n = {n}, pole angle {}° ({})",
+                res.model.title(),
+                hrg_derivations::render::input(r.pole_angle_deg),
+                edge_note(r)
+            ),
+            100,
+            "  ",
         ));
         let line = |s: &mut String, name: &str, v: String| {
             s.push_str(format!("  {name:<28} {v}").trim_end());
@@ -123,10 +128,14 @@ pub fn text(r: &Resonator, results: &[ModelResult]) -> String {
         );
         return s;
     }
-    s.push_str(&format!(
-        "Shell models, mode n = {n}, pole angle {}° ({})\n",
-        hrg_derivations::render::input(r.pole_angle_deg),
-        edge_note(r)
+    s.push_str(&crate::cli::wrap(
+        &format!(
+            "Shell models, mode n = {n}, pole angle {}° ({})",
+            hrg_derivations::render::input(r.pole_angle_deg),
+            edge_note(r)
+        ),
+        100,
+        "  ",
     ));
     s.push_str(&format!(
         "  {:<18} {:>13} {:>14} {:>14} {:>16} {:>6} {:>10}\n",

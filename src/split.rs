@@ -237,7 +237,8 @@ pub fn split_labelled(
     s.push_str(
         "  (M: mass matrix; μ₊ ≥ μ₋ its eigenvalues, μ̄ their mean, f̄ = √(k/μ̄)/2π; axes are body\n   azimuths of an antinode, in [0°, 180°/n))\n",
     );
-    Ok(s)
+    // a closed form in θ₀ (c_n for a stem) folds at its top-level signs within 100 columns
+    Ok(render::fold(&s))
 }
 
 fn histogram_text(s: &Summary) -> String {
