@@ -584,9 +584,13 @@ fn plan_text(
         s.push_str("             none\n");
     }
     s.push_str(&format!(
-        "  total removed                {} kg ({} site(s) at the limit)\n",
+        "  total removed                {} kg ({} at the limit)\n",
         num(p.total_removed_kg),
-        p.sites_at_limit
+        match p.sites_at_limit {
+            0 => "no site".to_string(),
+            1 => "1 site".to_string(),
+            k => format!("{k} sites"),
+        }
     ));
     // a split cancelled to round-off prints as the bound, not as platform-dependent digits
     let round_off = 1e-9 * p.before.split.frequency_split_hz;

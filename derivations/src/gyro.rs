@@ -77,6 +77,11 @@ fn rel(s: &mut Step, lhs: &str, latex: &str, text: String) {
     s.rendered((lhs, latex), "=", (text.clone(), latex_text(&text)));
 }
 
+/// `1 point mass`, `2 point masses`, `0 point masses`.
+fn counted(k: usize, one: &str, many: &str) -> String {
+    format!("{k} {}", if k == 1 { one } else { many })
+}
+
 fn checked(ok: bool) -> &'static str {
     if ok {
         "(checked exactly)"
@@ -529,11 +534,19 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
             "From the imperfect resonator to the gyroscope (Lynch's model), mode n = {n}"
         ),
         summary: format!(
-            "Q = {}; {} density, {} thickness harmonic(s), {} point mass(es){}; Ω = {} rad/s.",
+            "Q = {}; {}, {}, {}{}; Ω = {} rad/s.",
             r.quality_factor.map_or("none".into(), input),
-            imp.mass_harmonics.len(),
-            imp.thickness_harmonics.len(),
-            imp.point_masses.len(),
+            counted(
+                imp.mass_harmonics.len(),
+                "density harmonic",
+                "density harmonics"
+            ),
+            counted(
+                imp.thickness_harmonics.len(),
+                "thickness harmonic",
+                "thickness harmonics"
+            ),
+            counted(imp.point_masses.len(), "point mass", "point masses"),
             imp.damping_anisotropy.map_or(String::new(), |d| format!(
                 "; Δ(1/τ) = {} 1/s at θ_τ = {}°",
                 input(d.delta_inv_tau_per_s),

@@ -32,7 +32,8 @@ fn local(v: &hrg_model::geometry::Local) -> Vec<Expr> {
 /// The pole-angle phrase used in explanations.
 fn pole_phrase(r: &Resonator) -> String {
     if r.pole_angle_deg == 0.0 {
-        "a closed pole (θ₀ = 0), so every θ-integral is exact in Q + Q ln 2 + Q π".into()
+        "a closed pole (θ₀ = 0), so every θ-integral is exact in ℚ + ℚ ln 2 + ℚ π (ℚ the rationals)"
+            .into()
     } else {
         format!(
             "a stem cut-out at θ₀ = {}°, so the θ-integrals run over [θ₀, π/2] and their exact values are expressions in θ₀",

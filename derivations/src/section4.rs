@@ -893,7 +893,10 @@ pub fn steps(
             if imp.point_masses.is_empty() {
                 String::new()
             } else {
-                format!("; {} point mass(es)", imp.point_masses.len())
+                {
+                    let k = imp.point_masses.len();
+                    format!("; {k} point mass{}", if k == 1 { "" } else { "es" })
+                }
             },
             input(imp.rate)
         ),
