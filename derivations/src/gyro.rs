@@ -135,14 +135,14 @@ pub fn steps(r: &Resonator, imp: &Imperfections, rate: f64) -> Result<Derivation
         }
     }
     s.equation(
-        "I_k = ∫ f dθ, f",
-        "I_k = \\int f\\,d\\theta,\\ f",
+        "I_k = ∫_θ₀^(π/2) f dθ, f",
+        "I_k = \\int_{\\theta_0}^{\\pi/2} f\\,d\\theta,\\ f",
         Expr::theta(th.i_k.integrand.clone()),
     )
     .eq_integrated("I_k", "I_k", th.i_k.exact.clone())
     .equation(
-        "L_k = ∫ f dθ, f",
-        "L_k = \\int f\\,d\\theta,\\ f",
+        "L_k = ∫_θ₀^(π/2) f dθ, f",
+        "L_k = \\int_{\\theta_0}^{\\pi/2} f\\,d\\theta,\\ f",
         Expr::theta(th.l_k.integrand.clone()),
     )
     .eq_integrated("L_k", "L_k", th.l_k.exact.clone())

@@ -106,7 +106,7 @@ fn integral_numbers(step: &mut Step, i: &NamedIntegral) {
 }
 
 fn integral_equations(step: &mut Step, i: &NamedIntegral) {
-    let lhs_t = format!("{} = ∫ f dθ, f", i.name.text);
+    let lhs_t = format!("{} = ∫_θ₀^(π/2) f dθ, f", i.name.text);
     let lhs_l = format!(
         "{} = \\int_{{\\theta_0}}^{{\\pi/2}} f\\,d\\theta,\\quad f",
         i.name.latex
@@ -580,23 +580,23 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
             h(Harmonic::Cos(2 * n)),
         );
         s.equation(
-            &format!("∫ cos² {n}φ dφ"),
+            &format!("∫_0^2π cos² {n}φ dφ"),
             &format!("\\int_0^{{2\\pi}} \\cos^2 {n}\\varphi\\,d\\varphi"),
             (&c * &c).integrate_phi(),
         )
         .tag("orth")
         .equation(
-            &format!("∫ sin² {n}φ dφ"),
+            &format!("∫_0^2π sin² {n}φ dφ"),
             &format!("\\int_0^{{2\\pi}} \\sin^2 {n}\\varphi\\,d\\varphi"),
             (&sn * &sn).integrate_phi(),
         )
         .equation(
-            &format!("∫ sin {n}φ cos {n}φ dφ"),
+            &format!("∫_0^2π sin {n}φ cos {n}φ dφ"),
             &format!("\\int_0^{{2\\pi}} \\sin {n}\\varphi\\cos {n}\\varphi\\,d\\varphi"),
             (&sn * &c).integrate_phi(),
         )
         .equation(
-            &format!("∫ cos {n}φ cos {}φ dφ", 2 * n),
+            &format!("∫_0^2π cos {n}φ cos {}φ dφ", 2 * n),
             &format!(
                 "\\int_0^{{2\\pi}} \\cos {n}\\varphi\\cos {}\\varphi\\,d\\varphi",
                 2 * n

@@ -239,8 +239,11 @@ pub fn steps(
     let si = &d.integrals;
     for i in [&si.i_m, &si.j, &si.i_c, &si.j_c] {
         s.equation(
-            &format!("{} = ∫ f dθ, f", i.name.text),
-            &format!("{} = \\int f\\,d\\theta,\\ f", i.name.latex),
+            &format!("{} = ∫_θ₀^(π/2) f dθ, f", i.name.text),
+            &format!(
+                "{} = \\int_{{\\theta_0}}^{{\\pi/2}} f\\,d\\theta,\\ f",
+                i.name.latex
+            ),
             Expr::theta(i.integrand.clone()),
         );
         s.eq_integrated(&i.name.text, &i.name.latex, i.exact.clone());
