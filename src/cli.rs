@@ -1019,20 +1019,17 @@ fn frequency(
     // K_ring is an exact rational: its decimal in full when it terminates (0.4), else to the
     // fixed precision, and the fraction beside it
     let k = doc.ring.precession_factor;
-    let shortest = format!("{k}");
-    let decimal = if shortest.trim_start_matches(['0', '.']).len() <= render::SIGNIFICANT {
-        shortest
-    } else {
-        render::num(k)
+    let decimal = match render::exact_digits(k) {
+        0 => render::num(k),
+        digits => render::float(k, digits),
     };
-    let f = &d.ring.precession_factor;
-    match (f.num.as_rational(), f.den.as_rational()) {
-        (Some(a), Some(b)) if b != hrg_algebra::qi(0) => s.push_str(&format!(
+    match d.ring.precession_factor_exact() {
+        Some(exact) => s.push_str(&format!(
             "  {:<28} {decimal} = {}\n",
             "ring: K",
-            hrg_algebra::rational::text(&(a / b))
+            hrg_algebra::rational::text(&exact)
         )),
-        _ => line(&mut s, "ring: K", k, ""),
+        None => line(&mut s, "ring: K", k, ""),
     }
     line(&mut s, "ring: f", doc.ring.natural_frequency_hz, "Hz");
     for name in ["I_m", "I_g", "I_c", "I_k"] {

@@ -41,17 +41,7 @@ const SIGNS: [&str; 13] = [
 /// too long formula may break: before a sign, the sign glued to the word after it (so that a
 /// continuation line begins with `= ...`).
 fn message_units(s: &str) -> Vec<Vec<String>> {
-    let mut units: Vec<Vec<String>> = Vec::new();
-    let mut glue_next = false;
-    for word in parenthesised_groups(s) {
-        let sign = SIGNS.contains(&word.as_str());
-        match units.last_mut() {
-            Some(last) if sign || glue_next => last.push(word),
-            _ => units.push(vec![word]),
-        }
-        glue_next = sign;
-    }
-    units
+    hrg_derivations::render::glued_at_signs(parenthesised_groups(s), &SIGNS)
         .into_iter()
         .map(|u| {
             let mut pieces: Vec<String> = Vec::new();

@@ -33,22 +33,10 @@ fn every_derivation() -> Vec<Derivation> {
     out
 }
 
-/// The text lines of step `id` whose equation number is `number` (the wrapped lines joined).
+/// The printed lines of equation `number`, joined, with runs of spaces as one.
 fn equation_lines(text: &str, number: &str) -> String {
-    let mut out = Vec::new();
-    let mut on = false;
-    for line in text.lines() {
-        if line.starts_with("  (") {
-            on = line.starts_with(&format!("  {number} "));
-        } else if !line.starts_with("          ") {
-            on = false;
-        }
-        if on {
-            out.push(line.trim().to_string());
-        }
-    }
-    assert!(!out.is_empty(), "no equation {number}");
-    out.join(" ")
+    crate::fixtures::equation_lines(text, number)
+        .join(" ")
         .split_whitespace()
         .collect::<Vec<_>>()
         .join(" ")

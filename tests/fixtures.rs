@@ -33,3 +33,21 @@ pub fn harmonic_point_mass_and_rate() -> Imperfections {
         rate: 10.0,
     }
 }
+
+/// The printed lines of equation `number` (e.g. `(8.8)`) in a text output: its first line
+/// and its continuation lines (indented further than an equation's number).
+pub fn equation_lines(text: &str, number: &str) -> Vec<String> {
+    let lines: Vec<&str> = text.lines().collect();
+    let start = lines
+        .iter()
+        .position(|l| l.starts_with(&format!("  {number} ")))
+        .unwrap_or_else(|| panic!("no equation {number}"));
+    let mut out = vec![lines[start].to_string()];
+    out.extend(
+        lines[start + 1..]
+            .iter()
+            .take_while(|l| l.starts_with("          "))
+            .map(|l| l.to_string()),
+    );
+    out
+}

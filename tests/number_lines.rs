@@ -104,22 +104,14 @@ fn no_command_writes_deg_as_a_unit() {
             "0.01,15",
         ],
     ];
-    for args in runs {
-        let text = out(&args);
+    for (i, args) in runs.iter().enumerate() {
+        let text = out(args);
         assert!(!has_deg_unit(&text), "hrg {}:\n{text}", args.join(" "));
+        // the whole-angle gyroscope run prints its drift rate in °/h
+        if i == 4 {
+            assert!(text.contains(" °/h\n"), "{text}");
+        }
     }
-    let text = out(&[
-        "gyro",
-        h[0],
-        h[1],
-        "--duration",
-        "0.02",
-        "--quality-factor",
-        "1e6",
-        "--damping-anisotropy",
-        "0.01,15",
-    ]);
-    assert!(text.contains(" °/h\n"), "{text}");
 }
 
 #[test]

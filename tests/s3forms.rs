@@ -32,22 +32,7 @@ fn rhs<'a>(d: &'a Derivation, id: &str, lhs: &str) -> &'a Rhs {
 
 /// The printed lines of equation `(number)` in the text output (with its continuation lines).
 fn printed(d: &Derivation, number: &str) -> Vec<String> {
-    let text = render::derivation(d, Format::Text);
-    let lines: Vec<&str> = text.lines().collect();
-    let start = lines
-        .iter()
-        .position(|l| l.starts_with(&format!("  {number} ")))
-        .unwrap_or_else(|| panic!("no line {number}"));
-    let mut out = vec![lines[start].to_string()];
-    for l in &lines[start + 1..] {
-        // a continuation is indented further than an equation's number
-        if l.starts_with("          ") {
-            out.push(l.to_string());
-        } else {
-            break;
-        }
-    }
-    out
+    crate::fixtures::equation_lines(&render::derivation(d, Format::Text), number)
 }
 
 fn eps4() -> Imperfections {

@@ -77,6 +77,14 @@ pub fn input(x: f64) -> String {
     }
 }
 
+/// The fewest significant digits (at most [`SIGNIFICANT`]) that print `x`
+/// exactly (`0.4` for 2/5), or `0` (the default digits) when none does.
+pub fn exact_digits(x: f64) -> usize {
+    (1..=SIGNIFICANT)
+        .find(|d| float(x, *d).parse::<f64>() == Ok(x))
+        .unwrap_or(0)
+}
+
 /// A float with the project's fixed precision.
 pub fn num(x: f64) -> String {
     float(x, SIGNIFICANT)
@@ -996,31 +1004,7 @@ fn displayed_line(e: &Expr, grouping: &Grouping, style: Style, integrated: bool)
 /// bracket on one line and wrapped alike (`N [ ... ] / D`), so that no reader takes the
 /// bracket into the denominator.
 fn displayed_text(lead: &str, e: &Expr, grouping: &Grouping, integrated: bool) -> String {
-    let d = displayed(e, grouping, Style::Text, integrated);
-    let Some((n, den)) = front(&d, Style::Text) else {
-        return wrap(lead, &d.terms);
-    };
-    let one = format!("{lead}{}", factored_line(&d, Style::Text));
-    if one.chars().count() <= WIDTH {
-        return one;
-    }
-    let sign = if d.negative { "-" } else { "" };
-    let inner = arender::join_terms(&d.terms);
-    let (open, close) = if d.series || enclose(&inner, Style::Text).starts_with('[') {
-        ("[", "]")
-    } else {
-        ("(", ")")
-    };
-    let f = if n.is_empty() { n } else { format!("{n} ") };
-    // the closing bracket and the denominator go with the last term, so that they wrap with it
-    let mut terms = d.terms.clone();
-    if let Some(last) = terms.last_mut() {
-        last.1.push_str(close);
-        if let Some(den) = den {
-            last.1.push_str(&format!(" / {den}"));
-        }
-    }
-    wrap(&format!("{lead}{sign}{f}{open}"), &terms)
+    displayed_text_then(lead, e, grouping, integrated, "")
 }
 
 /// Splits a rendered sum at its top-level ` + ` / ` - ` (outside parentheses and braces).
@@ -1428,7 +1412,7 @@ fn equals_zero_text(e: &Equation, number: &str) -> String {
     }
 }
 
-/// [`displayed_text`] with `tail` (e.g. ` = 0`) after the last term, wrapped with it.
+/// [`displayed_text`] with `tail` (e.g. ` = 0`, or nothing) after the last term, wrapped with it.
 fn displayed_text_then(
     lead: &str,
     e: &Expr,
@@ -1635,6 +1619,23 @@ fn prose_words(s: &str) -> Vec<String> {
     out
 }
 
+/// `words` grouped into units, each sign of `signs` glued to the words on either side
+/// (`a = b`, `0 < x <= 0.1` are one unit each), so that a wrapped line never begins or ends
+/// with a sign; shared by the prose wrapper and the CLI's error messages.
+pub fn glued_at_signs(words: Vec<String>, signs: &[&str]) -> Vec<Vec<String>> {
+    let mut units: Vec<Vec<String>> = Vec::new();
+    let mut glue_next = false;
+    for word in words {
+        let sign = signs.contains(&word.as_str());
+        match units.last_mut() {
+            Some(last) if sign || glue_next => last.push(word),
+            _ => units.push(vec![word]),
+        }
+        glue_next = sign;
+    }
+    units
+}
+
 /// The units of a prose paragraph: its words ([`prose_words`]), with a relation or operator
 /// sign (`=`, `≈`, `<`, `+`, `-`, `/`, ...) glued to the words on either side, so that a line
 /// never begins or ends with one (`a = b`, `U - V` stay on one line). A glued formula longer
@@ -1644,17 +1645,7 @@ fn prose_words(s: &str) -> Vec<String> {
 /// short parenthesised group still whole).
 fn prose_units(s: &str, max: usize) -> Vec<String> {
     const SIGNS: [&str; 12] = PROSE_SIGNS;
-    let mut units: Vec<Vec<String>> = Vec::new();
-    let mut glue_next = false;
-    for word in prose_words(s) {
-        let sign = SIGNS.contains(&word.as_str());
-        match units.last_mut() {
-            Some(last) if sign || glue_next => last.push(word),
-            _ => units.push(vec![word]),
-        }
-        glue_next = sign;
-    }
-    units
+    glued_at_signs(prose_words(s), &SIGNS)
         .into_iter()
         .flat_map(|u| {
             let joined = u.join(" ");

@@ -1208,7 +1208,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         "\\omega_\\text{ring}^2\\rho R^4/(E h^2)",
         rg.frequency_constant.clone(),
     );
-    let k_ring = exact_rational(&rg.precession_factor);
+    let k_ring = rg.precession_factor_exact();
     s.number(
         "K_ring",
         "K_\\text{ring}",
@@ -1229,7 +1229,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
         },
     );
     if let Some(n) = s.numbers.last_mut() {
-        n.digits = exact_digits(n.value);
+        n.digits = crate::render::exact_digits(n.value);
     }
     s.number(
         "K_shell",
@@ -1274,7 +1274,7 @@ pub fn steps(d: &IdealDerivation, r: &Resonator, res: &Results) -> Derivation {
                 .render(Style::Text, &hrg_algebra::render::Options::integrated()),
             2 * n,
             split_coefficient(d).map_or("?".to_string(), num),
-            match exact_rational(&rg.precession_factor) {
+            match rg.precession_factor_exact() {
                 Some(k) => hrg_algebra::rational::text(&k),
                 None => num(rg.precession_factor_value()),
             },
@@ -1292,20 +1292,6 @@ fn split_coefficient(d: &IdealDerivation) -> Option<f64> {
     let f = &(&(&(&m.u * &m.u) + &(&m.w * &m.w)) - &(&m.v * &m.v)) * &hrg_algebra::ThetaFn::sin();
     let j = NamedIntegral::new(hrg_algebra::Name::new("J", "J"), "", f, d.pole).ok()?;
     Some(j.value() / (2.0 * d.kinetic.mass_integral.value()))
-}
-
-/// The value of a quotient of two rational constants, exactly (`2/5` for the ring's `K`).
-fn exact_rational(f: &hrg_algebra::Fraction) -> Option<hrg_algebra::Q> {
-    let (n, d) = (f.num.as_rational()?, f.den.as_rational()?);
-    (d != hrg_algebra::qi(0)).then(|| n / d)
-}
-
-/// The fewest significant digits (at most [`crate::render::SIGNIFICANT`]) that print `x`
-/// exactly (`0.4` for 2/5), or `0` (the default digits) when none does.
-fn exact_digits(x: f64) -> usize {
-    (1..=crate::render::SIGNIFICANT)
-        .find(|d| crate::render::float(x, *d).parse::<f64>() == Ok(x))
-        .unwrap_or(0)
 }
 
 /// The rate at which step 8 evaluates the rotating-frame frequencies (that of the §4 example).

@@ -495,11 +495,7 @@ pub fn steps(
     let by_mu = det_mu.collect(|x| *x == mu);
     let mu_coef = |k: i32| {
         by_mu
-            .get(&if k == 0 {
-                Monomial::one()
-            } else {
-                Monomial::power(mu.clone(), k)
-            })
+            .get(&Monomial::power(mu.clone(), k))
             .cloned()
             .unwrap_or_default()
     };
@@ -514,21 +510,9 @@ pub fn steps(
     let root = Symbol::Param(Name::new("s", "s"));
     let roots_ok = [1, -1].iter().all(|&sign| {
         let at = &half_trace + &ex(&root).scale(&hrg_algebra::qi(sign));
-        det_mu.subs(&mu, &at).is_ok_and(|e| {
-            let by = e.collect(|x| *x == root);
-            let get = |k: i32| {
-                by.get(&if k == 0 {
-                    Monomial::one()
-                } else {
-                    Monomial::power(root.clone(), k)
-                })
-                .cloned()
-                .unwrap_or_default()
-            };
-            by.keys().all(|m| m.exponent(&root) <= 2)
-                && get(1).is_zero()
-                && (&(&get(2) * &radicand) + &get(0)).is_zero()
-        })
+        det_mu
+            .subs(&mu, &at)
+            .is_ok_and(|e| e.vanishes_with_square(&root, &radicand))
     });
     let mu_lhs = "ω²";
     // the second line under the right-hand side: "  (4.8)   ω² = "

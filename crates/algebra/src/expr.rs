@@ -403,6 +403,21 @@ impl Expr {
         self.collect(pred).remove(key).unwrap_or_default()
     }
 
+    /// `true` when `self`, a polynomial of degree at most 2 in `x`, vanishes with `x²` replaced
+    /// by `square`: the coefficient of `x` is zero and `e₂ square + e₀ = 0` (so `x = ±√square`
+    /// are its roots).
+    pub fn vanishes_with_square(&self, x: &Symbol, square: &Expr) -> bool {
+        let by = self.collect(|s| s == x);
+        let get = |k: i32| {
+            by.get(&Monomial::power(x.clone(), k))
+                .cloned()
+                .unwrap_or_default()
+        };
+        by.keys().all(|m| m.exponent(x) <= 2)
+            && get(1).is_zero()
+            && (&(&get(2) * square) + &get(0)).is_zero()
+    }
+
     /// Applies `f` to every theta-coefficient (used by the exact θ-integration).
     pub fn try_map_theta<E>(&self, f: impl Fn(&ThetaFn) -> Result<Expr, E>) -> Result<Expr, E> {
         let mut out = Expr::zero();

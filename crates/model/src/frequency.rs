@@ -196,21 +196,9 @@ pub fn standing_wave(n: u32) -> Result<StandingWave, ModelError> {
 }
 
 /// `true` when `e`, a polynomial of degree at most 2 in `ω`, vanishes with `ω²` replaced by
-/// `omega_squared`: the coefficient of `ω` is zero and `e₂ ω² + e₀ = 0`.
+/// `omega_squared` ([`Expr::vanishes_with_square`]).
 fn vanishes_with(e: &Expr, omega_squared: &Expr) -> bool {
-    let by = e.collect(|s| *s == omega_symbol());
-    let get = |k: i32| {
-        by.get(&if k == 0 {
-            Monomial::one()
-        } else {
-            Monomial::power(omega_symbol(), k)
-        })
-        .cloned()
-        .unwrap_or_default()
-    };
-    by.keys().all(|m| m.exponent(&omega_symbol()) <= 2)
-        && get(1).is_zero()
-        && (&(&get(2) * omega_squared) + &get(0)).is_zero()
+    e.vanishes_with_square(&omega_symbol(), omega_squared)
 }
 
 /// `j`, the imaginary unit of `Z = p + j q` (reduced with `j² = -1` by [`reduce_j`]).
@@ -408,13 +396,9 @@ pub fn frequency_analysis(
     let wsym = trial_frequency();
     let by_w = characteristic.collect(|s| *s == wsym);
     let wc = |k: i32| {
-        by_w.get(&if k == 0 {
-            Monomial::one()
-        } else {
-            Monomial::power(wsym.clone(), k)
-        })
-        .cloned()
-        .unwrap_or_default()
+        by_w.get(&Monomial::power(wsym.clone(), k))
+            .cloned()
+            .unwrap_or_default()
     };
     if wc(2) != Expr::int(-1) {
         return Err(ModelError::Structure("P(λ) is not monic in -λ²".into()));

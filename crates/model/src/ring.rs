@@ -42,6 +42,14 @@ fn at_rim(e: &Expr) -> Result<Expr, ModelError> {
 }
 
 impl RingModel {
+    /// `K_ring` exactly, as the quotient of the two rational constants of its fraction
+    /// (`2/5` for n = 2); `None` if either is not a rational constant.
+    pub fn precession_factor_exact(&self) -> Option<hrg_algebra::Q> {
+        let f = &self.precession_factor;
+        let (n, d) = (f.num.as_rational()?, f.den.as_rational()?);
+        (d != hrg_algebra::qi(0)).then(|| n / d)
+    }
+
     /// `K_ring` as a number (exact rationals: no constant to evaluate).
     pub fn precession_factor_value(&self) -> f64 {
         self.precession_factor
