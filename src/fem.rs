@@ -237,6 +237,7 @@ pub fn fem_error(e: FemError) -> CliError {
              check --poisson-ratio and the stem dimensions",
             1,
         ),
+        FemError::SparseAnalysis { .. } => ("a larger --tolerance needs smaller meshes", 1),
         FemError::NoRitzValues
         | FemError::TooFewMeshes { .. }
         | FemError::NotConverged { .. }

@@ -22,7 +22,9 @@
 use crate::element::{Material, ShapeTable, matrices_into};
 use crate::mesh::Mesh;
 use crate::skyline::Skyline;
+use crate::sparse::{Pattern, Symmetric};
 use std::collections::VecDeque;
+use std::sync::Arc;
 
 /// Where one nodal component goes: a global unknown with a sign, or nowhere (zero).
 pub type Slot = Option<(usize, f64)>;
@@ -188,11 +190,73 @@ pub fn assemble_in(
 ) -> System {
     let mut k = Skyline::zeros(first.clone());
     let mut m = Skyline::zeros(first);
+    for_each_entry(mesh, &dofs, n, mat, q, |e| {
+        k.add(e.gi, e.gj, e.k);
+        if let Some(v) = e.m {
+            m.add(e.gi, e.gj, v);
+        }
+    });
+    System { n, dofs, k, m }
+}
+
+/// Assembles `K` and `M` of harmonic `n` on the sparse pattern of its unknowns `dofs`
+/// ([`crate::sparse::Pattern`], made for these unknowns): the same sums of element entries as
+/// [`assemble_in`], in the same order, stored only where an element makes an entry.
+pub fn assemble_on(
+    mesh: &Mesh,
+    dofs: &Dofs,
+    pattern: Arc<Pattern>,
+    n: u32,
+    mat: &Material,
+    q: usize,
+) -> (Symmetric, Symmetric) {
+    assert!(pattern.fits(dofs), "the pattern of these unknowns");
+    let mut k = Symmetric::zeros(pattern.clone());
+    let mut m = Symmetric::zeros(pattern.clone());
+    for_each_entry(mesh, dofs, n, mat, q, |e| {
+        let p = pattern
+            .position(e.element, e.i, e.j)
+            .expect("an element's entry is in its pattern");
+        k.values[p] += e.k;
+        if let Some(v) = e.m {
+            m.values[p] += v;
+        }
+    });
+    (k, m)
+}
+
+/// One element's contribution to an entry of the upper triangle, `g_i <= g_j`.
+struct Entry {
+    /// The element.
+    element: usize,
+    /// The local unknowns (`3 a + c`: node `a`, component `c`).
+    i: usize,
+    j: usize,
+    /// The global unknowns.
+    gi: usize,
+    gj: usize,
+    /// The stiffness entry, with the signs of the slots.
+    k: f64,
+    /// The consistent-mass entry (the scalar mass on equal components), `None` for
+    /// different components.
+    m: Option<f64>,
+}
+
+/// Computes each element's matrices with the `q x q` Gauss rule and hands every entry it makes
+/// in the upper triangle of `K` and `M` to `add`, element by element.
+fn for_each_entry(
+    mesh: &Mesh,
+    dofs: &Dofs,
+    n: u32,
+    mat: &Material,
+    q: usize,
+    mut add: impl FnMut(Entry),
+) {
     let table = ShapeTable::new(q);
     let mut ke = [0.0; 729];
     let mut me = [0.0; 81];
     let mut s: [Slot; 27] = [None; 27];
-    for el in &mesh.elements {
+    for (element, el) in mesh.elements.iter().enumerate() {
         matrices_into(&mesh.blocks[el.block], el, n, mat, &table, &mut ke, &mut me);
         for (a, &node) in el.nodes.iter().enumerate() {
             for c in 0..3 {
@@ -208,13 +272,16 @@ pub fn assemble_in(
                     continue;
                 }
                 let sign = sgi * sgj;
-                k.add(gi, gj, sign * ke[i * 27 + j]);
-                // consistent mass: the scalar mass on equal components
-                if j % 3 == c {
-                    m.add(gi, gj, sign * me[a * 9 + j / 3]);
-                }
+                add(Entry {
+                    element,
+                    i,
+                    j,
+                    gi,
+                    gj,
+                    k: sign * ke[i * 27 + j],
+                    m: (j % 3 == c).then(|| sign * me[a * 9 + j / 3]),
+                });
             }
         }
     }
-    System { n, dofs, k, m }
 }

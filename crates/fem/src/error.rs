@@ -79,6 +79,12 @@ pub enum FemError {
         /// The largest relative error estimate of `f`, `K`, `c` it reached.
         relative_error: f64,
     },
+    /// The ordering or symbolic analysis of the sparse pattern of a set of unknowns
+    /// ([`crate::sparse::Pattern`]) ran out of memory (or the pattern has `2^32` entries).
+    SparseAnalysis {
+        /// The unknowns.
+        unknowns: usize,
+    },
     /// The refinement sequence ended with fewer meshes than an estimate needs.
     TooFewMeshes {
         /// Meshes solved.
@@ -97,6 +103,10 @@ impl fmt::Display for FemError {
                 "K - sigma M is not positive definite (pivot {pivot:e} in column {column})"
             ),
             FemError::NoRitzValues => write!(f, "Lanczos produced no Ritz values"),
+            FemError::SparseAnalysis { unknowns } => write!(
+                f,
+                "the sparse analysis of {unknowns} unknowns failed (out of memory)"
+            ),
             FemError::LanczosNotConverged {
                 steps,
                 wanted,

@@ -44,6 +44,7 @@ pub mod sensitivity;
 pub mod sequence;
 pub mod skyline;
 pub mod solution;
+pub mod sparse;
 pub mod split;
 pub mod studies;
 pub mod vtk;

@@ -48,7 +48,7 @@ pub fn integrals(mesh: &Mesh, dofs: &Dofs, x: &[f64], mat: &Material, q: usize) 
         b: 0.0,
     };
     for el in &mesh.elements {
-        let vals: Vec<[f64; 3]> = el.nodes.iter().map(|&k| dofs.nodal(x, k)).collect();
+        let vals: [[f64; 3]; 9] = el.nodes.map(|k| dofs.nodal(x, k));
         for &(xi, eta, w) in &pts {
             let sp = sample(&mesh.blocks[el.block], el, xi, eta);
             let mut u = [0.0; 3];
@@ -98,7 +98,7 @@ pub fn strain_energy(mesh: &Mesh, dofs: &Dofs, x: &[f64], mat: &Material, n: u32
     let pts = gauss_points(q);
     let mut e = 0.0;
     for el in &mesh.elements {
-        let vals: Vec<[f64; 3]> = el.nodes.iter().map(|&k| dofs.nodal(x, k)).collect();
+        let vals: [[f64; 3]; 9] = el.nodes.map(|k| dofs.nodal(x, k));
         for &(xi, eta, w) in &pts {
             let sp = sample(&mesh.blocks[el.block], el, xi, eta);
             let eps = strains(&sp, &vals, n as f64);
@@ -179,7 +179,7 @@ fn element_force(
 ) {
     let (lam, mu) = mat.lame();
     let nf = n as f64;
-    let vals: Vec<[f64; 3]> = el.nodes.iter().map(|&k| dofs.nodal(x, k)).collect();
+    let vals: [[f64; 3]; 9] = el.nodes.map(|k| dofs.nodal(x, k));
     let mut fe = [[0.0f64; 3]; 9];
     for (sp, w) in sps {
         let r = sp.x[0];

@@ -8,9 +8,14 @@
 //! reverse Cuthill-McKee node order of [`crate::assembly`] the long, thin meridian section has
 //! `b` of a few element layers, far below any dense `O(N^3)` route.
 //!
-//! Why not a general sparse Cholesky (e.g. faer): on a strip-like 2-D mesh the profile of the
-//! RCM order is within a small factor of a nested-dissection fill, the code is a few dozen
-//! lines, checked in the tests against nalgebra's dense Cholesky, and it adds no dependency.
+//! Why this and a general sparse Cholesky ([`crate::sparse`], faer's): on a strip-like 2-D
+//! mesh the profile of the RCM order is within a small factor of a minimum-degree fill, the
+//! code is a few dozen lines, checked in the tests against nalgebra's dense Cholesky, and it
+//! serves the axisymmetric analysis, which factorises one harmonic a few times. The
+//! coupled-harmonic solver of `hrg-fem-imperfect` factorises several harmonics on every mesh
+//! of a sequence; there the minimum-degree order and supernodal blocks of [`crate::sparse`]
+//! pay (about half the fill on the meshes with a stem, a third of the time per factor).
+//! [`Factor`] holds either, with the same solves and the same inertia.
 //!
 //! Requirements. The matrix is symmetric; the factorisation reports a non-positive pivot
 //! (a matrix that is not positive definite) as an error. The indefinite variant (for the
@@ -44,6 +49,22 @@ pub fn dot(a: &[f64], b: &[f64]) -> f64 {
     (acc[0] + acc[2]) + (acc[1] + acc[3]) + tail
 }
 
+/// `len` zeros written by the process (a `memset`), not taken from the allocator's zeroed pages.
+///
+/// Why: `vec![0.0; len]` of a large vector maps untouched pages, which the assembly's first
+/// `+=` reads (mapping the shared zero page) and then writes (a copy-on-write fault that flushes
+/// the other threads' TLBs, an inter-processor interrupt per page). Writing the zeros first
+/// faults each page in once, without the flush; on this 2-core machine that halved the time of
+/// the assembly.
+pub fn written_zeros(len: usize) -> Vec<f64> {
+    let mut v: Vec<f64> = Vec::with_capacity(len);
+    // opaque to the optimiser, so that allocation and fill are not folded into a zeroed
+    // allocation again
+    std::hint::black_box(v.as_mut_ptr());
+    v.resize(len, 0.0);
+    v
+}
+
 /// A symmetric matrix in profile storage.
 #[derive(Clone, Debug)]
 pub struct Skyline {
@@ -72,7 +93,7 @@ impl Skyline {
             n,
             first,
             start,
-            values: vec![0.0; acc],
+            values: written_zeros(acc),
         }
     }
 
@@ -144,43 +165,50 @@ impl Skyline {
         self.factor_with(|d| d != 0.0)
     }
 
-    fn factor_with(mut self, admissible: impl Fn(f64) -> bool) -> Result<Factor, FemError> {
-        let n = self.n;
-        let mut diag = vec![0.0; n];
-        for j in 0..n {
-            let fj = self.first[j];
-            let sj = self.start[j];
-            // g_ij for i in fj..j (in place in column j)
-            for i in fj..j {
-                let fi = self.first[i];
-                let m = fi.max(fj);
-                if m < i {
-                    let si = self.start[i];
-                    let li = &self.values[si + (m - fi)..si + (i - fi)];
-                    let gj = &self.values[sj + (m - fj)..sj + (i - fj)];
-                    let d = dot(li, gj);
-                    self.values[sj + (i - fj)] -= d;
-                }
-            }
-            let mut d = self.values[sj + (j - fj)];
-            let col = &mut self.values[sj..sj + (j - fj)];
-            for (v, di) in col.iter_mut().zip(&diag[fj..j]) {
-                let g = *v;
-                let l = g / di;
-                d -= l * g;
-                *v = l;
-            }
-            if !(admissible(d) && d.is_finite()) {
-                return Err(FemError::NotPositiveDefinite {
-                    column: j,
-                    pivot: d,
-                });
-            }
-            diag[j] = d;
-            self.values[sj + (j - fj)] = 1.0;
-        }
-        Ok(Factor { l: self, d: diag })
+    fn factor_with(self, admissible: impl Fn(f64) -> bool) -> Result<Factor, FemError> {
+        crout(self, &admissible)
     }
+}
+
+/// The Crout factorisation of the module doc, in place.
+fn crout(mut a: Skyline, admissible: &dyn Fn(f64) -> bool) -> Result<Factor, FemError> {
+    let n = a.n;
+    let mut diag = vec![0.0; n];
+    for j in 0..n {
+        let fj = a.first[j];
+        let sj = a.start[j];
+        // g_ij for i in fj..j (in place in column j)
+        for i in fj..j {
+            let fi = a.first[i];
+            let m = fi.max(fj);
+            if m < i {
+                let si = a.start[i];
+                let li = &a.values[si + (m - fi)..si + (i - fi)];
+                let gj = &a.values[sj + (m - fj)..sj + (i - fj)];
+                let d = dot(li, gj);
+                a.values[sj + (i - fj)] -= d;
+            }
+        }
+        let mut d = a.values[sj + (j - fj)];
+        let col = &mut a.values[sj..sj + (j - fj)];
+        for (v, di) in col.iter_mut().zip(&diag[fj..j]) {
+            let g = *v;
+            let l = g / di;
+            d -= l * g;
+            *v = l;
+        }
+        if !(admissible(d) && d.is_finite()) {
+            return Err(FemError::NotPositiveDefinite {
+                column: j,
+                pivot: d,
+            });
+        }
+        diag[j] = d;
+        a.values[sj + (j - fj)] = 1.0;
+    }
+    Ok(Factor {
+        kind: Kind::Profile { l: a, d: diag },
+    })
 }
 
 /// A symmetric matrix in compressed sparse rows (both triangles, exact zeros of the profile
@@ -261,24 +289,44 @@ impl Csr {
     }
 }
 
-/// `A = L D L^T` (unit `L` in the profile of `A`).
-#[derive(Clone, Debug)]
+/// `A = L D L^T`: unit `L` in the profile of `A` ([`Skyline::factor`]), or a general sparse
+/// `L` in a fill-reducing order ([`Factor::sparse`], [`crate::sparse`]).
+#[derive(Debug)]
 pub struct Factor {
-    l: Skyline,
-    d: Vec<f64>,
+    kind: Kind,
+}
+
+#[derive(Debug)]
+enum Kind {
+    Profile { l: Skyline, d: Vec<f64> },
+    Sparse(crate::sparse::SparseLdlt),
 }
 
 impl Factor {
+    /// `K - sigma M` factorised on the sparse pattern of `K` and `M` ([`crate::sparse`]).
+    pub fn sparse(
+        k: &crate::sparse::Symmetric,
+        m: &crate::sparse::Symmetric,
+        sigma: f64,
+    ) -> Result<Factor, FemError> {
+        Ok(Factor {
+            kind: Kind::Sparse(crate::sparse::SparseLdlt::new(k, m, sigma)?),
+        })
+    }
+
     /// Solves `A x = b` in place.
     pub fn solve(&self, x: &mut [f64]) {
-        let l = &self.l;
+        let (l, d) = match &self.kind {
+            Kind::Profile { l, d } => (l, d),
+            Kind::Sparse(s) => return s.solve_many(&mut [x]),
+        };
         for j in 0..l.n {
             let f = l.first[j];
             let col = &l.values[l.start[j]..l.start[j + 1] - 1];
             let d = dot(col, &x[f..j]);
             x[j] -= d;
         }
-        for (xj, d) in x.iter_mut().zip(&self.d) {
+        for (xj, d) in x.iter_mut().zip(d) {
             *xj /= d;
         }
         for j in (0..l.n).rev() {
@@ -295,39 +343,60 @@ impl Factor {
     /// of [`Factor::solve`] (the same results), the factor's columns read once for all of
     /// them instead of once per side (the solve is bound by the memory traffic of `L`).
     pub fn solve_many(&self, xs: &mut [&mut [f64]]) {
-        let l = &self.l;
-        for j in 0..l.n {
-            let f = l.first[j];
-            let col = &l.values[l.start[j]..l.start[j + 1] - 1];
-            for x in xs.iter_mut() {
-                let d = dot(col, &x[f..j]);
-                x[j] -= d;
-            }
-        }
-        for x in xs.iter_mut() {
-            for (xj, d) in x.iter_mut().zip(&self.d) {
-                *xj /= d;
-            }
-        }
-        for j in (0..l.n).rev() {
-            let f = l.first[j];
-            let col = &l.values[l.start[j]..l.start[j + 1] - 1];
-            for x in xs.iter_mut() {
-                let xj = x[j];
-                for (xi, a) in x[f..j].iter_mut().zip(col) {
-                    *xi -= a * xj;
-                }
-            }
+        let (l, d) = match &self.kind {
+            Kind::Profile { l, d } => (l, d),
+            Kind::Sparse(s) => return s.solve_many(xs),
+        };
+        substitute(l, d, xs)
+    }
+
+    /// The pivots `d_j` (of the sparse factor: in its elimination order).
+    pub fn pivots(&self) -> &[f64] {
+        match &self.kind {
+            Kind::Profile { d, .. } => d,
+            Kind::Sparse(s) => s.pivots(),
         }
     }
 
-    /// The pivots `d_j`.
-    pub fn pivots(&self) -> &[f64] {
-        &self.d
+    /// The first negative pivot `(j, d_j)` in the elimination order, if any (a factor of a
+    /// matrix that is not positive definite).
+    pub fn first_negative_pivot(&self) -> Option<(usize, f64)> {
+        self.pivots()
+            .iter()
+            .enumerate()
+            .find(|(_, d)| **d < 0.0)
+            .map(|(j, &d)| (j, d))
     }
 
     /// The number of negative pivots (the inertia; [`Skyline::factor_indefinite`]).
     pub fn negative_pivots(&self) -> usize {
-        self.d.iter().filter(|&&d| d < 0.0).count()
+        self.pivots().iter().filter(|&&d| d < 0.0).count()
+    }
+}
+
+/// The forward, diagonal and backward substitutions of [`Factor::solve_many`].
+fn substitute(l: &Skyline, diag: &[f64], xs: &mut [&mut [f64]]) {
+    for j in 0..l.n {
+        let f = l.first[j];
+        let col = &l.values[l.start[j]..l.start[j + 1] - 1];
+        for x in xs.iter_mut() {
+            let d = dot(col, &x[f..j]);
+            x[j] -= d;
+        }
+    }
+    for x in xs.iter_mut() {
+        for (xj, d) in x.iter_mut().zip(diag) {
+            *xj /= d;
+        }
+    }
+    for j in (0..l.n).rev() {
+        let f = l.first[j];
+        let col = &l.values[l.start[j]..l.start[j + 1] - 1];
+        for x in xs.iter_mut() {
+            let xj = x[j];
+            for (xi, a) in x[f..j].iter_mut().zip(col) {
+                *xi -= a * xj;
+            }
+        }
     }
 }

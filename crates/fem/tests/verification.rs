@@ -294,6 +294,87 @@ fn skyline_factorisation_matches_dense_cholesky() {
     assert_eq!(q, q1);
 }
 
+/// The sparse route of `hrg_fem::sparse` against the profile route on a real mesh (the
+/// default resonator with its stem, each axis condition `m = 0, 1, 2`): the assembly on the
+/// pattern holds exactly the profile's non-zero entries (the same sums), the products are
+/// the same, and `K - sigma M` factorised in the minimum-degree order solves the same
+/// systems (to rounding) with the same inertia, a shift above some eigenvalues included.
+#[test]
+fn sparse_factorisation_matches_the_profile_factorisation() {
+    use hrg_fem::assembly::{assemble_on, dofs};
+    use hrg_fem::mesh::{Density, mesh};
+    use hrg_fem::skyline::{Csr, Factor};
+    use hrg_fem::sparse::Patterns;
+    let r = Resonator::default();
+    let sh = shape(&r, &Stem::default());
+    let mat = material(&r);
+    let msh = mesh(&sh, &Density::for_mode(&sh, 2, 1));
+    let patterns = Patterns::new();
+    for m in [0u32, 1, 2] {
+        let sys = assemble(&msh, m, &mat, 4);
+        let d = dofs(&msh, m);
+        let (k, ms) = assemble_on(
+            &msh,
+            &d,
+            patterns.of(&msh, &d).expect("pattern"),
+            m,
+            &mat,
+            4,
+        );
+        let n = sys.dofs.count;
+        assert_eq!(k.order(), n);
+        let mut stored = 0;
+        for j in 0..n {
+            for i in sys.k.first[j]..=j {
+                assert_eq!(k.get(i, j), sys.k.get(i, j), "K_{i}{j}, m = {m}");
+                assert_eq!(ms.get(i, j), sys.m.get(i, j), "M_{i}{j}, m = {m}");
+                stored += usize::from(sys.k.get(i, j) != 0.0);
+            }
+        }
+        assert!(k.values.iter().filter(|v| **v != 0.0).count() == stored);
+        let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).cos()).collect();
+        let (mut a, mut b) = (vec![0.0; n], vec![0.0; n]);
+        k.mul(&x, &mut a);
+        sys.k.mul(&x, &mut b);
+        for (p, q) in a.iter().zip(&b) {
+            assert_abs_diff_eq!(
+                p,
+                q,
+                epsilon = 1e-12 * b.iter().fold(0.0f64, |s, v| s.max(v.abs()))
+            );
+        }
+        ms.to_csr().mul(&x, &mut a);
+        Csr::from_skyline(&sys.m).mul(&x, &mut b);
+        assert_eq!(a, b, "the mass products, m = {m}");
+        // the lowest eigenvalue of the harmonic, and shifts below and between eigenvalues
+        let lambda = lowest(&sys.k, &sys.m, 3, -1e6).expect("modes").values;
+        for sigma in [-1e6, 0.5 * (lambda[1] + lambda[2])] {
+            let profile = sys
+                .k
+                .shifted(&sys.m, sigma)
+                .factor_indefinite()
+                .expect("regular");
+            let sparse = Factor::sparse(&k, &ms, sigma).expect("regular");
+            assert_eq!(sparse.negative_pivots(), profile.negative_pivots());
+            assert_eq!(
+                sparse.negative_pivots(),
+                lambda.iter().filter(|&&l| l < sigma).count(),
+                "Sylvester, m = {m}, sigma = {sigma}"
+            );
+            let (mut p, mut q) = (x.clone(), x.clone());
+            sparse.solve(&mut p);
+            profile.solve(&mut q);
+            let scale = q.iter().fold(0.0f64, |s, v| s.max(v.abs()));
+            for (u, v) in p.iter().zip(&q) {
+                assert_abs_diff_eq!(u, v, epsilon = 1e-7 * scale);
+            }
+        }
+        // positive definite below the spectrum: no negative pivot to report
+        let below = Factor::sparse(&k, &ms, -1e6).expect("definite");
+        assert_eq!(below.first_negative_pivot(), None);
+    }
+}
+
 #[test]
 fn default_resonator_frequencies_decrease_on_nested_meshes() {
     let r = Resonator::default();
