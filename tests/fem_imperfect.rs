@@ -238,7 +238,7 @@ fn thickness_split_agrees_with_the_shell_model() {
             mapped,
             point_masses: Vec::new(),
         };
-        let c = system(&shape, &mat, &req, &harmonic_set(2, &[4], 6), 3);
+        let c = system(&shape, &mat, &req, &harmonic_set(2, &[4], 6), 3).expect("a system");
         split_parts(&c, 2, sigma).expect("parts")
     };
     let shell_thickness = shell_split(&Imperfections {

@@ -145,7 +145,7 @@ pub fn level(
     mount: &Mount,
     m: usize,
 ) -> Result<AnchorLevel, DampingError> {
-    let c = system(shape, mat, req, set, m);
+    let c = system(shape, mat, req, set, m)?;
     let (pair, ys) = solve_with_vectors(&c, req.n, sigma(shape, mat))?;
     let loads = [0, 1].map(|i| reaction_load(&c, pair.eigenvalues[i], &ys[i]));
     Ok(AnchorLevel {
@@ -264,7 +264,7 @@ mod tests {
     ) -> (Coupled, PairSolution, [Vec<f64>; 2]) {
         let k = req.harmonics[0].order;
         let set = harmonic_set(req.n, &[k], req.n + 3 * k);
-        let c = system(sh, mat, req, &set, level);
+        let c = system(sh, mat, req, &set, level).expect("a system");
         let (p, ys) = solve_with_vectors(&c, req.n, sigma(sh, mat)).expect("a pair");
         (c, p, ys)
     }
@@ -316,7 +316,7 @@ mod tests {
             for (k, axis) in [(1, 0), (2, 2), (3, 0)] {
                 let req = request(k, 0.01);
                 let set = harmonic_set(2, &[k], 2 + 3 * k);
-                let c = system(&sh, &mat, &req, &set, 3);
+                let c = system(&sh, &mat, &req, &set, 3).expect("a system");
                 let (l0, phi) =
                     hrg_fem_imperfect::pair::wineglass(&c, 2, sigma(&sh, &mat)).expect("a mode");
                 let bc = c
@@ -435,7 +435,7 @@ mod tests {
                 }],
                 ..request(1, 0.0)
             };
-            let c = system(&sh, &mat, &req, &set, 2);
+            let c = system(&sh, &mat, &req, &set, 2).expect("a system");
             let (p, ys) = solve_with_vectors(&c, req.n, sigma(&sh, &mat)).expect("a pair");
             let l = [0, 1].map(|i| reaction_load(&c, p.eigenvalues[i], &ys[i]));
             assert!(l.iter().any(|l| l.force_norm() > 0.0), "{l:?}");

@@ -64,7 +64,7 @@ fn anchor_q(k: u32, eps: f64, level: usize, mount: &Mount) -> Result<[f64; 2], S
         mapped: Default::default(),
     };
     let set = harmonic_set(r.mode, &[k], r.mode + 3 * k);
-    let c = system(&sh, &mat, &req, &set, level);
+    let c = system(&sh, &mat, &req, &set, level).map_err(|e| e.to_string())?;
     let (p, ys) = solve_with_vectors(&c, r.mode, sigma(&sh, &mat)).map_err(|e| e.to_string())?;
     Ok([0, 1].map(|i| {
         let l = reaction_load(&c, p.eigenvalues[i], &ys[i]);

@@ -20,6 +20,10 @@
 //! check it against a set three steps larger, on the truncation level and on the finest mesh
 //! of the sequence (the reported result; the dropped harmonics act through the response of
 //! their modes, which a finer mesh softens only by those modes' mesh error, inside `F_s`).
+//! The truncation level is the coarsest mesh: the dropped harmonics' share is a property of
+//! the coupling, resolved there within that mesh's own error (the test on the finest mesh
+//! holds it), and the sets are solved where they cost least; that level's pair of the final set
+//! is also the mesh sequence's first.
 //! A perturbation of order 0 only keeps the set `{n}`: exact.
 //!
 //! Meshes ([`analyse`]): the final set is solved on the meshes of `hrg-fem`'s levels
@@ -50,7 +54,7 @@ use hrg_model::density::DensityHarmonic;
 use hrg_model::point_mass::PointMass;
 
 /// The mesh level of the truncation sequence.
-pub const TRUNCATION_LEVEL: usize = 3;
+pub const TRUNCATION_LEVEL: usize = 1;
 /// The largest number of truncation steps.
 pub const MAX_TRUNCATION_STEPS: u32 = 12;
 /// The finest mesh level of the sequence.
@@ -142,10 +146,17 @@ pub struct Truncation {
     pub is_bound: bool,
 }
 
-/// The coupled system of the set `set` on the mesh of `level`.
-pub fn system(shape: &Shape, mat: &Material, req: &Request, set: &[u32], level: usize) -> Coupled {
-    let msh = mesh(shape, &Density::for_mode(shape, req.n, level));
-    let mut c = Coupled::new(msh, mat, set, &req.harmonics, req.region).with_mapped(
+/// The coupled system of the set `set` on the mesh of `level`. The error: the sparse analysis
+/// of a pattern failed ([`crate::coupled::HarmonicSystem::new`]).
+pub fn system(
+    shape: &Shape,
+    mat: &Material,
+    req: &Request,
+    set: &[u32],
+    level: usize,
+) -> Result<Coupled, FemError> {
+    let msh = mesh(shape, &crate::level::density(shape, req.n, level));
+    let mut c = Coupled::new(msh, mat, set, &req.harmonics, req.region)?.with_mapped(
         &req.mapped,
         shape,
         &req.harmonics,
@@ -159,7 +170,7 @@ pub fn system(shape: &Shape, mat: &Material, req: &Request, set: &[u32], level: 
                 .expect("the point masses are on the body (validated)")
         })
         .collect();
-    c
+    Ok(c)
 }
 
 /// The (negative) Lanczos shift of the unperturbed wineglass search, `-omega_ref^2 / 2`.
@@ -176,7 +187,7 @@ pub fn pair_on(
     level: usize,
 ) -> Result<PairSolution, FemError> {
     solve(
-        &system(shape, mat, req, set, level),
+        &system(shape, mat, req, set, level)?,
         req.n,
         sigma(shape, mat),
     )

@@ -49,6 +49,7 @@ fn coupled(level: usize, hs: &[DensityHarmonic], max_m: u32) -> Coupled {
         hs,
         Region::Shell,
     )
+    .expect("a system")
 }
 
 fn sigma() -> f64 {

@@ -24,11 +24,13 @@
 
 use crate::fourier::{Block, Family, coupling};
 use crate::mapped::{Mapped, MappedImperfections};
+use hrg_fem::FemError;
 use hrg_fem::Material;
-use hrg_fem::assembly::{Dofs, assemble};
+use hrg_fem::assembly::{Dofs, assemble_on};
 use hrg_fem::element::{Sample, gauss_points, sample};
 use hrg_fem::mesh::{Mesh, Shape};
-use hrg_fem::skyline::{Csr, Skyline};
+use hrg_fem::skyline::Csr;
+use hrg_fem::sparse::{Patterns, Symmetric};
 use hrg_model::density::DensityHarmonic;
 use std::f64::consts::PI;
 
@@ -68,28 +70,37 @@ pub struct HarmonicSystem {
     pub m: u32,
     /// Unknowns.
     pub dofs: Dofs,
-    /// `K_m`.
-    pub k: Skyline,
-    /// `M_m` (profile, for shifted factors).
-    pub m_profile: Skyline,
-    /// `M_m` (sparse, for products).
+    /// `K_m`, on the sparse pattern of the unknowns ([`hrg_fem::sparse`]).
+    pub k: Symmetric,
+    /// `M_m` on the same pattern (for the shifted factors).
+    pub m_sparse: Symmetric,
+    /// `M_m`, its non-zero entries in compressed rows (for the many products).
     pub mass: Csr,
     /// `c_m`.
     pub scale: f64,
 }
 
 impl HarmonicSystem {
-    /// Assembles harmonic `m` on `mesh` ([`hrg_fem::assembly::assemble`]).
-    pub fn new(mesh: &Mesh, m: u32, mat: &Material) -> HarmonicSystem {
-        let sys = assemble(mesh, m, mat, hrg_fem::solution::GAUSS);
-        HarmonicSystem {
+    /// Assembles harmonic `m` on `mesh` ([`hrg_fem::assembly::assemble_on`]), on the pattern
+    /// of its unknowns from `patterns` (made there by the first harmonic with these unknowns).
+    /// The error: the sparse analysis of a new pattern failed.
+    pub fn new(
+        mesh: &Mesh,
+        m: u32,
+        mat: &Material,
+        patterns: &Patterns,
+    ) -> Result<HarmonicSystem, FemError> {
+        let dofs = hrg_fem::assembly::dofs(mesh, m);
+        let pattern = patterns.of(mesh, &dofs)?;
+        let (k, m_sparse) = assemble_on(mesh, &dofs, pattern, m, mat, hrg_fem::solution::GAUSS);
+        Ok(HarmonicSystem {
             m,
-            mass: Csr::from_skyline(&sys.m),
-            dofs: sys.dofs,
-            k: sys.k,
-            m_profile: sys.m,
+            mass: m_sparse.to_csr(),
+            dofs,
+            k,
+            m_sparse,
             scale: if m == 0 { 2.0 * PI } else { PI },
-        }
+        })
     }
 }
 
@@ -177,20 +188,22 @@ pub fn region_mass(
 
 impl Coupled {
     /// Assembles the harmonics `set` on `mesh` with the density harmonics `hs` on `region`.
+    /// The error: the sparse analysis of a pattern failed ([`HarmonicSystem::new`]).
     pub fn new(
         mesh: Mesh,
         mat: &Material,
         set: &[u32],
         hs: &[DensityHarmonic],
         region: Region,
-    ) -> Coupled {
+    ) -> Result<Coupled, FemError> {
         let q = hrg_fem::solution::GAUSS;
+        let patterns = Patterns::new();
         let harmonics: Vec<HarmonicSystem> = set
             .iter()
-            .map(|&m| HarmonicSystem::new(&mesh, m, mat))
-            .collect();
+            .map(|&m| HarmonicSystem::new(&mesh, m, mat, &patterns))
+            .collect::<Result<_, _>>()?;
         let s = region_mass(&mesh, mat, region, q);
-        Coupled::from_systems(mesh, mat, harmonics, hs, s)
+        Ok(Coupled::from_systems(mesh, mat, harmonics, hs, s))
     }
 
     /// The coupled system of harmonics assembled beforehand on `mesh` (ascending `m`), with
@@ -482,7 +495,7 @@ mod tests {
         ];
         let set = harmonic_set(2, &[4, 1, 0], 4);
         assert_eq!(set, vec![0, 1, 2, 3, 4]);
-        let c = Coupled::new(msh, &mat, &set, &hs, Region::Solid);
+        let c = Coupled::new(msh, &mat, &set, &hs, Region::Solid).expect("a system");
         let x: Vec<f64> = (0..c.len)
             .map(|i| ((i as f64) * 0.37).sin() + 0.3)
             .collect();

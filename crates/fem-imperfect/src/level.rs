@@ -39,6 +39,7 @@ use crate::threads::share;
 use hrg_fem::eigen::Lanczos;
 use hrg_fem::mesh::{Density, Mesh, Shape, mesh};
 use hrg_fem::skyline::Factor;
+use hrg_fem::sparse::Patterns;
 use hrg_fem::wineglass::{is_wineglass, mid_surface};
 use hrg_fem::{FemError, Material};
 
@@ -69,6 +70,9 @@ pub struct Level {
     pub shift: f64,
     /// `true` when the mode came from the preconditioner's factor (module doc).
     pub mode_from_factor: bool,
+    /// The analysed sparse patterns of the harmonics' unknowns, shared by the harmonics
+    /// with the same axis conditions ([`hrg_fem::sparse::Patterns`]).
+    patterns: Patterns,
     material: Material,
     n: u32,
     /// The body (the mid-surface radius of the point masses, the thickness maps).
@@ -88,6 +92,12 @@ type RegionMass = Vec<Vec<(usize, f64)>>;
 /// that factor ([`mode_from`]).
 type Harmonic = (HarmonicSystem, Option<Factor>, Option<(f64, Vec<f64>)>);
 
+/// The mesh density of `level` in the family of the coupled analysis
+/// (that of the axisymmetric analysis, [`Density::for_mode`]).
+pub fn density(shape: &Shape, n: u32, level: usize) -> Density {
+    Density::for_mode(shape, n, level)
+}
+
 /// Assembles and (with a shift) factorises the harmonics `ms`, and with `region` the
 /// region's mass, on the threads; with `mode_of = Some(n)` the job of harmonic `n` also takes
 /// the mode from its factor ([`mode_from`]), while the other thread goes on.
@@ -98,6 +108,7 @@ fn assemble_all(
     shift: Option<f64>,
     region: Option<crate::coupled::Region>,
     mode_of: Option<u32>,
+    patterns: &Patterns,
 ) -> Result<(Vec<Harmonic>, RegionMass), FemError> {
     let mut jobs: Vec<Option<u32>> = ms.iter().map(|&m| Some(m)).collect();
     if region.is_some() {
@@ -106,7 +117,7 @@ fn assemble_all(
     let done = share(jobs, |job| -> Result<Built, FemError> {
         Ok(match (job, region) {
             (Some(m), _) => {
-                let h = HarmonicSystem::new(mesh, m, mat);
+                let h = HarmonicSystem::new(mesh, m, mat, patterns)?;
                 let f = shift.map(|s| shifted_factor(&h, s)).transpose()?;
                 let mode = match (&f, shift) {
                     (Some(f), Some(s)) if mode_of == Some(m) => mode_from(mesh, mat, &h, f, s),
@@ -164,13 +175,21 @@ impl Level {
         carry: Option<Carry>,
     ) -> Result<Level, FemError> {
         let n = req.n;
-        let msh = mesh(shape, &Density::for_mode(shape, n, level));
+        let msh = mesh(shape, &density(shape, n, level));
         // harmonic n first: its factor gives the mode
         let mut ms: Vec<u32> = vec![n];
         ms.extend(set.iter().copied().filter(|&m| m != n));
         let predicted = carry.map(|c| c.lambda0 * (1.0 - SHIFT_OFFSET));
-        let (mut built, region) =
-            assemble_all(&msh, mat, &ms, predicted, Some(req.region), Some(n))?;
+        let patterns = Patterns::new();
+        let (mut built, region) = assemble_all(
+            &msh,
+            mat,
+            &ms,
+            predicted,
+            Some(req.region),
+            Some(n),
+            &patterns,
+        )?;
         built.sort_by_key(|(h, _, _)| h.m);
         let mut mode = None;
         let mut systems = Vec::with_capacity(built.len());
@@ -190,6 +209,7 @@ impl Level {
             phi: Vec::new(),
             shift: 0.0,
             mode_from_factor: false,
+            patterns,
             material: *mat,
             n,
             shape: *shape,
@@ -250,6 +270,7 @@ impl Level {
             Some(self.shift),
             None,
             None,
+            &self.patterns,
         )?;
         for (h, f, _) in built {
             self.systems.push(h);

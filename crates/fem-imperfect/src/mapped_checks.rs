@@ -75,6 +75,7 @@ fn coupled(c: &Case) -> Coupled {
         c.density,
         c.region,
     )
+    .expect("a system")
     .with_mapped(&c.mapped, &c.shape, c.density, c.region)
 }
 
@@ -115,7 +116,7 @@ fn uniform_thickness_is_the_thicker_shell() {
     };
     // the layout of the original shape's density (element counts), on the new shape
     let msh = mesh(&thick, &Density::for_mode(&shape, 2, 1));
-    let c = Coupled::new(msh, &mat, &[2], &[], Region::Shell);
+    let c = Coupled::new(msh, &mat, &[2], &[], Region::Shell).expect("a system");
     let (l, _) = wineglass(&c, 2, sigma(&shape, &mat)).expect("mode");
     let f = l.sqrt() / (2.0 * PI);
     for fi in p.frequencies_hz {

@@ -13,7 +13,7 @@
 //!    with the largest weight on the two start vectors (`s_0^2 + s_1^2`);
 //! 2. each residual `r = K y - theta M y` (`y = V s`) is preconditioned by the axisymmetric
 //!    shifted operator `P = diag(c_m (K_m - sigma M_m))`, `sigma = lambda_0 (1 - 1e-2)`
-//!    (one `L D L^T` per harmonic, [`hrg_fem::skyline::Skyline::factor_indefinite`]), and
+//!    (one sparse `L D L^T` per harmonic, [`hrg_fem::sparse`]), and
 //!    `t = P^{-1} r` is `M`-orthogonalised against `V` (twice) and appended.
 //!
 //! Why this converges: `P` is the exact shifted operator of the perfect body, so `P^{-1} r`
@@ -89,7 +89,11 @@ pub fn wineglass_of(
     sigma: f64,
 ) -> Result<(f64, Vec<f64>), FemError> {
     let n = h.m;
-    let factor = h.k.shifted(&h.m_profile, sigma).factor()?;
+    let factor = Factor::sparse(&h.k, &h.m_sparse, sigma)?;
+    if let Some((column, pivot)) = factor.first_negative_pivot() {
+        // sigma is not below the spectrum: the Lanczos shift must be
+        return Err(FemError::NotPositiveDefinite { column, pivot });
+    }
     let mut lanczos = Lanczos::new(&h.mass);
     let mut wanted = 1;
     loop {
@@ -239,12 +243,8 @@ fn precondition(c: &Coupled, factors: &[&Factor], residuals: &mut [Vec<f64>]) {
 /// The shifted axisymmetric factor `K_m - sigma M_m` of one harmonic (module doc), or, when
 /// `sigma` is an eigenvalue of a leading block (a zero pivot), of `sigma (1 - 1e-9)`.
 pub fn shifted_factor(h: &HarmonicSystem, sigma: f64) -> Result<Factor, FemError> {
-    h.k.shifted(&h.m_profile, sigma)
-        .factor_indefinite()
-        .or_else(|_| {
-            h.k.shifted(&h.m_profile, sigma * (1.0 - 1e-9))
-                .factor_indefinite()
-        })
+    Factor::sparse(&h.k, &h.m_sparse, sigma)
+        .or_else(|_| Factor::sparse(&h.k, &h.m_sparse, sigma * (1.0 - 1e-9)))
 }
 
 /// The shifted axisymmetric factors of `P` (module doc), one per harmonic, on the threads of

@@ -45,7 +45,7 @@ use crate::coupled::Coupled;
 use crate::fourier::{Block, Family};
 use crate::pair::wineglass;
 use hrg_fem::FemError;
-use hrg_fem::skyline::dot;
+use hrg_fem::skyline::{Factor, dot};
 
 /// The expansion coefficients of one family (module doc).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -87,7 +87,7 @@ pub fn second_order(c: &Coupled, n: u32, sigma: f64) -> Result<[SecondOrder; 2],
     let factors: Vec<_> = c
         .harmonics
         .iter()
-        .map(|h| h.k.shifted(&h.m_profile, shift).factor_indefinite())
+        .map(|h| Factor::sparse(&h.k, &h.m_sparse, shift))
         .collect::<Result<_, _>>()?;
     let mut out = [SecondOrder {
         lambda0,

@@ -222,7 +222,7 @@ mod tests {
             density: 2200.0,
         };
         let msh = mesh(&s, &Density::for_mode(&s, 2, 1));
-        let c = Coupled::new(msh, &mat, &[0, 1, 2, 3], &[], Region::Shell);
+        let c = Coupled::new(msh, &mat, &[0, 1, 2, 3], &[], Region::Shell).expect("a system");
         let pm = PointMass {
             mass_kg: 1e-5,
             theta_deg: 70.0,

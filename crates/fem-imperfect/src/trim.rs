@@ -120,7 +120,7 @@ pub fn influence(
         },
         &[req.n],
         level,
-    );
+    )?;
     let (lambda0, phi) = wineglass(&c, req.n, sigma)?;
     let f0 = lambda0.sqrt() / (2.0 * PI);
     // the cos copy v_c = phi_n / sqrt(pi) (the sin block zero)
@@ -237,7 +237,7 @@ pub fn plan(
                 theta_deg: sites[i].theta_deg,
                 phi_deg: sites[i].phi_deg,
             }));
-        solve(&system(shape, mat, &r, set, level), req.n, sigma)
+        solve(&system(shape, mat, &r, set, level)?, req.n, sigma)
     };
     let before = solve_with(&[])?;
     let z0 = split_vector(&before);
