@@ -344,7 +344,9 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
         }) => {
             let merged = resonator.or(&cli.resonator);
             let l = merged.resolve_labelled()?;
-            let out = crate::trim::trim(&l.resonator, imperfections, trim)?;
+            let out = crate::trim::trim(&l.resonator, imperfections, trim, || {
+                crate::fem::stem_at(&merged, &trim.stem, l.temperature.as_ref())
+            })?;
             Ok(if trim.json {
                 out
             } else if trim.steps {

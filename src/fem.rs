@@ -11,10 +11,10 @@ use hrg_model::resonator::StemKeys;
 use schemars::JsonSchema;
 use serde::Serialize;
 
-/// The stem options of `hrg fem` (each overrides the resonator file's key of the same name
-/// with underscores).
+/// The stem and its fillets, of `hrg fem` and `hrg trim --model fem` (each overrides the
+/// resonator file's key of the same name with underscores).
 #[derive(clap::Args, Debug, Clone, Default)]
-pub struct StemArgs {
+pub struct StemDimensions {
     /// Stem radius r_s in m; allowed range 0 <= r_s < R - h/2; default 0 (no stem)
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub stem_radius: Option<f64>,
@@ -34,6 +34,30 @@ pub struct StemArgs {
     /// the stem); default 0 (sharp)
     #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub outer_fillet_radius: Option<f64>,
+}
+
+impl StemDimensions {
+    /// The first stem option given, if any (for the commands that refuse them).
+    pub fn first_option(&self) -> Option<&'static str> {
+        [
+            ("--stem-radius", self.stem_radius),
+            ("--stem-inner-length", self.stem_inner_length),
+            ("--stem-outer-length", self.stem_outer_length),
+            ("--inner-fillet-radius", self.inner_fillet_radius),
+            ("--outer-fillet-radius", self.outer_fillet_radius),
+        ]
+        .into_iter()
+        .find(|(_, v)| v.is_some())
+        .map(|(o, _)| o)
+    }
+}
+
+/// The options of `hrg fem`: the stem, the tables, the imperfections, the Q budget.
+#[derive(clap::Args, Debug, Clone, Default)]
+pub struct StemArgs {
+    /// The stem and its fillets.
+    #[command(flatten)]
+    pub dimensions: StemDimensions,
     /// The designer's tables (parasitic modes, VTK, sensitivities).
     #[command(flatten)]
     pub design: crate::fem_design::DesignArgs,
@@ -114,7 +138,7 @@ struct MeshDoc {
 }
 
 /// Resolves the stem: the resonator file's keys, then the options.
-fn stem(args: &ResonatorArgs, opts: &StemArgs) -> Result<Stem, CliError> {
+fn stem(args: &ResonatorArgs, opts: &StemDimensions) -> Result<Stem, CliError> {
     let keys = match &args.resonator {
         Some(path) => {
             let text = crate::input_file::read_text("--resonator", path)?;
@@ -133,6 +157,19 @@ fn stem(args: &ResonatorArgs, opts: &StemArgs) -> Result<Stem, CliError> {
     })
 }
 
+/// The stem of the resonator file and the options at the resonator's temperature (the stem's
+/// lengths are given at 293.15 K, as the resonator's).
+pub(crate) fn stem_at(
+    args: &ResonatorArgs,
+    opts: &StemDimensions,
+    temperature: Option<&crate::temperature::Temperature>,
+) -> Result<Stem, CliError> {
+    Ok(match temperature {
+        Some(t) => stem(args, opts)?.scaled(t.state.length_ratio()),
+        None => stem(args, opts)?,
+    })
+}
+
 /// Runs `hrg fem`.
 pub fn fem(
     args: &ResonatorArgs,
@@ -143,11 +180,7 @@ pub fn fem(
     let l = args.resolve_labelled()?;
     let r = l.resonator.clone();
     let temperature = l.temperature.as_ref();
-    // the stem's lengths are given at 293.15 K too
-    let st = match temperature {
-        Some(t) => stem(args, opts)?.scaled(t.state.length_ratio()),
-        None => stem(args, opts)?,
-    };
+    let st = stem_at(args, &opts.dimensions, temperature)?;
     let resolution = opts.thermometer.resolution(temperature)?;
     let design = crate::fem_design::DesignRequest::parse(&opts.design, r.mode)?;
     let q_request = crate::fem_qbudget::request(&opts.q_budget, &r, temperature.map(|t| &t.state))?;

@@ -99,6 +99,9 @@ pub struct TrimArgs {
     /// 3-D coupled-harmonic FE of `hrg fem`, the plan verified by its coupled solve)
     #[arg(long, value_name = "MODEL", value_parser = ["inextensional", "fem"])]
     pub model: Option<String>,
+    /// The stem of the 3-D model (with --model fem), as `hrg fem`'s.
+    #[command(flatten)]
+    pub stem: crate::fem::StemDimensions,
 }
 
 /// A balancing error for the command line: a model error as every command maps it, a failure
@@ -312,14 +315,25 @@ struct TrimInput {
     layout: Layout,
 }
 
-/// Runs `hrg trim`: the steps, a yield study, a simulated process or one plan.
-pub fn trim(r: &Resonator, imp_args: &ImperfectionArgs, t: &TrimArgs) -> Result<String, CliError> {
+/// Runs `hrg trim`: the steps, a yield study, a simulated process or one plan; `stem` resolves
+/// the stem of the 3-D model (the resonator file's keys and the options), for `--model fem`.
+pub fn trim(
+    r: &Resonator,
+    imp_args: &ImperfectionArgs,
+    t: &TrimArgs,
+    stem: impl FnOnce() -> Result<hrg_fem::Stem, CliError>,
+) -> Result<String, CliError> {
     if t.steps {
         let d = hrg_derivations::balancing::balancing(r, 2000)?;
         return Ok(render::derivation(&d, hrg_derivations::Format::Text));
     }
     if t.model.as_deref() == Some("fem") {
-        return crate::trim_fem::trim(r, imp_args, t);
+        return crate::trim_fem::trim(r, &stem()?, imp_args, t);
+    }
+    if let Some(o) = t.stem.first_option() {
+        return Err(input_error(format!(
+            "invalid {o} without --model fem: the shell models have no stem (add --model fem)"
+        )));
     }
     let input = read_input(r, imp_args, t)?;
     if let Some(samples) = t.samples {
@@ -378,6 +392,41 @@ fn read_input(
         ));
     }
     let imperfections = imp_args.resolve(r)?;
+    let (measured, identified) = measured_input(r, t, &imperfections)?;
+    let harmonics = match &t.harmonics {
+        Some(text) => harmonics_list(text, r.mode)?,
+        None => vec![],
+    };
+    if measured.is_some() && !harmonics.is_empty() {
+        return Err(input_error(format!(
+            "--harmonics needs the harmonics themselves: a measured split and axis observe only the {}th harmonic",
+            2 * r.mode
+        )));
+    }
+    let (sites, layout) = sites(t, r, &harmonics)?;
+    let request = PlanRequest {
+        sites,
+        max_removal_kg: t.max_removal,
+        harmonics,
+    };
+    validate_request(r, &request, t)?;
+    Ok(TrimInput {
+        imperfections,
+        measured,
+        identified,
+        request,
+        layout,
+    })
+}
+
+/// The measurement: `--identified` (its split and axis, and the document), or
+/// `--measured-split-hz` with `--measured-axis-deg`, or none; refused beside the imperfection
+/// options.
+pub(crate) fn measured_input(
+    r: &Resonator,
+    t: &TrimArgs,
+    imperfections: &hrg_derivations::section4::Imperfections,
+) -> Result<(Option<Measurement>, Option<Identified>), CliError> {
     let (measured, identified) = match &t.identified {
         Some(path) => {
             if t.measured_split_hz.is_some() || t.measured_axis_deg.is_some() {
@@ -403,30 +452,7 @@ fn read_input(
             "give the imperfection either as --mass-harmonic/--point-mass or as a measurement, not both".into(),
         ));
     }
-    let harmonics = match &t.harmonics {
-        Some(text) => harmonics_list(text, r.mode)?,
-        None => vec![],
-    };
-    if measured.is_some() && !harmonics.is_empty() {
-        return Err(input_error(format!(
-            "--harmonics needs the harmonics themselves: a measured split and axis observe only the {}th harmonic",
-            2 * r.mode
-        )));
-    }
-    let (sites, layout) = sites(t, r, &harmonics)?;
-    let request = PlanRequest {
-        sites,
-        max_removal_kg: t.max_removal,
-        harmonics,
-    };
-    validate_request(r, &request, t)?;
-    Ok(TrimInput {
-        imperfections,
-        measured,
-        identified,
-        request,
-        layout,
-    })
+    Ok((measured, identified))
 }
 
 /// `--measured-split-hz` with `--measured-axis-deg`, or neither.
@@ -808,13 +834,13 @@ fn plan_run(
 
 /// A plan from a document of `hrg identify`: its standard errors propagated to the residual
 /// split, and the record's frequency beside the model's.
-struct IdentifiedAccount<'a> {
-    id: &'a Identified,
-    residual: ResidualSplit,
+pub(crate) struct IdentifiedAccount<'a> {
+    pub(crate) id: &'a Identified,
+    pub(crate) residual: ResidualSplit,
     /// Lynch's `ω/2π` of the record, Hz.
-    record_frequency_hz: f64,
+    pub(crate) record_frequency_hz: f64,
     /// The same, `√((f_l² + f_h²)/2)`, of the model with the identified harmonic, Hz.
-    model_frequency_hz: f64,
+    pub(crate) model_frequency_hz: f64,
 }
 
 fn identified_account<'a>(
@@ -842,7 +868,7 @@ const FREQUENCY_WARNING_AT: f64 = 0.01;
 
 /// A warning when the record's frequency is not the model's: the plan converts the split to
 /// masses with the model's modal mass.
-fn frequency_warning(a: &IdentifiedAccount) -> Option<String> {
+pub(crate) fn frequency_warning(a: &IdentifiedAccount) -> Option<String> {
     let rel = a.record_frequency_hz / a.model_frequency_hz - 1.0;
     (rel.abs() > FREQUENCY_WARNING_AT).then(|| {
         format!(
@@ -866,7 +892,7 @@ const PROPAGATION: &str = "first order (the delta method) through the identifica
 
 /// The lines of a plan from `--identified`: the residual split with the errors, and the
 /// frequencies.
-fn identified_lines(a: &IdentifiedAccount, cancelled: bool) -> String {
+pub(crate) fn identified_lines(a: &IdentifiedAccount, cancelled: bool) -> String {
     let r = &a.residual;
     // a split cancelled to round-off is predicted as 0 (its digits are those of the round-off)
     let predicted = with_error(

@@ -31,7 +31,9 @@
 //! 5. [`point_mass`]: point masses on the mid-surface, a rank-3 update of `Delta M` each,
 //!    with the harmonic set `0 ..= M` they need (checked in `point_mass_checks`); [`trim`]:
 //!    removals planned from the 3-D model (first-order influence, then Newton with the
-//!    coupled solve);
+//!    coupled solve); [`equivalent`]: the `2n`-th density harmonic that reproduces a measured
+//!    split and axis in the 3-D model (the secant on the coupled split), to plan from a
+//!    measurement;
 //! 6. [`mapped`]: thickness harmonics (the mesh mapped onto the outer surface
 //!    `R + h/2 + h eta_k sin^k theta cos k(phi - psi_k)`, every order in `eta`) and
 //!    Young's-modulus harmonics (exact), as stiffness couplings (and the map's Jacobian in the
@@ -60,6 +62,9 @@ pub mod analysis;
 #[cfg(test)]
 mod checks;
 pub mod coupled;
+pub mod equivalent;
+#[cfg(test)]
+mod equivalent_checks;
 pub mod first_order;
 pub mod fourier;
 pub mod level;

@@ -23,7 +23,9 @@
 //! are on one mesh and one harmonic set (the caller's): the plan is exact for that
 //! discretisation, and its mesh error is the caller's to estimate.
 //!
-//! Requirements. The sites on the mid-surface; at least one site with `g != 0`.
+//! Requirements. The sites on the shell's mid-surface where the wall is the shell's
+//! ([`check_sites`]: outside the stem cylinder and beyond the fillets' tangent points, up to the
+//! rim); at least one site with `g != 0`.
 //!
 //! Reference. Fox, J. Sound Vib. 142 (1990) (the `cos 2n phi` law of a point mass); Dennis &
 //! Schnabel, *Numerical methods for unconstrained optimization* (1983), §5.4 (chord method).
@@ -157,6 +159,77 @@ pub fn influence(
             Ok(0.5 * f0 * (uu * uu + ww * ww - vv * vv))
         })
         .collect()
+}
+
+/// The smallest meridian angle of a site, degrees: the pole (or the clamped cut) without a
+/// stem; with one, the largest of `asin(r_s / (R - h/2))` (from there on the whole wall
+/// section, inner surface to outer, lies outside the stem cylinder `r = r_s`) and the meridian
+/// angles of the fillets' tangent points on the spheres ([`hrg_fem::mesh::Fillet`]): the wall
+/// there is the shell's, not the stem's or a fillet's.
+pub fn shell_start_deg(shape: &Shape) -> f64 {
+    let st = &shape.stem;
+    if !st.is_present() {
+        return shape.pole_angle.to_degrees();
+    }
+    let a = shape.radius - 0.5 * shape.thickness;
+    let b = shape.radius + 0.5 * shape.thickness;
+    let fillet = |sphere: f64, rf: f64, outer: bool| {
+        (rf > 0.0)
+            .then(|| hrg_fem::mesh::Fillet::new(st.radius, sphere, rf, outer))
+            .flatten()
+            .map_or(0.0, |f| f.theta)
+    };
+    (st.radius / a)
+        .asin()
+        .max(fillet(a, st.inner_fillet_radius, false))
+        .max(fillet(b, st.outer_fillet_radius, true))
+        .to_degrees()
+}
+
+/// Each site on the shell's mid-surface: `shell_start_deg < θ <= 90°` with a stem
+/// (`θ₀ <= θ <= 90°` without), finite azimuths; the error names `site_theta_deg` (or
+/// `site_phi_deg`) and the range.
+pub fn check_sites(shape: &Shape, sites: &[TrimSite]) -> Result<(), FemError> {
+    let t0 = shell_start_deg(shape);
+    let stem = shape.stem.is_present();
+    for (i, s) in sites.iter().enumerate() {
+        let above = if stem {
+            s.theta_deg > t0
+        } else {
+            s.theta_deg >= t0
+        };
+        if !(s.theta_deg.is_finite() && above && s.theta_deg <= 90.0) {
+            let allowed = if stem {
+                format!(
+                    "{}° < θ <= 90° (a site on the shell's mid-surface outside the stem and its \
+                     fillets)",
+                    hrg_model::error::bound(t0)
+                )
+            } else {
+                format!(
+                    "{}° <= θ <= 90° (a site on the shell)",
+                    hrg_model::error::bound(t0)
+                )
+            };
+            return Err(FemError::Model(hrg_model::ModelError::parameter(
+                "site_theta_deg",
+                format!(
+                    "{} (site {})",
+                    hrg_model::resonator::show(s.theta_deg),
+                    i + 1
+                ),
+                allowed,
+            )));
+        }
+        if !s.phi_deg.is_finite() {
+            return Err(FemError::Model(hrg_model::ModelError::parameter(
+                "site_phi_deg",
+                format!("{} (site {})", hrg_model::resonator::show(s.phi_deg), i + 1),
+                "a finite azimuth in degrees",
+            )));
+        }
+    }
+    Ok(())
 }
 
 fn site_error(s: &TrimSite) -> FemError {
