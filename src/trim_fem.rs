@@ -435,16 +435,17 @@ impl View<'_> {
     /// The stem and the measurement's equivalent harmonic, when there are.
     fn body_lines(&self) -> String {
         let st = self.stem;
+        let input = hrg_derivations::render::input;
         let mut s = String::new();
         if st.is_present() {
             s += &format!(
                 "  stem                         r_s = {} m, {} m inside, {} m outside, fillets {} \
                  m, {} m (sites at θ > {}°)\n",
-                num(st.radius),
-                num(st.inner_length),
-                num(st.outer_length),
-                num(st.inner_fillet_radius),
-                num(st.outer_fillet_radius),
+                input(st.radius),
+                input(st.inner_length),
+                input(st.outer_length),
+                input(st.inner_fillet_radius),
+                input(st.outer_fillet_radius),
                 grid(self.site_min_deg)
             );
         }

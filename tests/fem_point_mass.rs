@@ -160,7 +160,15 @@ fn trim_fem_refuses_what_it_does_not_use() {
             "2",
         ][..],
         &["trim", "--model", "fem"][..],
-        &["trim", "--model", "fem", "--measured-split-hz", "0.1"][..],
+        &[
+            "trim",
+            "--model",
+            "fem",
+            "--harmonics",
+            "1",
+            "--mass-harmonic",
+            "4,1e-5",
+        ][..],
     ] {
         let (code, out, err) = hrg(args);
         assert_eq!(code, 2, "{args:?}: {err}");

@@ -42,4 +42,5 @@ mod temperature;
 mod terminal_width;
 mod time_domain;
 mod trim;
+mod trim_fem;
 mod typesetting;
