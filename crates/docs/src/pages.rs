@@ -255,7 +255,23 @@ pub const SPLIT_3D: [&str; 6] = [
      one or two sites, then Newton steps with the full coupled solve on the finest mesh and the \
      harmonic set of its analysis, until the recomputed split is below 1e-9 of the one before \
      or stops shrinking; it prints the recomputed split and the `hrg fem --point-mass` options \
-     of the round trip.",
+     of the round trip. The body has the stem of `hrg fem`'s options (--stem-radius, \
+     --stem-inner-length, --stem-outer-length, the fillets) or the resonator file's keys, and \
+     the sites must lie on the shell's mid-surface where the whole wall is outside the stem \
+     cylinder and beyond the fillets' tangent points (θ > asin(r_s / (R − h/2)) and the fillet \
+     angles). A measurement (--measured-split-hz with --measured-axis-deg, or --identified) \
+     becomes the equivalent 2n-th density harmonic of the 3-D body with its stem: by the \
+     mirror symmetry of that body the low axis is the harmonic's phase (or 90°/n from it, by \
+     the sign of the first-order coefficient c), and the amplitude solves S(ε) = Δf_measured \
+     for the split S of the coupled analysis (mesh sequence and truncation, as `hrg fem`) by \
+     the secant from ε₁ = Δf / |c f₀|, until the split is within 1e-10 of the measured one or \
+     at its rounding (1e-12 f₀: a difference of two frequencies); the residuals of the split \
+     and the axis of the last analysis are printed. With --identified the standard errors go \
+     to the residual split to first order only (σ_f from the split's error, 2n Δf σ_ϑ from the \
+     axis'), and that first order is checked by the coupled solve of the trimmed body with \
+     each error alone at one standard error. The round trip below 1e-6 holds on the plan's \
+     discretisation; fed back to `hrg fem` (its own mesh sequence), the split left is within \
+     that analysis' mesh and truncation errors.",
 ];
 
 /// The section of the mass-non-uniformity page on thickness and Young's-modulus harmonics in
