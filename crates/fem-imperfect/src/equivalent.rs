@@ -6,7 +6,7 @@
 //! `rho = rho_0 [1 + eps cos 2n(phi - phi_e)]` (on the request's region) whose coupled solve
 //! reproduces both. By the mirror symmetry of that body about `phi = phi_e` the pair's axes are
 //! `phi_e` and `phi_e + 90°/n` exactly, at every order; the first-order mass part of the split
-//! ([`crate::first_order::split_parts`], `eps = 1`, phase 0, on the truncation mesh) is
+//! ([`crate::first_order::split_parts`], `eps = 1`, phase 0, on the mesh of [`COEFFICIENT_LEVEL`]) is
 //! `Delta f_1 = C eps` with the signed `C = c f_0`: `C > 0` puts the low axis at `phi_e`, so
 //! `phi_e = theta_m` for `C > 0` and `theta_m + 90°/n` otherwise, and `eps > 0` solves the
 //! scalar equation
@@ -31,7 +31,7 @@
 //! Reference. Huo, Ren, Yi & Wang, Chinese J. Aeronautics 2020, §4 (the split of the `2n`-th
 //! harmonic); the secant method: Dennis & Schnabel (1983), §2.6.
 
-use crate::analysis::{ImperfectAnalysis, Request, TRUNCATION_LEVEL, analyse, sigma, system};
+use crate::analysis::{ImperfectAnalysis, Request, analyse, sigma, system};
 use crate::coupled::harmonic_set;
 use crate::first_order::split_parts;
 use hrg_fem::mesh::Shape;
@@ -45,6 +45,9 @@ pub const SPLIT_TOLERANCE: f64 = 1e-10;
 /// ([`crate::analysis::ROUNDING`]), below which the split of the coupled solve moves with the
 /// algebraic error of its two frequencies, not with `eps` (observed: `~1e-13 f_0`).
 pub const SPLIT_ROUNDING: f64 = 10.0 * crate::analysis::ROUNDING;
+/// The mesh level of the first-order coefficient `C`: it gives only the sign of the axis and
+/// the secant's start; the secant itself solves on the mesh sequence.
+pub const COEFFICIENT_LEVEL: usize = 3;
 /// The largest number of analyses of the secant.
 pub const MAX_ITERATIONS: usize = 6;
 
@@ -96,7 +99,7 @@ pub fn coefficient(shape: &Shape, mat: &Material, base: &Request) -> Result<f64,
         ..base.clone()
     };
     let set = harmonic_set(n, &[2 * n], n);
-    let c = system(shape, mat, &unit, &set, TRUNCATION_LEVEL);
+    let c = system(shape, mat, &unit, &set, COEFFICIENT_LEVEL)?;
     Ok(split_parts(&c, n, sigma(shape, mat))?.mass_hz)
 }
 
