@@ -72,4 +72,7 @@ pub mod point_mass;
 #[cfg(test)]
 mod point_mass_checks;
 pub mod threads;
+pub mod tilt;
+#[cfg(test)]
+mod tilt_checks;
 pub mod trim;

@@ -81,6 +81,7 @@
 
 use crate::coupled::Region;
 use crate::fourier::{Block, component};
+use crate::tilt::{Blend, RimTilt, rim_offset};
 use hrg_fem::assembly::Dofs;
 use hrg_fem::element::{Material, gauss_points, hooke, sample};
 use hrg_fem::mesh::Mesh;
@@ -108,20 +109,28 @@ pub struct MappedImperfections {
     /// cut, no stem), where no material sits on the axis that the map would tear
     /// ([`validate_shape`]); for the comparison with `hrg-gyro`.
     pub shell_form: bool,
+    /// A tilted rim plane ([`crate::tilt`]), composed after the thickness map.
+    pub rim_tilt: Option<RimTilt>,
 }
 
 impl MappedImperfections {
     /// `true` when there is nothing to map or weight.
     pub fn is_empty(&self) -> bool {
-        self.thickness.is_empty() && self.youngs_modulus.is_empty()
+        self.thickness.is_empty() && self.youngs_modulus.is_empty() && self.rim_tilt.is_none()
     }
 
-    /// The orders of the harmonics.
+    /// `true` when the mesh is mapped (thickness harmonics or a tilted rim).
+    pub fn is_mapped(&self) -> bool {
+        !self.thickness.is_empty() || self.rim_tilt.is_some()
+    }
+
+    /// The orders of the harmonics (a tilted rim: 1, whose powers reach every harmonic).
     pub fn orders(&self) -> impl Iterator<Item = u32> + '_ {
         self.thickness
             .iter()
             .chain(&self.youngs_modulus)
             .map(|h| h.order)
+            .chain(self.rim_tilt.map(|_| 1))
     }
 }
 
@@ -151,6 +160,20 @@ pub fn validate(p: &MappedImperfections) -> Result<(), FemError> {
             format!("Σ|η_k| = {total}"),
             "Σ|η_k| < 1 (a positive thickness)",
         ));
+    }
+    if let Some(t) = &p.rim_tilt {
+        let most = crate::tilt::max_angle(0.0).to_degrees();
+        if !(t.angle_deg.is_finite() && t.azimuth_deg.is_finite())
+            || !(0.0..most).contains(&t.angle_deg)
+        {
+            return Err(bad(
+                "rim_tilt_deg",
+                format!("{},{}", t.angle_deg, t.azimuth_deg),
+                &format!(
+                    "0 <= ALPHA < {most}° (the map's Jacobian above 1/2), any finite AZIMUTH_DEG"
+                ),
+            ));
+        }
     }
     for h in &p.youngs_modulus {
         if !(h.amplitude.is_finite() && h.phase_deg.is_finite() && h.amplitude.abs() < 1.0) {
@@ -187,8 +210,28 @@ pub fn validate(p: &MappedImperfections) -> Result<(), FemError> {
 }
 
 /// Validates the imperfections on the shape: the shell form of a thickness harmonic
-/// ([`MappedImperfections::shell_form`]) needs an open pole (a clamped cut without a stem).
+/// ([`MappedImperfections::shell_form`]) needs an open pole (a clamped cut without a stem); a
+/// tilted rim `alpha < (90° - theta_s) / 4` ([`crate::tilt::max_angle`], `theta_s` where the
+/// shell meets the stem or the cut).
 pub fn validate_shape(p: &MappedImperfections, shape: &Shape) -> Result<(), FemError> {
+    if let Some(t) = &p.rim_tilt {
+        let blocks = hrg_fem::mesh::blocks(shape, &hrg_fem::mesh::Density::for_mode(shape, 2, 1));
+        let theta_s = crate::tilt::blend_start(&blocks);
+        let most = crate::tilt::max_angle(theta_s).to_degrees();
+        if t.angle_deg >= most {
+            return Err(FemError::Model(ModelError::parameter(
+                "rim_tilt_deg",
+                format!("{}", t.angle_deg),
+                &format!(
+                    "0 <= ALPHA < {most:.2}° = (90° - {:.2}°) / 4 on this body (the map's \
+                     Jacobian above 1/2; {:.2}° the polar angle where the shell meets the stem \
+                     or the cut)",
+                    theta_s.to_degrees(),
+                    theta_s.to_degrees()
+                ),
+            )));
+        }
+    }
     if p.shell_form
         && !p.thickness.is_empty()
         && (shape.pole_angle <= 0.0 || shape.stem.is_present())
@@ -240,10 +283,16 @@ pub fn map_field(k: u32, a: f64, b: f64, x0: [f64; 2], mid: bool) -> ([f64; 2], 
 }
 
 /// The number of `phi` samples (module doc): `2 m_max + q k_max + 1`, `q` the smallest order
-/// with `(2 sum |eta|)^q < 1e-17` (at least 1; 1 without thickness harmonics).
-pub fn samples(p: &MappedImperfections, m_max: u32) -> usize {
+/// with `x^q < 1e-17`, `x = 2 (sum |eta| + alpha max(1, S'_max / (90° - theta_s)))` the
+/// stretch of the map's gradient (thickness, and the tilt's `|gamma| <= alpha` times the
+/// blend's slope, [`crate::tilt`]; at least 1; 1 without a map).
+pub fn samples(p: &MappedImperfections, m_max: u32, theta_s: f64) -> usize {
     let kmax = p.orders().max().unwrap_or(0) as usize;
-    let total: f64 = p.thickness.iter().map(|h| h.amplitude.abs()).sum();
+    let tilt = p.rim_tilt.map_or(0.0, |t| {
+        let slope = crate::tilt::MAX_BLEND_SLOPE / (std::f64::consts::FRAC_PI_2 - theta_s);
+        t.angle_deg.to_radians() * slope.max(1.0)
+    });
+    let total: f64 = p.thickness.iter().map(|h| h.amplitude.abs()).sum::<f64>() + tilt;
     let q = if total == 0.0 {
         1
     } else {
@@ -268,6 +317,10 @@ struct Point {
     stiff: bool,
     /// In the density region of [`crate::coupled`].
     dense: bool,
+    /// `z0`.
+    z0: f64,
+    /// The tilt's blend (in the shell block, above `theta_s`).
+    tilt: Option<Blend>,
 }
 
 /// The mapped body's couplings for one coupled system (module doc).
@@ -284,6 +337,8 @@ pub struct Mapped {
     eta: Vec<Vec<[f64; 2]>>,
     /// `w_E(phi_s)`, `w_rho(phi_s)`.
     weights: Vec<[f64; 2]>,
+    /// `[s] = (gamma, gamma')` of the tilted rim at `phi_s` ([`crate::tilt::rim_offset`]).
+    gamma: Vec<[f64; 2]>,
     lame: (f64, f64),
     density: f64,
 }
@@ -308,7 +363,8 @@ impl Mapped {
         let a = shape.radius - 0.5 * shape.thickness;
         let b = shape.radius + 0.5 * shape.thickness;
         let m_max = blocks.iter().map(|b| b.m).max().unwrap_or(0);
-        let ns = samples(p, m_max);
+        let theta_s = crate::tilt::blend_start(&mesh.blocks);
+        let ns = samples(p, m_max, theta_s);
         let youngs_region = p.youngs_region.unwrap_or(Region::Shell);
         let pts = gauss_points(q);
         let power = |h: &Harmonic| if p.shell_form { 0 } else { h.order };
@@ -332,6 +388,11 @@ impl Mapped {
                                 .collect(),
                             stiff: youngs_region == Region::Solid || el.block == 0,
                             dense: density_region == Region::Solid || el.block == 0,
+                            z0: sp.x[1],
+                            tilt: p
+                                .rim_tilt
+                                .filter(|_| el.block == 0)
+                                .and_then(|_| Blend::at(sp.x, theta_s)),
                         }
                     })
                     .collect()
@@ -388,6 +449,16 @@ impl Mapped {
                 [we, wr]
             })
             .collect();
+        let gamma = phis
+            .iter()
+            .map(|&phi| {
+                p.rim_tilt.map_or([0.0; 2], |t| {
+                    let (g, dg) =
+                        rim_offset(t.angle_deg.to_radians(), phi - t.azimuth_deg.to_radians());
+                    [g, dg]
+                })
+            })
+            .collect();
         Mapped {
             imperfections: p.clone(),
             samples: ns,
@@ -395,25 +466,42 @@ impl Mapped {
             trig,
             eta,
             weights,
+            gamma,
             lame: mat.lame(),
             density: mat.density,
         }
     }
 
-    /// The map at sample `s` of point `pt`: `(A^{-1}, a, r, J)` (module doc).
+    /// The map at sample `s` of point `pt`: `(A^{-1}, a, r, J)` (module doc): the thickness
+    /// map, then the tilt ([`crate::tilt::turn`]: `A = A_T A_S`, `a = A_T a_S + dx/dphi`).
     fn map_at(&self, pt: &Point, s: usize) -> ([[f64; 2]; 2], [f64; 2], f64, f64) {
         let mut am = [[1.0, 0.0], [0.0, 1.0]];
         let mut av = [0.0; 2];
-        let mut r = pt.r0;
+        let mut x = [pt.r0, pt.z0];
         for ((d, g), e) in pt.map.iter().zip(&self.eta[s]) {
             for i in 0..2 {
                 for j in 0..2 {
                     am[i][j] += e[0] * g[i][j];
                 }
                 av[i] += e[1] * d[i];
+                x[i] += e[0] * d[i];
             }
-            r += e[0] * d[0];
         }
+        if let Some(bl) = &pt.tilt {
+            let (xt, at, dphi) = crate::tilt::turn(x, bl, self.gamma[s]);
+            let mut a2 = [[0.0; 2]; 2];
+            let mut v2 = dphi;
+            for i in 0..2 {
+                for j in 0..2 {
+                    a2[i][j] = at[i][0] * am[0][j] + at[i][1] * am[1][j];
+                }
+                v2[i] += at[i][0] * av[0] + at[i][1] * av[1];
+            }
+            am = a2;
+            av = v2;
+            x = xt;
+        }
+        let r = x[0];
         let det = am[0][0] * am[1][1] - am[0][1] * am[1][0];
         let inv = [
             [am[1][1] / det, -am[0][1] / det],
@@ -590,7 +678,7 @@ impl Mapped {
     }
 
     /// `y += Delta M_J x`, the mass of the map's Jacobian (module doc); nothing without
-    /// thickness harmonics.
+    /// thickness harmonics or a tilted rim.
     pub fn add_delta_m(
         &self,
         placed: &[(usize, usize, &Dofs)],
@@ -598,7 +686,7 @@ impl Mapped {
         x: &[f64],
         y: &mut [f64],
     ) {
-        if !self.imperfections.thickness.is_empty() {
+        if self.imperfections.is_mapped() {
             self.product(placed, mesh, x, y, false);
         }
     }
