@@ -176,7 +176,10 @@ pub fn turn(x: [f64; 2], bl: &Blend, gamma: [f64; 2]) -> ([f64; 2], [[f64; 2]; 2
     let beta = gamma[0] * bl.s;
     let (sb, cb) = beta.sin_cos();
     let q = [[cb, sb], [-sb, cb]];
-    let qx = [q[0][0] * x[0] + q[0][1] * x[1], q[1][0] * x[0] + q[1][1] * x[1]];
+    let qx = [
+        q[0][0] * x[0] + q[0][1] * x[1],
+        q[1][0] * x[0] + q[1][1] * x[1],
+    ];
     // Q' x = (-sin b r + cos b z, -cos b r - sin b z)
     let dqx = [-sb * x[0] + cb * x[1], -cb * x[0] - sb * x[1]];
     let rho = x[0].hypot(x[1]);
@@ -220,7 +223,11 @@ mod tests {
     #[test]
     fn rim_lands_on_the_plane_and_the_gradient_matches_differences() {
         let (alpha, psi) = (7f64.to_radians(), 25f64.to_radians());
-        let nu = [alpha.sin() * psi.cos(), alpha.sin() * psi.sin(), alpha.cos()];
+        let nu = [
+            alpha.sin() * psi.cos(),
+            alpha.sin() * psi.sin(),
+            alpha.cos(),
+        ];
         let theta_s = 0.2;
         let map = |x0: [f64; 2], phi: f64| {
             let g = rim_offset(alpha, phi - psi);
@@ -250,7 +257,11 @@ mod tests {
                     let (m, _, _) = map(xm, phi);
                     for i in 0..2 {
                         let fd = (p[i] - m[i]) / (2.0 * h);
-                        assert!((fd - a[i][j]).abs() < 1e-6, "{x0:?} {i}{j}: {fd} {}", a[i][j]);
+                        assert!(
+                            (fd - a[i][j]).abs() < 1e-6,
+                            "{x0:?} {i}{j}: {fd} {}",
+                            a[i][j]
+                        );
                     }
                 }
                 let (p, _, _) = map(x0, phi + 1e-7);
