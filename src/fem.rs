@@ -158,7 +158,13 @@ pub fn fem(
             &opts.imperfect.youngs_modulus_harmonic,
         ),
     ];
-    if let (Some(_), Some((option, _))) = (&q_request, mapped.iter().find(|m| !m.1.is_empty())) {
+    let tilt = opts.imperfect.rim_tilt_deg.as_ref().map(|_| "--rim-tilt-deg");
+    let mapped_option = mapped
+        .iter()
+        .find(|m| !m.1.is_empty())
+        .map(|m| m.0)
+        .or(tilt);
+    if let (Some(_), Some(option)) = (&q_request, mapped_option) {
         return Err(crate::error::input_error(format!(
             "invalid --q-budget with {option}: the anchor loss is of density harmonics and point \
              masses (--mass-harmonic, --point-mass); the stem load of a mapped mesh is not \
@@ -166,6 +172,9 @@ pub fn fem(
         )));
     }
     let imperfect_request = crate::fem_imperfect::request(&opts.imperfect, &r, tolerance)?;
+    if let Some(req) = &imperfect_request {
+        crate::fem_imperfect::check_shape(req, &r, &st)?;
+    }
     // the imperfect pair and the axisymmetric analysis are independent: side by side
     let (imperfect, a) = std::thread::scope(|s| {
         let pair = imperfect_request

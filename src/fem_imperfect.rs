@@ -8,6 +8,7 @@ use hrg_fem::refinement::Extrapolated;
 use hrg_fem_imperfect::analysis::{ImperfectAnalysis, Request, analyse};
 use hrg_fem_imperfect::coupled::Region;
 use hrg_fem_imperfect::mapped::MappedImperfections;
+use hrg_fem_imperfect::tilt::RimTilt;
 use hrg_model::Resonator;
 use hrg_model::density::DensityHarmonic;
 use hrg_model::point_mass::PointMass;
@@ -62,6 +63,18 @@ pub struct ImperfectArgs {
     /// Where the Young's-modulus harmonics act: shell or solid; default shell
     #[arg(long, value_name = "REGION", value_parser = ["shell", "solid"])]
     pub youngs_modulus_harmonic_region: Option<String>,
+    /// Rim plane tilted by ALPHA degrees through the centre (turned about the axis at
+    /// AZIMUTH_DEG + 90°: the rim lowest at AZIMUTH_DEG), the mesh mapped along the meridians
+    /// onto the tilted body (every order in α; the stem and a pole cut stay); allowed range
+    /// 0 <= ALPHA < (90° - θ_s)/4, θ_s the polar angle where the shell meets the stem or the
+    /// cut (22.5° at a closed pole), any finite AZIMUTH_DEG (reduced modulo 360); default
+    /// azimuth 0
+    #[arg(
+        long = "rim-tilt-deg",
+        value_name = "ALPHA[,AZIMUTH_DEG]",
+        allow_hyphen_values = true
+    )]
+    pub rim_tilt_deg: Option<String>,
 }
 
 const FORM: &str = "K,AMP[,PHASE_DEG]";
@@ -107,6 +120,7 @@ impl ImperfectArgs {
         .into_iter()
         .find(|(_, v)| !v.is_empty())
         .map(|(o, _)| o)
+        .or(self.rim_tilt_deg.as_ref().map(|_| "--rim-tilt-deg"))
     }
 
     /// `true` when an imperfection is given.
@@ -129,6 +143,19 @@ impl ImperfectArgs {
         }
         hrg_model::point_mass::check_small(&out, r).map_err(CliError::from)?;
         Ok(out)
+    }
+
+    /// The tilted rim plane of `--rim-tilt-deg ALPHA[,AZIMUTH_DEG]` (its range validated by the
+    /// analysis).
+    fn rim_tilt(&self) -> Result<Option<RimTilt>, CliError> {
+        let Some(text) = &self.rim_tilt_deg else {
+            return Ok(None);
+        };
+        let v = numbers("--rim-tilt-deg", text, 1, 2, "ALPHA[,AZIMUTH_DEG]")?;
+        Ok(Some(RimTilt {
+            angle_deg: v[0],
+            azimuth_deg: reduce_degrees(v.get(1).copied().unwrap_or(0.0)),
+        }))
     }
 
     /// The density harmonics and the mapped imperfections (validated by the analysis), or
@@ -160,6 +187,7 @@ impl ImperfectArgs {
             youngs_modulus: parse("--youngs-modulus-harmonic", &self.youngs_modulus_harmonic)?,
             youngs_region: Some(region(self.youngs_modulus_harmonic_region.as_deref())),
             shell_form: false,
+            rim_tilt: self.rim_tilt()?,
         };
         Ok(Some((
             parse("--mass-harmonic", &self.mass_harmonic)?,
@@ -191,6 +219,10 @@ pub struct ImperfectDoc {
     thickness_harmonics: Vec<DensityHarmonic>,
     youngs_modulus_harmonics: Vec<DensityHarmonic>,
     youngs_modulus_harmonic_region: String,
+    /// The rim plane's tilt `α` through the centre, degrees (`null`: not tilted).
+    rim_tilt_deg: Option<f64>,
+    /// The azimuth of the tilted rim's lowest point, degrees (`null`: not tilted).
+    rim_tilt_azimuth_deg: Option<f64>,
     frequencies_hz: [f64; 2],
     frequencies_error_hz: [f64; 2],
     frequencies_truncation_error_hz: [f64; 2],
@@ -243,6 +275,13 @@ pub fn request(
     };
     hrg_fem_imperfect::analysis::validate(&req).map_err(crate::fem::fem_error)?;
     Ok(Some(req))
+}
+
+/// Checks the request's tilted rim against the body (`--rim-tilt-deg` below `(90° - θ_s)/4`,
+/// [`hrg_fem_imperfect::mapped::validate_shape`]) before any analysis runs.
+pub fn check_shape(req: &Request, r: &Resonator, st: &Stem) -> Result<(), CliError> {
+    let shape = hrg_fem::analysis::shape(r, st);
+    hrg_fem_imperfect::mapped::validate_shape(&req.mapped, &shape).map_err(crate::fem::fem_error)
 }
 
 /// Runs the analysis of the pair of a request of [`request`].
@@ -334,6 +373,8 @@ impl Imperfect {
                 a.request.mapped.youngs_region.unwrap_or(Region::Shell),
             )
             .into(),
+            rim_tilt_deg: a.request.mapped.rim_tilt.map(|t| t.angle_deg),
+            rim_tilt_azimuth_deg: a.request.mapped.rim_tilt.map(|t| t.azimuth_deg),
             frequencies_hz: a.frequencies_hz.map(|x| x.value),
             frequencies_error_hz: a.frequencies_hz.map(|x| x.error),
             frequencies_truncation_error_hz: t.frequencies_hz,
@@ -419,6 +460,15 @@ impl Imperfect {
                 on(m.youngs_region.unwrap_or(Region::Shell))
             );
         }
+        if let Some(tilt) = &m.rim_tilt {
+            let input = hrg_derivations::render::input;
+            s += &format!(
+                "  {:<27}α = {}° through the centre, lowest at φ = {}° (mesh mapped along the meridians)\n",
+                "rim plane tilt",
+                input(tilt.angle_deg),
+                input(tilt.azimuth_deg)
+            );
+        }
         for p in &a.request.point_masses {
             let input = hrg_derivations::render::input;
             s += &format!(
@@ -453,8 +503,14 @@ impl Imperfect {
                 )
             }
         }
+        let tilt_note = if m.rim_tilt.is_some() {
+            " (with a tilted rim not the split's leading order: harmonic 1 splits at α^(2n) \
+             through every order up to 2n)"
+        } else {
+            ""
+        };
         s += &format!(
-            "  {:<27}{}\n",
+            "  {:<27}{}{tilt_note}\n",
             "first-order split",
             crate::fem::with_error(&a.first_order_split_hz, "Hz", "perturbation, mesh")
         );

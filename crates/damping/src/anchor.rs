@@ -165,7 +165,7 @@ pub fn anchor(
 ) -> Result<Anchor, DampingError> {
     mount.validate()?;
     let mapped = &req.mapped;
-    if !mapped.thickness.is_empty() || !mapped.youngs_modulus.is_empty() {
+    if !mapped.is_empty() {
         return Err(DampingError::Model(hrg_model::ModelError::parameter(
             "thickness_harmonic",
             "given",
