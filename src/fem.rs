@@ -191,7 +191,11 @@ pub fn fem(
             &opts.imperfect.youngs_modulus_harmonic,
         ),
     ];
-    let tilt = opts.imperfect.rim_tilt_deg.as_ref().map(|_| "--rim-tilt-deg");
+    let tilt = opts
+        .imperfect
+        .rim_tilt_deg
+        .as_ref()
+        .map(|_| "--rim-tilt-deg");
     let mapped_option = mapped
         .iter()
         .find(|m| !m.1.is_empty())

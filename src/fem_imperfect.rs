@@ -236,8 +236,12 @@ pub struct ImperfectDoc {
     /// Why there is no axis, when there is none.
     #[serde(skip_serializing_if = "Option::is_none")]
     low_frequency_axis_reason: Option<String>,
-    first_order_split_hz: f64,
-    first_order_split_error_hz: f64,
+    /// `null` with a tilted rim (see `first_order_split_reason`).
+    first_order_split_hz: Option<f64>,
+    first_order_split_error_hz: Option<f64>,
+    /// Why there is no first-order split, when there is none.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    first_order_split_reason: Option<String>,
     /// `true` when the mesh errors of the frequencies, the split and the axis are bounds.
     split_mesh_error_is_bound: bool,
     /// `true` when the truncation estimate is a bound (geometric convergence observed).
@@ -335,7 +339,22 @@ fn content(c: &[(u32, f64)]) -> Vec<ContentDoc> {
         .collect()
 }
 
+/// Why a tilted rim has no first-order split.
+const NO_FIRST_ORDER: &str = "a tilted rim (harmonic 1) splits the pair at order α^(2n), \
+     through the coupling with the harmonics n ± 1, n ± 2, …; the first-order form on the pair \
+     alone is not that order (on a free hemisphere, a turned perfect one, it is not zero)";
+
 impl Imperfect {
+    /// The first-order split, `None` with a tilted rim ([`NO_FIRST_ORDER`]).
+    fn first_order(&self) -> Option<Extrapolated> {
+        self.a
+            .request
+            .mapped
+            .rim_tilt
+            .is_none()
+            .then_some(self.a.first_order_split_hz)
+    }
+
     /// The request analysed (the density harmonics, their region, `n`, the tolerance).
     pub fn request(&self) -> &Request {
         &self.a.request
@@ -362,6 +381,7 @@ impl Imperfect {
         let t = &a.truncation.error;
         let fin = a.finest();
         let reason = self.unresolved();
+        let first = self.first_order();
         let axis = |x: f64| reason.is_none().then_some(x);
         ImperfectDoc {
             mass_harmonics: a.request.harmonics.clone(),
@@ -385,8 +405,9 @@ impl Imperfect {
             low_frequency_axis_error_deg: axis(a.low_axis_deg.error),
             low_frequency_axis_truncation_error_deg: axis(t.low_axis_deg),
             low_frequency_axis_reason: reason.clone(),
-            first_order_split_hz: a.first_order_split_hz.value,
-            first_order_split_error_hz: a.first_order_split_hz.error,
+            first_order_split_hz: first.map(|x| x.value),
+            first_order_split_error_hz: first.map(|x| x.error),
+            first_order_split_reason: first.is_none().then(|| NO_FIRST_ORDER.to_string()),
             split_mesh_error_is_bound: [a.frequencies_hz[0], a.frequencies_hz[1], a.split_hz]
                 .iter()
                 .chain([&a.low_axis_deg])
@@ -503,16 +524,13 @@ impl Imperfect {
                 )
             }
         }
-        let tilt_note = if m.rim_tilt.is_some() {
-            " (with a tilted rim not the split's leading order: harmonic 1 splits at α^(2n) \
-             through every order up to 2n)"
-        } else {
-            ""
-        };
         s += &format!(
-            "  {:<27}{}{tilt_note}\n",
+            "  {:<27}{}\n",
             "first-order split",
-            crate::fem::with_error(&a.first_order_split_hz, "Hz", "perturbation, mesh")
+            self.first_order()
+                .map_or(format!("none: {NO_FIRST_ORDER}"), |x| {
+                    crate::fem::with_error(&x, "Hz", "perturbation, mesh")
+                })
         );
         let fin = a.finest();
         for (name, c) in [("low", &fin.content[0]), ("high", &fin.content[1])] {

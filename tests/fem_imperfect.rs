@@ -1,6 +1,7 @@
-//! `hrg fem --mass-harmonic`: the keys of the imperfect resonator's pair in `--json`, their
-//! agreement with the first-order coefficient of the same run, and bad input (the physics is
-//! checked in `crates/fem-imperfect`).
+//! `hrg fem --mass-harmonic` (and the thickness, Young's-modulus and rim-tilt options): the
+//! keys of the imperfect resonator's pair in `--json`, their agreement with the first-order
+//! coefficient of the same run, and bad input (the physics is checked in
+//! `crates/fem-imperfect`).
 
 use crate::process::hrg;
 
@@ -287,4 +288,80 @@ fn thickness_split_agrees_with_the_shell_model() {
     // stated, computed amount: more than the shell's here
     let issue_form = sine.mass_hz + sine.stiffness_hz;
     assert!(issue_form > shell_form_split, "{issue_form}");
+}
+
+/// `hrg fem --rim-tilt-deg 4,20` on the default resonator with a stem (r_s = 3 mm, 5 mm in and
+/// out), `--json`: the tilt and its azimuth are echoed, the split is resolved (above its
+/// errors; of order α⁴: 0.156 Hz, about 16 times the 0.0100 Hz of 2°), the low axis lies on
+/// the body's mirror plane (the azimuth, or the azimuth + 45°, exactly by symmetry), and the
+/// first-order split is `null` with its reason (a harmonic-1 map has no first-order split).
+#[test]
+fn rim_tilt_adds_the_pair_to_the_json() {
+    let (code, out, err) = hrg(&[
+        "fem",
+        "--json",
+        "--tolerance",
+        "1e-2",
+        "--rim-tilt-deg",
+        "4,20",
+        "--stem-radius",
+        "0.003",
+        "--stem-inner-length",
+        "0.005",
+        "--stem-outer-length",
+        "0.005",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("one JSON object");
+    assert_eq!(v["rim_tilt_deg"], 4.0);
+    assert_eq!(v["rim_tilt_azimuth_deg"], 20.0);
+    let split = v["frequency_split_hz"].as_f64().unwrap();
+    let errors = v["frequency_split_error_hz"].as_f64().unwrap()
+        + v["frequency_split_truncation_error_hz"].as_f64().unwrap();
+    assert!(split > 100.0 * errors, "{split} ± {errors}");
+    assert!((0.14..0.17).contains(&split), "{split}");
+    let axis = v["low_frequency_axis_deg"].as_f64().expect("an axis");
+    let off = (axis - 20.0).rem_euclid(45.0);
+    assert!(off.min(45.0 - off) < 1e-3, "{axis}");
+    assert!(v["first_order_split_hz"].is_null());
+    assert!(
+        v["first_order_split_reason"]
+            .as_str()
+            .is_some_and(|r| r.contains("α^(2n)")),
+        "{}",
+        v["first_order_split_reason"]
+    );
+}
+
+/// Bad `--rim-tilt-deg`: exit 2, one message naming the option and the allowed range (on a
+/// stemmed body the range of that body), no output; and the Q budget refuses a tilted rim.
+#[test]
+fn bad_rim_tilts_exit_2_naming_the_option() {
+    let stem = [
+        "--stem-radius",
+        "0.003",
+        "--stem-inner-length",
+        "0.005",
+        "--stem-outer-length",
+        "0.005",
+    ];
+    for (value, range) in [
+        ("-1", "0 <= ALPHA < 22.5°"),
+        ("nan", "0 <= ALPHA < 22.5°"),
+        ("2,inf", "any finite AZIMUTH_DEG"),
+        ("1,2,3", "ALPHA[,AZIMUTH_DEG]"),
+        ("abc", "not a number"),
+        ("20", "0 <= ALPHA < 19.51° = (90° - 11.94°) / 4 on this"),
+    ] {
+        let args = [&["fem", "--rim-tilt-deg", value][..], &stem[..]].concat();
+        let (code, out, err) = hrg(&args);
+        assert_eq!(code, 2, "{value}: {err}");
+        assert!(out.is_empty(), "{value}");
+        let one_line = err.split_whitespace().collect::<Vec<_>>().join(" ");
+        assert!(one_line.contains("--rim-tilt-deg"), "{value}: {err}");
+        assert!(one_line.contains(range), "{value}: {err}");
+    }
+    let (code, out, err) = hrg(&["fem", "--q-budget", "--rim-tilt-deg", "1"]);
+    assert_eq!(code, 2, "{err}");
+    assert!(out.is_empty() && err.contains("--q-budget with --rim-tilt-deg"));
 }

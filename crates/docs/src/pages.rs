@@ -276,10 +276,11 @@ pub const SPLIT_3D: [&str; 6] = [
 
 /// The section of the mass-non-uniformity page on thickness and Young's-modulus harmonics in
 /// 3-D (`hrg-fem-imperfect`'s `mapped`), shared with the HTML page.
-pub const THICKNESS_3D_HEADING: &str = "In 3-D elasticity: thickness and Young's-modulus harmonics";
+pub const THICKNESS_3D_HEADING: &str =
+    "In 3-D elasticity: thickness and Young's-modulus harmonics, a tilted rim plane";
 
 /// The paragraphs of [`THICKNESS_3D_HEADING`].
-pub const THICKNESS_3D: [&str; 5] = [
+pub const THICKNESS_3D: [&str; 6] = [
     "`hrg fem --thickness-harmonic K,AMP[,PHASE_DEG]` (the option and form of `hrg gyro`) puts \
      the outer surface at r = R + h/2 + h η_k sin^k θ cos k(φ − ψ_k) and keeps the inner one; \
      the mesh is mapped onto the new body (x = X0 + Σ η_k D_k(X0) cos k(φ − ψ_k), D_k = \
@@ -336,16 +337,32 @@ pub const THICKNESS_3D: [&str; 5] = [
      with no map (2.5816 Hz both ways, to 2e-5 at level 4). The split into mass and stiffness \
      parts depends on the map (it also stretches the wall inside); only their sum is \
      invariant, and that is what the checks compare.",
-    "An eccentric stem and a tilted rim plane are not implemented. Both are maps of the \
-     axisymmetric body of harmonic 1: a stem offset by e along x moves the stem's material by \
-     e (cos φ e_r − sin φ e_φ), a displacement with a φ-component, and a rim plane tilted by α \
-     about y moves the rim by α r cos φ along z. They couple m with m ± 1 through the geometry, \
-     as the thickness harmonic couples m with m ± k; the framework of `mapped` would need the \
+    "A tilted rim plane (`hrg fem --rim-tilt-deg ALPHA[,AZIMUTH_DEG]`) is the rim cut by the \
+     plane through the centre tilted by α, lowest at the azimuth ψ: on every sphere of the wall \
+     the rim is θ_rim(φ) = 90° + γ(φ), tan γ = tan α cos(φ − ψ), exactly. The mesh is mapped \
+     along the meridians, θ = θ₀ + γ(φ) S(t), with a smooth step S (C^∞, flat at both ends) \
+     from the polar angle where the shell meets the stem or the cut to the rim, so the stem and \
+     a clamped cut stay where they are; the map's φ-integrals are exact to rounding, nothing is \
+     linearised (module `tilt` of `hrg-fem-imperfect`). It is a harmonic-1 imperfection: it \
+     couples m with m ± p at order α^p, so it splits mode n only at order α^(2n) and moves the \
+     mean frequency at α². On the default resonator with a stem (r_s = 3 mm, 5 mm in and out) \
+     α = 4° splits the pair by 0.1557 Hz and α = 2° by 0.01001 Hz (a factor 15.6, against 16 \
+     for α⁴), with the low axis at ψ + 45° (the mirror plane φ = ψ is the body's only \
+     symmetry, so the axes are ψ and ψ + 45° exactly). A tilt of 1° splits by about 0.6 mHz \
+     (α⁴ from 2°), the split of a 4th density harmonic of only 3e-7 (split coefficient 0.361 \
+     of the stemmed body). The tests check \
+     that a free hemisphere with a tilted rim is the perfect one turned (its split falls with \
+     the mesh and extrapolates to zero within its bound, its frequencies agree with the \
+     perfect ones within both bounds) and the orders α⁴ and α² on a stemmed bowl. The first-order \
+     split is not printed for a tilt: the form on the pair alone is not the split's leading \
+     order (on the turned free hemisphere it is 0.73 Hz at 2°, while the split is zero).",
+    "An eccentric stem is not implemented. It is also a map of harmonic 1, but one with a \
+     φ-component: a stem offset by e along x moves the stem's material by e (cos φ e_r − sin φ \
+     e_φ), and the framework of `mapped` maps only in the meridian plane; it would need the \
      φ-component of the map (its tangential part a_φ enters f_φ and the connection terms of \
-     the cylindrical basis, which then turns with the map) and, for the tilt, a map that \
-     vanishes away from the rim so that the clamped stem stays. The pair of mode n is split \
-     by them only at order 2n (a harmonic 1 splits at order 2n/1), so they matter little for \
-     the split and more for the balance of the stem's load (issue 27's anchor loss).",
+     the cylindrical basis, which then turns with the map). Like the tilt it splits the pair \
+     only at order 2n, so it matters little for the split and more for the balance of the \
+     stem's load (the anchor loss).",
 ];
 
 /// `mass-nonuniformity.md`.
