@@ -163,8 +163,9 @@ pub fn validate(p: &MappedImperfections) -> Result<(), FemError> {
     }
     if let Some(t) = &p.rim_tilt {
         let most = crate::tilt::max_angle(0.0).to_degrees();
-        if !(t.angle_deg.is_finite() && t.azimuth_deg.is_finite())
-            || !(0.0..most).contains(&t.angle_deg)
+        if !(t.angle_deg.is_finite()
+            && t.azimuth_deg.is_finite()
+            && (0.0..most).contains(&t.angle_deg))
         {
             return Err(bad(
                 "rim_tilt_deg",
@@ -222,7 +223,7 @@ pub fn validate_shape(p: &MappedImperfections, shape: &Shape) -> Result<(), FemE
             return Err(FemError::Model(ModelError::parameter(
                 "rim_tilt_deg",
                 format!("{}", t.angle_deg),
-                &format!(
+                format!(
                     "0 <= ALPHA < {most:.2}° = (90° - {:.2}°) / 4 on this body (the map's \
                      Jacobian above 1/2; {:.2}° the polar angle where the shell meets the stem \
                      or the cut)",
