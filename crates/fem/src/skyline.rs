@@ -230,18 +230,30 @@ pub struct Csr {
 impl Csr {
     /// The non-zero entries of a profile matrix.
     pub fn from_skyline(a: &Skyline) -> Csr {
-        let n = a.n;
+        Csr::from_lower(a.n, || {
+            (0..a.n).flat_map(move |j| {
+                let col = &a.values[a.start[j]..a.start[j + 1]];
+                col.iter()
+                    .enumerate()
+                    .filter(|(_, v)| **v != 0.0)
+                    .map(move |(k, &v)| (a.first[j] + k, j, v))
+            })
+        })
+    }
+
+    /// The symmetric matrix of order `n` whose lower triangle is the entries `(i, j, a_ij)`,
+    /// `i >= j`, column by column with ascending rows (`entries` gives them anew on each
+    /// call: once to count, once to fill). Row `r` then receives the columns `j < r` in turn,
+    /// and then its own column's rows `i >= r`: its columns come out ascending.
+    pub fn from_lower<I: Iterator<Item = (usize, usize, f64)>>(
+        n: usize,
+        entries: impl Fn() -> I,
+    ) -> Csr {
         let mut count = vec![0usize; n + 1];
-        for j in 0..n {
-            let col = &a.values[a.start[j]..a.start[j + 1]];
-            for (k, v) in col.iter().enumerate() {
-                if *v != 0.0 {
-                    let i = a.first[j] + k;
-                    count[i + 1] += 1;
-                    if i != j {
-                        count[j + 1] += 1;
-                    }
-                }
+        for (i, j, _) in entries() {
+            count[i + 1] += 1;
+            if i != j {
+                count[j + 1] += 1;
             }
         }
         for i in 0..n {
@@ -252,20 +264,14 @@ impl Csr {
         let mut cols = vec![0u32; nnz];
         let mut values = vec![0.0; nnz];
         let mut next = count;
-        for j in 0..n {
-            let col = &a.values[a.start[j]..a.start[j + 1]];
-            for (k, &v) in col.iter().enumerate() {
-                if v != 0.0 {
-                    let i = a.first[j] + k;
-                    cols[next[i]] = j as u32;
-                    values[next[i]] = v;
-                    next[i] += 1;
-                    if i != j {
-                        cols[next[j]] = i as u32;
-                        values[next[j]] = v;
-                        next[j] += 1;
-                    }
-                }
+        for (i, j, v) in entries() {
+            cols[next[i]] = j as u32;
+            values[next[i]] = v;
+            next[i] += 1;
+            if i != j {
+                cols[next[j]] = i as u32;
+                values[next[j]] = v;
+                next[j] += 1;
             }
         }
         Csr {

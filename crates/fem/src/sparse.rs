@@ -233,46 +233,15 @@ impl Symmetric {
     /// the mass: the consistent mass couples only equal components, a third of the pattern).
     pub fn to_csr(&self) -> Csr {
         let p = &self.pattern;
-        let n = p.n;
-        let mut count = vec![0usize; n + 1];
-        let entries = || {
-            (0..n).flat_map(move |j| {
+        // the columns' rows ascending: the rows of [`Csr::from_skyline`] (the same sums in the
+        // products)
+        Csr::from_lower(p.n, || {
+            (0..p.n).flat_map(move |j| {
                 (p.col_ptr[j]..p.col_ptr[j + 1])
                     .filter(|&k| self.values[k] != 0.0)
                     .map(move |k| (p.row_idx[k], j, self.values[k]))
             })
-        };
-        for (i, j, _) in entries() {
-            count[i + 1] += 1;
-            if i != j {
-                count[j + 1] += 1;
-            }
-        }
-        for i in 0..n {
-            count[i + 1] += count[i];
-        }
-        let rows = count.clone();
-        let mut cols = vec![0u32; rows[n]];
-        let mut values = vec![0.0; rows[n]];
-        let mut next = count;
-        for (i, j, v) in entries() {
-            cols[next[i]] = j as u32;
-            values[next[i]] = v;
-            next[i] += 1;
-            if i != j {
-                cols[next[j]] = i as u32;
-                values[next[j]] = v;
-                next[j] += 1;
-            }
-        }
-        // row `r` receives the columns `j < r` in turn, then its own column's rows `i >= r`:
-        // ascending, as [`Csr::from_skyline`]'s rows (the same sums in the products)
-        Csr {
-            n,
-            rows,
-            cols,
-            values,
-        }
+        })
     }
 }
 
