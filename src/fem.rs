@@ -348,13 +348,7 @@ fn doc(a: &Analysis, r: &hrg_model::Resonator, st: &Stem) -> FemDoc {
                 split_coefficient: m.split_coefficient,
             })
             .collect(),
-        stem: StemKeys {
-            stem_radius: Some(st.radius),
-            stem_inner_length: Some(st.inner_length),
-            stem_outer_length: Some(st.outer_length),
-            inner_fillet_radius: Some(st.inner_fillet_radius),
-            outer_fillet_radius: Some(st.outer_fillet_radius),
-        },
+        stem: stem_keys(st),
         design: Default::default(),
         imperfect: None,
         q_budget: None,
@@ -554,4 +548,15 @@ fn text(a: &Analysis, r: &hrg_model::Resonator, st: &Stem) -> String {
     ));
     s.push_str(crate::fem_design::ratio_note(r, st));
     s
+}
+
+/// The stem's keys of a resonator file, all given (the JSON echo of the stem analysed).
+pub fn stem_keys(st: &Stem) -> StemKeys {
+    StemKeys {
+        stem_radius: Some(st.radius),
+        stem_inner_length: Some(st.inner_length),
+        stem_outer_length: Some(st.outer_length),
+        inner_fillet_radius: Some(st.inner_fillet_radius),
+        outer_fillet_radius: Some(st.outer_fillet_radius),
+    }
 }

@@ -523,13 +523,7 @@ impl View<'_> {
         FemTrimJson {
             mode: self.r.mode,
             model: "fem",
-            stem: StemKeys {
-                stem_radius: Some(st.radius),
-                stem_inner_length: Some(st.inner_length),
-                stem_outer_length: Some(st.outer_length),
-                inner_fillet_radius: Some(st.inner_fillet_radius),
-                outer_fillet_radius: Some(st.outer_fillet_radius),
-            },
+            stem: crate::fem::stem_keys(st),
             mass_harmonics: self.imp.harmonics.clone(),
             point_masses: self.imp.point_masses.clone(),
             measured: self.measured_json(),

@@ -3,7 +3,7 @@
 //! geometry), the round trip of the planned removals on the body with the stem, and the
 //! equivalent harmonic of the split and axis of a known harmonic (the harmonic comes back).
 
-use crate::analysis::{Request, analyse, pair_on};
+use crate::analysis::{Request, analyse};
 use crate::checks::shell;
 use crate::coupled::Region;
 use crate::equivalent::{Measured, equivalent};
@@ -112,18 +112,8 @@ fn planned_removals_fed_back_cancel_the_split_with_a_stem() {
     let p = plan(&shape, &mat, &req, &sites, 1e-6, &set, 1, s)
         .expect("solves")
         .expect("a plan");
-    let initial = p.before.split_hz;
-    assert!(initial > 0.01, "{initial}");
-    assert!(p.residuals_hz[1] > 1e-5 * initial, "{:?}", p.residuals_hz);
-    let mut back = req.clone();
-    back.point_masses
-        .extend(p.removals.iter().map(|x| x.point_mass()));
-    let again = pair_on(&shape, &mat, &back, &set, 1).expect("a pair");
-    assert!(
-        again.split_hz < 1e-6 * initial,
-        "{} of {initial}",
-        again.split_hz
-    );
+    assert!(p.before.split_hz > 0.01, "{}", p.before.split_hz);
+    crate::trim::round_trip(&shape, &mat, &req, &p, &set, 1);
     let (free, _) = shell();
     let rim = &sites[..1];
     let g = influence(&shape, &mat, &req, rim, 1, s).expect("g")[0];

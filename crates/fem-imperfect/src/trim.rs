@@ -368,3 +368,30 @@ pub fn plan(
         influence_hz_per_kg: g,
     }))
 }
+
+/// The round trip of a plan (tests): the first-order plan alone would have left a split (the
+/// Newton steps mattered: `residuals_hz[1] > 1e-5` of the initial split), and the removals fed
+/// back as negative point masses leave below `1e-6` of it, on the plan's mesh `level` and set.
+/// Returns that pair.
+#[cfg(test)]
+pub(crate) fn round_trip(
+    shape: &Shape,
+    mat: &Material,
+    req: &Request,
+    p: &FemPlan,
+    set: &[u32],
+    level: usize,
+) -> crate::pair::PairSolution {
+    let initial = p.before.split_hz;
+    assert!(p.residuals_hz[1] > 1e-5 * initial, "{:?}", p.residuals_hz);
+    let mut back = req.clone();
+    back.point_masses
+        .extend(p.removals.iter().map(|x| x.point_mass()));
+    let again = crate::analysis::pair_on(shape, mat, &back, set, level).expect("a pair");
+    assert!(
+        again.split_hz < 1e-6 * initial,
+        "{} of {initial}",
+        again.split_hz
+    );
+    again
+}
