@@ -24,7 +24,7 @@ use crate::identify::Identified;
 use crate::options::ImperfectionArgs;
 use crate::trim::{IdentifiedAccount, TrimArgs};
 use hrg_balancing::identify::Measurement;
-use hrg_balancing::uncertainty::{BOUND_COVERAGE, BOUND_STANDARD_ERRORS, ResidualSplit};
+use hrg_balancing::uncertainty::ResidualSplit;
 use hrg_derivations::render::{grid, num};
 use hrg_fem::Stem;
 use hrg_fem::mesh::Shape;
@@ -369,8 +369,6 @@ fn identified_account<'a>(
     }
     let from_split = sf;
     let from_axis = 2.0 * a.request.n as f64 * m.split_hz * sa.to_radians();
-    let sigma = from_split.hypot(from_axis);
-    let predicted = p.after.split_hz;
     let removals: Vec<PointMass> = p.removals.iter().map(|x| x.point_mass()).collect();
     let check = error_response(
         &b.shape,
@@ -387,15 +385,7 @@ fn identified_account<'a>(
     Ok((
         IdentifiedAccount {
             id,
-            residual: ResidualSplit {
-                predicted_hz: predicted,
-                from_split_error_hz: from_split,
-                from_axis_error_hz: from_axis,
-                standard_error_hz: sigma,
-                bound_hz: predicted + BOUND_STANDARD_ERRORS * sigma,
-                bound_standard_errors: BOUND_STANDARD_ERRORS,
-                bound_coverage: BOUND_COVERAGE,
-            },
+            residual: ResidualSplit::new(p.after.split_hz, from_split, from_axis),
             record_frequency_hz: id.lynch[0] / (2.0 * std::f64::consts::PI),
             model_frequency_hz: (0.5 * (fl * fl + fh * fh)).sqrt(),
         },

@@ -77,6 +77,23 @@ pub struct ResidualSplit {
     pub bound_coverage: f64,
 }
 
+impl ResidualSplit {
+    /// The account of a predicted split and the two parts of its standard error:
+    /// `σ_res = hypot(from_split, from_axis)`, the bound `predicted + 3 σ_res`.
+    pub fn new(predicted_hz: f64, from_split_error_hz: f64, from_axis_error_hz: f64) -> Self {
+        let sigma = from_split_error_hz.hypot(from_axis_error_hz);
+        ResidualSplit {
+            predicted_hz,
+            from_split_error_hz,
+            from_axis_error_hz,
+            standard_error_hz: sigma,
+            bound_hz: predicted_hz + BOUND_STANDARD_ERRORS * sigma,
+            bound_standard_errors: BOUND_STANDARD_ERRORS,
+            bound_coverage: BOUND_COVERAGE,
+        }
+    }
+}
+
 /// `∂Δf/∂d` of [`crate::identify::split_of`], Hz per kg: `(ω_h/(2(μ̄ - d)) + ω_l/(2(μ̄ + d)))/(2π)`.
 pub fn split_derivative(mu: f64, k: f64, d: f64) -> f64 {
     let wl = (k / (mu + d)).sqrt();
@@ -118,16 +135,10 @@ impl Balancer {
         let n = self.n() as f64;
         let from_split = slope * e.split_hz / split_derivative(mu, k, d);
         let from_axis = slope * 2.0 * n * d * e.axis_deg.to_radians();
-        let sigma = from_split.hypot(from_axis);
-        let predicted = plan.after.split.frequency_split_hz;
-        Ok(ResidualSplit {
-            predicted_hz: predicted,
-            from_split_error_hz: from_split,
-            from_axis_error_hz: from_axis,
-            standard_error_hz: sigma,
-            bound_hz: predicted + BOUND_STANDARD_ERRORS * sigma,
-            bound_standard_errors: BOUND_STANDARD_ERRORS,
-            bound_coverage: BOUND_COVERAGE,
-        })
+        Ok(ResidualSplit::new(
+            plan.after.split.frequency_split_hz,
+            from_split,
+            from_axis,
+        ))
     }
 }
