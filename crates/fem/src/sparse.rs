@@ -20,7 +20,9 @@
 //! two or more harmonics on every mesh of a sequence, where the minimum-degree order (about
 //! half the profile's fill on the meshes with a stem) and supernodal blocks make a factor
 //! about three times faster, and the matrices on the pattern hold about a fifth of the
-//! profile's entries (the benchmark of `hrg-fem-imperfect`).
+//! profile's entries (measured on level 6 of the stemmed default resonator of the split
+//! benchmark of `hrg-fem-imperfect`: 3.8 M profile entries per matrix against 0.8 M; that
+//! benchmark fell from 2.23 s to 1.35 s with this module and the truncation on level 1).
 //!
 //! Requirements. The matrices are symmetric, assembled on the pattern of their unknowns.
 //!
