@@ -184,23 +184,7 @@ pub fn fem(
     let resolution = opts.thermometer.resolution(temperature)?;
     let design = crate::fem_design::DesignRequest::parse(&opts.design, r.mode)?;
     let q_request = crate::fem_qbudget::request(&opts.q_budget, &r, temperature.map(|t| &t.state))?;
-    let mapped = [
-        ("--thickness-harmonic", &opts.imperfect.thickness_harmonic),
-        (
-            "--youngs-modulus-harmonic",
-            &opts.imperfect.youngs_modulus_harmonic,
-        ),
-    ];
-    let tilt = opts
-        .imperfect
-        .rim_tilt_deg
-        .as_ref()
-        .map(|_| "--rim-tilt-deg");
-    let mapped_option = mapped
-        .iter()
-        .find(|m| !m.1.is_empty())
-        .map(|m| m.0)
-        .or(tilt);
+    let mapped_option = opts.imperfect.mapped_option();
     if let (Some(_), Some(option)) = (&q_request, mapped_option) {
         return Err(crate::error::input_error(format!(
             "invalid --q-budget with {option}: the anchor loss is of density harmonics and point \

@@ -113,9 +113,20 @@ impl ImperfectArgs {
     pub fn first_option(&self) -> Option<&'static str> {
         [
             ("--mass-harmonic", &self.mass_harmonic),
+            ("--point-mass", &self.point_mass),
+        ]
+        .into_iter()
+        .find(|(_, v)| !v.is_empty())
+        .map(|(o, _)| o)
+        .or(self.mapped_option())
+    }
+
+    /// The first option of a mapped mesh given (thickness, Young's modulus, rim tilt), if any
+    /// (for the analyses that do not model a mapped mesh).
+    pub fn mapped_option(&self) -> Option<&'static str> {
+        [
             ("--thickness-harmonic", &self.thickness_harmonic),
             ("--youngs-modulus-harmonic", &self.youngs_modulus_harmonic),
-            ("--point-mass", &self.point_mass),
         ]
         .into_iter()
         .find(|(_, v)| !v.is_empty())

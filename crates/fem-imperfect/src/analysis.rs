@@ -155,7 +155,7 @@ pub fn system(
     set: &[u32],
     level: usize,
 ) -> Result<Coupled, FemError> {
-    let msh = mesh(shape, &crate::level::density(shape, req.n, level));
+    let msh = mesh(shape, &Density::for_mode(shape, req.n, level));
     let mut c = Coupled::new(msh, mat, set, &req.harmonics, req.region)?.with_mapped(
         &req.mapped,
         shape,

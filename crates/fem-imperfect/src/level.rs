@@ -92,12 +92,6 @@ type RegionMass = Vec<Vec<(usize, f64)>>;
 /// that factor ([`mode_from`]).
 type Harmonic = (HarmonicSystem, Option<Factor>, Option<(f64, Vec<f64>)>);
 
-/// The mesh density of `level` in the family of the coupled analysis
-/// (that of the axisymmetric analysis, [`Density::for_mode`]).
-pub fn density(shape: &Shape, n: u32, level: usize) -> Density {
-    Density::for_mode(shape, n, level)
-}
-
 /// Assembles and (with a shift) factorises the harmonics `ms`, and with `region` the
 /// region's mass, on the threads; with `mode_of = Some(n)` the job of harmonic `n` also takes
 /// the mode from its factor ([`mode_from`]), while the other thread goes on.
@@ -175,7 +169,7 @@ impl Level {
         carry: Option<Carry>,
     ) -> Result<Level, FemError> {
         let n = req.n;
-        let msh = mesh(shape, &density(shape, n, level));
+        let msh = mesh(shape, &Density::for_mode(shape, n, level));
         // harmonic n first: its factor gives the mode
         let mut ms: Vec<u32> = vec![n];
         ms.extend(set.iter().copied().filter(|&m| m != n));

@@ -288,6 +288,30 @@ pub fn solve_with(
     solve_with_and_vectors(c, n, lambda0, phi, factors).map(|(p, _)| p)
 }
 
+/// The first-order split and low axis of the module doc: the eigenpairs of
+/// `D = [v_c, v_s]^T (Delta M - Delta K / lambda_0) [v_c, v_s]`, `Delta f_1 = f_0 (mu_max -
+/// mu_min) / 2`, the heavier mode (`mu_max`) the low one.
+fn first_order(c: &Coupled, n: u32, lambda0: f64, vc: &[f64], vs: &[f64]) -> (f64, f64) {
+    let dm = |x: &[f64], y: &[f64]| {
+        let mut out = vec![0.0; c.len];
+        c.add_first_order(y, &mut out, lambda0);
+        dot(x, &out)
+    };
+    let d = nalgebra::Matrix2::new(dm(vc, vc), dm(vc, vs), dm(vs, vc), dm(vs, vs));
+    let d = 0.5 * (d + d.transpose());
+    let de = d.symmetric_eigen();
+    let (imax, imin) = if de.eigenvalues[0] >= de.eigenvalues[1] {
+        (0, 1)
+    } else {
+        (1, 0)
+    };
+    let f0 = lambda0.sqrt() / (2.0 * PI);
+    let first_order_split_hz = 0.5 * f0 * (de.eigenvalues[imax] - de.eigenvalues[imin]);
+    let heavy = de.eigenvectors.column(imax);
+    let first_order_low_axis_deg = axis(heavy[0], heavy[1], n);
+    (first_order_split_hz, first_order_low_axis_deg)
+}
+
 /// [`solve_with`], and the pair's `M`-unit Ritz vectors `[low, high]`.
 pub fn solve_with_and_vectors(
     c: &Coupled,
@@ -320,24 +344,7 @@ pub fn solve_with_and_vectors(
         x
     };
     let (vc, vs) = (start(bc), start(bs));
-    // first order: D = [v_c, v_s]^T (Delta M - Delta K / lambda_0) [v_c, v_s]
-    let dm = |x: &[f64], y: &[f64]| {
-        let mut out = vec![0.0; c.len];
-        c.add_first_order(y, &mut out, lambda0);
-        dot(x, &out)
-    };
-    let d = nalgebra::Matrix2::new(dm(&vc, &vc), dm(&vc, &vs), dm(&vs, &vc), dm(&vs, &vs));
-    let d = 0.5 * (d + d.transpose());
-    let de = d.symmetric_eigen();
-    let (imax, imin) = if de.eigenvalues[0] >= de.eigenvalues[1] {
-        (0, 1)
-    } else {
-        (1, 0)
-    };
-    let f0 = lambda0.sqrt() / (2.0 * PI);
-    let first_order_split_hz = 0.5 * f0 * (de.eigenvalues[imax] - de.eigenvalues[imin]);
-    let heavy = de.eigenvectors.column(imax);
-    let first_order_low_axis_deg = axis(heavy[0], heavy[1], n);
+    let (first_order_split_hz, first_order_low_axis_deg) = first_order(c, n, lambda0, &vc, &vs);
     let mut basis = Basis {
         v: Vec::new(),
         mv: Vec::new(),
@@ -428,7 +435,7 @@ pub fn solve_with_and_vectors(
     let f = theta.map(|t| t.max(0.0).sqrt() / (2.0 * PI));
     let pair = PairSolution {
         n,
-        unperturbed_hz: f0,
+        unperturbed_hz: lambda0.sqrt() / (2.0 * PI),
         eigenvalues: theta,
         frequencies_hz: f,
         split_hz: (theta[1] - theta[0]) / (4.0 * PI * PI * (f[0] + f[1])),

@@ -165,50 +165,46 @@ impl Skyline {
         self.factor_with(|d| d != 0.0)
     }
 
-    fn factor_with(self, admissible: impl Fn(f64) -> bool) -> Result<Factor, FemError> {
-        crout(self, &admissible)
-    }
-}
-
-/// The Crout factorisation of the module doc, in place.
-fn crout(mut a: Skyline, admissible: &dyn Fn(f64) -> bool) -> Result<Factor, FemError> {
-    let n = a.n;
-    let mut diag = vec![0.0; n];
-    for j in 0..n {
-        let fj = a.first[j];
-        let sj = a.start[j];
-        // g_ij for i in fj..j (in place in column j)
-        for i in fj..j {
-            let fi = a.first[i];
-            let m = fi.max(fj);
-            if m < i {
-                let si = a.start[i];
-                let li = &a.values[si + (m - fi)..si + (i - fi)];
-                let gj = &a.values[sj + (m - fj)..sj + (i - fj)];
-                let d = dot(li, gj);
-                a.values[sj + (i - fj)] -= d;
+    /// The Crout factorisation of the module doc, in place.
+    fn factor_with(mut self, admissible: impl Fn(f64) -> bool) -> Result<Factor, FemError> {
+        let n = self.n;
+        let mut diag = vec![0.0; n];
+        for j in 0..n {
+            let fj = self.first[j];
+            let sj = self.start[j];
+            // g_ij for i in fj..j (in place in column j)
+            for i in fj..j {
+                let fi = self.first[i];
+                let m = fi.max(fj);
+                if m < i {
+                    let si = self.start[i];
+                    let li = &self.values[si + (m - fi)..si + (i - fi)];
+                    let gj = &self.values[sj + (m - fj)..sj + (i - fj)];
+                    let d = dot(li, gj);
+                    self.values[sj + (i - fj)] -= d;
+                }
             }
+            let mut d = self.values[sj + (j - fj)];
+            let col = &mut self.values[sj..sj + (j - fj)];
+            for (v, di) in col.iter_mut().zip(&diag[fj..j]) {
+                let g = *v;
+                let l = g / di;
+                d -= l * g;
+                *v = l;
+            }
+            if !(admissible(d) && d.is_finite()) {
+                return Err(FemError::NotPositiveDefinite {
+                    column: j,
+                    pivot: d,
+                });
+            }
+            diag[j] = d;
+            self.values[sj + (j - fj)] = 1.0;
         }
-        let mut d = a.values[sj + (j - fj)];
-        let col = &mut a.values[sj..sj + (j - fj)];
-        for (v, di) in col.iter_mut().zip(&diag[fj..j]) {
-            let g = *v;
-            let l = g / di;
-            d -= l * g;
-            *v = l;
-        }
-        if !(admissible(d) && d.is_finite()) {
-            return Err(FemError::NotPositiveDefinite {
-                column: j,
-                pivot: d,
-            });
-        }
-        diag[j] = d;
-        a.values[sj + (j - fj)] = 1.0;
+        Ok(Factor {
+            kind: Kind::Profile { l: self, d: diag },
+        })
     }
-    Ok(Factor {
-        kind: Kind::Profile { l: a, d: diag },
-    })
 }
 
 /// A symmetric matrix in compressed sparse rows (both triangles, exact zeros of the profile

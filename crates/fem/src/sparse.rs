@@ -84,16 +84,7 @@ impl Pattern {
                 rows[j].extend_from_slice(&g[a..]);
             }
         }
-        let mut col_ptr = Vec::with_capacity(n + 1);
-        let mut row_idx = Vec::new();
-        col_ptr.push(0);
-        for r in rows.iter_mut() {
-            r.sort_unstable();
-            r.dedup();
-            row_idx.extend_from_slice(r);
-            col_ptr.push(row_idx.len());
-        }
-        drop(rows);
+        let (col_ptr, row_idx) = compressed(rows);
         if u32::try_from(row_idx.len()).is_err() {
             return Err(failed());
         }
@@ -247,6 +238,21 @@ impl Symmetric {
     }
 }
 
+/// The compressed columns `(col_ptr, row_idx)` of the row lists `cols[j]` (each sorted and
+/// deduplicated here).
+fn compressed(mut cols: Vec<Vec<usize>>) -> (Vec<usize>, Vec<usize>) {
+    let mut col_ptr = Vec::with_capacity(cols.len() + 1);
+    let mut row_idx = Vec::new();
+    col_ptr.push(0);
+    for r in cols.iter_mut() {
+        r.sort_unstable();
+        r.dedup();
+        row_idx.extend_from_slice(r);
+        col_ptr.push(row_idx.len());
+    }
+    (col_ptr, row_idx)
+}
+
 /// The fill-reducing order of the unknowns: approximate minimum degree on the graph of the
 /// nodes (an edge where two nodes share an element; three times fewer vertices and nine
 /// times fewer edges than the unknowns' graph, whose order it gives up to the order within a
@@ -260,15 +266,7 @@ fn node_order(mesh: &Mesh, dofs: &Dofs) -> Option<(Vec<usize>, Vec<usize>)> {
             adj[a].extend(el.nodes.iter().copied().filter(|&b| b >= a));
         }
     }
-    let mut col_ptr = Vec::with_capacity(nn + 1);
-    let mut row_idx = Vec::new();
-    col_ptr.push(0);
-    for r in adj.iter_mut() {
-        r.sort_unstable();
-        r.dedup();
-        row_idx.extend_from_slice(r);
-        col_ptr.push(row_idx.len());
-    }
+    let (col_ptr, row_idx) = compressed(adj);
     let graph = SymbolicSparseColMatRef::new_checked(nn, nn, &col_ptr, None, &row_idx);
     let (mut perm, mut perm_inv) = (vec![0usize; nn], vec![0usize; nn]);
     let mut mem = MemBuffer::try_new(amd::order_scratch::<usize>(nn, row_idx.len())).ok()?;
