@@ -382,6 +382,7 @@ pub(crate) fn verdict(v: &Verdict) -> String {
         Verdict::Asymptotic => "asymptotic".into(),
         Verdict::Finest => "finest".into(),
         Verdict::Rounding => "rounding".into(),
+        Verdict::Symmetry => "zero by symmetry".into(),
         Verdict::Unchecked => "unchecked".into(),
         Verdict::TooFewMeshes => format!("fewer than {MIN_MESHES} meshes"),
         Verdict::NotMonotone { level } => format!("not monotone from level {level}"),

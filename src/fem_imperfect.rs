@@ -237,9 +237,16 @@ pub struct ImperfectDoc {
     frequencies_hz: [f64; 2],
     frequencies_error_hz: [f64; 2],
     frequencies_truncation_error_hz: [f64; 2],
+    /// `0` with zero errors when the pair is degenerate by symmetry (`split_symmetry_order`).
     frequency_split_hz: f64,
     frequency_split_error_hz: f64,
     frequency_split_truncation_error_hz: f64,
+    /// The split computed on the finest mesh (for a pair degenerate by symmetry: the rounding).
+    frequency_split_finest_mesh_hz: f64,
+    /// The order `g` of the body's rotational symmetry (by `360°/g`; `0`: axisymmetric) when
+    /// `g` does not divide `2n`: the pair is then degenerate on every mesh and harmonic set,
+    /// and the computed split was at the rounding level on every mesh; `null` otherwise.
+    split_symmetry_order: Option<u32>,
     /// `null` when the split is not resolved (see `low_frequency_axis_reason`).
     low_frequency_axis_deg: Option<f64>,
     low_frequency_axis_error_deg: Option<f64>,
@@ -253,7 +260,8 @@ pub struct ImperfectDoc {
     /// Why there is no first-order split, when there is none.
     #[serde(skip_serializing_if = "Option::is_none")]
     first_order_split_reason: Option<String>,
-    /// `true` when the mesh errors of the frequencies, the split and the axis are bounds.
+    /// `true` when the mesh errors of the frequencies, the split and the axis (where there is
+    /// one) are bounds.
     split_mesh_error_is_bound: bool,
     /// `true` when the truncation estimate is a bound (geometric convergence observed).
     truncation_error_is_bound: bool,
@@ -334,6 +342,19 @@ fn harmonic_list(set: &[u32]) -> String {
     }
 }
 
+/// The symmetry that keeps the pair of mode `n` degenerate, in words
+/// ([`hrg_fem_imperfect::analysis::symmetry_order`]).
+fn symmetry(g: u32, n: u32) -> String {
+    if g == 0 {
+        return "the body is axisymmetric".into();
+    }
+    format!(
+        "{g}-fold symmetry, by {}°, and {g} does not divide 2n = {}",
+        hrg_derivations::render::input(360.0 / g as f64),
+        2 * n
+    )
+}
+
 fn region_name(r: Region) -> &'static str {
     match r {
         Region::Shell => "shell",
@@ -376,6 +397,12 @@ impl Imperfect {
     /// is not distinguishable from a degenerate pair, whose every direction is a mode.
     fn unresolved(&self) -> Option<String> {
         let a = &self.a;
+        if let Some(g) = a.symmetry_order {
+            return Some(format!(
+                "no axis: the pair is degenerate by symmetry ({}); every direction is a mode",
+                symmetry(g, a.request.n)
+            ));
+        }
         let error = a.split_hz.error + a.truncation.error.split_hz;
         if a.split_hz.value.abs() > error {
             return None;
@@ -412,6 +439,8 @@ impl Imperfect {
             frequency_split_hz: a.split_hz.value,
             frequency_split_error_hz: a.split_hz.error,
             frequency_split_truncation_error_hz: t.split_hz,
+            frequency_split_finest_mesh_hz: a.split_hz.finest,
+            split_symmetry_order: a.symmetry_order,
             low_frequency_axis_deg: axis(a.low_axis_deg.value),
             low_frequency_axis_error_deg: axis(a.low_axis_deg.error),
             low_frequency_axis_truncation_error_deg: axis(t.low_axis_deg),
@@ -419,9 +448,10 @@ impl Imperfect {
             first_order_split_hz: first.map(|x| x.value),
             first_order_split_error_hz: first.map(|x| x.error),
             first_order_split_reason: first.is_none().then(|| NO_FIRST_ORDER.to_string()),
+            // the axis's bound counts only where there is an axis
             split_mesh_error_is_bound: [a.frequencies_hz[0], a.frequencies_hz[1], a.split_hz]
                 .iter()
-                .chain([&a.low_axis_deg])
+                .chain(reason.is_none().then_some(&a.low_axis_deg))
                 .all(|x| x.verdict.is_bound()),
             truncation_error_is_bound: a.truncation.is_bound,
             coupled_harmonics: a.truncation.harmonics.clone(),
@@ -523,10 +553,23 @@ impl Imperfect {
             "Hz",
             t.error.frequencies_hz[1],
         );
-        s += &line("frequency split Δf", &a.split_hz, "Hz", t.error.split_hz);
+        match a.symmetry_order {
+            None => s += &line("frequency split Δf", &a.split_hz, "Hz", t.error.split_hz),
+            Some(g) => {
+                s += &format!(
+                    "  {:<27}0 Hz exactly  ({}; computed {:.1e} Hz: rounding)\n",
+                    "frequency split Δf",
+                    symmetry(g, n),
+                    a.split_hz.finest
+                )
+            }
+        }
         let axis_label = format!("low mode's axis [0, {}°)", 180 / n);
         match self.unresolved() {
             None => s += &line(&axis_label, &a.low_axis_deg, "°", t.error.low_axis_deg),
+            Some(_) if a.symmetry_order.is_some() => {
+                s += &format!("  {axis_label:<27}none (degenerate by symmetry)\n")
+            }
             Some(_) => {
                 s += &format!(
                     "  {axis_label:<27}none (split {:.1e} Hz within its errors {:.1e} Hz)\n",

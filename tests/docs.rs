@@ -1,13 +1,35 @@
 //! The committed `docs/` must be what the generator produces from the current derivation:
 //! regenerate everything in memory and compare byte for byte.
+//!
+//! The site is generated once for the tests of this module ([`generated`]): it is the longest
+//! computation of the suite (every FE study of the docs). That the generation is deterministic
+//! is shown by [`docs_are_current`]: this generation equals, byte for byte, the committed one,
+//! which `hrg docs` wrote in another process at another time.
 
+use hrg_docs::site::File;
 use std::path::Path;
+use std::sync::OnceLock;
+
+/// The site, generated once ([`hrg_docs::site::generate`]).
+fn generated() -> &'static [File] {
+    static SITE: OnceLock<Vec<File>> = OnceLock::new();
+    SITE.get_or_init(|| hrg_docs::site::generate().expect("the docs generate"))
+}
+
+/// The text of the generated file `path`.
+fn text(path: &str) -> String {
+    let f = generated()
+        .iter()
+        .find(|f| f.path == path)
+        .unwrap_or_else(|| panic!("{path} is generated"));
+    String::from_utf8(f.bytes.clone()).expect("UTF-8")
+}
 
 #[test]
 fn docs_are_current() {
-    let files = hrg_docs::site::generate().expect("the docs generate");
+    let files = generated();
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("docs");
-    let (stale, extra) = hrg_docs::site::stale(&dir, &files);
+    let (stale, extra) = hrg_docs::site::stale(&dir, files);
     assert!(
         stale.is_empty(),
         "stale or missing docs files: {}; regenerate them with `{}` and commit",
@@ -39,11 +61,12 @@ fn docs_are_current() {
     }
 }
 
+/// Every file lies in a directory `hrg docs --out` prepares, every page is there, and every step
+/// of the derivations is on its page (determinism: the module doc).
 #[test]
-fn generation_is_deterministic_and_complete() {
-    let a = hrg_docs::site::generate().unwrap();
-    let b = hrg_docs::site::generate().unwrap();
-    for f in &a {
+fn generation_is_complete() {
+    let a = generated();
+    for f in a {
         // `hrg docs --out` checks these directories before generating
         let dir = f.path.rsplit_once('/').map_or("", |(d, _)| d);
         assert!(
@@ -52,7 +75,6 @@ fn generation_is_deterministic_and_complete() {
             f.path
         );
     }
-    assert_eq!(a, b);
     let paths: Vec<&str> = a.iter().map(|f| f.path.as_str()).collect();
     for p in [
         "index.md",
@@ -77,8 +99,6 @@ fn generation_is_deterministic_and_complete() {
         assert!(paths.contains(&p), "{p} missing");
     }
     // Every step of both derivations is on its page, and every equation became MathML.
-    let text =
-        |p: &str| String::from_utf8(a.iter().find(|f| f.path == p).unwrap().bytes.clone()).unwrap();
     let ideal = hrg_derivations::section3::ideal(&hrg_model::Resonator::default()).unwrap();
     let md = text("ideal-resonator.md");
     let html = text("html/ideal-resonator.html");

@@ -161,15 +161,61 @@ fn bad_thickness_and_youngs_modulus_harmonics_exit_2_naming_the_option() {
 }
 
 /// `hrg fem --tolerance 1e-3 --mass-harmonic 3,0.01 --json`: the 3rd harmonic cannot split
-/// mode 2 (3 does not divide 4), so the computed split lies within its errors and the pair has
-/// no axis: `null` with the reason, computed from the split and its errors, and the text says
-/// `none`.
+/// mode 2 (3 does not divide 4: the body's 3-fold symmetry keeps the pair degenerate on every
+/// mesh), so the split is exactly 0 with zero errors, the computed one on the finest mesh is at
+/// the rounding level (checked by the analysis, and here against `1e-12 f`), the mesh
+/// sequence stops when the frequencies converge (5 meshes, not the 11 it took while it tried to
+/// converge a split of rounding), and the pair has no axis: `null` with the reason; the text
+/// says so.
 #[test]
-fn an_unresolved_split_has_no_axis() {
+fn a_pair_degenerate_by_symmetry_has_a_zero_split_and_no_axis() {
     let args = ["fem", "--tolerance", "1e-3", "--mass-harmonic", "3,0.01"];
     let (code, out, err) = hrg(&[&args[..], &["--json"]].concat());
     assert_eq!(code, 0, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).expect("one JSON object");
+    assert_eq!(v["split_symmetry_order"], 3);
+    for key in [
+        "frequency_split_hz",
+        "frequency_split_error_hz",
+        "frequency_split_truncation_error_hz",
+    ] {
+        assert_eq!(v[key].as_f64(), Some(0.0), "{key}");
+    }
+    let f = v["frequencies_hz"][0].as_f64().unwrap();
+    let computed = v["frequency_split_finest_mesh_hz"].as_f64().unwrap();
+    assert!(computed.abs() < 1e-12 * f, "{computed}");
+    assert_eq!(v["split_converged"], true);
+    assert_eq!(v["split_meshes"], 5);
+    assert!(v["low_frequency_axis_deg"].is_null());
+    assert!(
+        v["low_frequency_axis_reason"]
+            .as_str()
+            .is_some_and(|r| r.contains("degenerate by symmetry (3-fold symmetry, by 120°")),
+        "{out}"
+    );
+    let (code, text, err) = hrg(&args);
+    assert_eq!(code, 0, "{err}");
+    assert!(text.contains("0 Hz exactly  (3-fold symmetry"), "{text}");
+    assert!(text.contains("none (degenerate by symmetry)"), "{text}");
+}
+
+/// `hrg fem --tolerance 1e-2 --mass-harmonic 1,0.001 --json`: the 1st harmonic splits mode 2
+/// only at order `ε⁴` (no symmetry keeps the pair degenerate), far below the errors here: the
+/// split is within its errors and the pair has no axis, `null` with the reason computed from
+/// the split and its errors.
+#[test]
+fn an_unresolved_split_has_no_axis() {
+    let (code, out, err) = hrg(&[
+        "fem",
+        "--tolerance",
+        "1e-2",
+        "--mass-harmonic",
+        "1,0.001",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).expect("one JSON object");
+    assert!(v["split_symmetry_order"].is_null());
     let split = v["frequency_split_hz"].as_f64().unwrap();
     let errors = v["frequency_split_error_hz"].as_f64().unwrap()
         + v["frequency_split_truncation_error_hz"].as_f64().unwrap();
@@ -181,9 +227,6 @@ fn an_unresolved_split_has_no_axis() {
             .is_some_and(|r| r.contains("within its errors")),
         "{out}"
     );
-    let (code, text, err) = hrg(&args);
-    assert_eq!(code, 0, "{err}");
-    assert!(text.contains("none (split"), "{text}");
 }
 
 /// The thickness harmonic of the 3-D model against the shell model's (`hrg gyro

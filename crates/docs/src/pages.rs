@@ -216,7 +216,14 @@ pub const SPLIT_3D: [&str; 6] = [
     "Which harmonics split mode n: a single density harmonic k splits the pair first at order \
      2n/k when k divides 2n, and never otherwise (n = 2: k = 4 at order 1, k = 2 at order 2, \
      k = 1 at order 4; k = 3 leaves it degenerate to round-off); two harmonics split it at \
-     order 2 through ε_k ε_(2n−k). The 2n-th harmonic's split is odd in ε (ε → −ε turns the \
+     order 2 through ε_k ε_(2n−k). In general, with g the greatest common divisor of the \
+     orders of all the harmonics (density, thickness, Young's modulus; a tilted rim counts as \
+     1) and no point mass, the body is invariant under the rotation by 360°/g, and when g does \
+     not divide 2n the pair is a two-dimensional irreducible representation of that rotation: \
+     degenerate on every mesh and harmonic set. `hrg fem` then reports the split as 0 exactly, \
+     with zero errors (`split_symmetry_order` = g), after checking that the computed split is \
+     below 1e-9 f₀ on every mesh (it is near 1e-14 f₀), and refines the meshes for the \
+     frequencies only. The 2n-th harmonic's split is odd in ε (ε → −ε turns the \
      body by 90°/n and swaps the modes), so it is c ε f plus a term of order ε³, as the 2x2 \
      model's step 8; for k = n the split is of order ε², even in ε, with the axes at φ_k and \
      φ_k + 90°/n, the low one given by the sign of the difference of the second-order sums of \

@@ -37,6 +37,21 @@
 //! mesh's `lambda_0`); the truncation level's pair of the final set is the sequence's own on
 //! that level (the same computation).
 //!
+//!
+//! A pair degenerate by symmetry ([`symmetry_order`]): when the orders of all the harmonics
+//! (density, thickness, Young's modulus; a tilted rim counts as order 1) have the greatest
+//! common divisor `g`, and there is no point mass, the body is mapped onto itself by the
+//! rotation by `360°/g`. Every coupled model of [`crate::coupled`] keeps that symmetry exactly
+//! (its harmonic sets hold the harmonics `m = ±n mod g`, its couplings are exact
+//! `phi`-integrals), and when `g` does not divide `2n` the rotation acts on the pair by
+//! `e^{±2 pi i n / g}`, two different characters: the pair is a two-dimensional irreducible
+//! representation, degenerate on every mesh and every harmonic set (the perturbation module's
+//! selection rule, [`crate::perturbation`], to every order). The split is then exactly 0 with
+//! zero mesh and truncation errors ([`Verdict::Symmetry`]), and the mesh sequence refines the
+//! frequencies only, provided that the computed split is at the rounding level on every mesh
+//! (below [`SPLIT_FLOOR`] `f_0`): that is checked on the result, and if it fails the split is
+//! estimated as any other.
+//!
 //! Requirements. The density keeps `w > 0` ([`hrg_model::density::check_positive`]); `n >= 1`.
 //!
 //! Reference. Roache (1998), ch. 5 (the mesh sequence, as in `hrg-fem`); the truncation of
@@ -47,12 +62,16 @@ use crate::level::{Carry, Level};
 use crate::mapped::MappedImperfections;
 use crate::pair::{PairSolution, VECTOR_TOLERANCE, solve};
 use hrg_fem::mesh::{Density, Shape, mesh};
-use hrg_fem::refinement::{Direction, Extrapolated, LEVELS, MIN_MESHES, estimate};
+use hrg_fem::refinement::{Direction, Extrapolated, LEVELS, MIN_MESHES, Verdict, estimate};
 use hrg_fem::solution::reference_omega2;
 use hrg_fem::{FemError, Material};
 use hrg_model::density::DensityHarmonic;
 use hrg_model::point_mass::PointMass;
 
+/// The split's floor, relative to `f_0`: a split below `SPLIT_FLOOR f_0` is judged against
+/// that floor (the mesh sequence), and a split that vanishes by symmetry must be below it on
+/// every mesh ([`symmetry_order`]; the computed ones are near `1e-14 f_0`).
+pub const SPLIT_FLOOR: f64 = 1e-9;
 /// The mesh level of the truncation sequence.
 pub const TRUNCATION_LEVEL: usize = 1;
 /// The largest number of truncation steps.
@@ -420,6 +439,45 @@ pub struct ImperfectAnalysis {
     /// `true` when the mesh errors of the frequencies and the split are bounds below the
     /// tolerance.
     pub converged: bool,
+    /// `Some(g)` when the split vanishes by the body's `g`-fold symmetry (`0`: axisymmetric)
+    /// and the computed splits confirmed it ([`symmetry_order`]): then `split_hz` is `0 ± 0`.
+    pub symmetry_order: Option<u32>,
+}
+
+/// The order `g` of the rotational symmetry of the imperfect body when it keeps the pair
+/// degenerate (module doc): `g = gcd` of the orders of the density, thickness and
+/// Young's-modulus harmonics (a tilted rim: 1; amplitude-0 harmonics left out), `0` when the
+/// body is axisymmetric; `Some(g)` when `g` does not divide `2n` (or `g = 0`), `None` when it
+/// does or there is a point mass.
+pub fn symmetry_order(req: &Request) -> Option<u32> {
+    if !req.point_masses.is_empty() {
+        return None;
+    }
+    let gcd = |mut a: u32, mut b: u32| {
+        while b != 0 {
+            (a, b) = (b, a % b);
+        }
+        a
+    };
+    let m = &req.mapped;
+    let g = req
+        .harmonics
+        .iter()
+        .chain(&m.thickness)
+        .chain(&m.youngs_modulus)
+        .filter(|h| h.amplitude != 0.0)
+        .map(|h| h.order)
+        .chain(m.rim_tilt.map(|_| 1))
+        .fold(0, gcd);
+    // `is_multiple_of(0)` holds only for 0: an axisymmetric body keeps every pair
+    (!(2 * req.n).is_multiple_of(g)).then_some(g)
+}
+
+/// `true` when the split of every mesh is below [`SPLIT_FLOOR`] of its `f_0`.
+fn at_floor(meshes: &[(usize, PairSolution)]) -> bool {
+    meshes
+        .iter()
+        .all(|(_, p)| p.split_hz.abs() <= SPLIT_FLOOR * p.unperturbed_hz)
 }
 
 impl ImperfectAnalysis {
@@ -516,8 +574,9 @@ pub fn analyse(
 ) -> Result<ImperfectAnalysis, FemError> {
     validate_on(shape, req)?;
     crate::mapped::validate_shape(&req.mapped, shape)?;
-    let (truncation, truncation_pair, truncation_carry) =
+    let (mut truncation, truncation_pair, truncation_carry) =
         truncate_sequence(shape, mat, req, TRUNCATION_LEVEL)?;
+    let symmetry = symmetry_order(req);
     let set = truncation.harmonics.clone();
     let mut meshes: Vec<(usize, PairSolution)> = Vec::new();
     let mut converged = false;
@@ -540,21 +599,41 @@ pub fn analyse(
         if meshes.len() >= MIN_MESHES {
             let e = estimates(&meshes);
             let f0 = meshes.last().expect("a mesh").1.unperturbed_hz;
-            let split_scale = e[2].value.abs().max(1e-9 * f0);
+            let split_scale = e[2].value.abs().max(SPLIT_FLOOR * f0);
+            let split_ok = (e[2].verdict.is_bound() && e[2].error <= req.tolerance * split_scale)
+                || (symmetry.is_some() && at_floor(&meshes));
             let ok = e[0].verdict.is_bound()
                 && e[1].verdict.is_bound()
-                && e[2].verdict.is_bound()
                 && e[0].error <= req.tolerance * e[0].value
                 && e[1].error <= req.tolerance * e[1].value
-                && e[2].error <= req.tolerance * split_scale;
+                && split_ok;
             if ok {
                 converged = true;
                 break;
             }
         }
     }
-    let [f_low, f_high, split_hz, low_axis_deg, first_order_split_hz] = estimates(&meshes);
+    let [
+        f_low,
+        f_high,
+        mut split_hz,
+        low_axis_deg,
+        first_order_split_hz,
+    ] = estimates(&meshes);
+    // the split that vanishes by symmetry, checked on the result (module doc)
+    let symmetry = symmetry.filter(|_| at_floor(&meshes));
+    if symmetry.is_some() {
+        split_hz = Extrapolated {
+            value: 0.0,
+            error: 0.0,
+            order: None,
+            verdict: Verdict::Symmetry,
+            ..split_hz
+        };
+        truncation.error.split_hz = 0.0;
+    }
     Ok(ImperfectAnalysis {
+        symmetry_order: symmetry,
         request: req.clone(),
         frequencies_hz: [f_low, f_high],
         split_hz,
@@ -571,6 +650,63 @@ mod tests {
     use super::*;
 
     use crate::checks::shell;
+
+    /// The symmetry rule against the selection rule of [`crate::perturbation`] (`k` splits
+    /// mode `n` iff `k | 2n`) and the group argument for several orders: `gcd` of the orders,
+    /// amplitude-0 harmonics left out, a tilted rim of order 1, a point mass breaking it.
+    #[test]
+    fn symmetry_order_is_the_gcd_that_does_not_divide_2n() {
+        let h = |order: u32, amplitude: f64| DensityHarmonic {
+            order,
+            amplitude,
+            phase_deg: 17.0,
+        };
+        let req =
+            |n: u32, density: Vec<DensityHarmonic>, thickness: Vec<DensityHarmonic>| Request {
+                n,
+                harmonics: density,
+                region: Region::Shell,
+                tolerance: 1e-3,
+                point_masses: vec![],
+                mapped: MappedImperfections {
+                    thickness,
+                    ..Default::default()
+                },
+            };
+        // a single harmonic: degenerate exactly when k does not divide 2n
+        for n in 2..=4u32 {
+            for k in 1..=12u32 {
+                let want = ((2 * n) % k != 0).then_some(k);
+                assert_eq!(symmetry_order(&req(n, vec![h(k, 0.01)], vec![])), want);
+            }
+        }
+        // several orders: their gcd (3 and 6 keep 3-fold symmetry; 3 and 4 none)
+        let two = |a: u32, b: u32| req(2, vec![h(a, 0.01)], vec![h(b, 0.001)]);
+        assert_eq!(symmetry_order(&two(3, 6)), Some(3));
+        assert_eq!(symmetry_order(&two(6, 9)), Some(3));
+        assert_eq!(symmetry_order(&two(3, 4)), None);
+        assert_eq!(symmetry_order(&two(5, 10)), Some(5));
+        // an amplitude-0 harmonic is no imperfection; none at all: axisymmetric
+        assert_eq!(
+            symmetry_order(&req(2, vec![h(3, 0.01), h(1, 0.0)], vec![])),
+            Some(3)
+        );
+        assert_eq!(symmetry_order(&req(2, vec![], vec![])), Some(0));
+        // a tilted rim (order 1) and a point mass break every symmetry
+        let mut tilted = req(2, vec![h(3, 0.01)], vec![]);
+        tilted.mapped.rim_tilt = Some(crate::tilt::RimTilt {
+            angle_deg: 1.0,
+            azimuth_deg: 0.0,
+        });
+        assert_eq!(symmetry_order(&tilted), None);
+        let mut with_mass = req(2, vec![h(3, 0.01)], vec![]);
+        with_mass.point_masses = vec![PointMass {
+            mass_kg: 1e-6,
+            theta_deg: 90.0,
+            phi_deg: 0.0,
+        }];
+        assert_eq!(symmetry_order(&with_mass), None);
+    }
 
     /// The truncation estimate bounds the difference to a set three steps larger, and the
     /// sequence converges geometrically (ratios below 1/2), for a large 4th and a 2nd harmonic

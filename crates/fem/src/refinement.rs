@@ -63,6 +63,10 @@ pub enum Verdict {
     Finest,
     /// The last differences are at the rounding level of the value.
     Rounding,
+    /// The quantity vanishes in every discrete model by a symmetry of the body, and the
+    /// computed values are at the rounding level: the value is exactly 0, the error 0 (the
+    /// caller decides; [`estimate`] never returns it).
+    Symmetry,
     /// A single Richardson triplet ([`richardson`]): an estimate, not checked.
     Unchecked,
     /// Fewer than [`MIN_MESHES`] meshes.
@@ -87,7 +91,7 @@ impl Verdict {
     pub fn is_bound(&self) -> bool {
         matches!(
             self,
-            Verdict::Asymptotic | Verdict::Finest | Verdict::Rounding
+            Verdict::Asymptotic | Verdict::Finest | Verdict::Rounding | Verdict::Symmetry
         )
     }
 }
