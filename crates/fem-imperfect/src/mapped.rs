@@ -303,6 +303,10 @@ pub fn samples(p: &MappedImperfections, m_max: u32, theta_s: f64) -> usize {
     2 * m_max as usize + q * kmax.max(1) + 1
 }
 
+/// The number of element runs of [`Mapped::product`] (fixed, so that the sums do not depend
+/// on the number of threads).
+pub const CHUNKS: usize = 8;
+
 /// One Gauss point of the reference mesh with the map's fields.
 #[derive(Clone, Debug)]
 struct Point {
@@ -577,7 +581,9 @@ impl Mapped {
     }
 
     /// `y += Delta K x` (`stiffness`) or `y += Delta M_J x` (module doc), for the blocks
-    /// `placed` (offset, length, dofs) of the coupled system.
+    /// `placed` (offset, length, dofs) of the coupled system: the elements in [`CHUNKS`] fixed
+    /// runs on the threads of [`crate::threads::share`], each run summed into its own vector
+    /// and the runs added in order (the same sums however many threads).
     fn product(
         &self,
         placed: &[(usize, usize, &Dofs)],
@@ -586,82 +592,136 @@ impl Mapped {
         y: &mut [f64],
         stiffness: bool,
     ) {
-        let (lam, mu) = self.lame;
-        let w_s = 2.0 * PI / self.samples as f64;
+        let ne = mesh.elements.len();
+        let runs: Vec<std::ops::Range<usize>> = (0..CHUNKS)
+            .map(|i| i * ne / CHUNKS..(i + 1) * ne / CHUNKS)
+            .filter(|r| !r.is_empty())
+            .collect();
+        let parts = crate::threads::share(runs, |run| {
+            let mut part = vec![0.0; y.len()];
+            for e in run {
+                self.element_product(
+                    &mesh.elements[e],
+                    &self.points[e],
+                    placed,
+                    x,
+                    &mut part,
+                    stiffness,
+                );
+            }
+            part
+        });
+        for part in parts {
+            y.iter_mut().zip(&part).for_each(|(a, b)| *a += b);
+        }
+    }
+
+    /// One element's share of [`Mapped::product`], added to `y`.
+    fn element_product(
+        &self,
+        el: &hrg_fem::mesh::Element,
+        pts: &[Point],
+        placed: &[(usize, usize, &Dofs)],
+        x: &[f64],
+        y: &mut [f64],
+        stiffness: bool,
+    ) {
         let nb = placed.len();
-        for (el, pts) in mesh.elements.iter().zip(&self.points) {
-            let nodal: Vec<Vec<[f64; 3]>> = placed
-                .iter()
-                .map(|&(off, len, dofs)| {
-                    el.nodes
-                        .iter()
-                        .map(|&k| dofs.nodal(&x[off..off + len], k))
-                        .collect()
-                })
-                .collect();
-            let mut fe = vec![[[0.0f64; 3]; 9]; nb];
-            for pt in pts {
-                let f = Mapped::fields(pt, &nodal);
-                // work on each block's (U_c, U_c,r0, U_c,z0)
-                let mut h = vec![[[0.0f64; 3]; 3]; nb];
-                for s in 0..self.samples {
-                    let mut g: Gradient = [[0.0; 4]; 3];
-                    for (fb, tb) in f.iter().zip(&self.trig) {
-                        let t = &tb[s];
-                        for c in 0..3 {
-                            g[c][0] += fb[c][0] * t[c][0];
-                            g[c][1] += fb[c][1] * t[c][0];
-                            g[c][2] += fb[c][2] * t[c][0];
-                            g[c][3] += fb[c][0] * t[c][1];
-                        }
-                    }
-                    let (inv, av, r, jac) = self.map_at(pt, s);
-                    let [we, wr] = self.weights[s];
-                    let work: Gradient = if stiffness {
-                        let we = if pt.stiff { we } else { 1.0 };
-                        let sig = hooke(&Mapped::strains(&g, &inv, &av, r), lam, mu)
-                            .map(|v| v * we * jac);
-                        let one = [[1.0, 0.0], [0.0, 1.0]];
-                        let sig0 = hooke(&Mapped::strains(&g, &one, &[0.0; 2], pt.r0), lam, mu);
-                        let y1 = Mapped::adjoint(&sig, &inv, &av, r);
-                        let y0 = Mapped::adjoint(&sig0, &one, &[0.0; 2], pt.r0);
-                        let mut d = [[0.0; 4]; 3];
-                        for c in 0..3 {
-                            for q in 0..4 {
-                                d[c][q] = y1[c][q] - y0[c][q];
-                            }
-                        }
-                        d
-                    } else {
-                        let wr = if pt.dense { wr } else { 1.0 };
-                        let m = self.density * wr * (jac - 1.0);
-                        g.map(|c| [m * c[0], 0.0, 0.0, 0.0])
-                    };
-                    for (hb, tb) in h.iter_mut().zip(&self.trig) {
-                        let t = &tb[s];
-                        for c in 0..3 {
-                            hb[c][0] += w_s * (work[c][0] * t[c][0] + work[c][3] * t[c][1]);
-                            hb[c][1] += w_s * work[c][1] * t[c][0];
-                            hb[c][2] += w_s * work[c][2] * t[c][0];
-                        }
-                    }
-                }
-                for (feb, hb) in fe.iter_mut().zip(&h) {
-                    for (k, fk) in feb.iter_mut().enumerate() {
-                        for c in 0..3 {
-                            fk[c] += pt.dv
-                                * (hb[c][0] * pt.n[k] + hb[c][1] * pt.dr[k] + hb[c][2] * pt.dz[k]);
-                        }
+        let nodal: Vec<Vec<[f64; 3]>> = placed
+            .iter()
+            .map(|&(off, len, dofs)| {
+                el.nodes
+                    .iter()
+                    .map(|&k| dofs.nodal(&x[off..off + len], k))
+                    .collect()
+            })
+            .collect();
+        let mut fe = vec![[[0.0f64; 3]; 9]; nb];
+        let mut h = vec![[[0.0f64; 3]; 3]; nb];
+        for pt in pts {
+            let f = Mapped::fields(pt, &nodal);
+            h.iter_mut().for_each(|hb| *hb = [[0.0; 3]; 3]);
+            if stiffness {
+                self.stiffness_work(pt, &f, &mut h);
+            } else {
+                self.mass_work(pt, &f, &mut h);
+            }
+            for (feb, hb) in fe.iter_mut().zip(&h) {
+                for (k, fk) in feb.iter_mut().enumerate() {
+                    for c in 0..3 {
+                        fk[c] += pt.dv
+                            * (hb[c][0] * pt.n[k] + hb[c][1] * pt.dr[k] + hb[c][2] * pt.dz[k]);
                     }
                 }
             }
-            for (feb, &(off, _, dofs)) in fe.iter().zip(placed) {
-                for (fk, &node) in feb.iter().zip(&el.nodes) {
-                    for (c, v) in fk.iter().enumerate() {
-                        if let Some((g, sign)) = dofs.slots[3 * node + c] {
-                            y[off + g] += sign * v;
-                        }
+        }
+        for (feb, &(off, _, dofs)) in fe.iter().zip(placed) {
+            for (fk, &node) in feb.iter().zip(&el.nodes) {
+                for (c, v) in fk.iter().enumerate() {
+                    if let Some((g, sign)) = dofs.slots[3 * node + c] {
+                        y[off + g] += sign * v;
                     }
+                }
+            }
+        }
+    }
+
+    /// The `Delta K` work at one point on each block's `(U_c, U_c,r0, U_c,z0)`, added to `h`:
+    /// the `phi`-samples of the mapped stress work less the unperturbed one (module doc), `f`
+    /// the blocks' reference fields at the point ([`Mapped::fields`]).
+    fn stiffness_work(&self, pt: &Point, f: &[[[f64; 3]; 3]], h: &mut [[[f64; 3]; 3]]) {
+        let (lam, mu) = self.lame;
+        let w_s = 2.0 * PI / self.samples as f64;
+        let one = [[1.0, 0.0], [0.0, 1.0]];
+        for s in 0..self.samples {
+            let mut g: Gradient = [[0.0; 4]; 3];
+            for (fb, tb) in f.iter().zip(&self.trig) {
+                let t = &tb[s];
+                for c in 0..3 {
+                    g[c][0] += fb[c][0] * t[c][0];
+                    g[c][1] += fb[c][1] * t[c][0];
+                    g[c][2] += fb[c][2] * t[c][0];
+                    g[c][3] += fb[c][0] * t[c][1];
+                }
+            }
+            let (inv, av, r, jac) = self.map_at(pt, s);
+            let we = if pt.stiff { self.weights[s][0] } else { 1.0 };
+            let sig = hooke(&Mapped::strains(&g, &inv, &av, r), lam, mu).map(|v| v * we * jac);
+            let sig0 = hooke(&Mapped::strains(&g, &one, &[0.0; 2], pt.r0), lam, mu);
+            let y1 = Mapped::adjoint(&sig, &inv, &av, r);
+            let y0 = Mapped::adjoint(&sig0, &one, &[0.0; 2], pt.r0);
+            let work: Gradient =
+                std::array::from_fn(|c| std::array::from_fn(|q| w_s * (y1[c][q] - y0[c][q])));
+            for (hb, tb) in h.iter_mut().zip(&self.trig) {
+                let t = &tb[s];
+                for c in 0..3 {
+                    hb[c][0] += work[c][0] * t[c][0] + work[c][3] * t[c][1];
+                    hb[c][1] += work[c][1] * t[c][0];
+                    hb[c][2] += work[c][2] * t[c][0];
+                }
+            }
+        }
+    }
+
+    /// The `Delta M_J` work at one point, added to `h`: `rho0 w_rho (J - 1) u` on the values
+    /// `U_c` only (the mass has no derivatives).
+    fn mass_work(&self, pt: &Point, f: &[[[f64; 3]; 3]], h: &mut [[[f64; 3]; 3]]) {
+        let w_s = 2.0 * PI / self.samples as f64;
+        for s in 0..self.samples {
+            let mut u = [0.0; 3];
+            for (fb, tb) in f.iter().zip(&self.trig) {
+                let t = &tb[s];
+                for c in 0..3 {
+                    u[c] += fb[c][0] * t[c][0];
+                }
+            }
+            let (_, _, _, jac) = self.map_at(pt, s);
+            let wr = if pt.dense { self.weights[s][1] } else { 1.0 };
+            let m = w_s * self.density * wr * (jac - 1.0);
+            for (hb, tb) in h.iter_mut().zip(&self.trig) {
+                let t = &tb[s];
+                for c in 0..3 {
+                    hb[c][0] += m * u[c] * t[c][0];
                 }
             }
         }

@@ -172,6 +172,9 @@ struct Basis {
     v: Vec<Vec<f64>>,
     mv: Vec<Vec<f64>>,
     kv: Vec<Vec<f64>>,
+    /// The Rayleigh-Ritz matrix `V^T K V`, row `a` up to the diagonal, symmetrised
+    /// `(v_a^T K v_b + v_b^T K v_a) / 2`: grown by each new vector's row, not recomputed.
+    h: Vec<Vec<f64>>,
 }
 
 impl Basis {
@@ -202,6 +205,14 @@ impl Basis {
         mx.iter_mut().for_each(|a| *a /= nrm);
         let mut kx = vec![0.0; c.len];
         c.internal_force(&x, &mut kx);
+        let mut row: Vec<f64> = self
+            .v
+            .iter()
+            .zip(&self.kv)
+            .map(|(v, kv)| 0.5 * (dot(v, &kx) + dot(&x, kv)))
+            .collect();
+        row.push(0.5 * (dot(&x, &kx) + dot(&x, &kx)));
+        self.h.push(row);
         self.v.push(x);
         self.mv.push(mx);
         self.kv.push(kx);
@@ -349,6 +360,7 @@ pub fn solve_with_and_vectors(
         v: Vec::new(),
         mv: Vec::new(),
         kv: Vec::new(),
+        h: Vec::new(),
     };
     basis.push(c, vc);
     basis.push(c, vs);
@@ -358,9 +370,7 @@ pub fn solve_with_and_vectors(
     let mut steps = 0;
     let (theta, s_pair) = loop {
         let j = basis.v.len();
-        let h = DMatrix::from_fn(j, j, |a, b| {
-            0.5 * (dot(&basis.v[a], &basis.kv[b]) + dot(&basis.v[b], &basis.kv[a]))
-        });
+        let h = DMatrix::from_fn(j, j, |a, b| basis.h[a.max(b)][a.min(b)]);
         let eig = SymmetricEigen::new(h);
         let mut idx: Vec<usize> = (0..j).collect();
         let weight = |i: usize| eig.eigenvectors[(0, i)].powi(2) + eig.eigenvectors[(1, i)].powi(2);
