@@ -211,7 +211,8 @@ impl Basis {
             .zip(&self.kv)
             .map(|(v, kv)| 0.5 * (dot(v, &kx) + dot(&x, kv)))
             .collect();
-        row.push(0.5 * (dot(&x, &kx) + dot(&x, &kx)));
+        // the diagonal: (d + d) / 2 = d exactly, the entry the full matrix had
+        row.push(dot(&x, &kx));
         self.h.push(row);
         self.v.push(x);
         self.mv.push(mx);
